@@ -1,0 +1,1 @@
+# Samples: the sample node plugin (built in tree for the tests, and out of tree in CI).
