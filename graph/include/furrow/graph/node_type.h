@@ -1,0 +1,137 @@
+#pragma once
+// Node types: the contract a node kind declares once, at registration.
+//
+// A node type has a name, a type version, documentation, and a fixed list of plugs. Each plug
+// has a name, a direction, a value type (and, for objects, the object type), a default, an
+// optional range or choice list, and documentation. The type also declares which inputs affect
+// which outputs (Maya's attributeAffects, Gaffer's affects()): the graph dirties exactly those
+// outputs when an input changes, and nothing else. Outputs may also depend on the evaluation
+// time. Types are immutable once registered and may be read by any number of threads.
+#include "furrow/graph/value.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace furrow::graph {
+
+class Node;
+
+enum class Direction { In, Out };
+
+struct PlugSpec {
+  std::string name;
+  Direction direction = Direction::In;
+  ValueType type = ValueType::Double;
+  std::string objectType;  // for ValueType::Object: the required Object::typeName()
+  Value defaultValue;      // inputs only; objects default to empty (null)
+  std::optional<double> minimum;  // numeric types and numeric arrays, element-wise, inclusive
+  std::optional<double> maximum;
+  std::vector<std::string> choices;  // strings only: the allowed values
+  bool isPath = false;          // strings only: a file path, resolved relative to the rig file
+  bool allowNonFinite = false;  // by default NaN and infinity are refused
+  std::string doc;
+};
+
+// Rewrites the authored values of a node saved with an older type version, in place.
+// `fromVersion` is the version in the file; values is the node's "values" object.
+using Migration = std::function<void(int fromVersion, Json& values)>;
+
+class NodeType {
+ public:
+  const std::string& name() const { return name_; }
+  int version() const { return version_; }
+  const std::string& doc() const { return doc_; }
+  const std::vector<PlugSpec>& plugs() const { return plugs_; }
+  // Index of the plug called `name`, or -1.
+  int findPlug(std::string_view name) const;
+  // Outputs affected by input `inputIndex` (plug indices).
+  const std::vector<int>& affectedOutputs(int inputIndex) const { return affects_[inputIndex]; }
+  // Outputs that change with the evaluation context's time.
+  const std::vector<int>& timeDependentOutputs() const { return timeDependent_; }
+  const Migration& migration() const { return migration_; }
+  std::unique_ptr<Node> create() const;
+  // Introspection for hosts: name, version, doc, plugs with types, defaults, ranges and docs.
+  Json describe() const;
+
+ private:
+  friend class NodeTypeBuilder;
+  std::string name_;
+  int version_ = 1;
+  std::string doc_;
+  std::vector<PlugSpec> plugs_;
+  std::vector<std::vector<int>> affects_;  // per plug; empty for outputs
+  std::vector<int> timeDependent_;
+  Migration migration_;
+  std::function<std::unique_ptr<Node>()> factory_;
+};
+
+// Declares a node type. Passed to `T::declare(NodeTypeBuilder&)` by Registry::add<T>.
+//
+//     static void declare(NodeTypeBuilder& t) {
+//       t.doc("Adds two numbers.");
+//       t.input("a", 0.0).doc("First term.");
+//       t.input("b", 0.0).range(-10, 10);
+//       t.output("sum", ValueType::Double);
+//       t.affects({"a", "b"}, {"sum"});
+//     }
+//
+// Mistakes in a declaration (duplicate plug, default out of range, affects naming an unknown
+// plug) throw GraphError at registration, naming the type and plug.
+class NodeTypeBuilder {
+ public:
+  class PlugBuilder {
+   public:
+    PlugBuilder& doc(std::string text);
+    PlugBuilder& range(double minimum, double maximum);
+    PlugBuilder& minimum(double value);
+    PlugBuilder& maximum(double value);
+    PlugBuilder& choices(std::vector<std::string> allowed);
+    PlugBuilder& path();
+    PlugBuilder& allowNonFinite();
+
+   private:
+    friend class NodeTypeBuilder;
+    PlugBuilder(NodeTypeBuilder& owner, size_t index) : owner_(owner), index_(index) {}
+    PlugSpec& spec();
+    NodeTypeBuilder& owner_;
+    size_t index_;
+  };
+
+  NodeTypeBuilder(std::string name, int version);
+
+  void doc(std::string text);
+  PlugBuilder input(std::string name, ValueType type, Value defaultValue);
+  template <class T>
+  PlugBuilder input(std::string name, T defaultValue) {
+    return input(std::move(name), ValueTypeOf<T>::value, Value(std::move(defaultValue)));
+  }
+  PlugBuilder input(std::string name, const char* defaultValue) {
+    return input(std::move(name), ValueType::String, Value(std::string(defaultValue)));
+  }
+  PlugBuilder objectInput(std::string name, std::string objectType);
+  PlugBuilder output(std::string name, ValueType type);
+  PlugBuilder objectOutput(std::string name, std::string objectType);
+  void affects(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
+  void timeDependent(const std::vector<std::string>& outputs);
+  void migration(Migration migrate);
+  void factory(std::function<std::unique_ptr<Node>()> make);
+
+  // Validates the declaration and returns the finished type.
+  std::shared_ptr<const NodeType> build();
+
+ private:
+  PlugBuilder add(PlugSpec spec);
+  int requirePlug(const std::string& name, Direction direction) const;
+  std::string where(const std::string& plug) const;
+  NodeType type_;
+};
+
+// Checks `value` against `spec` (type, range, choices, finiteness); throws GraphError with a
+// message starting with `where` ("node 'a' plug 'x'"). Int values are accepted by double plugs
+// and converted; the checked value is returned.
+Value validatePlugValue(const PlugSpec& spec, Value value, const std::string& where);
+
+}  // namespace furrow::graph

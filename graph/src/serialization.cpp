@@ -1,0 +1,210 @@
+#include "furrow/graph/serialization.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace furrow::graph {
+namespace {
+
+std::string lineAndColumn(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(column);
+}
+
+class Loader {
+ public:
+  Loader(const std::string& source, const Registry& registry) : source_(source), registry_(registry) {}
+
+  std::unique_ptr<Graph> load(const std::string& text, const std::filesystem::path& baseDirectory) {
+    Json rig;
+    try {
+      rig = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+      problem(lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": malformed JSON: " + e.what());
+      throw RigLoadError(problems_);
+    }
+    auto graph = std::make_unique<Graph>(registry_);
+    graph->setBaseDirectory(baseDirectory);
+    if (!rig.is_object()) {
+      problem("the rig must be a JSON object with \"format\", \"nodes\" and \"connections\"");
+      throw RigLoadError(problems_);
+    }
+    for (const auto& [key, value] : rig.items()) {
+      if (key != "format" && key != "nodes" && key != "connections") {
+        problem("unknown top-level key \"" + key + "\"");
+      }
+    }
+    if (!rig.contains("format") || rig["format"] != kRigFormat) {
+      problem("\"format\" must be " + std::to_string(kRigFormat) + ", found " +
+              (rig.contains("format") ? rig["format"].dump() : "nothing"));
+    }
+    loadNodes(rig, *graph);
+    loadConnections(rig, *graph);
+    if (!problems_.empty()) throw RigLoadError(problems_);
+    return graph;
+  }
+
+ private:
+  void problem(const std::string& text) { problems_.push_back(source_ + ": " + text); }
+
+  void loadNodes(const Json& rig, Graph& graph) {
+    if (!rig.contains("nodes")) return;
+    const Json& nodes = rig["nodes"];
+    if (!nodes.is_array()) {
+      problem("\"nodes\" must be an array");
+      return;
+    }
+    for (size_t i = 0; i < nodes.size(); ++i) loadNode(nodes[i], "nodes[" + std::to_string(i) + "]", graph);
+  }
+
+  void loadNode(const Json& entry, std::string where, Graph& graph) {
+    if (!entry.is_object()) return problem(where + ": must be an object");
+    for (const auto& [key, value] : entry.items()) {
+      if (key != "type" && key != "typeVersion" && key != "name" && key != "values") {
+        problem(where + ": unknown key \"" + key + "\"");
+      }
+    }
+    if (!entry.contains("name") || !entry["name"].is_string()) return problem(where + ": needs a \"name\" string");
+    const std::string name = entry["name"];
+    where += " '" + name + "'";
+    if (!entry.contains("type") || !entry["type"].is_string()) return problem(where + ": needs a \"type\" string");
+    const std::string typeName = entry["type"];
+    const NodeType* type = registry_.find(typeName);
+    if (!type) {
+      try {
+        registry_.require(typeName);
+      } catch (const GraphError& e) {
+        problem(where + ": " + e.what());
+      }
+      return;
+    }
+    int version = type->version();
+    if (entry.contains("typeVersion")) {
+      if (!entry["typeVersion"].is_number_integer()) return problem(where + ": \"typeVersion\" must be an integer");
+      version = entry["typeVersion"];
+    }
+    if (version > type->version()) {
+      return problem(where + ": saved by version " + std::to_string(version) + " of node type '" +
+                     typeName + "', this SDK has version " + std::to_string(type->version()));
+    }
+    if (version < 1) return problem(where + ": \"typeVersion\" must be >= 1");
+    Json values = entry.value("values", Json::object());
+    if (!values.is_object()) return problem(where + ": \"values\" must be an object");
+    if (version < type->version() && type->migration()) {
+      try {
+        type->migration()(version, values);
+      } catch (const std::exception& e) {
+        return problem(where + ": migration from version " + std::to_string(version) + " failed: " + e.what());
+      }
+    }
+    try {
+      graph.addNode(typeName, name);
+    } catch (const GraphError& e) {
+      return problem(where + ": " + e.what());
+    }
+    for (const auto& [plugName, json] : values.items()) {
+      const int plug = type->findPlug(plugName);
+      if (plug < 0) {
+        problem(where + ": unknown plug '" + plugName + "' on node type '" + typeName + "'");
+        continue;
+      }
+      const PlugSpec& spec = type->plugs()[plug];
+      if (spec.direction == Direction::Out) {
+        problem(where + ": plug '" + plugName + "' is an output; it cannot be given a value");
+        continue;
+      }
+      try {
+        graph.setValue(name + "." + plugName, valueFromJson(json, spec.type));
+      } catch (const GraphError& e) {
+        problem(where + ": plug '" + plugName + "': " + e.what());
+      }
+    }
+  }
+
+  void loadConnections(const Json& rig, Graph& graph) {
+    if (!rig.contains("connections")) return;
+    const Json& connections = rig["connections"];
+    if (!connections.is_array()) return problem("\"connections\" must be an array");
+    for (size_t i = 0; i < connections.size(); ++i) {
+      const std::string where = "connections[" + std::to_string(i) + "]";
+      const Json& c = connections[i];
+      if (!c.is_object() || !c.contains("from") || !c.contains("to") || !c["from"].is_string() ||
+          !c["to"].is_string() || c.size() != 2) {
+        problem(where + ": must be {\"from\": \"node.plug\", \"to\": \"node.plug\"}");
+        continue;
+      }
+      try {
+        graph.connect(c["from"], c["to"]);
+      } catch (const GraphError& e) {
+        problem(where + ": " + e.what());
+      }
+    }
+  }
+
+  std::string source_;
+  const Registry& registry_;
+  std::vector<std::string> problems_;
+};
+
+}  // namespace
+
+std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& sourceName,
+                                   const std::filesystem::path& baseDirectory,
+                                   const Registry& registry) {
+  return Loader(sourceName, registry).load(text, baseDirectory);
+}
+
+std::unique_ptr<Graph> loadRig(const std::filesystem::path& file, const Registry& registry) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw RigLoadError({file.string() + ": cannot open the rig file"});
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadRigText(text.str(), file.string(), std::filesystem::absolute(file).parent_path(), registry);
+}
+
+Json rigToJson(const Graph& graph) {
+  Json nodes = Json::array();
+  for (const auto& name : graph.nodeNames()) {
+    const NodeType& type = graph.nodeType(name);
+    Json values = Json::object();
+    for (const auto& plug : type.plugs()) {
+      if (plug.direction == Direction::Out) continue;
+      const Value& authored = graph.authoredValue(name + "." + plug.name);
+      if (plug.type == ValueType::Object) {
+        if (std::get<ObjectPtr>(authored)) {
+          throw GraphError("node '" + name + "' plug '" + plug.name +
+                           "' holds an object set by a host; objects cannot be saved in a rig");
+        }
+        continue;
+      }
+      if (!valuesEqual(authored, plug.defaultValue)) values[plug.name] = valueToJson(authored);
+    }
+    Json node = {{"type", type.name()}, {"typeVersion", type.version()}, {"name", name}};
+    if (!values.empty()) node["values"] = values;
+    nodes.push_back(node);
+  }
+  Json connections = Json::array();
+  for (const auto& c : graph.connections()) connections.push_back({{"from", c.source}, {"to", c.destination}});
+  return {{"format", kRigFormat}, {"nodes", nodes}, {"connections", connections}};
+}
+
+std::string saveRigText(const Graph& graph) { return rigToJson(graph).dump(2) + "\n"; }
+
+void saveRig(const Graph& graph, const std::filesystem::path& file) {
+  const std::string text = saveRigText(graph);
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw GraphError(file.string() + ": cannot write the rig file");
+  out << text;
+  if (!out) throw GraphError(file.string() + ": write failed");
+}
+
+}  // namespace furrow::graph
