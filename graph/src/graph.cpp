@@ -57,13 +57,16 @@ class Graph::Context final : public ComputeContext {
     const int plug = findPlug(name, Direction::In);
     const auto& state = node_.plugs[plug];
     if (!state.source) return state.authored;
-    const auto start = Clock::now();
-    struct Timer {  // upstream time is the upstream node's, not ours, even when it throws
-      Context& self;
-      Clock::time_point start;
-      ~Timer() { self.upstreamSeconds += std::chrono::duration<double>(Clock::now() - start).count(); }
-    } timer{*this, start};
-    return graph_.pull(*state.source->node, state.source->plug);
+    // The upstream compute's time is its own, not ours: pull() reports it in lastPullSeconds_.
+    graph_.lastPullSeconds_ = 0.0;
+    try {
+      const Value& value = graph_.pull(*state.source->node, state.source->plug);
+      upstreamSeconds += graph_.lastPullSeconds_;
+      return value;
+    } catch (...) {
+      upstreamSeconds += graph_.lastPullSeconds_;
+      throw;
+    }
   }
 
   void set(std::string_view name, Value value) override {
@@ -341,9 +344,10 @@ const Value& Graph::pull(NodeState& node, int output) {
     failure.emplace(node.where(output) + ": unknown exception", node.name, node.spec(output).name);
   }
   node.computing = false;
+  const double inclusiveSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   node.stats.computes += 1;
-  node.stats.seconds +=
-      std::chrono::duration<double>(Clock::now() - start).count() - context.upstreamSeconds;
+  node.stats.seconds += inclusiveSeconds - context.upstreamSeconds;
+  lastPullSeconds_ = inclusiveSeconds;
   node.warnings = std::move(context.warnings);
   if (failure) {
     plug.dirty = false;

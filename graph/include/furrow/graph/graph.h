@@ -129,6 +129,7 @@ class Graph {
   EvaluationContext context_;
   std::filesystem::path baseDirectory_;
   std::uint64_t dirtyEpoch_ = 0;
+  double lastPullSeconds_ = 0.0;  // inclusive time of the latest compute, for exclusive stats
 };
 
 }  // namespace furrow::graph

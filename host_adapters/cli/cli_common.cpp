@@ -1,0 +1,29 @@
+#include "cli_common.h"
+
+#include <furrow/nodes/builtin.h>
+
+#include <iostream>
+
+namespace furrow::cli {
+
+graph::Registry& registry() {
+  static graph::Registry& shared = []() -> graph::Registry& {
+    graph::Registry& r = nodes::builtinRegistry();
+    std::vector<std::string> errors;
+    graph::loadPluginsFromSearchPath(r, errors);
+    for (const auto& e : errors) std::cerr << "furrow: warning: " << e << "\n";
+    return r;
+  }();
+  return shared;
+}
+
+std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file) {
+  try {
+    return graph::loadRig(file, registry());
+  } catch (const graph::RigLoadError& e) {
+    for (const auto& p : e.problems) std::cerr << p << "\n";
+    throw std::runtime_error(std::to_string(e.problems.size()) + " problem(s) in " + file);
+  }
+}
+
+}  // namespace furrow::cli

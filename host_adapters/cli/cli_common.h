@@ -1,0 +1,19 @@
+#pragma once
+// What every rig-reading subcommand shares: the registry (builtins + plugins from
+// FURROW_PLUGIN_PATH) and rig loading with its problems printed.
+#include <furrow/graph/furrow_graph.h>
+
+#include <memory>
+#include <string>
+
+namespace furrow::cli {
+
+// The builtin node types plus the plugins found on FURROW_PLUGIN_PATH (failures are printed
+// to stderr as warnings, once).
+graph::Registry& registry();
+
+// Loads a rig; on failure prints every problem to stderr and throws a std::runtime_error
+// summarising how many there were.
+std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file);
+
+}  // namespace furrow::cli
