@@ -1,0 +1,30 @@
+#pragma once
+// JointAngleDriver ("jointAngleDriver", version 1): skin shrink ratio S per wrinkle point from
+// the bend of one joint (paper Eq. 7-8 as read in paper-notes section 5).
+//
+// Reads:    the world transforms of the joint and of its parent at rest and now (parentRest,
+//           jointRest, parentCurrent, jointCurrent: rigid 4x4 matrices), the wrinkle points in rest
+//           space (points), mode (ratio: S = beta'/beta on the point's side; arcLength:
+//           S = 1 -/+ d theta / width), width (model units, arcLength mode), measure (swing: the
+//           swing of a swing-twist split about the bone, ignoring twist; axisAngle: the whole
+//           relative rotation), childBoneAxis (the bone direction in the joint's frame; zero =
+//           from parent to joint at rest).
+// Computes: shrink (S per point), side (1 inner / -1 outer / 0 none per point), angle (the bend
+//           theta in radians), axis (the bend axis, rest space). One compute sets all four
+//           (furrow::profile::jointShrinkRatios).
+// Affects:  every input affects every output; a pose change (the current transforms) thus
+//           recomputes this node and what reads it, nothing upstream.
+// Errors:   non-rigid or non-finite transforms, a 180-degree fold, S <= 0 at a point (named by
+//           index); S is never clamped.
+// Threading: compute is const and stateless; one compute per graph at a time (graph.h).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class JointAngleDriver final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

@@ -1,0 +1,97 @@
+#include "furrow/nodes/profile_solver.h"
+
+#include "registration.h"
+
+#include <furrow/profile/errors.h>
+#include <furrow/profile/solve_profile.h>
+
+namespace furrow::nodes {
+
+using graph::Int;
+using graph::ValueType;
+
+void ProfileSolver::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Depth of a wrinkle at the current pose from its rest profile and the skin shrink ratio "
+        "(paper section 4.1: skin incompressibility, Eq. 6, or the approximation Eq. 9).");
+  t.input("a0", 1.0).minimum(0.0).doc("Rest half-width a0 (model units), > 0.");
+  t.input("h0", 0.1).minimum(0.0).doc("Rest depth h0 (model units), >= 0.");
+  t.input("restReach", 0.0).minimum(0.0)
+      .doc("Rest reach A0 (model units), > 2 a0; 0 = 20 a0 / 3, which preserves volume.");
+  t.input("shrink", std::vector<double>{1.0})
+      .doc("Skin shrink ratio S per point (or one for the whole line); 1 = rest, < 1 shrinks.");
+  t.input("method", "exact").choices({"exact", "approx"})
+      .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
+  t.input("gain", 1.0).minimum(0.0).doc("Driver gain g: S_eff = 1 - g (1 - S).");
+  t.input("depthLimit", 0.0).minimum(0.0)
+      .doc("Smooth depth limit L (model units); the depth never exceeds it. 0 = no limit.");
+  t.input("depthLimitKnee", 0.5).range(0.0, 0.999)
+      .doc("Depths up to knee * L pass unchanged; above, they saturate smoothly towards L.");
+  t.output("a", ValueType::DoubleArray).doc("Half-width a = S_eff a0 per entry.");
+  t.output("h", ValueType::DoubleArray).doc("Depth h per entry (after the depth limit).");
+  t.output("A", ValueType::DoubleArray).doc("Reach A = S_eff A0 per entry.");
+  t.output("effectiveShrink", ValueType::DoubleArray).doc("S_eff per entry.");
+  t.output("stretched", ValueType::IntArray).doc("1 where the skin is stretched past flat (h = 0).");
+  t.output("iterations", ValueType::IntArray).doc("Newton steps per entry (0 for approx).");
+  t.output("depthLimited", ValueType::IntArray).doc("1 where the depth limit changed h.");
+  t.output("depthRatio", ValueType::DoubleArray).doc("Unlimited h / a: the next frame's warm start.");
+  t.output("restArcLength", ValueType::Double).doc("C = G(h0, a0), the skin length kept.");
+  t.affects({"a0", "h0", "restReach", "shrink", "method", "gain", "depthLimit", "depthLimitKnee"},
+            {"a", "h", "A", "effectiveShrink", "stretched", "iterations", "depthLimited",
+             "depthRatio", "restArcLength"});
+}
+
+void ProfileSolver::compute(graph::ComputeContext& c) const {
+  const double a0 = c.get<double>("a0"), h0 = c.get<double>("h0");
+  const auto& shrink = c.get<std::vector<double>>("shrink");
+  if (shrink.empty()) throw std::invalid_argument("input 'shrink' is empty; give one S or one per point");
+  profile::ProfileSolveOptions options;
+  options.method = c.get<std::string>("method") == "approx" ? profile::SolveMethod::approximate
+                                                            : profile::SolveMethod::exact;
+  if (const double reach = c.get<double>("restReach"); reach > 0) options.rest_reach = reach;
+  options.gain = c.get<double>("gain");
+  if (const double limit = c.get<double>("depthLimit"); limit > 0) {
+    options.depth_limit = profile::DepthLimit{limit, c.get<double>("depthLimitKnee")};
+  }
+  const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
+  const bool useWarm = warm && warm->size() == shrink.size();
+
+  const size_t n = shrink.size();
+  std::vector<double> a(n), h(n), A(n), sEff(n), ratio(n);
+  std::vector<Int> stretched(n), iterations(n), limited(n);
+  size_t limitedCount = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (useWarm) options.warm_start_depth_ratio = (*warm)[i];
+    profile::ProfileSolution s;
+    try {
+      s = profile::solveProfile(a0, h0, shrink[i], options);
+    } catch (const profile::InvalidProfileInput& e) {
+      throw std::invalid_argument(n == 1 ? std::string(e.what())
+                                         : "entry " + std::to_string(i) + ": " + e.what());
+    }
+    a[i] = s.half_width;
+    h[i] = s.depth;
+    A[i] = s.reach;
+    sEff[i] = s.effective_shrink;
+    ratio[i] = s.depth_ratio;
+    stretched[i] = s.stretched;
+    iterations[i] = s.iterations;
+    limited[i] = s.depth_limit_active;
+    limitedCount += s.depth_limit_active;
+  }
+  if (limitedCount > 0) {
+    c.warn("depth limit active at " + std::to_string(limitedCount) + " of " + std::to_string(n) + " entries");
+  }
+  c.set("a", std::move(a));
+  c.set("h", std::move(h));
+  c.set("A", std::move(A));
+  c.set("effectiveShrink", std::move(sEff));
+  c.set("stretched", std::move(stretched));
+  c.set("iterations", std::move(iterations));
+  c.set("depthLimited", std::move(limited));
+  c.set("depthRatio", std::move(ratio));
+  c.set("restArcLength", profile::restArcLength(a0, h0, options.rest_reach));
+}
+
+FURROW_BUILTIN_NODE(ProfileSolver, "profileSolver", 1)
+
+}  // namespace furrow::nodes
