@@ -11,8 +11,9 @@ void registerBuiltinNodes(graph::Registry& registry) {
   static std::mutex mutex;
   static std::set<graph::Registry*> done;
   std::lock_guard lock(mutex);
-  if (!done.insert(&registry).second) return;
+  if (done.count(&registry)) return;
   for (const auto& add : builtinRegistrars()) add(registry);
+  done.insert(&registry);
 }
 
 graph::Registry& builtinRegistry() {

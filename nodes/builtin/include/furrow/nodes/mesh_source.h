@@ -1,0 +1,24 @@
+#pragma once
+// MeshSource ("meshSource", version 1): reads a base mesh from a file.
+//
+// Reads:    file (path, resolved relative to the rig file): glTF 2.0 (.gltf, .glb) or OBJ;
+//           requireSkin (fail if the mesh is not skinned).
+// Computes: mesh (a Mesh object: positions, normals, UVs, triangles, skin weights) and skeleton
+//           (a Skeleton object; glTF skins only) from one read (furrow::mesh::readMesh).
+// Affects:  file and requireSkin affect both outputs. The file's content is not watched: touch
+//           the plug (or reload the rig) after changing the file on disk.
+// Errors:   missing or corrupt file, no UVs, non-triangle primitives, weights not summing to 1,
+//           ... (furrow/mesh/read_mesh.h), and asking for the skeleton of an unskinned mesh.
+// Warnings: the reader's notes (e.g. "normals missing, computed").
+// Threading: compute is const and stateless; one compute per graph at a time (graph.h).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class MeshSource final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

@@ -1,0 +1,26 @@
+#pragma once
+// VoronoiRegion ("voronoiRegion", version 1): the deformation region of every line group.
+//
+// Reads:    lineSet (LineSet), levels (contour levels in units of a: x / a), arcTolerance
+//           (chord error of arcs, as a fraction of a).
+// Computes: regions (a Regions object: per group the segment Voronoi diagram, the region
+//           boundary polygons with holes, the offset contours, the nearest-site index;
+//           furrow::region::buildRegion), groupCount, rebuiltGroups (the groups computed anew by
+//           this evaluation).
+// Incremental: a group whose lines (ids and content) and options are unchanged since the
+//           previous evaluation reuses its previous region: moving one line rebuilds its group
+//           only. The result is identical either way (buildRegion is deterministic).
+// Affects:  every input affects every output.
+// Errors:   bad levels or tolerance; a region boundary that cannot be closed.
+// Threading: compute is const and stateless; one compute per graph at a time (graph.h).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class VoronoiRegion final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

@@ -1,0 +1,30 @@
+#pragma once
+// WrinkleLines ("wrinkleLines", version 1): the rig's wrinkle lines, validated and grouped.
+//
+// Reads:    lines (JSON array, one record per line: name, points [[u, v], ...], a0, h0, reach?,
+//           taper?, joint?, sigma? — the schema of README.md "Wrinkle lines"), mesh (optional base
+//           Mesh: when connected, each line's UV-to-model scale sigma is measured on it and every
+//           point must lie in one of its UV charts), sigma (the scale used without a mesh, for
+//           lines that give none), chartMin/chartMax (the UV chart without a mesh),
+//           snapTolerance (UV distance under which line ends snap together or onto a line).
+// Computes: lineSet (a LineSet object: noded lines, junctions, groups), groupCount, lineNames,
+//           lineSigma (per line), anisotropy (per line; 1 = conformal UV layout), from
+//           furrow::region::validateLines and furrow::rig::estimateLineScale.
+// Affects:  every input affects every output.
+// Errors:   the line and point at fault: fewer than 2 points, zero-length or duplicate points,
+//           non-finite values, outside the chart, a0 <= 0, h0 < 0, reach <= 2 a0, a line across two
+//           UV charts; unknown keys in a line record.
+// Warnings: lines on a strongly anisotropic UV layout (> 1.5), whose widths across the line are
+//           off by that factor.
+// Threading: compute is const and stateless; one compute per graph at a time (graph.h).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class WrinkleLines final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

@@ -1,0 +1,34 @@
+#include "furrow/nodes/mesh_source.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/mesh/read_mesh.h>
+
+namespace furrow::nodes {
+
+void MeshSource::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Reads a base mesh (glTF 2.0 .gltf/.glb with its skin, or OBJ) from a file.");
+  t.input("file", "").path().doc("Mesh file, relative to the rig file.");
+  t.input("requireSkin", false).doc("Fail unless the mesh is skinned.");
+  t.objectOutput("mesh", std::string(MeshObject::kTypeName)).doc("The triangle mesh with UVs and skin weights.");
+  t.objectOutput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skin's joints and hierarchy.");
+  t.affects({"file", "requireSkin"}, {"mesh", "skeleton"});
+}
+
+void MeshSource::compute(graph::ComputeContext& c) const {
+  const std::string& file = c.get<std::string>("file");
+  if (file.empty()) throw std::invalid_argument("input 'file' is empty; name a .glb, .gltf or .obj file");
+  mesh::LoadedMesh loaded = mesh::readMesh(c.resolvePath(file));
+  for (auto& w : loaded.warnings) c.warn(std::move(w));
+  const bool skinned = loaded.skeleton.has_value();
+  if (!skinned && (c.get<bool>("requireSkin") || c.isRequested("skeleton"))) {
+    throw std::invalid_argument(c.resolvePath(file).string() + ": the mesh is not skinned (no glTF skin)");
+  }
+  c.set("mesh", graph::ObjectPtr(std::make_shared<MeshObject>(std::move(loaded.mesh))));
+  if (skinned) c.set("skeleton", graph::ObjectPtr(std::make_shared<SkeletonObject>(std::move(*loaded.skeleton))));
+}
+
+FURROW_BUILTIN_NODE(MeshSource, "meshSource", 1)
+
+}  // namespace furrow::nodes

@@ -1,0 +1,43 @@
+#include "furrow/nodes/objects.h"
+
+#include <algorithm>
+
+namespace furrow::nodes {
+
+std::string MeshObject::summary() const {
+  return "Mesh: " + std::to_string(mesh.vertexCount()) + " vertices, " +
+         std::to_string(mesh.triangleCount()) + " triangles" + (mesh.hasSkin() ? ", skinned" : "");
+}
+
+std::string SkeletonObject::summary() const {
+  return "Skeleton: " + std::to_string(skeleton.jointCount()) + " joints";
+}
+
+std::string LineSetObject::summary() const {
+  return "LineSet: " + std::to_string(set.lines.size()) + " lines in " + std::to_string(set.groups.size()) +
+         " groups, " + std::to_string(set.junctions.size()) + " junctions";
+}
+
+std::string RegionsObject::summary() const {
+  size_t contours = 0, edges = 0;
+  for (const auto& g : groups) {
+    contours += g.region->contours.size();
+    edges += g.region->voronoi_edges.size();
+  }
+  return "Regions: " + std::to_string(groups.size()) + " groups, " + std::to_string(contours) + " contours, " +
+         std::to_string(edges) + " Voronoi edges";
+}
+
+std::string RegionMeshesObject::summary() const {
+  long vertices = 0, triangles = 0;
+  double minAngle = 180;
+  for (const auto& m : meshes) {
+    vertices += m->uv.rows();
+    triangles += m->triangles.rows();
+    minAngle = std::min(minAngle, m->min_angle_deg);
+  }
+  return "RegionMeshes: " + std::to_string(meshes.size()) + " groups, " + std::to_string(vertices) +
+         " vertices, " + std::to_string(triangles) + " triangles, min angle " + std::to_string(minAngle) + " deg";
+}
+
+}  // namespace furrow::nodes

@@ -1,0 +1,81 @@
+#include "furrow/nodes/remesh.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <algorithm>
+
+namespace furrow::nodes {
+namespace {
+
+bool sameOptions(const region::RemeshOptions& a, const region::RemeshOptions& b) {
+  return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size &&
+         a.angle_bound == b.angle_bound && a.min_cell_angle_deg == b.min_cell_angle_deg;
+}
+
+}  // namespace
+
+void Remesh::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
+        "(paper section 3.3, Fig. 4).");
+  t.objectInput("regions", std::string(RegionsObject::kTypeName)).doc("Regions (voronoiRegion.regions).");
+  t.input("spacing", 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2.");
+  t.input("growth", 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
+  t.input("maxSize", 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
+  t.input("angleBound", 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
+  t.input("minCellAngle", 10.0).range(0.0, 90.0).doc("Voronoi edges of end-point cells narrower than this (deg) are not constraints.");
+  t.objectOutput("regionMeshes", std::string(RegionMeshesObject::kTypeName)).doc("Mesh of every group's region.");
+  t.output("vertexCount", graph::ValueType::Int).doc("Vertices over all groups.");
+  t.output("triangleCount", graph::ValueType::Int).doc("Triangles over all groups.");
+  t.output("minAngle", graph::ValueType::Double).doc("Smallest triangle angle (degrees).");
+  t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups meshed anew by the last evaluation.");
+  t.affects({"regions", "spacing", "growth", "maxSize", "angleBound", "minCellAngle"},
+            {"regionMeshes", "vertexCount", "triangleCount", "minAngle", "rebuiltGroups"});
+}
+
+void Remesh::compute(graph::ComputeContext& c) const {
+  auto regions = c.getObject<RegionsObject>("regions");
+  region::RemeshOptions options;
+  options.spacing = c.get<double>("spacing");
+  options.growth = c.get<double>("growth");
+  options.max_size = c.get<double>("maxSize");
+  options.angle_bound = c.get<double>("angleBound");
+  options.min_cell_angle_deg = c.get<double>("minCellAngle");
+  const RegionMeshesObject* previous = nullptr;
+  if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("regionMeshes")); p && *p) {
+    previous = static_cast<const RegionMeshesObject*>(p->get());
+    if (!sameOptions(previous->options, options)) previous = nullptr;
+  }
+  auto result = std::make_shared<RegionMeshesObject>();
+  result->regions = regions;
+  result->options = options;
+  std::vector<graph::Int> rebuilt;
+  graph::Int vertices = 0, triangles = 0;
+  double minAngle = 180.0;
+  for (size_t g = 0; g < regions->groups.size(); ++g) {
+    const auto& region = regions->groups[g].region;
+    std::shared_ptr<const region::RegionMesh> mesh;
+    if (previous) {
+      for (size_t k = 0; k < previous->meshes.size(); ++k) {
+        if (previous->regions->groups[k].region == region) mesh = previous->meshes[k];
+      }
+    }
+    if (!mesh) {
+      mesh = std::make_shared<const region::RegionMesh>(region::remeshRegion(*region, options));
+      rebuilt.push_back(static_cast<graph::Int>(g));
+    }
+    vertices += mesh->uv.rows();
+    triangles += mesh->triangles.rows();
+    minAngle = std::min(minAngle, mesh->min_angle_deg);
+    result->meshes.push_back(std::move(mesh));
+  }
+  c.set("vertexCount", vertices);
+  c.set("triangleCount", triangles);
+  c.set("minAngle", minAngle);
+  c.set("rebuiltGroups", std::move(rebuilt));
+  c.set("regionMeshes", graph::ObjectPtr(std::move(result)));
+}
+
+FURROW_BUILTIN_NODE(Remesh, "remesh", 1)
+
+}  // namespace furrow::nodes

@@ -1,0 +1,79 @@
+#include "furrow/nodes/voronoi_region.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+namespace furrow::nodes {
+namespace {
+
+bool sameLine(const region::WrinkleLine& a, const region::WrinkleLine& b) {
+  return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.h0 == b.h0 && a.reach == b.reach &&
+         a.taper == b.taper && a.joint == b.joint && a.sigma == b.sigma;
+}
+
+// The group's lines are the same lines, with the same ids, as in the set a region was built from.
+bool sameGroup(const region::LineSet& now, int group, const region::LineSet& before,
+               const region::Region& built) {
+  const auto& ids = now.groups[group];
+  if (built.group != group || built.lines != ids) return false;
+  for (int id : ids) {
+    if (id >= static_cast<int>(before.lines.size()) || !sameLine(now.lines[id], before.lines[id])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void VoronoiRegion::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Deformation region of each line group from the segment Voronoi diagram (paper section 3.2).");
+  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated lines (wrinkleLines.lineSet).");
+  t.input("levels", region::RegionOptions{}.levels).minimum(1e-9)
+      .doc("Contour levels x / a; the reach is always added.");
+  t.input("arcTolerance", 0.01).minimum(1e-6).doc("Chord error of arcs, as a fraction of a.");
+  t.objectOutput("regions", std::string(RegionsObject::kTypeName)).doc("Region of every group.");
+  t.output("groupCount", graph::ValueType::Int).doc("Number of groups.");
+  t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups computed anew by the last evaluation.");
+  t.affects({"lineSet", "levels", "arcTolerance"}, {"regions", "groupCount", "rebuiltGroups"});
+}
+
+void VoronoiRegion::compute(graph::ComputeContext& c) const {
+  auto lines = c.getObject<LineSetObject>("lineSet");
+  region::RegionOptions options;
+  options.levels = c.get<std::vector<double>>("levels");
+  options.arc_tolerance = c.get<double>("arcTolerance");
+  const RegionsObject* previous = nullptr;
+  if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("regions")); p && *p) {
+    previous = static_cast<const RegionsObject*>(p->get());
+    if (previous->options.levels != options.levels || previous->options.arc_tolerance != options.arc_tolerance) {
+      previous = nullptr;
+    }
+  }
+  auto result = std::make_shared<RegionsObject>();
+  result->options = options;
+  result->lines = lines;
+  std::vector<graph::Int> rebuilt;
+  for (size_t g = 0; g < lines->set.groups.size(); ++g) {
+    RegionsObject::Group group;
+    if (previous) {
+      for (const auto& old : previous->groups) {
+        if (sameGroup(lines->set, static_cast<int>(g), old.builtFrom->set, *old.region)) {
+          group = old;
+          break;
+        }
+      }
+    }
+    if (!group.region) {
+      group.region = std::make_shared<const region::Region>(region::buildRegion(lines->set, static_cast<int>(g), options));
+      group.builtFrom = lines;
+      rebuilt.push_back(static_cast<graph::Int>(g));
+    }
+    result->groups.push_back(std::move(group));
+  }
+  c.set("groupCount", graph::Int(result->groups.size()));
+  c.set("rebuiltGroups", std::move(rebuilt));
+  c.set("regions", graph::ObjectPtr(std::move(result)));
+}
+
+FURROW_BUILTIN_NODE(VoronoiRegion, "voronoiRegion", 1)
+
+}  // namespace furrow::nodes

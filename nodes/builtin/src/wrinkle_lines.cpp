@@ -1,0 +1,92 @@
+#include "furrow/nodes/wrinkle_lines.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/mesh/uv_charts.h>
+#include <furrow/mesh/uv_locator.h>
+#include <furrow/region/read_lines.h>
+#include <furrow/rig/line_scale.h>
+
+#include <sstream>
+
+namespace furrow::nodes {
+
+using graph::Json;
+using graph::Vec2;
+
+void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Wrinkle lines drawn in UV (paper section 3.1), validated, noded at junctions and grouped.");
+  t.input("lines", Json::array()).doc("Array of line records: name, points, a0, h0, reach, taper, joint, sigma.");
+  t.objectInput("mesh", std::string(MeshObject::kTypeName))
+      .doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
+  t.input("sigma", 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");
+  t.input("chartMin", Vec2(0, 0)).doc("UV chart lower corner (without a mesh).");
+  t.input("chartMax", Vec2(1, 1)).doc("UV chart upper corner (without a mesh).");
+  t.input("snapTolerance", 1e-4).minimum(0.0).doc("UV distance under which line ends snap.");
+  t.objectOutput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated, noded, grouped lines.");
+  t.output("groupCount", graph::ValueType::Int).doc("Number of line groups (one region each).");
+  t.output("lineNames", graph::ValueType::StringArray).doc("Line names, in line order.");
+  t.output("lineSigma", graph::ValueType::DoubleArray).doc("UV-to-model scale per line.");
+  t.output("anisotropy", graph::ValueType::DoubleArray).doc("UV layout anisotropy under each line.");
+  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance"},
+            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy"});
+}
+
+void WrinkleLines::compute(graph::ComputeContext& c) const {
+  const Json& records = c.get<Json>("lines");
+  const Vec2 lo = c.get<Vec2>("chartMin"), hi = c.get<Vec2>("chartMax");
+  Json document = {{"lines", records},
+                   {"sigma", c.get<double>("sigma")},
+                   {"chart", {{"min", {lo.x(), lo.y()}}, {"max", {hi.x(), hi.y()}}}}};
+  region::LinesDocument parsed = region::parseLinesJson(document, "node '" + c.nodeName() + "' lines");
+
+  auto object = std::make_shared<LineSetObject>();
+  std::vector<int> chart(parsed.lines.size(), -1);
+  std::vector<double> anisotropy(parsed.lines.size(), 1.0);
+  region::LineValidationOptions options;
+  options.chart = parsed.chart;
+  options.snap_tolerance = c.get<double>("snapTolerance");
+  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh")) {
+    const auto& base = static_cast<const MeshObject&>(*meshObject).mesh;
+    const mesh::UvCharts charts = mesh::computeUvCharts(base);
+    const mesh::UvLocator locator(base.uvs, base.triangles, charts.triangle_chart);
+    for (size_t i = 0; i < parsed.lines.size(); ++i) {
+      auto& line = parsed.lines[i];
+      const rig::LineScale scale =
+          rig::estimateLineScale(base, locator, charts.triangle_chart, line.name, line.points);
+      if (!records[i].contains("sigma")) line.sigma = scale.sigma;
+      chart[i] = scale.chart;
+      anisotropy[i] = scale.anisotropy;
+      if (scale.anisotropy > 1.5) {
+        std::ostringstream note;
+        note << "line '" << line.name << "': the UV layout under it is anisotropic (" << scale.anisotropy
+             << "x); widths across the line may be off by up to that factor";
+        c.warn(note.str());
+      }
+    }
+    // With a mesh, the charts themselves are the bound: keep the rectangle test permissive.
+    options.chart.min = base.uvs.colwise().minCoeff().transpose();
+    options.chart.max = base.uvs.colwise().maxCoeff().transpose();
+  }
+  object->set = region::validateLines(std::move(parsed.lines), options);
+  // validateLines keeps line order, so the per-line data stays aligned.
+  object->chart = std::move(chart);
+  object->anisotropy = anisotropy;
+
+  std::vector<std::string> names;
+  std::vector<double> sigma;
+  for (const auto& line : object->set.lines) {
+    names.push_back(line.name);
+    sigma.push_back(line.sigma);
+  }
+  c.set("groupCount", graph::Int(object->set.groups.size()));
+  c.set("lineNames", std::move(names));
+  c.set("lineSigma", std::move(sigma));
+  c.set("anisotropy", std::move(anisotropy));
+  c.set("lineSet", graph::ObjectPtr(std::move(object)));
+}
+
+FURROW_BUILTIN_NODE(WrinkleLines, "wrinkleLines", 1)
+
+}  // namespace furrow::nodes
