@@ -4,6 +4,7 @@ file(GLOB furrow_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_co
 list(SORT furrow_cli_commands)
 add_executable(furrow main.cpp cli_registry.cpp cli_common.cpp ${furrow_cli_commands})
 target_include_directories(furrow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(furrow PRIVATE FURROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(furrow PRIVATE -Wall -Wextra)
 target_link_libraries(furrow PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Furrow::graph)
 # Areas add their libraries to the tool with: target_link_libraries(furrow PRIVATE Furrow::<area>)

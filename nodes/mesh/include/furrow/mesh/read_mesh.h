@@ -1,0 +1,60 @@
+#pragma once
+// Mesh input: glTF 2.0 (.gltf / .glb, via tinygltf) and Wavefront OBJ (via tinyobjloader).
+
+#include "furrow/mesh/mesh_checks.h"
+#include "furrow/mesh/skeleton.h"
+#include "furrow/mesh/types.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace furrow::mesh {
+
+/// What a reader returns. The graph wraps mesh and skeleton into shared_ptr<const T>.
+struct LoadedMesh {
+  TriangleMesh mesh;
+  std::optional<Skeleton> skeleton;  ///< set iff the mesh is skinned (glTF only)
+  std::string mesh_name;             ///< glTF mesh name / first OBJ object name
+  Warnings warnings;                 ///< non-fatal notes, in the order they arose
+};
+
+struct ReadOptions {
+  /// Applied to the result (UVs required, weight-sum tolerance 1e-3, unit normals, ...).
+  MeshCheckOptions checks;
+};
+
+/// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
+///
+/// Which mesh: the first node (in node order) that has both a mesh and a skin; if none, the first
+/// node with a mesh (then the result has no skeleton and positions/normals are transformed by the
+/// node's global transform, with a warning if that is not the identity). All primitives of that
+/// mesh are concatenated (vertex indices offset); other meshes are ignored with a warning.
+/// Primitives: TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (strips and fans triangulated, windings
+/// kept, degenerate strip triangles dropped); non-indexed primitives are supported.
+/// Attributes: POSITION, NORMAL (computed if missing, warning), TEXCOORD_0 (required), JOINTS_0
+/// (unsigned byte/short) and WEIGHTS_0 (float or normalised unsigned byte/short). JOINTS_1 /
+/// WEIGHTS_1: the four largest influences are kept and renormalised, with a warning. Morph targets
+/// and animations in the input are ignored (warning). Images are not decoded.
+/// Skeleton: the skin's joints in skin order, inverse bind matrices (identity if absent), the
+/// whole node hierarchy with rest TRS (node matrices decomposed).
+/// Errors (MeshFileError naming the file and the field): missing/unreadable file, not glTF,
+/// truncated or corrupt buffers, accessors out of their buffer, points/lines primitives, missing
+/// POSITION or TEXCOORD_0, sparse accessors, primitives that differ in skinning, joint index
+/// outside the skin, weights not summing to 1 (ReadOptions::checks tolerance; first bad vertex),
+/// non-finite positions, indices out of range.
+/// Complexity O(file size).
+LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& options = {});
+
+/// OBJ reader: v / vt / vn / f (polygons fan-triangulated by tinyobjloader); every shape merged;
+/// a vertex per distinct (position, uv, normal) index triple. No skin, no skeleton. UVs converted
+/// to glTF's convention (v flipped). Normals computed (warning) if any face corner lacks one.
+/// Lines and points are ignored with a warning; materials are not read.
+/// Errors (MeshFileError): missing file, no faces, a face corner without a UV (names the face),
+/// indices out of range, non-finite values.
+LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options = {});
+
+/// Dispatches on the extension (.gltf, .glb, .obj; case-insensitive). MeshFileError otherwise.
+LoadedMesh readMesh(const std::filesystem::path& path, const ReadOptions& options = {});
+
+}  // namespace furrow::mesh

@@ -1,0 +1,198 @@
+#include "furrow/mesh/uv_charts.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace furrow::mesh {
+namespace {
+
+int findRoot(std::vector<int>& parent, int a) {
+  while (parent[a] != a) a = parent[a] = parent[parent[a]];
+  return a;
+}
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+struct BoundaryEdge {
+  int from, to;  // uv-vertex ids
+  bool on_seam;
+  bool used = false;
+};
+
+/// Chains a chart's boundary half-edges into loops.
+std::vector<ChartBoundaryLoop> chainLoops(std::vector<BoundaryEdge> edges, const Uvs& uvs, int orientation) {
+  std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& a, const BoundaryEdge& b) {
+    return std::tie(a.from, a.to) < std::tie(b.from, b.to);
+  });
+  std::multimap<int, size_t> outgoing;
+  for (size_t i = 0; i < edges.size(); ++i) outgoing.emplace(edges[i].from, i);
+  std::vector<ChartBoundaryLoop> loops;
+  for (size_t start = 0; start < edges.size(); ++start) {
+    if (edges[start].used) continue;
+    ChartBoundaryLoop loop;
+    size_t e = start;
+    while (true) {
+      edges[e].used = true;
+      loop.vertices.push_back(edges[e].from);
+      loop.on_seam.push_back(edges[e].on_seam);
+      const int v = edges[e].to;
+      if (v == edges[start].from) break;
+      // Next edge: the unused outgoing edge first met turning from the reversed incoming edge
+      // towards the chart's interior (clockwise for a counter-clockwise chart).
+      const Eigen::Vector2d back = uvs.row(edges[e].from) - uvs.row(v);
+      size_t best = edges.size();
+      double best_angle = 0;
+      for (auto [it, end] = outgoing.equal_range(v); it != end; ++it) {
+        if (edges[it->second].used) continue;
+        const Eigen::Vector2d out = uvs.row(edges[it->second].to) - uvs.row(v);
+        double angle = std::atan2(cross2(out, back), out.dot(back)) * orientation;  // clockwise from back
+        if (angle <= 0) angle += 2 * M_PI;
+        if (best == edges.size() || angle < best_angle) best = it->second, best_angle = angle;
+      }
+      if (best == edges.size()) {
+        loop.closed = false;
+        break;
+      }
+      e = best;
+    }
+    const size_t n = loop.vertices.size();
+    for (size_t i = 0; i < n; ++i)
+      loop.signed_uv_area += 0.5 * cross2(uvs.row(loop.vertices[i]), uvs.row(loop.vertices[(i + 1) % n]));
+    loops.push_back(std::move(loop));
+  }
+  std::stable_sort(loops.begin(), loops.end(), [](const ChartBoundaryLoop& a, const ChartBoundaryLoop& b) {
+    return std::abs(a.signed_uv_area) > std::abs(b.signed_uv_area);
+  });
+  return loops;
+}
+
+}  // namespace
+
+UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles,
+                         const UvChartOptions& options) {
+  const int n = static_cast<int>(positions.rows()), nf = static_cast<int>(triangles.rows());
+  if (uvs.rows() != n) throw std::invalid_argument("computeUvCharts: uvs has " + std::to_string(uvs.rows()) + " rows, positions " + std::to_string(n));
+  for (int v = 0; v < n; ++v)
+    if (!uvs.row(v).allFinite()) throw std::invalid_argument("computeUvCharts: UV of vertex " + std::to_string(v) + " is not finite");
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (triangles(f, k) < 0 || triangles(f, k) >= n)
+        throw std::invalid_argument("computeUvCharts: triangle " + std::to_string(f) + " has vertex index " + std::to_string(triangles(f, k)));
+  UvCharts r;
+  r.weld = weldByPosition(positions, options.weld_tolerance < 0 ? defaultWeldTolerance(positions) : options.weld_tolerance);
+
+  // UV vertices: within each 3-D class, the first member whose UV matches.
+  std::vector<std::vector<int>> reps(static_cast<size_t>(r.weld.class_count));
+  r.uv_vertex.resize(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    auto& list = reps[static_cast<size_t>(r.weld.class_id[v])];
+    int match = -1;
+    for (int w : list)
+      if ((uvs.row(v) - uvs.row(w)).cwiseAbs().maxCoeff() <= options.uv_tolerance) {
+        match = w;
+        break;
+      }
+    if (match < 0) list.push_back(v), match = v;
+    r.uv_vertex[v] = match;
+  }
+  for (int v = 0; v < n; ++v)
+    if (reps[static_cast<size_t>(r.weld.class_id[v])].size() > 1) r.seam_vertices.push_back(v);
+  for (const auto& list : reps) r.seam_positions += list.size() > 1 ? 1 : 0;
+
+  // Edges keyed in UV-vertex ids and in 3-D class ids.
+  std::map<std::array<int, 2>, std::vector<int>> uv_edges;   // -> triangles (with direction via lookup)
+  std::map<std::array<int, 2>, int> edges_3d;                // -> use count
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles(f, k), b = triangles(f, (k + 1) % 3);
+      const int ua = r.uv_vertex[a], ub = r.uv_vertex[b];
+      const int ca = r.weld.class_id[a], cb = r.weld.class_id[b];
+      if (ua != ub) uv_edges[{std::min(ua, ub), std::max(ua, ub)}].push_back(f);
+      if (ca != cb) ++edges_3d[{std::min(ca, cb), std::max(ca, cb)}];
+    }
+  std::vector<int> parent(static_cast<size_t>(nf));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& [edge, tris] : uv_edges)
+    for (size_t i = 1; i < tris.size(); ++i) {
+      const int a = findRoot(parent, tris[0]), b = findRoot(parent, tris[i]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  r.triangle_chart.assign(static_cast<size_t>(nf), -1);
+  for (int f = 0; f < nf; ++f) {
+    const int root = findRoot(parent, f);
+    if (root == f) {
+      r.triangle_chart[f] = static_cast<int>(r.charts.size());
+      r.charts.emplace_back();
+    } else {
+      r.triangle_chart[f] = r.triangle_chart[root];
+    }
+  }
+
+  r.vertex_chart.assign(static_cast<size_t>(n), -1);
+  std::vector<double> signed_area(r.charts.size(), 0.0);
+  std::vector<double> tri_area(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    UvChart& chart = r.charts[r.triangle_chart[f]];
+    chart.triangles.push_back(f);
+    const int a = triangles(f, 0), b = triangles(f, 1), c = triangles(f, 2);
+    tri_area[f] = 0.5 * cross2(uvs.row(b) - uvs.row(a), uvs.row(c) - uvs.row(a));
+    signed_area[r.triangle_chart[f]] += tri_area[f];
+    chart.uv_area += std::abs(tri_area[f]);
+    const Eigen::Vector3d pa = positions.row(a), pb = positions.row(b), pc = positions.row(c);
+    chart.area_3d += 0.5 * (pb - pa).cross(pc - pa).norm();
+    for (int k = 0; k < 3; ++k) {
+      const int v = triangles(f, k);
+      chart.vertices.push_back(v);
+      if (r.vertex_chart[v] < 0 || r.vertex_chart[v] > r.triangle_chart[f]) r.vertex_chart[v] = r.triangle_chart[f];
+    }
+  }
+  for (size_t c = 0; c < r.charts.size(); ++c) {
+    UvChart& chart = r.charts[c];
+    std::sort(chart.vertices.begin(), chart.vertices.end());
+    chart.vertices.erase(std::unique(chart.vertices.begin(), chart.vertices.end()), chart.vertices.end());
+    chart.orientation = signed_area[c] >= 0 ? 1 : -1;
+    chart.uv_min = chart.uv_max = uvs.row(chart.vertices.front()).transpose();
+    for (int v : chart.vertices) {
+      chart.uv_min = chart.uv_min.cwiseMin(uvs.row(v).transpose());
+      chart.uv_max = chart.uv_max.cwiseMax(uvs.row(v).transpose());
+    }
+    for (int f : chart.triangles) {
+      if (tri_area[f] == 0) ++chart.degenerate_triangles;
+      else if ((tri_area[f] > 0 ? 1 : -1) != chart.orientation) ++chart.flipped_triangles;
+    }
+  }
+
+  // Boundary half-edges per chart, with the seam flag from the 3-D edge use count.
+  std::vector<std::vector<BoundaryEdge>> boundary(r.charts.size());
+  std::vector<std::array<int, 2>> seams;
+  for (const auto& [edge, tris] : uv_edges) {
+    if (tris.size() != 1) continue;
+    const int f = tris[0];
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles(f, k), b = triangles(f, (k + 1) % 3);
+      const int ua = r.uv_vertex[a], ub = r.uv_vertex[b];
+      if (std::min(ua, ub) != edge[0] || std::max(ua, ub) != edge[1]) continue;
+      const int ca = r.weld.class_id[a], cb = r.weld.class_id[b];
+      const std::array<int, 2> key{std::min(ca, cb), std::max(ca, cb)};
+      const auto it = edges_3d.find(key);
+      const bool on_seam = it != edges_3d.end() && it->second >= 2;
+      if (on_seam) seams.push_back(key);
+      boundary[r.triangle_chart[f]].push_back({ua, ub, on_seam});
+      break;
+    }
+  }
+  std::sort(seams.begin(), seams.end());
+  seams.erase(std::unique(seams.begin(), seams.end()), seams.end());
+  r.seam_edges = std::move(seams);
+  for (size_t c = 0; c < r.charts.size(); ++c)
+    r.charts[c].boundary_loops = chainLoops(std::move(boundary[c]), uvs, r.charts[c].orientation);
+  return r;
+}
+
+}  // namespace furrow::mesh

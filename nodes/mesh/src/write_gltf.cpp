@@ -1,0 +1,294 @@
+// glTF 2.0 writer (tinygltf; the Debian library carries the implementation, see read_gltf.cpp).
+#include "furrow/mesh/mesh_checks.h"
+#include "furrow/mesh/write_mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace furrow::mesh {
+namespace {
+
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+[[noreturn]] void invalid(const std::string& what) { throw std::invalid_argument("writeGltf: " + what); }
+
+/// Packs arrays into one buffer, one bufferView per array, 4-byte aligned.
+class BufferBuilder {
+ public:
+  explicit BufferBuilder(tinygltf::Model& model) : model_(model) { model_.buffers.emplace_back(); }
+
+  template <typename T>
+  int addView(const std::vector<T>& values, int target) {
+    auto& data = model_.buffers[0].data;
+    data.resize((data.size() + 3) & ~size_t{3}, 0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = values.size() * sizeof(T);
+    view.target = target;
+    data.resize(data.size() + view.byteLength);
+    std::memcpy(data.data() + view.byteOffset, values.data(), view.byteLength);
+    model_.bufferViews.push_back(view);
+    return static_cast<int>(model_.bufferViews.size() - 1);
+  }
+
+  /// Float accessor over a K x C array (C = 1, 2, 3, 4 or 16), optionally with min/max.
+  int addFloat(const RowMatrixXd& values, int type, int target, bool bounds) {
+    std::vector<float> flat(static_cast<size_t>(values.size()));
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+      for (Eigen::Index c = 0; c < values.cols(); ++c)
+        flat[static_cast<size_t>(i * values.cols() + c)] = static_cast<float>(values(i, c));
+    tinygltf::Accessor a;
+    a.bufferView = addView(flat, target);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.count = static_cast<size_t>(values.rows());
+    a.type = type;
+    if (bounds) {
+      // Bounds of the float values actually stored, as the validator recomputes them.
+      a.minValues.assign(static_cast<size_t>(values.cols()), INFINITY);
+      a.maxValues.assign(static_cast<size_t>(values.cols()), -INFINITY);
+      for (size_t i = 0; i < flat.size(); ++i) {
+        const size_t c = i % static_cast<size_t>(values.cols());
+        a.minValues[c] = std::min<double>(a.minValues[c], flat[i]);
+        a.maxValues[c] = std::max<double>(a.maxValues[c], flat[i]);
+      }
+    }
+    return push(a);
+  }
+
+  template <typename T>
+  int addInteger(const std::vector<T>& values, int component, int type, int count, int target) {
+    tinygltf::Accessor a;
+    a.bufferView = addView(values, target);
+    a.componentType = component;
+    a.count = static_cast<size_t>(count);
+    a.type = type;
+    return push(a);
+  }
+
+ private:
+  int push(const tinygltf::Accessor& a) {
+    model_.accessors.push_back(a);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+  tinygltf::Model& model_;
+};
+
+std::vector<double> vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+tinygltf::Node toNode(const SceneNode& n) {
+  tinygltf::Node out;
+  out.name = n.name;
+  out.children = n.children;
+  if (!n.local.translation.isZero(0)) out.translation = vec(n.local.translation);
+  const Eigen::Quaterniond& q = n.local.rotation;
+  if (!(q.x() == 0 && q.y() == 0 && q.z() == 0 && q.w() == 1)) out.rotation = {q.x(), q.y(), q.z(), q.w()};
+  if (!n.local.scale.isOnes(0)) out.scale = vec(n.local.scale);
+  return out;
+}
+
+void checkTimes(const std::vector<double>& times, const std::string& who) {
+  if (times.empty()) invalid(who + " has no samples");
+  for (size_t k = 0; k < times.size(); ++k) {
+    if (!std::isfinite(times[k]) || times[k] < 0) invalid(who + ": time " + std::to_string(k) + " is negative or not finite");
+    // Strictly increasing after conversion to float, since the file stores floats.
+    if (k > 0 && !(static_cast<float>(times[k]) > static_cast<float>(times[k - 1])))
+      invalid(who + ": times are not strictly increasing at sample " + std::to_string(k));
+  }
+}
+
+RowMatrixXd column(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Animation& anim, const Skeleton* skeleton,
+                  int mesh_node, size_t target_count, size_t index) {
+  tinygltf::Animation out;
+  out.name = anim.name;
+  const std::string who = "animation " + std::to_string(index) + " ('" + anim.name + "')";
+  auto add_channel = [&](const std::vector<double>& times, const RowMatrixXd& values, int type, Interpolation interp,
+                         int node, const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = buffers.addFloat(column(times), TINYGLTF_TYPE_SCALAR, 0, true);
+    sampler.output = buffers.addFloat(values, type, 0, false);
+    sampler.interpolation = interp == Interpolation::Step ? "STEP" : "LINEAR";
+    out.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(out.samplers.size() - 1);
+    channel.target_node = node;
+    channel.target_path = path;
+    out.channels.push_back(channel);
+  };
+  for (size_t t = 0; t < anim.joint_tracks.size(); ++t) {
+    const JointTrack& track = anim.joint_tracks[t];
+    const std::string tw = who + " joint track " + std::to_string(t);
+    if (!skeleton || track.joint < 0 || track.joint >= skeleton->jointCount())
+      invalid(tw + " refers to joint " + std::to_string(track.joint) + ", which does not exist");
+    checkTimes(track.times, tw);
+    const bool rotation = track.path == JointTrack::Path::Rotation;
+    const Eigen::Index cols = rotation ? 4 : 3;
+    if (track.values.rows() != static_cast<Eigen::Index>(track.times.size()) || track.values.cols() != cols)
+      invalid(tw + " has values of shape " + std::to_string(track.values.rows()) + "x" + std::to_string(track.values.cols()) +
+              ", expected " + std::to_string(track.times.size()) + "x" + std::to_string(cols));
+    if (!track.values.allFinite()) invalid(tw + " has non-finite values");
+    if (rotation)
+      for (Eigen::Index k = 0; k < track.values.rows(); ++k)
+        if (std::abs(track.values.row(k).norm() - 1) > 1e-4) invalid(tw + ": quaternion " + std::to_string(k) + " is not unit length");
+    const char* path = rotation ? "rotation" : track.path == JointTrack::Path::Translation ? "translation" : "scale";
+    add_channel(track.times, track.values, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, track.interpolation,
+                skeleton->joints[static_cast<size_t>(track.joint)].node, path);
+  }
+  if (anim.morph_weights) {
+    const MorphWeightTrack& track = *anim.morph_weights;
+    const std::string tw = who + " morph weights";
+    if (target_count == 0) invalid(tw + " given but the mesh has no morph targets");
+    checkTimes(track.times, tw);
+    if (track.weights.rows() != static_cast<Eigen::Index>(track.times.size()) ||
+        track.weights.cols() != static_cast<Eigen::Index>(target_count))
+      invalid(tw + " has shape " + std::to_string(track.weights.rows()) + "x" + std::to_string(track.weights.cols()) +
+              ", expected " + std::to_string(track.times.size()) + "x" + std::to_string(target_count));
+    if (!track.weights.allFinite()) invalid(tw + " has non-finite values");
+    const RowMatrixXd flat = Eigen::Map<const Eigen::VectorXd>(track.weights.data(), track.weights.size());
+    add_channel(track.times, flat, TINYGLTF_TYPE_SCALAR, track.interpolation, mesh_node, "weights");
+  }
+  if (out.channels.empty()) invalid(who + " has no tracks");
+  model.animations.push_back(out);
+}
+
+}  // namespace
+
+void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, const Skeleton* skeleton,
+               const GltfExtras& extras, const GltfWriteOptions& options) {
+  validateMesh(mesh, skeleton, "writeGltf");
+  if (mesh.hasSkin() && !skeleton) invalid("the mesh is skinned but no skeleton was given");
+  if (skeleton) validateSkeleton(*skeleton);
+  const Eigen::Index n = mesh.positions.rows();
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = options.generator;
+  BufferBuilder buffers(model);
+
+  tinygltf::Primitive prim;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  prim.attributes["POSITION"] = buffers.addFloat(mesh.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  prim.attributes["NORMAL"] = buffers.addFloat(mesh.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["TEXCOORD_0"] = buffers.addFloat(mesh.uvs, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  if (mesh.hasSkin()) {
+    const bool small = skeleton->jointCount() <= 256;
+    std::vector<uint8_t> j8;
+    std::vector<uint16_t> j16;
+    for (Eigen::Index v = 0; v < n; ++v)
+      for (int k = 0; k < 4; ++k) {
+        // glTF wants unused influences (weight 0) to point at joint 0 with no duplicates among the used ones.
+        const int j = mesh.weights(v, k) > 0 ? mesh.joints(v, k) : 0;
+        small ? j8.push_back(static_cast<uint8_t>(j)) : j16.push_back(static_cast<uint16_t>(j));
+      }
+    prim.attributes["JOINTS_0"] =
+        small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
+              : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.attributes["WEIGHTS_0"] = buffers.addFloat(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  }
+  const Eigen::Index f = mesh.triangles.rows();
+  if (n <= 65535) {
+    std::vector<uint16_t> idx(mesh.triangles.data(), mesh.triangles.data() + 3 * f);
+    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
+                                      static_cast<int>(3 * f), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  } else {
+    std::vector<uint32_t> idx(mesh.triangles.data(), mesh.triangles.data() + 3 * f);
+    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                      static_cast<int>(3 * f), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+  }
+
+  tinygltf::Mesh gmesh;
+  gmesh.name = options.mesh_name;
+  const size_t targets = extras.morph_targets.size();
+  if (targets > 0) {
+    tinygltf::Value::Array names;
+    for (size_t t = 0; t < targets; ++t) {
+      const MorphTarget& target = extras.morph_targets[t];
+      const std::string who = "morph target " + std::to_string(t) + " ('" + target.name + "')";
+      if (target.positions.rows() != n) invalid(who + " has " + std::to_string(target.positions.rows()) + " rows, expected " + std::to_string(n));
+      if (target.normals.rows() != 0 && target.normals.rows() != n) invalid(who + " normals have the wrong row count");
+      if (!target.positions.allFinite() || !target.normals.allFinite()) invalid(who + " has non-finite values");
+      std::map<std::string, int> attributes;
+      attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+      if (target.normals.rows() > 0)
+        attributes["NORMAL"] = buffers.addFloat(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      prim.targets.push_back(attributes);
+      names.emplace_back(target.name);
+    }
+    if (!extras.default_morph_weights.empty() && extras.default_morph_weights.size() != targets)
+      invalid("default_morph_weights has " + std::to_string(extras.default_morph_weights.size()) + " entries for " +
+              std::to_string(targets) + " targets");
+    gmesh.weights = extras.default_morph_weights.empty() ? std::vector<double>(targets, 0.0) : extras.default_morph_weights;
+    tinygltf::Value::Object obj;
+    obj["targetNames"] = tinygltf::Value(names);
+    gmesh.extras = tinygltf::Value(obj);
+  } else if (!extras.default_morph_weights.empty()) {
+    invalid("default_morph_weights given without morph targets");
+  }
+  gmesh.primitives.push_back(prim);
+  model.meshes.push_back(gmesh);
+
+  int mesh_node = -1;
+  tinygltf::Scene scene;
+  if (skeleton) {
+    for (const SceneNode& node : skeleton->nodes) model.nodes.push_back(toNode(node));
+    for (size_t i = 0; i < skeleton->nodes.size(); ++i)
+      if (skeleton->nodes[i].parent < 0) scene.nodes.push_back(static_cast<int>(i));
+    mesh_node = skeleton->mesh_node;
+  }
+  if (mesh_node < 0) {
+    tinygltf::Node node;
+    node.name = options.mesh_name;
+    model.nodes.push_back(node);
+    mesh_node = static_cast<int>(model.nodes.size() - 1);
+    scene.nodes.push_back(mesh_node);
+  }
+  model.nodes[static_cast<size_t>(mesh_node)].mesh = 0;
+  if (mesh.hasSkin()) {
+    tinygltf::Skin skin;
+    skin.name = skeleton->skin_name;
+    skin.skeleton = skeleton->skeleton_root;
+    RowMatrixXd ibm(skeleton->jointCount(), 16);
+    for (int j = 0; j < skeleton->jointCount(); ++j) {
+      skin.joints.push_back(skeleton->joints[static_cast<size_t>(j)].node);
+      const Eigen::Matrix4d& m = skeleton->joints[static_cast<size_t>(j)].inverse_bind;
+      for (int k = 0; k < 16; ++k) ibm(j, k) = m(k % 4, k / 4);  // column-major
+    }
+    skin.inverseBindMatrices = buffers.addFloat(ibm, TINYGLTF_TYPE_MAT4, 0, false);
+    model.skins.push_back(skin);
+    model.nodes[static_cast<size_t>(mesh_node)].skin = 0;
+  }
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  for (size_t a = 0; a < extras.animations.size(); ++a)
+    addAnimation(model, buffers, extras.animations[a], skeleton, mesh_node, targets, a);
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) & ~size_t{3}, 0);
+
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool binary = options.binary.value_or(ext == ".glb");
+  tinygltf::TinyGLTF writer;
+  const std::string file = path.string();
+  if (!binary && !options.embed_buffers) {
+    if (!writer.WriteGltfSceneToFile(&model, file, false, false, options.pretty_print, false))
+      throw MeshFileError(file, "cannot write file (or its .bin buffer)");
+    return;
+  }
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&model, out, binary ? false : options.pretty_print, binary))
+    throw MeshFileError(file, "tinygltf failed to serialise the model");
+  std::ofstream stream(path, std::ios::binary | std::ios::trunc);
+  const std::string bytes = out.str();
+  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!stream) throw MeshFileError(file, "cannot write file");
+}
+
+}  // namespace furrow::mesh

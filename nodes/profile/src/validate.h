@@ -1,0 +1,30 @@
+#pragma once
+// Input checks shared by the kernels (internal). Messages follow errors.h.
+#include "furrow/profile/errors.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace furrow::profile::detail {
+
+inline std::string formatValue(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+[[noreturn]] inline void fail(const std::string& what, double value) {
+  throw InvalidProfileInput("furrow::profile: " + what + " (got " + formatValue(value) + ")");
+}
+
+inline void requirePositive(double value, const char* name) {
+  if (!(std::isfinite(value) && value > 0.0)) fail(std::string(name) + " must be finite and > 0", value);
+}
+
+inline void requireNonNegative(double value, const char* name) {
+  if (!(std::isfinite(value) && value >= 0.0)) fail(std::string(name) + " must be finite and >= 0", value);
+}
+
+}  // namespace furrow::profile::detail

@@ -1,0 +1,279 @@
+// Every bad input the readers must reject, with a message naming the file and the fault.
+// Bad files are made by writing a good one and corrupting one field or byte.
+#include "furrow/mesh/procedural_finger.h"
+#include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/write_mesh.h"
+#include "test_support.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <limits>
+#include <random>
+
+using namespace furrow::mesh;
+using furrow::mesh::test::TempDir;
+using nlohmann::json;
+
+namespace {
+
+/// A finger written as .gltf + .bin, so JSON fields and buffer bytes can be edited separately.
+struct EditableGltf {
+  std::filesystem::path gltf, bin;
+  json doc;
+  std::vector<unsigned char> bytes;
+
+  explicit EditableGltf(const TempDir& dir, const std::string& name = "finger") {
+    gltf = dir / (name + ".gltf");
+    bin = dir / (name + ".bin");
+    const ProceduralFinger finger = makeProceduralFinger();
+    GltfWriteOptions options;
+    options.embed_buffers = false;
+    writeGltf(gltf, finger.mesh, &finger.skeleton, {}, options);
+    doc = json::parse(test::readText(gltf));
+    bytes = test::readBytes(bin);
+  }
+  json& primitive() { return doc["meshes"][0]["primitives"][0]; }
+  /// Byte offset of element `e`, component `c` of the accessor behind attribute `name`.
+  size_t offset(const std::string& name, int e, int c, int component_size) {
+    const json& acc = doc["accessors"][primitive()["attributes"][name].get<int>()];
+    const json& view = doc["bufferViews"][acc["bufferView"].get<int>()];
+    const int comps = acc["type"] == "VEC4" ? 4 : acc["type"] == "VEC3" ? 3 : acc["type"] == "VEC2" ? 2 : 1;
+    return view.value("byteOffset", 0) + acc.value("byteOffset", 0) + static_cast<size_t>((e * comps + c) * component_size);
+  }
+  void setFloat(const std::string& name, int e, int c, float value) {
+    std::memcpy(bytes.data() + offset(name, e, c, 4), &value, 4);
+  }
+  void save() {
+    test::writeText(gltf, doc.dump());
+    test::writeBytes(bin, bytes);
+  }
+};
+
+}  // namespace
+
+TEST(MeshReadErrors, MissingFile) {
+  TempDir dir;
+  EXPECT_THROW_WITH(readMesh(dir / "nope.glb"), MeshFileError, "nope.glb", "file not found");
+  EXPECT_THROW_WITH(readMesh(dir / "nope.obj"), MeshFileError, "nope.obj", "file not found");
+  EXPECT_THROW_WITH(readMesh(dir / "mesh.fbx"), MeshFileError, "unknown mesh format");
+}
+
+TEST(MeshReadErrors, CorruptJsonAndTruncatedGlb) {
+  TempDir dir;
+  test::writeText(dir / "garbage.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"nodes\": [ {");
+  EXPECT_THROW_WITH(readGltf(dir / "garbage.gltf"), MeshFileError, "garbage.gltf", "not a readable glTF");
+  const ProceduralFinger finger = makeProceduralFinger();
+  writeGltf(dir / "whole.glb", finger.mesh, &finger.skeleton);
+  std::vector<unsigned char> bytes = test::readBytes(dir / "whole.glb");
+  bytes.resize(bytes.size() / 2);
+  test::writeBytes(dir / "half.glb", bytes);
+  EXPECT_THROW_WITH(readGltf(dir / "half.glb"), MeshFileError, "half.glb");
+  test::writeBytes(dir / "tiny.glb", {'g', 'l', 'T', 'F', 2, 0});
+  EXPECT_THROW_WITH(readGltf(dir / "tiny.glb"), MeshFileError, "tiny.glb", "binary");
+}
+
+TEST(MeshReadErrors, BufferShorterThanItsViews) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.bytes.resize(file.bytes.size() / 3);
+  file.doc["buffers"][0]["byteLength"] = file.bytes.size();
+  file.save();
+  EXPECT_THROW(readGltf(file.gltf), MeshFileError);
+}
+
+TEST(MeshReadErrors, AccessorPastItsBufferView) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const int uv = file.primitive()["attributes"]["TEXCOORD_0"];
+  file.doc["accessors"][uv]["byteOffset"] = 64;
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "TEXCOORD_0", "past the end");
+}
+
+TEST(MeshReadErrors, NoUvs) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.primitive()["attributes"].erase("TEXCOORD_0");
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "no UVs (TEXCOORD_0)");
+}
+
+TEST(MeshReadErrors, PointsAndLinesCannotBeTriangulated) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.primitive()["mode"] = 0;
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "primitive 0", "POINTS");
+  file.primitive()["mode"] = 3;
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "LINE_STRIP", "cannot be triangulated");
+}
+
+TEST(MeshReadErrors, WeightsNotSummingToOneNameTheFirstBadVertex) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.setFloat("WEIGHTS_0", 17, 0, 0.25f);
+  file.setFloat("WEIGHTS_0", 40, 0, 0.25f);
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "vertex 17", "sum to");
+  // Within the documented tolerance the file is accepted.
+  EditableGltf nearly(dir, "nearly");
+  nearly.setFloat("WEIGHTS_0", 17, 0, 1.0f + 5e-4f);
+  nearly.save();
+  EXPECT_NO_THROW(readGltf(nearly.gltf));
+}
+
+TEST(MeshReadErrors, JointIndexOutOfRange) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.bytes[file.offset("JOINTS_0", 9, 0, 1)] = 200;
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "joint index 200", "vertex 9", "[0, 3)");
+}
+
+TEST(MeshReadErrors, NanPosition) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.setFloat("POSITION", 5, 1, std::numeric_limits<float>::quiet_NaN());
+  // The validator-style bounds would now be wrong too; the reader must name the vertex anyway.
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "vertex 5", "not finite");
+}
+
+TEST(MeshReadErrors, IndexOutOfRange) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const json& acc = file.doc["accessors"][file.primitive()["indices"].get<int>()];
+  const size_t at = file.doc["bufferViews"][acc["bufferView"].get<int>()].value("byteOffset", 0) + 2 * 7;
+  const uint16_t huge = 60000;
+  std::memcpy(file.bytes.data() + at, &huge, 2);
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "index 7", "60000");
+}
+
+TEST(MeshReadErrors, SparseAccessorAndWrongTypes) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const int pos = file.primitive()["attributes"]["POSITION"];
+  file.doc["accessors"][pos]["type"] = "VEC2";
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "POSITION", "wrong type");
+}
+
+TEST(MeshReadWarnings, MissingNormalsAreComputed) {
+  TempDir dir;
+  EditableGltf file(dir);
+  file.primitive()["attributes"].erase("NORMAL");
+  file.save();
+  const LoadedMesh read = readGltf(file.gltf);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings[0].find("no NORMAL"), std::string::npos);
+  for (int v = 0; v < read.mesh.vertexCount(); ++v) EXPECT_NEAR(read.mesh.normals.row(v).norm(), 1.0, 1e-12);
+  // On the side of the cylinder away from seams and ends, area weighting gives the radial normal.
+  const ProceduralFinger finger = makeProceduralFinger();
+  const int interior = 5 * (FingerOptions{}.around + 1) + 3;
+  EXPECT_LT((read.mesh.normals.row(interior) - finger.mesh.normals.row(interior)).norm(), 1e-6);
+}
+
+TEST(MeshReadGltf, TriangleStripAndFanAreTriangulated) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const int index_count = file.doc["accessors"][file.primitive()["indices"].get<int>()]["count"];
+  const LoadedMesh as_list = readGltf(file.gltf);
+  for (int mode : {5, 6}) {
+    file.primitive()["mode"] = mode;
+    file.save();
+    const LoadedMesh read = readGltf(file.gltf);
+    const Eigen::Map<const Eigen::VectorXi> idx(as_list.mesh.triangles.data(), index_count);
+    int expected = index_count - 2;  // fan: every triangle kept
+    if (mode == 5) {                   // strip: triangles with a repeated index are dropped
+      expected = 0;
+      for (int i = 0; i + 2 < index_count; ++i)
+        expected += idx(i) != idx(i + 1) && idx(i + 1) != idx(i + 2) && idx(i) != idx(i + 2) ? 1 : 0;
+    }
+    EXPECT_EQ(read.mesh.triangleCount(), expected) << "mode " << mode;
+    // Strip triangle i uses indices i, i+1, i+2 with alternating winding; fan triangle i uses 0, i+1, i+2.
+    const auto t0 = read.mesh.triangles.row(0), t1 = read.mesh.triangles.row(1);
+    if (mode == 5) {
+      EXPECT_EQ(t0, Eigen::RowVector3i(idx(0), idx(1), idx(2)));
+      EXPECT_EQ(t1, Eigen::RowVector3i(idx(2), idx(1), idx(3)));
+    } else {
+      EXPECT_EQ(t1, Eigen::RowVector3i(idx(2), idx(3), idx(0)));
+    }
+  }
+}
+
+TEST(MeshObjErrors, FaceWithoutUvOutOfRangeAndEmpty) {
+  TempDir dir;
+  test::writeText(dir / "nouv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_THROW_WITH(readObj(dir / "nouv.obj"), MeshFileError, "nouv.obj", "face 0", "without UV");
+  test::writeText(dir / "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1/1 2/1 9/1\n");
+  EXPECT_THROW(readObj(dir / "range.obj"), MeshFileError);
+  test::writeText(dir / "empty.obj", "# nothing\nv 0 0 0\n");
+  EXPECT_THROW_WITH(readObj(dir / "empty.obj"), MeshFileError, "empty.obj", "no faces");
+}
+
+TEST(MeshReadGltf, PrimitivesOfTheSkinnedMeshAreConcatenated) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const LoadedMesh single = readGltf(file.gltf);
+  file.doc["meshes"][0]["primitives"].push_back(file.primitive());
+  file.save();
+  const LoadedMesh twice = readGltf(file.gltf);
+  const int n = single.mesh.vertexCount(), f = single.mesh.triangleCount();
+  ASSERT_EQ(twice.mesh.vertexCount(), 2 * n);
+  ASSERT_EQ(twice.mesh.triangleCount(), 2 * f);
+  EXPECT_EQ(twice.mesh.positions.bottomRows(n), single.mesh.positions);
+  EXPECT_EQ(twice.mesh.weights.bottomRows(n), single.mesh.weights);
+  EXPECT_EQ(twice.mesh.triangles.bottomRows(f), (single.mesh.triangles.array() + n).matrix());
+  // A second primitive without skin attributes cannot be merged with a skinned one.
+  file.doc["meshes"][0]["primitives"][1]["attributes"].erase("JOINTS_0");
+  file.doc["meshes"][0]["primitives"][1]["attributes"].erase("WEIGHTS_0");
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "primitive 1", "JOINTS_0");
+}
+
+TEST(MeshReadGltf, UnskinnedMeshGetsItsNodeTransform) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const LoadedMesh skinned = readGltf(file.gltf);
+  const int mesh_node = skinned.skeleton->mesh_node;
+  file.doc["nodes"][mesh_node].erase("skin");
+  file.doc["nodes"][mesh_node]["translation"] = {1.0, 2.0, 3.0};
+  file.save();
+  const LoadedMesh moved = readGltf(file.gltf);
+  EXPECT_FALSE(moved.skeleton.has_value());
+  EXPECT_FALSE(moved.mesh.hasSkin());
+  ASSERT_EQ(moved.warnings.size(), 1u);
+  EXPECT_NE(moved.warnings[0].find("transform"), std::string::npos);
+  EXPECT_LT((moved.mesh.positions.rowwise() - Eigen::RowVector3d(1, 2, 3) - skinned.mesh.positions).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(MeshReadErrors, CorruptedAndTruncatedGlbNeverCrash) {
+  // Random byte flips anywhere (JSON chunk included) and truncation at many lengths: the reader
+  // either succeeds or throws; under ASan this also checks that no read goes out of bounds.
+  TempDir dir;
+  const ProceduralFinger finger = makeProceduralFinger({.around = 6, .along = 4});
+  writeGltf(dir / "small.glb", finger.mesh, &finger.skeleton);
+  const std::vector<unsigned char> good = test::readBytes(dir / "small.glb");
+  std::mt19937 rng(99);
+  int failures = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<unsigned char> bytes = good;
+    if (trial % 3 == 0) {
+      bytes.resize(std::uniform_int_distribution<size_t>(0, good.size() - 1)(rng));
+    } else {
+      for (int k = 0; k < 4; ++k)
+        bytes[std::uniform_int_distribution<size_t>(20, good.size() - 1)(rng)] = static_cast<unsigned char>(rng());
+    }
+    test::writeBytes(dir / "bad.glb", bytes);
+    try {
+      readGltf(dir / "bad.glb");
+    } catch (const MeshFileError& e) {
+      ++failures;
+      EXPECT_NE(std::string(e.what()).find("bad.glb"), std::string::npos);
+    }
+  }
+  EXPECT_GT(failures, 100);  // every truncation fails; most flips hit JSON or data checks
+}
