@@ -10,6 +10,13 @@ steps=("$@")
 
 bash tools/install_deps.sh
 bash samples/fetch_sample.sh || echo "test.sh: the sample hand could not be fetched; tests that need it will skip"
+# The Khronos glTF validator (npm) checks every glTF file the tests write.
+validator="$PWD/build/tools/gltf-validator"
+if [ ! -d "$validator/node_modules/gltf-validator" ]; then
+  npm install --prefix "$validator" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 \
+    || echo "test.sh: gltf-validator could not be installed; the validation tests will skip"
+fi
+export FURROW_GLTF_VALIDATOR_DIR="$validator/node_modules"
 
 run_preset() {
   local preset=$1
