@@ -17,8 +17,10 @@ option(FURROW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 find_program(FURROW_CCACHE ccache)
 if(FURROW_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${FURROW_CCACHE})
-  set(CMAKE_C_COMPILER_LAUNCHER ${FURROW_CCACHE})
+  # A base directory makes cached objects reusable across clones in different folders.
+  set(furrow_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${FURROW_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${furrow_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${furrow_launcher})
 endif()
 
 if(FURROW_SANITIZE)
