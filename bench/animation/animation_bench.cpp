@@ -1,0 +1,216 @@
+// Per-frame cost of the wrinkle rig on the sample hand: FrameEvaluator (FK + wrinkle displacement
+// + LBS, fused) against bare LBS of the same mesh, and DQS against LBS. BM_HandRatios measures
+// all three interleaved in the same loop (thread CPU time) and reports the ratios as counters (goal: frame / LBS
+// <= 1.2). "copies" > 1 concatenates the hand that many times to show how the cost scales with N.
+//
+// The hand has no wrinkle lines yet (the region and merge stages make them), so the benchmark
+// gives it synthetic ones: a ring crease at every finger MCP / PIP / DIP joint (12 lines), the
+// vertices within the reach A = k a0 of the joint's plane, about a third of the mesh.
+#include "furrow/animation/frame_evaluator.h"
+#include "furrow/animation/dual_quaternion_skinning.h"
+#include "furrow/animation/linear_blend_skinning.h"
+#include "furrow/animation/pose_file.h"
+#include "furrow/mesh/read_mesh.h"
+
+#include <benchmark/benchmark.h>
+
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+using namespace furrow;
+using namespace furrow::animation;
+
+namespace {
+
+struct Rig {
+  mesh::TriangleMesh mesh;
+  mesh::Skeleton skeleton;
+  WrinkleBinding binding;
+  std::vector<Pose> poses;
+  std::vector<Eigen::VectorXd> depths;
+  std::vector<JointTransforms> skinning;  // per pose, for bare LBS
+  double wrinkle_fraction = 0;
+};
+
+mesh::TriangleMesh replicate(const mesh::TriangleMesh& m, int copies) {
+  if (copies == 1) return m;
+  mesh::TriangleMesh out;
+  const int n = m.vertexCount(), f = m.triangleCount();
+  out.positions.resize(n * copies, 3);
+  out.normals.resize(n * copies, 3);
+  out.uvs.resize(n * copies, 2);
+  out.joints.resize(n * copies, 4);
+  out.weights.resize(n * copies, 4);
+  out.triangles.resize(f * copies, 3);
+  for (int c = 0; c < copies; ++c) {
+    out.positions.middleRows(c * n, n) = m.positions;
+    out.normals.middleRows(c * n, n) = m.normals;
+    out.uvs.middleRows(c * n, n) = m.uvs;
+    out.joints.middleRows(c * n, n) = m.joints;
+    out.weights.middleRows(c * n, n) = m.weights;
+    out.triangles.middleRows(c * f, f) = m.triangles.array() + c * n;
+  }
+  return out;
+}
+
+const Rig& rig(int copies) {
+  static std::map<int, Rig> cache;
+  auto it = cache.find(copies);
+  if (it != cache.end()) return it->second;
+  Rig& r = cache[copies];
+  const mesh::LoadedMesh hand = mesh::readMesh(FURROW_SOURCE_DIR "/samples/assets/left.glb");
+  r.mesh = replicate(hand.mesh, copies);
+  r.skeleton = *hand.skeleton;
+  const JointTransforms rest = mesh::jointGlobalRestTransforms(r.skeleton);
+  std::vector<int> crease_joints;
+  for (const char* f : {"index", "middle", "ring", "pinky"})
+    for (const char* j : {"phalanx-proximal", "phalanx-intermediate", "phalanx-distal"})
+      crease_joints.push_back(requireJoint(r.skeleton, std::string(f) + "-finger-" + j));
+  const double a0 = 0.0012, k = 20.0 / 3.0;
+  const int n = r.mesh.vertexCount();
+  WrinkleVertexAttributes a;
+  a.line = Eigen::VectorXi::Constant(n, -1);
+  a.rest_distance = Eigen::VectorXd::Zero(n);
+  a.rest_normal = r.mesh.normals;
+  a.taper = Eigen::VectorXd::Ones(n);
+  for (int v = 0; v < n; ++v) {
+    double best = 0.02;  // only vertices within 2 cm of a crease joint
+    for (size_t l = 0; l < crease_joints.size(); ++l) {
+      const Eigen::Matrix4d& g = rest[static_cast<size_t>(crease_joints[l])];
+      const Eigen::Vector3d d = r.mesh.positions.row(v).transpose() - g.topRightCorner<3, 1>();
+      const double along = std::abs(d.dot(g.block<3, 1>(0, 2)));  // WebXR: z along the bone
+      if (d.norm() < best && along < a0 * k) {
+        best = d.norm();
+        a.line[v] = static_cast<int>(l);
+        a.rest_distance[v] = along;
+      }
+    }
+  }
+  std::vector<WrinkleLineShape> lines(crease_joints.size(), WrinkleLineShape{a0, k});
+  r.binding = bindWrinkles(a, lines);
+  computeWrinkleNormalDeltas(r.binding, r.mesh.positions, r.mesh.triangles);
+  r.wrinkle_fraction = static_cast<double>(r.binding.vertices.size()) / n;
+  const PoseAnimation fist = readPoseAnimation(FURROW_SOURCE_DIR "/samples/poses/fist.json", r.skeleton);
+  for (int f = 0; f <= 48; ++f) {
+    r.poses.push_back(samplePoseAnimation(fist, f));
+    r.depths.push_back(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(lines.size()), 0.0002 + 0.00002 * f));
+    r.skinning.push_back(skinningMatrices(r.skeleton, r.poses.back()));
+  }
+  return r;
+}
+
+void BM_HandBareLbs(benchmark::State& state) {
+  const Rig& r = rig(static_cast<int>(state.range(0)));
+  mesh::Positions p;
+  mesh::Normals n;
+  size_t f = 0;
+  for (auto _ : state) {
+    linearBlendSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    f = (f + 1) % r.poses.size();
+  }
+  state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+}
+
+void BM_HandFrame(benchmark::State& state) {
+  const Rig& r = rig(static_cast<int>(state.range(0)));
+  FrameEvaluator evaluator(r.mesh, r.skeleton, r.binding);
+  mesh::Positions p;
+  mesh::Normals n;
+  size_t f = 0;
+  for (auto _ : state) {
+    evaluator.evaluate(r.poses[f], r.depths[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    f = (f + 1) % r.poses.size();
+  }
+  state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+  state.counters["wrinkle_vertices"] = r.wrinkle_fraction;
+}
+
+// The evaluator with no wrinkle lines: FK + the fused loop's own overhead over bare LBS.
+void BM_HandFrameNoWrinkles(benchmark::State& state) {
+  const Rig& r = rig(static_cast<int>(state.range(0)));
+  FrameEvaluator evaluator(r.mesh, r.skeleton, WrinkleBinding{});
+  mesh::Positions p;
+  mesh::Normals n;
+  size_t f = 0;
+  for (auto _ : state) {
+    evaluator.evaluate(r.poses[f], Eigen::VectorXd(), p, n);
+    benchmark::DoNotOptimize(p.data());
+    f = (f + 1) % r.poses.size();
+  }
+  state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+}
+
+void BM_HandForwardKinematics(benchmark::State& state) {
+  const Rig& r = rig(1);
+  JointTransforms g, k;
+  size_t f = 0;
+  for (auto _ : state) {
+    globalJointTransforms(r.skeleton, r.poses[f], g);
+    skinningMatrices(r.skeleton, g, k);
+    benchmark::DoNotOptimize(k.data());
+    f = (f + 1) % r.poses.size();
+  }
+}
+
+void BM_HandBareDqs(benchmark::State& state) {
+  const Rig& r = rig(static_cast<int>(state.range(0)));
+  mesh::Positions p;
+  mesh::Normals n;
+  size_t f = 0;
+  for (auto _ : state) {
+    dualQuaternionSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    f = (f + 1) % r.poses.size();
+  }
+  state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+}
+
+// All three interleaved, so the ratios compare like with like (same caches, same clock drift).
+void BM_HandRatios(benchmark::State& state) {
+  const Rig& r = rig(static_cast<int>(state.range(0)));
+  FrameEvaluator evaluator(r.mesh, r.skeleton, r.binding);
+  mesh::Positions p;
+  mesh::Normals n;
+  // Thread CPU time, not wall time: the machine is shared, and a preempted interval would skew a ratio.
+  const auto now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+  };
+  double lbs = 0, frame = 0, dqs = 0;
+  size_t f = 0;
+  for (auto _ : state) {
+    const auto t0 = now();
+    linearBlendSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    const auto t1 = now();
+    evaluator.evaluate(r.poses[f], r.depths[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    const auto t2 = now();
+    dualQuaternionSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
+    benchmark::DoNotOptimize(p.data());
+    const auto t3 = now();
+    lbs += t1 - t0;
+    frame += t2 - t1;
+    dqs += t3 - t2;
+    f = (f + 1) % r.poses.size();
+  }
+  state.counters["frame_over_lbs"] = frame / lbs;
+  state.counters["dqs_over_lbs"] = dqs / lbs;
+  state.counters["lbs_us"] = lbs / 1e3 / static_cast<double>(state.iterations());
+  state.counters["frame_us"] = frame / 1e3 / static_cast<double>(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK(BM_HandBareLbs)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandFrame)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandFrameNoWrinkles)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandForwardKinematics);
+BENCHMARK(BM_HandBareDqs)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandRatios)->Arg(1)->Arg(16);
+BENCHMARK_MAIN();

@@ -1,0 +1,1 @@
+target_link_libraries(furrow PRIVATE Furrow::region)

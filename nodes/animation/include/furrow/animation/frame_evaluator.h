@@ -1,0 +1,61 @@
+#pragma once
+// Per-frame evaluation: rest mesh + wrinkle binding + pose + depths -> deformed positions and
+// normals. Forward kinematics, the wrinkle displacement and skinning fused in one pass over the
+// vertices, with every buffer allocated once (the outputs are only resized on the first call).
+
+#include "furrow/animation/forward_kinematics.h"
+#include "furrow/animation/pose.h"
+#include "furrow/animation/skinning.h"
+#include "furrow/animation/wrinkle_displacement.h"
+#include "furrow/mesh/skeleton.h"
+#include "furrow/mesh/types.h"
+
+namespace furrow::animation {
+
+struct FrameEvaluatorOptions {
+  SkinningMethod skinning = SkinningMethod::LinearBlend;
+  WrinkleMode wrinkle_mode = WrinkleMode::RestSpace;  ///< RestSpace is what the glTF export plays
+  /// Perturb normals by the wrinkle (binding.normal_delta, if computed) before skinning.
+  bool wrinkle_normals = true;
+  double rigidity_tolerance = 1e-4;  ///< DQS only
+};
+
+/// Holds copies of the rest mesh, skeleton and binding plus scratch buffers. evaluate() is not
+/// reentrant on one instance (use one evaluator per thread); results are deterministic.
+class FrameEvaluator {
+ public:
+  /// binding: from bindWrinkles (+ computeWrinkleNormalDeltas for shading), or WrinkleBinding{}
+  /// for none; rows of vertices with line -1 are ignored.
+  /// Errors: InvalidPoseInput if the mesh has no skin or no normals, if a joint index is outside
+  /// the skeleton, if the binding's vertex count differs from the mesh's or a line id is outside
+  /// [-1, line_count).
+  FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton, WrinkleBinding binding,
+                 const FrameEvaluatorOptions& options = {});
+
+  /// Per frame. Positions (model units) and unit normals, N x 3 each:
+  ///   RestSpace:     p = S(p0 + h u),          n = S_n(normalize(n0 + h delta))
+  ///   SkinnedNormal: p = S(p0) + h w S_n(n0),  n = S_n(normalize(n0 + h delta))
+  /// S = the chosen skinning with the pose's skinning matrices, S_n its (renormalised) normal map.
+  /// depths: one per line (validateWrinkleDepths); an empty vector means all zero.
+  /// Errors: InvalidPoseInput for an invalid pose (validatePose: size, NaN, non-unit rotations)
+  /// or invalid depths. O(joints + N).
+  void evaluate(const Pose& pose, const Eigen::VectorXd& depths, mesh::Positions& positions, mesh::Normals& normals);
+
+  const mesh::TriangleMesh& restMesh() const { return rest_; }
+  const mesh::Skeleton& skeleton() const { return skeleton_; }
+  const WrinkleBinding& binding() const { return binding_; }
+  /// The skinning matrices of the last evaluate().
+  const JointTransforms& skinningMatrices() const { return skinning_; }
+
+ private:
+  mesh::TriangleMesh rest_;
+  mesh::Skeleton skeleton_;
+  WrinkleBinding binding_;
+  FrameEvaluatorOptions options_;
+  JointTransforms global_, skinning_;
+  std::vector<double> dual_quaternions_;  // 8 per joint, DQS only
+  std::vector<double> depth_table_;       // [0] = 0 for line -1, then the frame's depths
+  std::vector<double> compact_u_, compact_delta_, compact_weight_;  // per wrinkle vertex, in order
+};
+
+}  // namespace furrow::animation

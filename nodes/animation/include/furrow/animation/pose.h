@@ -1,0 +1,61 @@
+#pragma once
+// A pose of a skeleton: per joint, a local rotation and/or translation that replaces the joint
+// node's rest value (glTF animation-channel semantics: the value is the node's new local TRS
+// component, not a delta from rest). Scale always stays at rest.
+
+#include "furrow/mesh/skeleton.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace furrow::animation {
+
+/// One joint's override. An empty component keeps the rest value (Joint::rest_local).
+struct JointPose {
+  std::optional<Eigen::Quaterniond> rotation;  ///< unit quaternion, joint frame -> scene-graph parent frame
+  std::optional<Eigen::Vector3d> translation;  ///< model units, in the scene-graph parent's frame
+};
+
+/// joints[j] belongs to Skeleton::joints[j]; size == skeleton.jointCount().
+struct Pose {
+  std::vector<JointPose> joints;
+};
+
+/// The rest pose: jointCount() empty overrides. O(joints).
+Pose restPose(const mesh::Skeleton& skeleton);
+
+/// Joint index by exact name. Throws InvalidPoseInput "unknown joint 'name'" (with `context`
+/// prepended if given) when the skeleton has none.
+int requireJoint(const mesh::Skeleton& skeleton, const std::string& name, const std::string& context = {});
+
+/// Checks that pose.joints has one entry per joint and every override is finite, with rotations
+/// of unit length within `tolerance`. Throws InvalidPoseInput naming the joint.
+void validatePose(const Pose& pose, const mesh::Skeleton& skeleton, double tolerance = 1e-6);
+
+/// The joint's local transform T * R * S under the pose (rest values where not overridden).
+Eigen::Matrix4d poseLocalTransform(const mesh::Joint& joint, const JointPose& joint_pose);
+
+/// Building poses in code: rotates joint `joint` by `angle` radians (right-handed) about `axis`
+/// given in its scene-graph parent's frame (the frame rest_local maps into), about the joint's own
+/// origin: R_new = AngleAxis(angle, axis) * R_current, translation unchanged. R_current is the
+/// pose's rotation if set, else the rest rotation. Its children follow through forward kinematics.
+/// Errors: InvalidPoseInput for a joint out of range, a zero/non-finite axis or angle.
+void rotateJoint(Pose& pose, const mesh::Skeleton& skeleton, int joint, const Eigen::Vector3d& axis, double angle);
+
+/// Rotates a set of joints rigidly, as one body, by `angle` about the model-space line through
+/// `pivot` with direction `axis`: each joint's global transform G becomes Rot * G. The overrides
+/// of the listed joints are rewritten (rotation and translation) so that forward kinematics gives
+/// exactly that, whatever the hierarchy; joints not listed keep their local transforms (so the
+/// descendants of a listed joint that are not listed follow it, as usual).
+/// This is how a finger curls in a flat rig such as the WebXR hand, whose joints are all children
+/// of one root: rotate {proximal, intermediate, distal, tip} about the knuckle, and so on.
+/// Errors: InvalidPoseInput for an index out of range, a zero/non-finite axis, pivot or angle.
+/// Complexity O(joints).
+void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints,
+                         const Eigen::Vector3d& pivot, const Eigen::Vector3d& axis, double angle);
+
+}  // namespace furrow::animation

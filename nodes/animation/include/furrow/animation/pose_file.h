@@ -1,0 +1,49 @@
+#pragma once
+// Pose JSON files (format 1; described in nodes/animation/README.md).
+//
+//   single pose: {"format": 1, "joints": {"<joint>": {"rotation": [x, y, z, w], "translation": [x, y, z]}}}
+//   animation:   {"format": 1, "fps": 24, "keys": [{"frame": 0, "joints": {...}}, ...]}
+//
+// "rotation" (a quaternion, x y z w order as glTF) and "translation" (model units) are both
+// optional per joint and replace the joint node's local rest value (glTF channel semantics).
+// Joint names must match the skeleton exactly.
+
+#include "furrow/animation/pose.h"
+#include "furrow/animation/pose_animation.h"
+#include "furrow/mesh/skeleton.h"
+
+#include <filesystem>
+
+namespace furrow::animation {
+
+struct PoseFileOptions {
+  /// A rotation is accepted if | |q| - 1 | <= unit_tolerance and then normalised (so quaternions
+  /// typed with 4 decimals load); a larger deviation is an error. Rotations within 1e-15 of unit
+  /// length are kept bit for bit (so what writePose wrote reads back exactly).
+  double unit_tolerance = 1e-3;
+};
+
+/// Reads either form. A single-pose file becomes a one-key animation at frame 0 (fps 24), so a
+/// caller that takes "a pose or an animation" needs one entry point.
+/// Errors (PoseFileError; what() = "<file>: <where>: <what>", naming the key and joint): missing
+/// or unreadable file; malformed JSON (with the parser's byte position); not an object; "format"
+/// missing or not 1; both or neither of "joints" / "keys"; unknown fields; "fps" not a finite
+/// number > 0; "keys" empty or not an array; a key's "frame" missing, not finite, or not strictly
+/// increasing; an unknown joint; a rotation that is not 4 finite numbers (NaN is written null in
+/// JSON) or not of unit length; a translation that is not 3 finite numbers.
+/// Complexity O(file size + keys * joints).
+PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::Skeleton& skeleton,
+                                const PoseFileOptions& options = {});
+
+/// Reads a single-pose file (the animation form is an error here: use readPoseAnimation).
+Pose readPose(const std::filesystem::path& path, const mesh::Skeleton& skeleton, const PoseFileOptions& options = {});
+
+/// Writers: joints in skeleton order, only the set components, numbers in the shortest form that
+/// reads back to the same double (the round trip is exact). Deterministic.
+/// Errors: InvalidPoseInput for an invalid pose / animation (validatePose(Animation)); PoseFileError
+/// if the file cannot be written.
+void writePose(const std::filesystem::path& path, const Pose& pose, const mesh::Skeleton& skeleton);
+void writePoseAnimation(const std::filesystem::path& path, const PoseAnimation& animation,
+                        const mesh::Skeleton& skeleton);
+
+}  // namespace furrow::animation

@@ -1,0 +1,145 @@
+#include "furrow/animation/frame_evaluator.h"
+
+#include "furrow/animation/errors.h"
+#include "skin_kernels.h"
+
+namespace furrow::animation {
+
+namespace detail {
+namespace {
+
+struct FrameInputs {
+  const mesh::TriangleMesh& rest;
+  const WrinkleBinding& binding;
+  const JointTransforms& skinning;
+  const double* dual_quaternions;
+  const double* depths;  // one per line
+  // Per wrinkle vertex, in vertex order (a cursor walks them): u, delta (or null) and w. Compact,
+  // so a frame reads 7 doubles per wrinkle vertex and nothing for the others.
+  const double* u;
+  const double* delta;
+  const double* weight;
+};
+
+template <bool kDqs, bool kRestSpace>
+void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::Normals& normals) {
+  const int n = in.rest.vertexCount();
+  // Raw pointers in locals: the stores to the outputs cannot then force reloads of the inputs.
+  const int* const lines = in.binding.line.data();
+  const int* const joints = in.rest.joints.data();
+  const double* const weights = in.rest.weights.data();
+  const double* const rest_p = in.rest.positions.data();
+  const double* const rest_n = in.rest.normals.data();
+  const double* u = in.u;
+  const double* delta = in.delta;
+  const double* weight = in.weight;
+  const double* const depths = in.depths;
+  double* const out_positions = positions.data();
+  double* const out_normals = normals.data();
+  Eigen::Matrix4d m;
+  for (int v = 0; v < n; ++v) {
+    Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(rest_p + 3 * v);
+    const Eigen::Vector3d n0 = Eigen::Map<const Eigen::Vector3d>(rest_n + 3 * v);
+    Eigen::Vector3d nrm = n0;
+    const int line = lines[v];
+    double h = 0.0, hw = 0.0;
+    if (line >= 0) {
+      h = depths[line];
+      hw = h * *weight++;
+      // The same operations as displaceRestSpace, so the fused pass matches it bit for bit.
+      if (kRestSpace) p += h * Eigen::Map<const Eigen::Vector3d>(u);
+      u += 3;
+      // Not normalised here: both normal maps below are linear and renormalise at the end.
+      if (delta) {
+        nrm += h * Eigen::Map<const Eigen::Vector3d>(delta);
+        delta += 3;
+      }
+    }
+    Eigen::Map<Eigen::Vector3d> out_p(out_positions + 3 * v), out_n(out_normals + 3 * v);
+    if constexpr (kDqs) {
+      const RigidBlend b = blendDualQuaternions(in.dual_quaternions, joints + 4 * v, weights + 4 * v);
+      out_p = b.rotation * p + b.translation;
+      out_n = (b.rotation * nrm).normalized();
+      if (!kRestSpace && line >= 0) out_p += hw * (b.rotation * n0).normalized();
+    } else {
+      blendMatrices(in.skinning, joints + 4 * v, weights + 4 * v, m);
+      out_p = transformPoint(m, p);
+      out_n = transformNormal(m, nrm, n0);
+      if (!kRestSpace && line >= 0) out_p += hw * transformNormal(m, n0, n0).normalized();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace detail
+
+FrameEvaluator::FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton, WrinkleBinding binding,
+                               const FrameEvaluatorOptions& options)
+    : rest_(std::move(rest)), skeleton_(std::move(skeleton)), binding_(std::move(binding)), options_(options) {
+  const int n = rest_.vertexCount();
+  if (!rest_.hasSkin() || rest_.joints.rows() != n || rest_.weights.rows() != n)
+    throw InvalidPoseInput("FrameEvaluator: the rest mesh has no skin (joints / weights for every vertex)");
+  if (rest_.normals.rows() != n) throw InvalidPoseInput("FrameEvaluator: the rest mesh has no normals");
+  for (int v = 0; v < n; ++v) detail::requireJointIndices(rest_.joints.data() + 4 * v, v, skeleton_.joints.size());
+  if (binding_.line.size() == 0 && binding_.line_count == 0) {  // no wrinkles at all
+    binding_.line = Eigen::VectorXi::Constant(n, -1);
+    binding_.weight = Eigen::VectorXd::Zero(n);
+    binding_.unit_displacement = mesh::Displacements::Zero(n, 3);
+    binding_.rest_normal = mesh::Normals::Zero(n, 3);
+  }
+  if (binding_.line.size() != n || binding_.weight.size() != n || binding_.unit_displacement.rows() != n)
+    throw InvalidPoseInput("FrameEvaluator: the wrinkle binding has " + std::to_string(binding_.line.size()) +
+                           " vertices, the mesh " + std::to_string(n));
+  if (binding_.normal_delta.rows() != 0 && binding_.normal_delta.rows() != n)
+    throw InvalidPoseInput("FrameEvaluator: the binding's normal deltas have the wrong size");
+  global_.reserve(skeleton_.joints.size());
+  skinning_.reserve(skeleton_.joints.size());
+  dual_quaternions_.resize(8 * skeleton_.joints.size());
+  depth_table_.resize(static_cast<size_t>(binding_.line_count) + 1);
+  const bool with_deltas = binding_.normal_delta.rows() == n;
+  for (int v = 0; v < n; ++v) {
+    const int line = binding_.line[v];
+    if (line < -1 || line >= binding_.line_count)
+      throw InvalidPoseInput("FrameEvaluator: vertex " + std::to_string(v) + " has line id " + std::to_string(line) +
+                             " outside [-1, " + std::to_string(binding_.line_count) + ")");
+    if (line == -1) continue;
+    compact_weight_.push_back(binding_.weight[v]);
+    for (int c = 0; c < 3; ++c) {
+      compact_u_.push_back(binding_.unit_displacement(v, c));
+      if (with_deltas) compact_delta_.push_back(binding_.normal_delta(v, c));
+    }
+  }
+}
+
+void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, mesh::Positions& positions,
+                              mesh::Normals& normals) {
+  validatePose(pose, skeleton_);  // 25 norms: cheap next to the vertex loop, and NaN never reaches it
+  const bool no_depths = depths.size() == 0;
+  if (!no_depths) validateWrinkleDepths(binding_, depths);
+  depth_table_[0] = 0.0;  // slot for line -1
+  for (int l = 0; l < binding_.line_count; ++l) depth_table_[static_cast<size_t>(l) + 1] = no_depths ? 0.0 : depths[l];
+  globalJointTransforms(skeleton_, pose, global_);
+  animation::skinningMatrices(skeleton_, global_, skinning_);
+  const bool dqs = options_.skinning == SkinningMethod::DualQuaternion;
+  if (dqs)
+    for (size_t k = 0; k < skinning_.size(); ++k)
+      detail::toDualQuaternion(skinning_[k], static_cast<int>(k), options_.rigidity_tolerance, dual_quaternions_.data() + 8 * k);
+
+  const int n = rest_.vertexCount();
+  positions.resize(n, 3);
+  normals.resize(n, 3);
+  const bool perturb = options_.wrinkle_normals && binding_.normal_delta.rows() == n;
+  const bool rest_space = options_.wrinkle_mode == WrinkleMode::RestSpace;
+  const detail::FrameInputs in{rest_,        binding_,     skinning_,
+                               dual_quaternions_.data(), depth_table_.data() + 1,
+                               compact_u_.data(), perturb ? compact_delta_.data() : nullptr, compact_weight_.data()};
+  // The loop is instantiated per (method, mode), so the per-vertex work has no invariant branches.
+  if (dqs)
+    rest_space ? detail::evaluateVertices<true, true>(in, positions, normals)
+               : detail::evaluateVertices<true, false>(in, positions, normals);
+  else
+    rest_space ? detail::evaluateVertices<false, true>(in, positions, normals)
+               : detail::evaluateVertices<false, false>(in, positions, normals);
+}
+
+}  // namespace furrow::animation

@@ -1,0 +1,150 @@
+#include "furrow/animation/wrinkle_displacement.h"
+
+#include "furrow/animation/errors.h"
+#include "furrow/profile/errors.h"
+#include "furrow/profile/shape_function.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <sstream>
+
+namespace furrow::animation {
+namespace {
+
+template <class T>
+[[noreturn]] void fail(const std::string& what, const T& value) {
+  std::ostringstream m;
+  m.precision(17);
+  m << "wrinkle: " << what << " (got " << value << ")";
+  throw InvalidPoseInput(m.str());
+}
+
+std::string vertexLabel(int v) { return "vertex " + std::to_string(v); }
+
+}  // namespace
+
+double wrinkleTaper(double distance_to_free_end, double taper_length, double clip_fade) {
+  if (!(distance_to_free_end >= 0)) fail("distance to the free end must be >= 0", distance_to_free_end);
+  if (!(std::isfinite(taper_length) && taper_length > 0)) fail("taper length must be finite and > 0", taper_length);
+  if (!(clip_fade >= 0 && clip_fade <= 1)) fail("clip fade must be in [0, 1]", clip_fade);
+  const double u = distance_to_free_end >= taper_length ? 1.0 : distance_to_free_end / taper_length;
+  return u * u * (3.0 - 2.0 * u) * clip_fade;
+}
+
+WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<WrinkleLineShape>& lines) {
+  const Eigen::Index n = a.line.size();
+  if (a.rest_distance.size() != n || a.rest_normal.rows() != n || a.taper.size() != n) {
+    std::ostringstream m;
+    m << "wrinkle: attribute sizes disagree (line " << n << ", rest_distance " << a.rest_distance.size()
+      << ", rest_normal " << a.rest_normal.rows() << ", taper " << a.taper.size() << ")";
+    throw InvalidPoseInput(m.str());
+  }
+  const int line_count = static_cast<int>(lines.size());
+  for (int l = 0; l < line_count; ++l) {
+    try {
+      profile::normalizedShape(0.0, lines[static_cast<size_t>(l)].reach_ratio);
+    } catch (const profile::InvalidProfileInput& e) {
+      throw InvalidPoseInput("wrinkle line " + std::to_string(l) + ": " + e.what());
+    }
+    const double a0 = lines[static_cast<size_t>(l)].half_width;
+    if (!(std::isfinite(a0) && a0 > 0)) fail("line " + std::to_string(l) + ": half-width a0 must be finite and > 0", a0);
+  }
+  WrinkleBinding b;
+  b.line_count = line_count;
+  b.line = a.line;
+  b.weight = Eigen::VectorXd::Zero(n);
+  b.unit_displacement = mesh::Displacements::Zero(n, 3);
+  b.rest_normal = mesh::Normals::Zero(n, 3);
+  for (int v = 0; v < static_cast<int>(n); ++v) {
+    const int l = a.line[v];
+    if (l == -1) continue;
+    if (l < -1 || l >= line_count) fail(vertexLabel(v) + ": line id outside [-1, " + std::to_string(line_count) + ")", l);
+    const double x0 = a.rest_distance[v], taper = a.taper[v];
+    if (!(std::isfinite(x0) && x0 >= 0)) fail(vertexLabel(v) + ": rest distance x0 must be finite and >= 0", x0);
+    if (!(taper >= 0 && taper <= 1)) fail(vertexLabel(v) + ": taper must be in [0, 1]", taper);
+    const Eigen::Vector3d normal = a.rest_normal.row(v).transpose();
+    if (!normal.allFinite() || !(std::abs(normal.norm() - 1.0) <= 1e-3))
+      fail(vertexLabel(v) + ": rest normal must be unit", normal.transpose());
+    const WrinkleLineShape& shape = lines[static_cast<size_t>(l)];
+    const double w = profile::normalizedShape(x0 / shape.half_width, shape.reach_ratio) * taper;
+    b.weight[v] = w;
+    b.unit_displacement.row(v) = w * a.rest_normal.row(v);
+    b.rest_normal.row(v) = a.rest_normal.row(v);
+    b.vertices.push_back(v);
+  }
+  return b;
+}
+
+void computeWrinkleNormalDeltas(WrinkleBinding& b, const mesh::Positions& p, const mesh::Triangles& t) {
+  const Eigen::Index n = b.line.size();
+  if (p.rows() != n || b.rest_normal.rows() != n || b.weight.size() != n)
+    throw InvalidPoseInput("wrinkle normal deltas: " + std::to_string(p.rows()) + " positions for " +
+                           std::to_string(n) + " bound vertices (or a binding not made by bindWrinkles)");
+  mesh::Displacements gradient_sum = mesh::Displacements::Zero(n, 3);
+  Eigen::VectorXd area_sum = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
+    const int i[3] = {t(f, 0), t(f, 1), t(f, 2)};
+    for (int c = 0; c < 3; ++c)
+      if (i[c] < 0 || i[c] >= n)
+        throw InvalidPoseInput("wrinkle normal deltas: triangle " + std::to_string(f) + " has vertex index " +
+                               std::to_string(i[c]) + " outside [0, " + std::to_string(n) + ")");
+    const bool touches = b.line[i[0]] >= 0 || b.line[i[1]] >= 0 || b.line[i[2]] >= 0;
+    if (!touches) continue;
+    const Eigen::Vector3d p0 = p.row(i[0]).transpose(), p1 = p.row(i[1]).transpose(), p2 = p.row(i[2]).transpose();
+    const Eigen::Vector3d cross = (p1 - p0).cross(p2 - p0);
+    const double twice_area = cross.norm();
+    if (!(twice_area > 0)) continue;
+    const Eigen::Vector3d unit = cross / twice_area;
+    // grad w = sum_c w_c (N x e_c) / (2 A), e_c the edge opposite corner c, counter-clockwise.
+    const Eigen::Vector3d g = (b.weight[i[0]] * unit.cross(p2 - p1) + b.weight[i[1]] * unit.cross(p0 - p2) +
+                               b.weight[i[2]] * unit.cross(p1 - p0)) / twice_area;
+    for (int c = 0; c < 3; ++c) {  // area weighted: A g
+      gradient_sum.row(i[c]) += 0.5 * twice_area * g.transpose();
+      area_sum[i[c]] += 0.5 * twice_area;
+    }
+  }
+  b.normal_delta = mesh::Displacements::Zero(n, 3);
+  for (int v : b.vertices) {
+    if (!(area_sum[v] > 0)) continue;
+    const Eigen::Vector3d normal = b.rest_normal.row(v).normalized().transpose();
+    Eigen::Vector3d g = gradient_sum.row(v).transpose() / area_sum[v];
+    g -= g.dot(normal) * normal;
+    b.normal_delta.row(v) = -g.transpose();
+  }
+}
+
+void validateWrinkleDepths(const WrinkleBinding& b, const Eigen::VectorXd& depths) {
+  if (depths.size() != b.line_count)
+    throw InvalidPoseInput("wrinkle depths: " + std::to_string(depths.size()) + " values for " +
+                           std::to_string(b.line_count) + " lines");
+  for (int l = 0; l < b.line_count; ++l)
+    if (!(std::isfinite(depths[l]) && depths[l] >= 0)) fail("line " + std::to_string(l) + ": depth h must be finite and >= 0", depths[l]);
+}
+
+void displaceRestSpace(const WrinkleBinding& b, const Eigen::VectorXd& depths, mesh::Positions& positions,
+                       mesh::Normals* normals) {
+  validateWrinkleDepths(b, depths);
+  if (positions.rows() != b.line.size() || (normals && normals->rows() != b.line.size()))
+    throw InvalidPoseInput("displaceRestSpace: row counts differ from the binding's " + std::to_string(b.line.size()));
+  const bool with_normals = normals && b.normal_delta.rows() == b.line.size();
+  for (int v : b.vertices) {
+    const double h = depths[b.line[v]];
+    positions.row(v) += h * b.unit_displacement.row(v);
+    if (with_normals) normals->row(v) = (normals->row(v) + h * b.normal_delta.row(v)).normalized();
+  }
+}
+
+void displaceAlongSkinnedNormals(const WrinkleBinding& b, const Eigen::VectorXd& depths,
+                                 const mesh::Normals& skinned_normals, mesh::Positions& skinned_positions) {
+  validateWrinkleDepths(b, depths);
+  if (skinned_positions.rows() != b.line.size() || skinned_normals.rows() != b.line.size())
+    throw InvalidPoseInput("displaceAlongSkinnedNormals: row counts differ from the binding's " +
+                           std::to_string(b.line.size()));
+  for (int v : b.vertices) {
+    const double h = depths[b.line[v]];
+    skinned_positions.row(v) += (h * b.weight[v]) * skinned_normals.row(v).normalized();
+  }
+}
+
+}  // namespace furrow::animation

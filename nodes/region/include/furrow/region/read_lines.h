@@ -1,0 +1,29 @@
+#pragma once
+// Reading wrinkle lines from JSON (schema in nodes/region/README.md).
+//
+// Accepted documents:
+//   - a lines file: {"lines": [LINE, ...], "sigma": s?, "chart": CHART?}
+//   - a rig:        {"format": 1, "nodes": [{"type": "wrinkleLines", "values": {"lines": [...], ...}}, ...]}
+//     (the lines of every wrinkleLines node, in node order).
+// LINE = {"name": str, "points": [[u, v], ...], "a0": num, "h0": num, "reach": num?, "taper": num?,
+//         "joint": str?, "sigma": num?}; CHART = {"min": [u, v], "max": [u, v]} or {"polygon": [[u, v], ...]}.
+// Unknown keys in a line are errors (they are usually typos).
+#include "furrow/region/wrinkle_lines.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace furrow::region {
+
+struct LinesDocument {
+  std::vector<WrinkleLine> lines;
+  UvChart chart;
+};
+
+// Errors: LineError naming `source`, the line (index and name) and the field or point index.
+LinesDocument parseLinesJson(const nlohmann::json& doc, const std::string& source = "lines");
+LinesDocument readLinesFile(const std::string& path);  // also LineError for unreadable / bad JSON
+
+}  // namespace furrow::region

@@ -1,0 +1,53 @@
+#pragma once
+// Triangle mesh of a group's region (paper section 3.3, Fig. 4).
+//
+// Constraints: every wrinkle line (split at the line spacing), every contour and every Voronoi
+// edge of the region (CGAL Constrained_triangulation_plus_2 over a constrained Delaunay
+// triangulation with exact predicates), refined by Delaunay_mesher_2 to the angle bound and to a
+// size that follows the profile: size(x) = spacing * (1 + growth * x / a), x the distance to the
+// nearest site. Faces are kept when they lie inside the region boundary polygon (flood fill that
+// switches sides only across constrained edges on a boundary ring).
+// So an edge loop lies exactly on every line (the crease is a kink) and vertices lie on every
+// contour level. Per vertex, the nearest site and distance are recomputed after refinement.
+#include "furrow/region/nearest_site.h"
+#include "furrow/region/voronoi_region.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace furrow::region {
+
+struct RemeshOptions {
+  // Edge length along the lines, MODEL units; 0 = a0 / 2 of each line. Converted with sigma.
+  double spacing = 0.0;
+  // Growth of the size bound with the distance from the line (in units of a). Default 0.5.
+  double growth = 0.5;
+  // Upper bound of any edge length (UV); 0 = none.
+  double max_size = 0.0;
+  // CGAL's bound B on sin^2 of the smallest angle; 0.125 ~ 20.7 degrees, the largest bound with
+  // guaranteed termination. Angles between input constraints smaller than that remain.
+  double angle_bound = 0.125;
+  // Voronoi edges bounding an end point's cell narrower than this (degrees) are not constraints:
+  // at a nearly straight polyline vertex the cell is a sliver that would only force tiny
+  // triangles. Its contour arcs are kept.
+  double min_cell_angle_deg = 10.0;
+  // Refinement stops with std::runtime_error beyond this many vertices (a guard, not a target).
+  long max_vertices = 5'000'000;
+};
+
+struct RegionMesh {
+  Eigen::MatrixXd uv;                 // #V x 2, UV
+  Eigen::MatrixXi triangles;          // #F x 3, counter-clockwise in UV
+  std::vector<NearestSite> site;      // #V: nearest site, distance (UV)
+  Eigen::VectorXd distance_model;     // #V: site[i].distance * sigma of the site's line
+  double min_angle_deg = 0.0;         // smallest triangle angle
+  int constraint_count = 0;           // constraint polylines inserted
+};
+
+// Errors: std::invalid_argument for bad options (spacing < 0, growth < 0, angle_bound not in
+// (0, 0.125], non-finite values, max_vertices < 3); std::runtime_error past max_vertices.
+// Complexity: O(m log m) for m output vertices (Delaunay refinement), m ~ area / local size^2.
+RegionMesh remeshRegion(const Region& region, const RemeshOptions& options = {});
+
+}  // namespace furrow::region

@@ -1,0 +1,82 @@
+#pragma once
+// Wrinkle lines (paper section 3.1): data, validation, snapping, junctions and groups.
+//
+// A wrinkle line is a polyline drawn in UV space. Its profile parameters (a0, h0, reach A, taper)
+// are in MODEL units; sigma (model length per UV length around the line) converts them to UV,
+// so the line's region is built in UV with radius A / sigma (paper-notes section 4).
+#include <Eigen/Core>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace furrow::region {
+
+struct WrinkleLine {
+  std::string name;
+  std::vector<Eigen::Vector2d> points;  // UV polyline, >= 2 points
+  double a0 = 0.0;                      // rest half-width (model units), > 0
+  double h0 = 0.0;                      // rest depth (model units), >= 0
+  std::optional<double> reach;          // A (model units), > 2 a0; default 20/3 a0 (volume-preserving)
+  double taper = 0.0;                   // depth taper length at free ends (model units), >= 0
+  std::string joint;                    // name of the driving joint ("" = none)
+  double sigma = 1.0;                   // UV-to-model scale (model length / UV length), > 0
+};
+
+double reachModel(const WrinkleLine& line);                        // A, model units
+inline double reachUv(const WrinkleLine& l) { return reachModel(l) / l.sigma; }
+inline double halfWidthUv(const WrinkleLine& l) { return l.a0 / l.sigma; }
+
+// Bad input. The message names the line (by name and index) and the point or field at fault.
+struct LineError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// The UV chart lines must stay in: an axis-aligned rectangle (default [0,1]^2) or, when `polygon`
+// is non-empty, that simple polygon (boundary inclusive).
+struct UvChart {
+  Eigen::Vector2d min{0.0, 0.0};
+  Eigen::Vector2d max{1.0, 1.0};
+  std::vector<Eigen::Vector2d> polygon;
+  bool contains(const Eigen::Vector2d& p) const;
+};
+
+struct LineValidationOptions {
+  UvChart chart;
+  // UV distance under which a line end snaps onto another line's end (both move to the first
+  // end in line order) or onto another line's interior (the end moves onto it and the other
+  // line's segment is split there: a T-junction). Default 1e-4 (0.1 px of a 1k texture).
+  double snap_tolerance = 1e-4;
+};
+
+// How a line end was attached to another line during validation.
+struct Junction {
+  enum class Kind { SharedEnd, TJunction, Crossing };
+  Kind kind;
+  int line = -1;        // line whose end (or, for Crossing, whose segment) is involved
+  int other_line = -1;  // the line it attaches to
+  Eigen::Vector2d point{0.0, 0.0};
+};
+
+// Lines after validation. Points of `lines` are "noded": every crossing, T-junction and shared
+// end is an explicit vertex of every line through it, so no two segments cross in their
+// interiors. Segment ids used everywhere downstream refer to these noded points.
+struct LineSet {
+  std::vector<WrinkleLine> lines;
+  std::vector<std::vector<int>> source_index;  // per line, per point: input point index, -1 if inserted
+  std::vector<Junction> junctions;
+  std::vector<int> group_of_line;
+  // Lines that touch, or whose regions could overlap (distance < reach_i + reach_j, in UV), form
+  // one group. Groups are ordered by their smallest line id; line ids ascend within a group.
+  std::vector<std::vector<int>> groups;
+};
+
+// Validates, snaps, nodes and groups `lines`.
+// Errors (LineError): fewer than 2 points, a non-finite coordinate or parameter, a zero-length
+// segment (consecutive duplicate points), a point outside the chart, a0 <= 0, h0 < 0,
+// reach <= 2 a0, taper < 0, sigma <= 0, empty or duplicate names, collinear overlapping lines.
+// Complexity: O(n) expected for n segments spread evenly (uniform grid), O(n^2) worst case.
+LineSet validateLines(std::vector<WrinkleLine> lines, const LineValidationOptions& options = {});
+
+}  // namespace furrow::region

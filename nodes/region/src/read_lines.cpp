@@ -1,0 +1,124 @@
+#include "furrow/region/read_lines.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace furrow::region {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw LineError(where + ": " + what);
+}
+
+double number(const json& j, const std::string& where) {
+  if (!j.is_number()) fail(where, "must be a number");
+  return j.get<double>();
+}
+
+Eigen::Vector2d uv(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+    fail(where, "must be [u, v] with two numbers");
+  return {j[0].get<double>(), j[1].get<double>()};
+}
+
+UvChart parseChart(const json& j, const std::string& where) {
+  if (!j.is_object()) fail(where, "must be an object");
+  UvChart chart;
+  if (j.contains("polygon")) {
+    const json& poly = j["polygon"];
+    if (!poly.is_array() || poly.size() < 3) fail(where + ".polygon", "needs at least 3 points");
+    for (size_t k = 0; k < poly.size(); ++k)
+      chart.polygon.push_back(uv(poly[k], where + ".polygon[" + std::to_string(k) + "]"));
+    return chart;
+  }
+  if (!j.contains("min") || !j.contains("max")) fail(where, "needs \"min\" and \"max\", or \"polygon\"");
+  chart.min = uv(j["min"], where + ".min");
+  chart.max = uv(j["max"], where + ".max");
+  if (!(chart.min.x() < chart.max.x() && chart.min.y() < chart.max.y())) fail(where, "min must be below max");
+  return chart;
+}
+
+void parseBlock(const json& block, const std::string& where, LinesDocument& doc, bool& chart_seen) {
+  if (!block.is_object() || !block.contains("lines")) fail(where, "needs a \"lines\" array");
+  const json& arr = block["lines"];
+  if (!arr.is_array()) fail(where + ".lines", "must be an array");
+  double sigma = 1.0;
+  if (block.contains("sigma")) sigma = number(block["sigma"], where + ".sigma");
+  if (block.contains("chart")) {
+    UvChart c = parseChart(block["chart"], where + ".chart");
+    if (chart_seen) fail(where + ".chart", "a second chart is not supported");
+    doc.chart = std::move(c);
+    chart_seen = true;
+  }
+  static const std::set<std::string> known{"name", "points", "a0", "h0", "reach", "taper", "joint", "sigma"};
+  for (size_t i = 0; i < arr.size(); ++i) {
+    const json& j = arr[i];
+    std::string at = where + ".lines[" + std::to_string(i) + "]";
+    if (!j.is_object()) fail(at, "must be an object");
+    WrinkleLine line;
+    if (j.contains("name")) {
+      if (!j["name"].is_string()) fail(at + ".name", "must be a string");
+      line.name = j["name"].get<std::string>();
+      at += " (\"" + line.name + "\")";
+    }
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (!known.count(it.key())) fail(at, "unknown key \"" + it.key() + "\"");
+    for (const char* req : {"name", "points", "a0", "h0"})
+      if (!j.contains(req)) fail(at, std::string("missing \"") + req + "\"");
+    const json& pts = j["points"];
+    if (!pts.is_array()) fail(at + ".points", "must be an array of [u, v]");
+    for (size_t k = 0; k < pts.size(); ++k) line.points.push_back(uv(pts[k], at + " point " + std::to_string(k)));
+    line.a0 = number(j["a0"], at + ".a0");
+    line.h0 = number(j["h0"], at + ".h0");
+    if (j.contains("reach")) line.reach = number(j["reach"], at + ".reach");
+    if (j.contains("taper")) line.taper = number(j["taper"], at + ".taper");
+    line.sigma = j.contains("sigma") ? number(j["sigma"], at + ".sigma") : sigma;
+    if (j.contains("joint")) {
+      if (!j["joint"].is_string()) fail(at + ".joint", "must be a string");
+      line.joint = j["joint"].get<std::string>();
+    }
+    doc.lines.push_back(std::move(line));
+  }
+}
+
+}  // namespace
+
+LinesDocument parseLinesJson(const json& doc, const std::string& source) {
+  LinesDocument out;
+  bool chart_seen = false;
+  if (!doc.is_object()) fail(source, "must be a JSON object");
+  if (doc.contains("nodes")) {
+    const json& nodes = doc["nodes"];
+    if (!nodes.is_array()) fail(source + ".nodes", "must be an array");
+    bool found = false;
+    for (size_t n = 0; n < nodes.size(); ++n) {
+      const json& node = nodes[n];
+      if (!node.is_object() || !node.contains("type") || node["type"] != "wrinkleLines") continue;
+      found = true;
+      const std::string at = source + ".nodes[" + std::to_string(n) + "].values";
+      if (!node.contains("values")) fail(at, "missing");
+      parseBlock(node["values"], at, out, chart_seen);
+    }
+    if (!found) fail(source, "rig has no node of type \"wrinkleLines\"");
+    return out;
+  }
+  parseBlock(doc, source, out, chart_seen);
+  return out;
+}
+
+LinesDocument readLinesFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw LineError(path + ": cannot open");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw LineError(path + ": invalid JSON: " + e.what());
+  }
+  return parseLinesJson(doc, path);
+}
+
+}  // namespace furrow::region

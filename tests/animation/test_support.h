@@ -1,0 +1,82 @@
+#pragma once
+// Shared helpers for the animation tests.
+
+#include "furrow/mesh/procedural_finger.h"
+#include "furrow/mesh/skeleton.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace furrow::animation::test {
+
+inline constexpr double kPi = std::numbers::pi;
+
+/// A fresh directory under the system temp dir, named after the running test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("furrow_animation_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(static_cast<long long>(::getpid())));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline void writeText(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+inline std::filesystem::path sourceFile(const std::string& relative) {
+  const char* src = std::getenv("FURROW_SOURCE_DIR");
+  return std::filesystem::path(src ? src : ".") / relative;
+}
+
+/// The sample hand, or an empty path if samples/fetch_sample.sh has not been run.
+inline std::filesystem::path sampleHand() {
+  const auto p = sourceFile("samples/assets/left.glb");
+  return std::filesystem::exists(p) ? p : std::filesystem::path();
+}
+
+#define FURROW_REQUIRE_SAMPLE_HAND(var)                                                            \
+  const std::filesystem::path var = ::furrow::animation::test::sampleHand();                      \
+  if (var.empty()) GTEST_SKIP() << "samples/assets/left.glb missing: run samples/fetch_sample.sh"
+
+/// Expects `statement` to throw E whose what() contains every fragment.
+#define EXPECT_THROW_WITH(statement, E, ...)                                                       \
+  do {                                                                                             \
+    try {                                                                                          \
+      statement;                                                                                   \
+      ADD_FAILURE() << "expected " #E " from " #statement;                                         \
+    } catch (const E& e) {                                                                         \
+      for (const std::string& fragment : std::vector<std::string>{__VA_ARGS__})                    \
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)                         \
+            << "message '" << e.what() << "' lacks '" << fragment << "'";                         \
+    }                                                                                              \
+  } while (0)
+
+/// A two-joint skeleton: "upper" at the origin, "lower" at (0, 1, 0), both with identity rotation.
+inline mesh::Skeleton twoBoneSkeleton() {
+  mesh::RestTransform lower;
+  lower.translation = Eigen::Vector3d(0, 1, 0);
+  return mesh::makeSkeleton({{"upper", -1, {}}, {"lower", 0, lower}});
+}
+
+}  // namespace furrow::animation::test

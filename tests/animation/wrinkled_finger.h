@@ -1,0 +1,47 @@
+#pragma once
+// The procedural finger with a ring crease at joints 1 and 2 (lines 0 and 1), for the wrinkle and
+// evaluator tests: side vertices within the reach A = k a0 of a joint belong to its line, with
+// x0 = |y - y_joint|; a few columns are faded (taper 0.5) so the taper is exercised.
+
+#include "furrow/animation/wrinkle_displacement.h"
+#include "furrow/mesh/procedural_finger.h"
+
+#include <cmath>
+
+namespace furrow::animation::test {
+
+struct WrinkledFinger {
+  mesh::ProceduralFinger finger;
+  WrinkleVertexAttributes attributes;
+  std::vector<WrinkleLineShape> lines;
+  double joint_y[2] = {0, 0};
+};
+
+inline WrinkledFinger makeWrinkledFinger() {
+  WrinkledFinger w;
+  mesh::FingerOptions options;
+  w.finger = mesh::makeProceduralFinger(options);
+  const mesh::TriangleMesh& m = w.finger.mesh;
+  const int n = m.vertexCount();
+  w.lines = {{0.002, 20.0 / 3.0}, {0.0015, 5.0}};
+  w.joint_y[0] = options.length / options.bones;
+  w.joint_y[1] = 2 * options.length / options.bones;
+  w.attributes.line = Eigen::VectorXi::Constant(n, -1);
+  w.attributes.rest_distance = Eigen::VectorXd::Zero(n);
+  w.attributes.rest_normal = m.normals;
+  w.attributes.taper = Eigen::VectorXd::Ones(n);
+  for (int v = 0; v < n; ++v) {
+    if (std::abs(m.normals(v, 1)) > 1e-9) continue;  // caps
+    for (int l = 0; l < 2; ++l) {
+      const double x0 = std::abs(m.positions(v, 1) - w.joint_y[l]);
+      if (x0 < w.lines[static_cast<size_t>(l)].half_width * w.lines[static_cast<size_t>(l)].reach_ratio) {
+        w.attributes.line[v] = l;
+        w.attributes.rest_distance[v] = x0;
+        if (m.positions(v, 0) < -0.0075) w.attributes.taper[v] = 0.5;  // a fade on the -x side
+      }
+    }
+  }
+  return w;
+}
+
+}  // namespace furrow::animation::test

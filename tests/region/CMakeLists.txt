@@ -1,0 +1,15 @@
+furrow_add_test(NAME furrow_region_tests
+  SOURCES lines_test.cpp region_test.cpp remesh_test.cpp
+  DEPS Furrow::region)
+
+# The CLI on the sample palm lines (SVG and JSON written and parseable) and on a bad file (exit 2).
+if(TARGET furrow)
+  add_test(NAME region_cli_palm
+    COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow> -DMODE=good
+            -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/palm_lines.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_palm
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_region_cli.cmake)
+  add_test(NAME region_cli_bad_file
+    COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow> -DMODE=bad
+            -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lines.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_region_cli.cmake)
+endif()

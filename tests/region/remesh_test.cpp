@@ -1,0 +1,216 @@
+// Remesh: per-vertex data, triangle quality, coverage, edge loops and contour vertices.
+#include "furrow/region/read_lines.h"
+#include "furrow/region/remesh_region.h"
+#include "region_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace furrow::region {
+namespace {
+
+using Eigen::Vector2d;
+
+struct Built {
+  LineSet set;
+  std::vector<Region> regions;
+  std::vector<RegionMesh> meshes;
+};
+
+// One build per case, shared by the tests of that case (the mesh is the expensive part).
+const Built& built(const test::Case& c) {
+  static std::map<std::string, Built> cache;
+  auto it = cache.find(c.name);
+  if (it != cache.end()) return it->second;
+  Built& b = cache[c.name];
+  b.set = validateLines(test::caseLines(c));
+  for (int g = 0; g < static_cast<int>(b.set.groups.size()); ++g) {
+    b.regions.push_back(buildRegion(b.set, g));
+    b.meshes.push_back(remeshRegion(b.regions.back()));
+  }
+  return b;
+}
+
+double angleDeg(const Vector2d& p, const Vector2d& q, const Vector2d& r) {
+  const Vector2d u = q - p, v = r - p;
+  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)) * 180.0 / std::numbers::pi;
+}
+
+class RemeshCase : public ::testing::TestWithParam<test::Case> {};
+
+TEST_P(RemeshCase, VertexDistanceAndSiteAgreeWithBruteForce) {
+  const Built& b = built(GetParam());
+  for (size_t g = 0; g < b.meshes.size(); ++g) {
+    const RegionMesh& m = b.meshes[g];
+    ASSERT_GT(m.uv.rows(), 0);
+    for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
+      const Vector2d p = m.uv.row(i).transpose();
+      const NearestSite& s = m.site[static_cast<size_t>(i)];
+      const NearestSite ref = test::bruteNearest(b.set, p, b.regions[g].lines);
+      ASSERT_NEAR(s.distance, ref.distance, 1e-9) << "vertex " << i;
+      const auto& pts = b.set.lines[s.line].points;
+      const Vector2d foot = pts[s.segment] + s.t * (pts[s.segment + 1] - pts[s.segment]);
+      ASSERT_NEAR((p - foot).norm(), s.distance, 1e-9) << "vertex " << i;
+      if (s.vertex >= 0) {
+        ASSERT_NEAR((p - pts[s.vertex]).norm(), s.distance, 1e-9);
+      }
+      ASSERT_NEAR(m.distance_model[i], s.distance * b.set.lines[s.line].sigma, 1e-12);
+      // Within the reach of its line, or on the wall to a line of larger reach (equidistant up to
+      // the arc tolerance: the wall is a sampled parabola where it bounds the region).
+      double reach = reachUv(b.set.lines[s.line]);
+      for (int l : b.regions[g].lines) {
+        const NearestSite other = test::bruteNearest(b.set, p, {l});
+        if (other.distance - s.distance <= 2.0 * b.regions[g].arc_tolerance_uv)
+          reach = std::max(reach, reachUv(b.set.lines[l]));
+      }
+      ASSERT_LE(s.distance, reach + 1e-9);
+    }
+  }
+}
+
+TEST_P(RemeshCase, TrianglesAreValidAndMinAngleIsReported) {
+  const Built& b = built(GetParam());
+  for (const RegionMesh& m : b.meshes) {
+    double min_angle = 180.0;
+    int below = 0;
+    std::map<std::pair<int, int>, int> directed;
+    for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
+      const Vector2d a = m.uv.row(m.triangles(f, 0)).transpose(), c = m.uv.row(m.triangles(f, 2)).transpose();
+      const Vector2d bb = m.uv.row(m.triangles(f, 1)).transpose();
+      const double area2 = (bb - a).x() * (c - a).y() - (bb - a).y() * (c - a).x();
+      ASSERT_GT(area2, 0.0) << "flipped or degenerate triangle " << f;
+      const double ang = std::min({angleDeg(a, bb, c), angleDeg(bb, c, a), angleDeg(c, a, bb)});
+      min_angle = std::min(min_angle, ang);
+      if (ang < 20.0) ++below;
+      for (int k = 0; k < 3; ++k) ++directed[{m.triangles(f, k), m.triangles(f, (k + 1) % 3)}];
+    }
+    EXPECT_NEAR(m.min_angle_deg, min_angle, 1e-9);
+    EXPECT_GT(m.min_angle_deg, 1.0);
+    // Delaunay refinement reaches 20.7 degrees except next to small input angles.
+    EXPECT_LT(below, std::max<Eigen::Index>(1, m.triangles.rows() / 20)) << below << " of " << m.triangles.rows();
+    for (const auto& [e, count] : directed) ASSERT_EQ(count, 1) << "edge used twice in one direction";
+  }
+}
+
+TEST_P(RemeshCase, MeshCoversTheRegionPolygon) {
+  const Built& b = built(GetParam());
+  for (size_t g = 0; g < b.meshes.size(); ++g) {
+    double poly_area = 0.0, mesh_area = 0.0;
+    for (const auto& poly : b.regions[g].boundary) {
+      poly_area += test::ringArea(poly.outer);
+      for (const auto& h : poly.holes) poly_area += test::ringArea(h);
+    }
+    const RegionMesh& m = b.meshes[g];
+    for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
+      const Vector2d a = m.uv.row(m.triangles(f, 0)).transpose(), bb = m.uv.row(m.triangles(f, 1)).transpose(),
+                     c = m.uv.row(m.triangles(f, 2)).transpose();
+      mesh_area += 0.5 * ((bb - a).x() * (c - a).y() - (bb - a).y() * (c - a).x());
+    }
+    EXPECT_NEAR(mesh_area, poly_area, 1e-9 * poly_area);
+  }
+}
+
+TEST_P(RemeshCase, EveryLineSegmentIsAChainOfMeshEdges) {
+  const Built& b = built(GetParam());
+  for (size_t g = 0; g < b.meshes.size(); ++g) {
+    const RegionMesh& m = b.meshes[g];
+    std::map<std::pair<int, int>, bool> edges;
+    for (Eigen::Index f = 0; f < m.triangles.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int i = m.triangles(f, k), j = m.triangles(f, (k + 1) % 3);
+        edges[{std::min(i, j), std::max(i, j)}] = true;
+      }
+    for (int l : b.regions[g].lines) {
+      const auto& pts = b.set.lines[l].points;
+      for (size_t s = 0; s + 1 < pts.size(); ++s) {
+        std::vector<std::pair<double, int>> on;
+        for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
+          double t = 0.0;
+          if (pointSegmentDistance(m.uv.row(i).transpose(), pts[s], pts[s + 1], &t) <= 1e-12) on.push_back({t, static_cast<int>(i)});
+        }
+        std::sort(on.begin(), on.end());
+        ASSERT_GE(on.size(), 2u);
+        EXPECT_EQ(Vector2d(m.uv.row(on.front().second).transpose()), pts[s]);
+        EXPECT_EQ(Vector2d(m.uv.row(on.back().second).transpose()), pts[s + 1]);
+        for (size_t k = 0; k + 1 < on.size(); ++k)
+          ASSERT_TRUE(edges.count({std::min(on[k].second, on[k + 1].second), std::max(on[k].second, on[k + 1].second)}))
+              << "line " << l << " segment " << s << " has a gap at t=" << on[k].first;
+      }
+    }
+  }
+}
+
+TEST_P(RemeshCase, EveryContourLevelHasVertices) {
+  const Built& b = built(GetParam());
+  for (size_t g = 0; g < b.meshes.size(); ++g) {
+    const Region& r = b.regions[g];
+    const RegionMesh& m = b.meshes[g];
+    for (size_t k = 0; k < r.levels.size(); ++k) {
+      int count = 0;
+      for (const auto& s : m.site) count += std::abs(s.distance - r.levels[k].distance) <= 1e-9;
+      EXPECT_GE(count, 3) << "level " << k << " (x/a = " << r.levels[k].over_a << ")";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, RemeshCase, ::testing::ValuesIn(test::allCases()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(Remesh, SpacingAlongTheLineFollowsA0) {
+  const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
+  const Region r = buildRegion(set, 0);
+  const RegionMesh m = remeshRegion(r);
+  auto onLine = [](const RegionMesh& mesh) {
+    int n = 0;
+    for (const auto& s : mesh.site) n += s.distance <= 1e-12;
+    return n;
+  };
+  // Default spacing a0/2 in model units = 0.005 UV: the 0.4-long line carries >= 80 edges.
+  EXPECT_GE(onLine(m), 81);
+  RemeshOptions fine;
+  fine.spacing = 0.0025;  // model units -> 0.00125 UV: >= 320 edges
+  const RegionMesh f = remeshRegion(r, fine);
+  EXPECT_GE(onLine(f), 321);
+  EXPECT_GT(f.triangles.rows(), m.triangles.rows());
+  // Density follows the profile: triangles near the line are smaller than near the reach.
+  double near = 0.0, far = 0.0;
+  int n_near = 0, n_far = 0;
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    double d = 0.0, len = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      d += m.site[m.triangles(t, k)].distance / 3.0;
+      len = std::max(len, (m.uv.row(m.triangles(t, k)) - m.uv.row(m.triangles(t, (k + 1) % 3))).norm());
+    }
+    if (d < halfWidthUv(set.lines[0])) near += len, ++n_near;
+    if (d > 4.0 * halfWidthUv(set.lines[0])) far += len, ++n_far;
+  }
+  ASSERT_GT(n_near, 0);
+  ASSERT_GT(n_far, 0);
+  EXPECT_GT(far / n_far, 1.5 * near / n_near);
+}
+
+TEST(Remesh, IsDeterministic) {
+  const LineSet set = validateLines(test::namedCases()[4].lines);
+  const Region r = buildRegion(set, 0);
+  const RegionMesh a = remeshRegion(r), b = remeshRegion(r);
+  EXPECT_EQ(a.uv, b.uv);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+TEST(Remesh, BadOptions) {
+  const LineSet set = validateLines(test::namedCases()[0].lines);
+  const Region r = buildRegion(set, 0);
+  RemeshOptions o;
+  o.angle_bound = 0.2;
+  EXPECT_THROW(remeshRegion(r, o), std::invalid_argument);
+  o = RemeshOptions{};
+  o.spacing = -1.0;
+  EXPECT_THROW(remeshRegion(r, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace furrow::region
