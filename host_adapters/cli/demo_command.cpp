@@ -3,6 +3,7 @@
 #include "cli_common.h"
 #include "cli_registry.h"
 
+#include <furrow/mesh/write_mesh.h>
 #include <furrow/nodes/objects.h>
 #include <furrow/profile/solve_profile.h>
 #include <furrow/region/region_io.h>
@@ -40,12 +41,14 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   std::cout << "furrow demo: rig " << rigFile << "\n";
   auto graph = loadRigOrReport(rigFile);
   const auto start = Clock::now();
+  const auto merged = graph->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto meshes = graph->getObject<nodes::RegionMeshesObject>("remesh.regionMeshes");
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const auto base = graph->getObject<nodes::MeshObject>("hand.mesh");
   const auto& lines = meshes->regions->lines->set;
   std::cout << "  base mesh: " << base->summary() << "\n  " << meshes->regions->lines->summary() << "\n  "
-            << meshes->regions->summary() << "\n  " << meshes->summary() << "\n  evaluated in " << std::fixed
+            << meshes->regions->summary() << "\n  " << meshes->summary() << "\n  " << merged->summary()
+            << "\n  evaluated in " << std::fixed
             << std::setprecision(3) << seconds << " s:";
   for (const auto& node : graph->nodeNames()) {
     std::cout << " " << node << " " << std::setprecision(3) << graph->statistics(node).seconds << " s;";
@@ -70,6 +73,9 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     if (!svg) throw std::runtime_error((outDir / "region.svg").string() + ": cannot write");
     written.push_back(outDir / "region.svg");
   }
+  const auto skeleton = graph->getObject<nodes::SkeletonObject>("hand.skeleton");
+  mesh::writeGltf(outDir / "hand_merged.glb", merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
+  written.push_back(outDir / "hand_merged.glb");
   writeText(outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n", written);
 
   // Depth over a bend of each line's joint (paper Eq. 7 read as S = (pi - theta) / pi on the

@@ -1,1 +1,1 @@
-furrow_add_test(NAME furrow_nodes_tests SOURCES profile_nodes_test.cpp region_nodes_test.cpp DEPS Furrow::nodes)
+furrow_add_test(NAME furrow_nodes_tests SOURCES profile_nodes_test.cpp region_nodes_test.cpp merge_node_test.cpp DEPS Furrow::nodes)

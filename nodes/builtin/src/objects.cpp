@@ -40,4 +40,11 @@ std::string RegionMeshesObject::summary() const {
          " vertices, " + std::to_string(triangles) + " triangles, min angle " + std::to_string(minAngle) + " deg";
 }
 
+std::string MergedMeshObject::summary() const {
+  return "MergedMesh: " + std::to_string(merged.mesh.vertexCount()) + " vertices (" +
+         std::to_string(merged.stats.added_vertices) + " added, " +
+         std::to_string(merged.stats.removed_base_vertices) + " removed), " +
+         std::to_string(merged.mesh.triangleCount()) + " triangles";
+}
+
 }  // namespace furrow::nodes

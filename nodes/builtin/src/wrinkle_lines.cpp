@@ -69,7 +69,31 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
     options.chart.min = base.uvs.colwise().minCoeff().transpose();
     options.chart.max = base.uvs.colwise().maxCoeff().transpose();
   }
-  object->set = region::validateLines(std::move(parsed.lines), options);
+  object->set = region::validateLines(parsed.lines, options);
+  if (c.get<graph::ObjectPtr>("mesh")) {
+    // One UV scale per group: the region of a group is built in UV, and lines that meet with
+    // different UV reaches leave notches (and, at shared end points, unclosable boundaries).
+    // The group's scale is the length-weighted mean of its lines' measured scales (a line
+    // record's own "sigma" still wins); lineSigma reports what was used.
+    bool changed = false;
+    for (const auto& group : object->set.groups) {
+      double weighted = 0, length = 0;
+      for (int id : group) {
+        const auto& pts = object->set.lines[id].points;
+        double l = 0;
+        for (size_t k = 0; k + 1 < pts.size(); ++k) l += (pts[k + 1] - pts[k]).norm();
+        weighted += l * object->set.lines[id].sigma;
+        length += l;
+      }
+      for (int id : group) {
+        if (records[id].contains("sigma")) continue;
+        const double shared = weighted / length;
+        changed |= parsed.lines[id].sigma != shared;
+        parsed.lines[id].sigma = shared;
+      }
+    }
+    if (changed) object->set = region::validateLines(std::move(parsed.lines), options);
+  }
   // validateLines keeps line order, so the per-line data stays aligned.
   object->chart = std::move(chart);
   object->anisotropy = anisotropy;

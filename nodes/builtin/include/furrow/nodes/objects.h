@@ -2,6 +2,7 @@
 // The heavy objects that flow between the builtin nodes. Each wraps a kernel library's plain
 // data type and is immutable once a compute has published it (graph/value.h).
 #include <furrow/graph/value.h>
+#include <furrow/merge/merged_mesh.h>
 #include <furrow/mesh/skeleton.h>
 #include <furrow/mesh/types.h>
 #include <furrow/region/remesh_region.h>
@@ -66,6 +67,17 @@ struct RegionMeshesObject final : graph::Object {
   std::shared_ptr<const RegionsObject> regions;
   region::RemeshOptions options;
   static constexpr std::string_view kTypeName = "RegionMeshes";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override;
+};
+
+// The base mesh with the region meshes merged in ("MergedMesh"): the mesh, per-vertex wrinkle
+// attributes (line, site, rest distance x0, rest normal, clip fade) and where every vertex came
+// from. Its topology is fixed from here on: posing never changes it.
+struct MergedMeshObject final : graph::Object {
+  merge::MergedMesh merged;
+  std::shared_ptr<const RegionMeshesObject> regionMeshes;  // keeps the line set alive
+  static constexpr std::string_view kTypeName = "MergedMesh";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
 };

@@ -7,6 +7,8 @@
 //           point must lie in one of its UV charts), sigma (the scale used without a mesh, for
 //           lines that give none), chartMin/chartMax (the UV chart without a mesh),
 //           snapTolerance (UV distance under which line ends snap together or onto a line).
+//           With a mesh, the lines of one group share one scale (the length-weighted mean of
+//           their measured ones), so a group's region is one offset distance in UV.
 // Computes: lineSet (a LineSet object: noded lines, junctions, groups), groupCount, lineNames,
 //           lineSigma (per line), anisotropy (per line; 1 = conformal UV layout), from
 //           furrow::region::validateLines and furrow::rig::estimateLineScale.

@@ -1,0 +1,57 @@
+#include "furrow/nodes/merge.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/merge/merge_regions.h>
+
+namespace furrow::nodes {
+
+void Merge::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Puts the region meshes into the base mesh: cut, band triangulation, lift to 3-D "
+        "(paper section 3.3, Fig. 5). The result is watertight where the base was.");
+  t.objectInput("mesh", std::string(MeshObject::kTypeName)).doc("The base mesh.");
+  t.objectInput("regionMeshes", std::string(RegionMeshesObject::kTypeName)).doc("Region meshes (remesh.regionMeshes).");
+  t.input("lift", "pn").choices({"pn", "flat"}).doc("pn: on the smooth PN-triangle surface; flat: on the base triangles.");
+  t.input("cutMargin", 0.5).minimum(0.0).doc("Cut margin around the region, times its boundary edge length.");
+  t.input("clipMargin", 0.5).minimum(0.0).doc("Clip margin at chart boundaries, times the boundary edge length.");
+  t.input("clipFadeLength", 0.0).minimum(0.0).doc("Depth fade length at a chart clip (model units); 0 = the reach.");
+  t.objectOutput("merged", std::string(MergedMeshObject::kTypeName)).doc("The merged mesh with wrinkle attributes.");
+  t.output("vertexCount", graph::ValueType::Int).doc("Vertices of the merged mesh.");
+  t.output("addedVertices", graph::ValueType::Int).doc("Region vertices added.");
+  t.output("removedVertices", graph::ValueType::Int).doc("Base vertices removed under the regions.");
+  t.output("clippedGroups", graph::ValueType::IntArray).doc("Groups clipped at their chart boundary.");
+  t.affects({"mesh", "regionMeshes", "lift", "cutMargin", "clipMargin", "clipFadeLength"},
+            {"merged", "vertexCount", "addedVertices", "removedVertices", "clippedGroups"});
+}
+
+void Merge::compute(graph::ComputeContext& c) const {
+  auto base = c.getObject<MeshObject>("mesh");
+  auto meshes = c.getObject<RegionMeshesObject>("regionMeshes");
+  std::vector<merge::MergeGroup> groups;
+  for (size_t g = 0; g < meshes->meshes.size(); ++g) {
+    groups.push_back({meshes->regions->groups[g].region.get(), meshes->meshes[g].get()});
+  }
+  merge::MergeOptions options;
+  options.lift = c.get<std::string>("lift") == "flat" ? merge::LiftMode::Flat : merge::LiftMode::PnTriangles;
+  options.cut_margin = c.get<double>("cutMargin");
+  options.clip_margin = c.get<double>("clipMargin");
+  options.clip_fade_length = c.get<double>("clipFadeLength");
+  auto result = std::make_shared<MergedMeshObject>();
+  result->merged = merge::mergeRegions(base->mesh, groups, options);
+  result->regionMeshes = meshes;
+  const auto& stats = result->merged.stats;
+  std::vector<graph::Int> clipped;
+  for (size_t g = 0; g < stats.group_clipped.size(); ++g) {
+    if (stats.group_clipped[g]) clipped.push_back(static_cast<graph::Int>(g));
+  }
+  c.set("vertexCount", graph::Int(result->merged.mesh.vertexCount()));
+  c.set("addedVertices", graph::Int(stats.added_vertices));
+  c.set("removedVertices", graph::Int(stats.removed_base_vertices));
+  c.set("clippedGroups", std::move(clipped));
+  c.set("merged", graph::ObjectPtr(std::move(result)));
+}
+
+FURROW_BUILTIN_NODE(Merge, "merge", 1)
+
+}  // namespace furrow::nodes

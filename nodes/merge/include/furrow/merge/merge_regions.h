@@ -1,0 +1,81 @@
+#pragma once
+// Merge (paper section 3.3, Fig. 5): put the region meshes of the wrinkle groups into the base mesh.
+//
+// Per group, in the base mesh's UV space:
+//  1. Chart: every point of every line of the group must lie in one UV chart of the base mesh
+//     (mesh::computeUvCharts); a point outside every chart, or a group spanning two charts, is a
+//     MergeError naming the line and point.
+//  2. Clip: region triangles that leave the chart or come closer than `clip_margin` to the chart
+//     boundary are dropped, so the chart boundary (the UV seam) is never touched: its base
+//     vertices keep their index and data and its edges stay edges, so the seam stays closed in
+//     3-D. Vertices of the clip get clip_fade = 0; the fade rises to 1 over clip_fade_length.
+//  3. Cut: the base triangles of the chart that overlap the kept region, or come closer than
+//     `cut_margin` to it, are removed.
+//  4. Band: the area between the cut boundary (the boundary of the removed triangles) and the
+//     region boundary is triangulated in UV by a constrained Delaunay triangulation (CGAL) whose
+//     only constraints are those boundary loops; a face belongs to the band when its centroid lies
+//     in the cut area and outside the region. The band adds no vertices, and lies where the
+//     profile is flat (f(reach) = f'(reach) = 0), so it is never displaced.
+//  5. Join: the region mesh's triangles are added; its boundary vertices are the band's.
+//  6. Lift: each new vertex is placed on the ORIGINAL base triangle that contains its UV (PN
+//     triangles from the corner normals, or flat barycentric); normal and skin interpolated from
+//     the corners (surface_lift.h).
+//
+// Everything is deterministic: the same input gives a bit-identical MergedMesh.
+#include "furrow/merge/merged_mesh.h"
+
+#include "furrow/mesh/types.h"
+#include "furrow/mesh/uv_charts.h"
+#include "furrow/region/remesh_region.h"
+#include "furrow/region/voronoi_region.h"
+
+#include <stdexcept>
+#include <vector>
+
+namespace furrow::merge {
+
+// Bad input: the message names the group, line (name and index) and point, or the mesh field.
+struct MergeError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+enum class LiftMode {
+  PnTriangles,  // cubic PN patch of the base triangle (Vlachos et al. 2001): smooth, no facets
+  Flat,         // barycentric on the flat base triangle
+};
+
+struct MergeOptions {
+  LiftMode lift = LiftMode::PnTriangles;
+  // Base triangles closer than cut_margin * h_g to a group's kept region are removed too (h_g:
+  // median UV length of the group's region-boundary edges). Keeps band triangles from being
+  // slivers between the cut boundary and the region boundary. Default 0.5; > 0.
+  double cut_margin = 0.5;
+  // Region triangles closer than clip_margin * h_g to their chart's boundary are dropped (the
+  // clip). Default 0.5; > 0 (the chart boundary must never be touched).
+  double clip_margin = 0.5;
+  // Length (model units) over which clip_fade rises from 0 at the clip to 1 (smoothstep of the
+  // UV distance to the clip edges, converted with the line's sigma). 0 = the line's reach A.
+  double clip_fade_length = 0.0;
+  mesh::UvChartOptions charts;  // how charts are found (weld and UV tolerance)
+};
+
+// One group to merge. Both pointers must be non-null and outlive the call; every group's
+// region->line_set must be the same LineSet (the line ids of the attributes index it).
+struct MergeGroup {
+  const region::Region* region = nullptr;    // the group's lines (via line_set) and boundary
+  const region::RegionMesh* mesh = nullptr;  // its mesh, in the base mesh's UV space
+};
+
+// Inputs: base mesh (positions, unit normals and UVs N rows; triangles F x 3; skin optional),
+// groups (their regions must not overlap: region::validateLines groups lines whose regions could).
+// Output: see merged_mesh.h.
+// Errors (MergeError): base mesh without UVs or normals, mis-shaped or non-finite arrays, a null
+// or inconsistent group, a line point outside every chart, a group spanning two charts, a region
+// clipped away entirely, bad options. std::runtime_error if the band triangulation fails (a
+// constraint split by another: please report the input).
+// Complexity: O((N + F) log F) for charts and locator, plus O(m log m) for m region vertices
+// (location, CDT) and O(b * c) for b region-boundary edges near c chart-boundary / cut edges.
+MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups,
+                        const MergeOptions& options = {});
+
+}  // namespace furrow::merge

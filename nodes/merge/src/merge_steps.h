@@ -1,0 +1,51 @@
+#pragma once
+// The steps of mergeRegions (merge_regions.h): clip a group's region mesh to its chart, and cut
+// a chart's base triangles around its groups. Private to furrow_merge.
+#include "geometry_2d.h"
+
+#include "furrow/mesh/types.h"
+#include "furrow/mesh/uv_charts.h"
+#include "furrow/mesh/uv_locator.h"
+#include "furrow/region/remesh_region.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace furrow::merge::detail {
+
+using Edge = std::array<int, 2>;
+
+// Undirected edges (lo, hi) used by exactly one of the triangles with keep[f] != 0, sorted.
+std::vector<Edge> boundaryEdges(const mesh::Triangles& triangles, const std::vector<char>& keep);
+
+// Segments of every boundary loop of a chart.
+std::vector<Segment2> chartBoundarySegments(const mesh::Uvs& uvs, const mesh::UvChart& chart);
+
+struct GroupWork {
+  int chart = -1;
+  double h = 0;                                  // median UV length of the region's boundary edges
+  std::vector<std::optional<mesh::UvLocation>> location;  // per region vertex: base triangle in the chart
+  std::vector<char> keep_triangle;               // per region triangle
+  std::vector<char> keep_vertex;                 // per region vertex: used by a kept triangle
+  std::vector<Edge> boundary;                    // kept mesh's boundary edges (region vertex ids)
+  std::vector<Edge> exposed;                     // the part of `boundary` the clip made
+  int clipped_triangles = 0;
+  Box box;                                       // UV box of the kept triangles
+  std::unique_ptr<mesh::UvLocator> inside;       // point location in the kept triangles
+};
+
+// Clip: drops region triangles that leave chart `work.chart` or come closer than `margin` (UV)
+// to its boundary, then triangles at vertices where the kept part would touch itself only at
+// that vertex. Fills every field of `work` but chart (input) and h (input).
+void clipToChart(const region::RegionMesh& rm, const mesh::UvLocator& base_locator,
+                 const SegmentGrid& chart_boundary, double margin, GroupWork& work);
+
+// Cut: per group, the base triangles of its chart that overlap its kept region or come closer
+// than cut_margin * h to it (per base triangle: 1 = removed).
+std::vector<char> cutBaseTriangles(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,
+                                   const std::vector<const region::RegionMesh*>& meshes,
+                                   const std::vector<GroupWork>& work, double cut_margin);
+
+}  // namespace furrow::merge::detail

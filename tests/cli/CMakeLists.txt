@@ -1,0 +1,8 @@
+# End-to-end runs of the `furrow` tool on the bundled sample and on broken rigs.
+add_test(NAME furrow_cli_sample
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sample_cli_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/sample_out)
+set_tests_properties(furrow_cli_sample PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME furrow_cli_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/error_cli_test.sh $<TARGET_FILE:furrow> ${CMAKE_CURRENT_BINARY_DIR}/errors_out)
+set_tests_properties(furrow_cli_errors PROPERTIES TIMEOUT 120)

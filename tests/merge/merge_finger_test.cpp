@@ -1,0 +1,155 @@
+// The merge on the procedural skinned finger (no download needed).
+#include "merge_checks.h"
+
+#include <cstdio>
+
+namespace furrow::merge::test {
+namespace {
+
+TEST(MergeFinger, CreaseAtJointIsWatertightAndTilesTheCut) {
+  const mesh::TriangleMesh base = finger();
+  const auto p = buildPipeline(base, fingerCrease());
+  ASSERT_EQ(p->regions.size(), 1u);
+  const MergedMesh m = mergeRegions(base, p->groups());
+  expectMergeInvariants(base, m, p->lines);
+  EXPECT_EQ(m.group_chart, std::vector<int>{0});
+  EXPECT_EQ(m.stats.group_clipped, std::vector<char>{0});
+  EXPECT_GT(m.stats.band_triangles, 0);
+  // Not clipped: every region vertex is kept, fade is 1 everywhere, and the region mesh tiles
+  // the region polygon (the reach offset, arcs within the stated tolerance).
+  EXPECT_EQ(m.stats.added_vertices, p->meshes[0].uv.rows());
+  double polygon = 0, mesh_area = 0;
+  for (const region::BoundaryPolygon& b : p->regions[0].boundary) {
+    const auto ring = [](const std::vector<Vector2d>& r) {
+      double a = 0;
+      for (size_t i = 0; i < r.size(); ++i) a += 0.5 * (r[i].x() * r[(i + 1) % r.size()].y() - r[(i + 1) % r.size()].x() * r[i].y());
+      return a;
+    };
+    polygon += ring(b.outer);
+    for (const auto& h : b.holes) polygon += ring(h);
+  }
+  for (int f = 0; f < m.mesh.triangleCount(); ++f)
+    if (m.triangle_origin[static_cast<size_t>(f)].kind == TriangleOrigin::Kind::Region)
+      mesh_area += std::abs(uvArea(m.mesh.uvs, m.mesh.triangles(f, 0), m.mesh.triangles(f, 1), m.mesh.triangles(f, 2)));
+  EXPECT_NEAR(mesh_area, polygon, 1e-9 * polygon);
+  for (int v : m.line_vertices[0]) EXPECT_EQ(m.wrinkle.clip_fade(v), 1.0);
+  // Every remesh vertex's attributes are the region mesh's (no search needed later).
+  for (int v = 0; v < m.mesh.vertexCount(); ++v) {
+    const VertexOrigin& o = m.origin[static_cast<size_t>(v)];
+    if (o.kind != VertexOrigin::Kind::Region) continue;
+    const region::NearestSite& s = p->meshes[0].site[static_cast<size_t>(o.region_vertex)];
+    EXPECT_EQ(m.wrinkle.segment[static_cast<size_t>(v)], s.segment);
+    EXPECT_EQ(m.wrinkle.t[static_cast<size_t>(v)], s.t);
+    EXPECT_EQ(m.wrinkle.endpoint[static_cast<size_t>(v)], s.vertex);
+    EXPECT_EQ(m.wrinkle.distance(v), p->meshes[0].distance_model(o.region_vertex));
+    EXPECT_EQ(m.mesh.uvs(v, 0), p->meshes[0].uv(o.region_vertex, 0));
+  }
+  // Arc length along the line (model units) of vertices on the line, against a walk along it.
+  const region::WrinkleLine& line = p->lines.lines[0];
+  int on_line = 0;
+  for (int v : m.line_vertices[0]) {
+    if (m.wrinkle.distance(v) != 0.0) continue;
+    ++on_line;
+    const Vector2d uv = m.mesh.uvs.row(v);
+    double walked = 0, best = 1e9, arc = 0;
+    for (size_t i = 0; i + 1 < line.points.size(); ++i) {
+      const Vector2d a = line.points[i], b = line.points[i + 1];
+      const double t = std::clamp((uv - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      const double d = (a + t * (b - a) - uv).norm();
+      if (d < best) best = d, arc = walked + t * (b - a).norm();
+      walked += (b - a).norm();
+    }
+    EXPECT_NEAR(m.wrinkle.arc_length(v), arc * line.sigma, 1e-12) << "vertex " << v;
+  }
+  EXPECT_GE(on_line, 10);
+  // New vertices first take the indices of removed base vertices: the mesh stays compact.
+  EXPECT_EQ(m.mesh.vertexCount(), base.vertexCount() - m.stats.removed_base_vertices + m.stats.added_vertices);
+  int filled = 0;
+  for (int v = 0; v < base.vertexCount(); ++v) filled += m.origin[static_cast<size_t>(v)].kind == VertexOrigin::Kind::Region;
+  EXPECT_EQ(filled, m.stats.removed_base_vertices);
+  EXPECT_GT(filled, 0);
+}
+
+TEST(MergeFinger, RegionAtTheSeamIsClippedAndTheSeamStaysClosed) {
+  const mesh::TriangleMesh base = finger();
+  const auto p = buildPipeline(base, fingerSeamCrease());
+  const MergedMesh m = mergeRegions(base, p->groups());
+  expectMergeInvariants(base, m, p->lines);
+  ASSERT_EQ(m.stats.group_clipped, std::vector<char>{1});
+  EXPECT_GT(m.stats.clipped_region_triangles, 0);
+  // Seam vertices (u = 0 and u = 1 columns) keep index and data: checked in the invariants.
+  // Fade: 0 on the clip, 1 far from it, and it grows with the distance from the seam.
+  int zero = 0, one = 0;
+  for (int v : m.line_vertices[0]) {
+    const double fade = m.wrinkle.clip_fade(v);
+    zero += fade == 0.0;
+    one += fade == 1.0;
+  }
+  EXPECT_GT(zero, 0);
+  EXPECT_GT(one, 0);
+  // No region vertex is left within the clip margin of the seam.
+  for (int v : m.line_vertices[0]) EXPECT_GT(m.mesh.uvs(v, 0), 0.0);
+}
+
+TEST(MergeFinger, SameInputGivesBitIdenticalOutput) {
+  const mesh::TriangleMesh base = finger();
+  const auto p = buildPipeline(base, fingerSeamCrease());
+  const MergedMesh a = mergeRegions(base, p->groups()), b = mergeRegions(base, p->groups());
+  ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
+  ASSERT_EQ(a.mesh.triangleCount(), b.mesh.triangleCount());
+  EXPECT_TRUE(sameBits(a.mesh.positions.data(), b.mesh.positions.data(), static_cast<size_t>(a.mesh.positions.size())));
+  EXPECT_TRUE(sameBits(a.mesh.normals.data(), b.mesh.normals.data(), static_cast<size_t>(a.mesh.normals.size())));
+  EXPECT_TRUE(sameBits(a.mesh.weights.data(), b.mesh.weights.data(), static_cast<size_t>(a.mesh.weights.size())));
+  EXPECT_TRUE(sameBits(a.wrinkle.clip_fade.data(), b.wrinkle.clip_fade.data(), static_cast<size_t>(a.wrinkle.clip_fade.size())));
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.mesh.joints, b.mesh.joints);
+}
+
+// Flat lifting keeps every new vertex on the base surface; the 3-D area of the cut part then
+// only loses the corners cut across base edges, which shrinks with the region's edge length.
+TEST(MergeFinger, AreaChangeOfTheCutShrinksWithTheEdgeLength) {
+  const mesh::TriangleMesh base = finger();
+  MergeOptions flat;
+  flat.lift = LiftMode::Flat;
+  double change[2] = {0, 0};
+  const double spacing[2] = {0.0015 / 2, 0.0015 / 4};  // a0 / 2 (default), a0 / 4
+  for (int i = 0; i < 2; ++i) {
+    region::RemeshOptions ro;
+    ro.spacing = spacing[i];
+    const auto p = buildPipeline(base, fingerCrease(), ro);
+    const MergedMesh m = mergeRegions(base, p->groups(), flat);
+    const CutAreas a = cutAreas(base, m);
+    change[i] = std::abs(a.area3_added - a.area3_removed) / a.area3_removed;
+    std::printf("finger, flat lift, spacing %.5f m: %d vertices added, relative 3-D area change of the cut %.3e\n",
+                spacing[i], m.stats.added_vertices, change[i]);
+    RecordProperty(i == 0 ? "area_change_spacing_a0_over_2" : "area_change_spacing_a0_over_4", std::to_string(change[i]));
+  }
+  EXPECT_LT(change[0], 5e-3);
+  EXPECT_LT(change[1], change[0]);
+}
+
+// PN triangles from the radial normals put the new vertices much nearer the true cylinder than
+// the flat 16-gon does.
+TEST(MergeFinger, PnLiftFollowsTheCylinder) {
+  const mesh::TriangleMesh base = finger();
+  const auto p = buildPipeline(base, fingerCrease());
+  MergeOptions flat;
+  flat.lift = LiftMode::Flat;
+  const MergedMesh pn = mergeRegions(base, p->groups()), fl = mergeRegions(base, p->groups(), flat);
+  const double radius = 0.008;
+  double err_pn = 0, err_flat = 0;
+  for (int v = 0; v < pn.mesh.vertexCount(); ++v) {
+    if (pn.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region) continue;
+    const auto r = [&](const mesh::TriangleMesh& m) { return std::hypot(m.positions(v, 0), m.positions(v, 2)); };
+    err_pn = std::max(err_pn, std::abs(r(pn.mesh) - radius));
+    err_flat = std::max(err_flat, std::abs(r(fl.mesh) - radius));
+    // Both lift to the same height along the finger (the side chart's v is linear in y).
+    EXPECT_NEAR(pn.mesh.positions(v, 1), fl.mesh.positions(v, 1), 1e-12);
+  }
+  std::printf("max radial error: flat %.3e m, PN %.3e m\n", err_flat, err_pn);
+  EXPECT_GT(err_flat, 1e-5);  // the 16-gon's sagitta is r (1 - cos(pi/16)) = 1.5e-4 m
+  EXPECT_LT(err_pn, 0.1 * err_flat);
+}
+
+}  // namespace
+}  // namespace furrow::merge::test
