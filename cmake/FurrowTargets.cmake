@@ -28,9 +28,22 @@ function(furrow_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_compile_options(${ARG_NAME} PRIVATE -Wall -Wextra)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   include(GoogleTest)
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 120
     PROPERTIES ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR};FURROW_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+# furrow_add_subdirectories(): every subfolder with a CMakeLists.txt, in name order, so an area
+# adds itself by creating its folder and no shared file needs editing.
+function(furrow_add_subdirectories)
+  file(GLOB children LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
 endfunction()
 
 # furrow_add_bench(NAME <name> SOURCES ... DEPS ...): one Google Benchmark executable.

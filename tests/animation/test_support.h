@@ -1,4 +1,5 @@
 #pragma once
+#include "furrow_test_support.h"
 // Shared helpers for the animation tests.
 
 #include "furrow/mesh/procedural_finger.h"
@@ -49,28 +50,7 @@ inline std::filesystem::path sourceFile(const std::string& relative) {
   return std::filesystem::path(src ? src : ".") / relative;
 }
 
-/// The sample hand, or an empty path if samples/fetch_sample.sh has not been run.
-inline std::filesystem::path sampleHand() {
-  const auto p = sourceFile("samples/assets/left.glb");
-  return std::filesystem::exists(p) ? p : std::filesystem::path();
-}
-
-#define FURROW_REQUIRE_SAMPLE_HAND(var)                                                            \
-  const std::filesystem::path var = ::furrow::animation::test::sampleHand();                      \
-  if (var.empty()) GTEST_SKIP() << "samples/assets/left.glb missing: run samples/fetch_sample.sh"
-
-/// Expects `statement` to throw E whose what() contains every fragment.
-#define EXPECT_THROW_WITH(statement, E, ...)                                                       \
-  do {                                                                                             \
-    try {                                                                                          \
-      statement;                                                                                   \
-      ADD_FAILURE() << "expected " #E " from " #statement;                                         \
-    } catch (const E& e) {                                                                         \
-      for (const std::string& fragment : std::vector<std::string>{__VA_ARGS__})                    \
-        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)                         \
-            << "message '" << e.what() << "' lacks '" << fragment << "'";                         \
-    }                                                                                              \
-  } while (0)
+using ::furrow::test_support::sampleHand;
 
 /// A two-joint skeleton: "upper" at the origin, "lower" at (0, 1, 0), both with identity rotation.
 inline mesh::Skeleton twoBoneSkeleton() {

@@ -1,4 +1,5 @@
 #pragma once
+#include "furrow_test_support.h"
 // Shared helpers for the mesh tests: a per-test temporary directory and file utilities.
 
 #include <gtest/gtest.h>
@@ -55,28 +56,6 @@ inline std::string readText(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// The sample hand, or an empty path if samples/fetch_sample.sh has not been run.
-inline std::filesystem::path sampleHand(const char* file = "left.glb") {
-  const char* src = std::getenv("FURROW_SOURCE_DIR");
-  const std::filesystem::path p = std::filesystem::path(src ? src : ".") / "samples" / "assets" / file;
-  return std::filesystem::exists(p) ? p : std::filesystem::path();
-}
-
-#define FURROW_REQUIRE_SAMPLE_HAND(var)                                                            \
-  const std::filesystem::path var = ::furrow::mesh::test::sampleHand();                           \
-  if (var.empty()) GTEST_SKIP() << "samples/assets/left.glb missing: run samples/fetch_sample.sh"
-
-/// Expects `statement` to throw E whose what() contains every fragment.
-#define EXPECT_THROW_WITH(statement, E, ...)                                                       \
-  do {                                                                                             \
-    try {                                                                                          \
-      statement;                                                                                   \
-      ADD_FAILURE() << "expected " #E " from " #statement;                                         \
-    } catch (const E& e) {                                                                         \
-      for (const std::string& fragment : std::vector<std::string>{__VA_ARGS__})                    \
-        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)                         \
-            << "message '" << e.what() << "' lacks '" << fragment << "'";                         \
-    }                                                                                              \
-  } while (0)
+using ::furrow::test_support::sampleHand;
 
 }  // namespace furrow::mesh::test
