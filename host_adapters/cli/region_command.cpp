@@ -1,5 +1,8 @@
 // `furrow region`: wrinkle lines -> deformation regions and region meshes, as SVG and JSON.
+#include "cli_common.h"
 #include "cli_registry.h"
+
+#include <furrow/nodes/objects.h>
 
 #include "furrow/region/read_lines.h"
 #include "furrow/region/region_io.h"
@@ -23,6 +26,28 @@ struct RegionArgs {
   bool no_mesh = false;
 };
 
+bool isGraphRig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  const auto doc = nlohmann::json::parse(in, nullptr, false);
+  return doc.is_object() && doc.contains("format") && doc.contains("nodes");
+}
+
+furrow::region::LineSet linesOfRig(const std::string& path, std::unique_ptr<furrow::region::UvLayout>& layout) {
+  namespace nodes = furrow::nodes;
+  auto graph = furrow::cli::loadRigOrReport(path);
+  for (const auto& name : graph->nodeNames()) {
+    if (graph->nodeType(name).name() != "wrinkleLines") continue;
+    if (const auto base = graph->getObject<nodes::MeshObject>(name + ".mesh")) {
+      layout = std::make_unique<furrow::region::UvLayout>();
+      for (int v = 0; v < base->mesh.vertexCount(); ++v) layout->uv.emplace_back(base->mesh.uvs.row(v).transpose());
+      for (int f = 0; f < base->mesh.triangleCount(); ++f) layout->triangles.emplace_back(base->mesh.triangles.row(f).transpose());
+    }
+    return graph->getObject<nodes::LineSetObject>(name + ".lineSet")->set;
+  }
+  throw furrow::cli::UsageError("region: " + path + " has no wrinkleLines node");
+}
+
 void runRegion(const RegionArgs& a) {
   using namespace furrow::region;
   using furrow::cli::UsageError;
@@ -31,17 +56,26 @@ void runRegion(const RegionArgs& a) {
   LineSet set;
   std::vector<Region> regions;
   std::vector<RegionMesh> meshes;
+  std::unique_ptr<UvLayout> layout;
   try {
-    LinesDocument doc = readLinesFile(path);
-    LineValidationOptions vo;
-    vo.chart = doc.chart;
-    vo.snap_tolerance = a.snap_tolerance;
-    set = validateLines(std::move(doc.lines), vo);
+    if (isGraphRig(path)) {
+      // A node-graph rig: its wrinkleLines node gives the lines, with each line's scale measured
+      // on the base mesh connected to it, whose UV layout is then drawn under the picture.
+      set = linesOfRig(path, layout);
+    } else {
+      LinesDocument doc = readLinesFile(path);
+      LineValidationOptions vo;
+      vo.chart = doc.chart;
+      vo.snap_tolerance = a.snap_tolerance;
+      set = validateLines(std::move(doc.lines), vo);
+    }
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
       regions.push_back(buildRegion(set, g, a.region));
       if (!a.no_mesh) meshes.push_back(remeshRegion(regions.back(), a.remesh));
     }
   } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("region: ") + e.what());
+  } catch (const furrow::graph::ComputeError& e) {
     throw UsageError(std::string("region: ") + e.what());
   }
   if (!a.json.empty()) {
@@ -52,7 +86,7 @@ void runRegion(const RegionArgs& a) {
   if (!a.svg.empty()) {
     std::ofstream out(a.svg);
     if (!out) throw UsageError("region: cannot write --svg " + a.svg);
-    writeRegionSvg(out, set, regions, meshes);
+    writeRegionSvg(out, set, regions, meshes, layout.get());
   }
   long v = 0, f = 0;
   for (const auto& m : meshes) v += m.uv.rows(), f += m.triangles.rows();
