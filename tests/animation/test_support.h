@@ -19,26 +19,7 @@ namespace furrow::animation::test {
 
 inline constexpr double kPi = std::numbers::pi;
 
-/// A fresh directory under the system temp dir, named after the running test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("furrow_animation_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(static_cast<long long>(::getpid())));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
+using ::furrow::test_support::TempDir;
 
 inline void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);

@@ -2,6 +2,8 @@
 // Helpers every test suite shares: the sample hand, and checking an exception's message.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -16,6 +18,30 @@ inline std::filesystem::path sampleHand(const char* file = "left.glb") {
   const std::filesystem::path p = std::filesystem::path(src ? src : ".") / "samples" / "assets" / file;
   return std::filesystem::exists(p) ? p : std::filesystem::path();
 }
+
+/// A fresh directory under the system temp dir, named after the running test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("furrow_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+             std::to_string(static_cast<long long>(::getpid())));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace furrow::test_support
 
