@@ -26,4 +26,11 @@ std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file) {
   }
 }
 
+region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh) {
+  region::UvLayout layout;
+  for (int v = 0; v < mesh.vertexCount(); ++v) layout.uv.emplace_back(mesh.uvs.row(v).transpose());
+  for (int f = 0; f < mesh.triangleCount(); ++f) layout.triangles.emplace_back(mesh.triangles.row(f).transpose());
+  return layout;
+}
+
 }  // namespace furrow::cli

@@ -2,6 +2,8 @@
 // What every rig-reading subcommand shares: the registry (builtins + plugins from
 // FURROW_PLUGIN_PATH) and rig loading with its problems printed.
 #include <furrow/graph/furrow_graph.h>
+#include <furrow/mesh/types.h>
+#include <furrow/region/region_io.h>
 
 #include <memory>
 #include <string>
@@ -15,5 +17,8 @@ graph::Registry& registry();
 // Loads a rig; on failure prints every problem to stderr and throws a std::runtime_error
 // summarising how many there were.
 std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file);
+
+// A mesh's UV triangles, for drawing under a region picture.
+region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh);
 
 }  // namespace furrow::cli

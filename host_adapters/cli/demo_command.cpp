@@ -64,9 +64,7 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     regions.push_back(*meshes->regions->groups[g].region);
     regionMeshes.push_back(*meshes->meshes[g]);
   }
-  region::UvLayout layout;
-  for (int v = 0; v < base->mesh.vertexCount(); ++v) layout.uv.emplace_back(base->mesh.uvs.row(v).transpose());
-  for (int f = 0; f < base->mesh.triangleCount(); ++f) layout.triangles.emplace_back(base->mesh.triangles.row(f).transpose());
+  const region::UvLayout layout = uvLayoutOf(base->mesh);
   {
     std::ofstream svg(outDir / "region.svg");
     region::writeRegionSvg(svg, lines, regions, regionMeshes, &layout);

@@ -39,9 +39,7 @@ furrow::region::LineSet linesOfRig(const std::string& path, std::unique_ptr<furr
   for (const auto& name : graph->nodeNames()) {
     if (graph->nodeType(name).name() != "wrinkleLines") continue;
     if (const auto base = graph->getObject<nodes::MeshObject>(name + ".mesh")) {
-      layout = std::make_unique<furrow::region::UvLayout>();
-      for (int v = 0; v < base->mesh.vertexCount(); ++v) layout->uv.emplace_back(base->mesh.uvs.row(v).transpose());
-      for (int f = 0; f < base->mesh.triangleCount(); ++f) layout->triangles.emplace_back(base->mesh.triangles.row(f).transpose());
+      layout = std::make_unique<furrow::region::UvLayout>(furrow::cli::uvLayoutOf(base->mesh));
     }
     return graph->getObject<nodes::LineSetObject>(name + ".lineSet")->set;
   }
