@@ -111,4 +111,38 @@ void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::
   }
 }
 
+void setModelSpaceJoints(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<ModelSpaceJointPose>& targets) {
+  if (pose.joints.size() != skeleton.joints.size()) throw InvalidPoseInput("setModelSpaceJoints: pose has the wrong size");
+  std::vector<const ModelSpaceJointPose*> target(skeleton.joints.size(), nullptr);
+  for (const ModelSpaceJointPose& t : targets) {
+    requireIndex(skeleton, t.joint, "setModelSpaceJoints");
+    const std::string& name = skeleton.joints[static_cast<size_t>(t.joint)].name;
+    if (target[static_cast<size_t>(t.joint)]) throw InvalidPoseInput("setModelSpaceJoints: joint '" + name + "' is given twice");
+    if (t.rotation && (!t.rotation->coeffs().allFinite() || std::abs(t.rotation->norm() - 1.0) > 1e-6))
+      throw InvalidPoseInput("setModelSpaceJoints: joint '" + name + "': rotation is not a finite unit quaternion");
+    if (t.translation && !t.translation->allFinite())
+      throw InvalidPoseInput("setModelSpaceJoints: joint '" + name + "': translation is not finite");
+    target[static_cast<size_t>(t.joint)] = &t;
+  }
+  JointTransforms global(skeleton.joints.size(), Eigen::Matrix4d::Identity());
+  for (int j : skeleton.topological_order) {
+    const mesh::Joint& joint = skeleton.joints[static_cast<size_t>(j)];
+    JointPose& jp = pose.joints[static_cast<size_t>(j)];
+    const Eigen::Matrix4d base =
+        (joint.parent >= 0 ? global[static_cast<size_t>(joint.parent)] : Eigen::Matrix4d::Identity()) * joint.parent_offset;
+    if (const ModelSpaceJointPose* t = target[static_cast<size_t>(j)]) {
+      const Eigen::Matrix4d current = base * poseLocalTransform(joint, jp);
+      Eigen::Matrix4d wanted = Eigen::Matrix4d::Identity();
+      wanted.topLeftCorner<3, 3>() = t->rotation ? t->rotation->toRotationMatrix()
+                                                 : Eigen::Matrix3d(current.topLeftCorner<3, 3>() *
+                                                                   joint.rest_local.scale.cwiseInverse().asDiagonal());
+      wanted.topRightCorner<3, 1>() = t->translation ? *t->translation : Eigen::Vector3d(current.topRightCorner<3, 1>());
+      const Eigen::Matrix4d local = base.inverse() * wanted;
+      jp.rotation = Eigen::Quaterniond(Eigen::Matrix3d(local.topLeftCorner<3, 3>())).normalized();
+      jp.translation = Eigen::Vector3d(local.topRightCorner<3, 1>());
+    }
+    global[static_cast<size_t>(j)] = base * poseLocalTransform(joint, jp);
+  }
+}
+
 }  // namespace furrow::animation

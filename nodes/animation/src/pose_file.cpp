@@ -178,6 +178,11 @@ PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::S
   return animation;
 }
 
+Pose parsePoseJoints(const json& joints, const mesh::Skeleton& skeleton, const std::string& source,
+                     const PoseFileOptions& options) {
+  return Reader{source, skeleton, options}.joints(joints, "joints");
+}
+
 Pose readPose(const std::filesystem::path& path, const mesh::Skeleton& skeleton, const PoseFileOptions& options) {
   const json doc = parseFile(path);
   if (doc.is_object() && doc.contains("keys"))

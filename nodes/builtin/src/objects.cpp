@@ -48,3 +48,36 @@ std::string MergedMeshObject::summary() const {
 }
 
 }  // namespace furrow::nodes
+
+namespace furrow::nodes {
+
+std::string PoseObject::summary() const {
+  size_t set = 0;
+  for (const auto& j : pose.joints) set += (j.rotation || j.translation) ? 1 : 0;
+  return "Pose: " + std::to_string(set) + " of " + std::to_string(pose.joints.size()) + " joints set, frame " +
+         std::to_string(frame);
+}
+
+std::string WrinkleBindingObject::summary() const {
+  return "WrinkleBinding: " + std::to_string(binding.line_count) + " lines, " +
+         std::to_string(binding.vertices.size()) + " wrinkle vertices";
+}
+
+std::string WrinkleDeformationObject::summary() const {
+  return "WrinkleDeformation: " + std::to_string(depths.size()) + " line depths, max " +
+         std::to_string(depths.size() ? depths.maxCoeff() : 0.0) +
+         (mode == animation::WrinkleMode::RestSpace ? ", rest space" : ", along skinned normals");
+}
+
+std::string PosedMeshObject::summary() const {
+  return "PosedMesh: " + std::to_string(positions.rows()) + " vertices" + (deformation ? ", wrinkled" : "");
+}
+
+const mesh::TriangleMesh* restMeshOf(const graph::Object& object) {
+  if (auto* m = dynamic_cast<const MeshObject*>(&object)) return &m->mesh;
+  if (auto* m = dynamic_cast<const MergedMeshObject*>(&object)) return &m->merged.mesh;
+  if (auto* m = dynamic_cast<const PosedMeshObject*>(&object)) return m->restMesh;
+  return nullptr;
+}
+
+}  // namespace furrow::nodes

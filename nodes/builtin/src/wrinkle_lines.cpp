@@ -17,7 +17,7 @@ using graph::Vec2;
 
 void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.doc("Wrinkle lines drawn in UV (paper section 3.1), validated, noded at junctions and grouped.");
-  t.input("lines", Json::array()).doc("Array of line records: name, points, a0, h0, reach, taper, joint, sigma.");
+  t.input("lines", Json::array()).doc("Array of line records: name, points, a0, h0, reach, taper, joint, parentJoint, gain, depthLimit, sigma.");
   t.objectInput("mesh", std::string(MeshObject::kTypeName))
       .doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
   t.input("sigma", 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");
@@ -93,6 +93,22 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
       }
     }
     if (changed) object->set = region::validateLines(std::move(parsed.lines), options);
+  }
+  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh")) {
+    const auto& base = static_cast<const MeshObject&>(*meshObject).mesh;
+    const mesh::UvCharts charts = mesh::computeUvCharts(base);
+    const mesh::UvLocator locator(base.uvs, base.triangles, charts.triangle_chart);
+    for (size_t i = 0; i < object->set.lines.size(); ++i) {
+      std::vector<Eigen::Vector3d> lifted;
+      for (const Vec2& uv : object->set.lines[i].points) {
+        const auto at = locator.nearest(uv, chart[i]);
+        if (!at) throw std::invalid_argument("line '" + object->set.lines[i].name + "': a point is not on its UV chart");
+        Eigen::Vector3d p = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k) p += at->barycentric[k] * base.positions.row(base.triangles(at->triangle, k)).transpose();
+        lifted.push_back(p);
+      }
+      object->restPoints.push_back(std::move(lifted));
+    }
   }
   // validateLines keeps line order, so the per-line data stays aligned.
   object->chart = std::move(chart);

@@ -53,7 +53,7 @@ void parseBlock(const json& block, const std::string& where, LinesDocument& doc,
     doc.chart = std::move(c);
     chart_seen = true;
   }
-  static const std::set<std::string> known{"name", "points", "a0", "h0", "reach", "taper", "joint", "sigma"};
+  static const std::set<std::string> known{"name", "points", "a0", "h0", "reach", "taper", "joint", "parentJoint", "gain", "depthLimit", "sigma"};
   for (size_t i = 0; i < arr.size(); ++i) {
     const json& j = arr[i];
     std::string at = where + ".lines[" + std::to_string(i) + "]";
@@ -80,6 +80,12 @@ void parseBlock(const json& block, const std::string& where, LinesDocument& doc,
       if (!j["joint"].is_string()) fail(at + ".joint", "must be a string");
       line.joint = j["joint"].get<std::string>();
     }
+    if (j.contains("parentJoint")) {
+      if (!j["parentJoint"].is_string()) fail(at + ".parentJoint", "must be a string");
+      line.parentJoint = j["parentJoint"].get<std::string>();
+    }
+    if (j.contains("gain")) line.gain = number(j["gain"], at + ".gain");
+    if (j.contains("depthLimit")) line.depthLimit = number(j["depthLimit"], at + ".depthLimit");
     doc.lines.push_back(std::move(line));
   }
 }

@@ -49,6 +49,8 @@ void checkLine(const WrinkleLine& l, int i, const LineValidationOptions& o) {
   param("h0", l.h0, l.h0 >= 0.0, ">= 0");
   param("taper", l.taper, l.taper >= 0.0, ">= 0");
   param("sigma", l.sigma, l.sigma > 0.0, "> 0");
+  param("gain", l.gain, l.gain >= 0.0, ">= 0");
+  param("depthLimit", l.depthLimit, l.depthLimit >= 0.0, ">= 0 (0 = none)");
   if (l.reach) param("reach", *l.reach, *l.reach > 2.0 * l.a0, "> 2 a0 = " + fmt(2.0 * l.a0));
   for (size_t j = 0; j < l.points.size(); ++j) {
     const Vector2d& p = l.points[j];

@@ -58,4 +58,20 @@ void rotateJoint(Pose& pose, const mesh::Skeleton& skeleton, int joint, const Ei
 void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints,
                          const Eigen::Vector3d& pivot, const Eigen::Vector3d& axis, double angle);
 
+/// A joint's target in MODEL space (the skin's space, where joints' global transforms live):
+/// its global rotation (without the rest scale) and / or the global position of its origin.
+struct ModelSpaceJointPose {
+  int joint = -1;
+  std::optional<Eigen::Quaterniond> rotation;  ///< unit; unset = keep the joint's current global rotation
+  std::optional<Eigen::Vector3d> translation;  ///< unset = keep its current global position
+};
+
+/// Rewrites the local overrides of the targeted joints so that forward kinematics puts each at
+/// its model-space target, whatever the hierarchy: joints are visited parents first, each
+/// target's local = (G(parent) parent_offset)^-1 [R t] (scale stays at rest); joints not targeted
+/// keep their local transforms and so follow their parents. This is how a host that knows world
+/// (armature-space) bone matrices sets a pose. Errors: InvalidPoseInput for a joint out of range,
+/// a duplicate target, a non-finite or non-unit value, a pose of the wrong size. O(joints).
+void setModelSpaceJoints(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<ModelSpaceJointPose>& targets);
+
 }  // namespace furrow::animation

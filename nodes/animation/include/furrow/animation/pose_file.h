@@ -12,7 +12,10 @@
 #include "furrow/animation/pose_animation.h"
 #include "furrow/mesh/skeleton.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <filesystem>
+#include <string>
 
 namespace furrow::animation {
 
@@ -36,6 +39,12 @@ PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::S
                                 const PoseFileOptions& options = {});
 
 /// Reads a single-pose file (the animation form is an error here: use readPoseAnimation).
+/// The "joints" object of a pose file, given as JSON (e.g. a host's overrides on a graph plug):
+/// {"<joint>": {"rotation": [x, y, z, w], "translation": [x, y, z]}}. Returns a pose with only
+/// the listed components set. Errors: PoseFileError(source, ...) as readPoseAnimation's.
+Pose parsePoseJoints(const nlohmann::json& joints, const mesh::Skeleton& skeleton, const std::string& source,
+                     const PoseFileOptions& options = {});
+
 Pose readPose(const std::filesystem::path& path, const mesh::Skeleton& skeleton, const PoseFileOptions& options = {});
 
 /// Writers: joints in skeleton order, only the set components, numbers in the shortest form that

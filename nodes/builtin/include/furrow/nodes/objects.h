@@ -1,6 +1,8 @@
 #pragma once
 // The heavy objects that flow between the builtin nodes. Each wraps a kernel library's plain
 // data type and is immutable once a compute has published it (graph/value.h).
+#include <furrow/animation/pose.h>
+#include <furrow/animation/wrinkle_displacement.h>
 #include <furrow/graph/value.h>
 #include <furrow/merge/merged_mesh.h>
 #include <furrow/mesh/skeleton.h>
@@ -39,6 +41,9 @@ struct LineSetObject final : graph::Object {
   region::LineSet set;
   std::vector<int> chart;           // per line; -1 without a base mesh
   std::vector<double> anisotropy;   // per line; 1 without a base mesh
+  // Per line, its (noded) points lifted onto the base mesh (model units, rest pose); empty
+  // without a base mesh. What joint drivers measure the bend at.
+  std::vector<std::vector<Eigen::Vector3d>> restPoints;
   static constexpr std::string_view kTypeName = "LineSet";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
@@ -81,5 +86,60 @@ struct MergedMeshObject final : graph::Object {
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
 };
+
+// A pose of a skeleton at one frame ("Pose"): per joint, the local rotation / translation that
+// replaces the rest value (furrow/animation/pose.h), and the skeleton it belongs to.
+struct PoseObjectCache;  // pose.cpp: the parsed pose file, reused while it does not change
+struct PoseObject final : graph::Object {
+  animation::Pose pose;
+  std::shared_ptr<const SkeletonObject> skeleton;
+  double frame = 0.0;  // the context frame it was sampled at
+  std::shared_ptr<const PoseObjectCache> fileCache;
+  static constexpr std::string_view kTypeName = "Pose";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override;
+};
+
+// The wrinkle binding of a merged mesh (w = phi(x0/a0) taper and u = w n per vertex, normal deltas),
+// fixed at bind time ("WrinkleBinding"); shared between frames while the merged mesh is the same.
+struct WrinkleBindingObject final : graph::Object {
+  animation::WrinkleBinding binding;
+  std::vector<std::string> lineNames;                // per line
+  std::shared_ptr<const MergedMeshObject> merged;    // what it was bound from
+  static constexpr std::string_view kTypeName = "WrinkleBinding";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override;
+};
+
+// One frame's wrinkle displacement ("WrinkleDeformation"): the binding, each line's depth h(t)
+// and where the depth is applied (rest space before skinning, or along the skinned normal).
+struct WrinkleDeformationObject final : graph::Object {
+  std::shared_ptr<const WrinkleBindingObject> binding;
+  Eigen::VectorXd depths;  // one per line, model units
+  animation::WrinkleMode mode = animation::WrinkleMode::RestSpace;
+  static constexpr std::string_view kTypeName = "WrinkleDeformation";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override;
+};
+
+// A posed mesh ("PosedMesh"): new positions and normals over the topology, UVs and skin of a rest
+// mesh that it shares (never copies). `rest` keeps that mesh alive; `pose` and `deformation` say
+// what made this frame (deformation may be null: bare skinning), so exporters can rebuild it.
+struct SkinEvaluatorCache;  // skin.cpp: the prepared per-frame evaluator, reused by the next compute
+struct PosedMeshObject final : graph::Object {
+  graph::ObjectPtr rest;                         // a MeshObject or MergedMeshObject
+  const mesh::TriangleMesh* restMesh = nullptr;  // the mesh inside `rest`
+  std::shared_ptr<const PoseObject> pose;
+  std::shared_ptr<const WrinkleDeformationObject> deformation;
+  mesh::Positions positions;  // N x 3
+  mesh::Normals normals;      // N x 3, unit
+  std::shared_ptr<SkinEvaluatorCache> evaluatorCache;
+  static constexpr std::string_view kTypeName = "PosedMesh";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override;
+};
+
+// The triangle mesh inside any mesh-carrying object (Mesh, MergedMesh, PosedMesh's rest), or null.
+const mesh::TriangleMesh* restMeshOf(const graph::Object& object);
 
 }  // namespace furrow::nodes

@@ -21,6 +21,9 @@ struct WrinkleLine {
   std::optional<double> reach;          // A (model units), > 2 a0; default 20/3 a0 (volume-preserving)
   double taper = 0.0;                   // depth taper length at free ends (model units), >= 0
   std::string joint;                    // name of the driving joint ("" = none)
+  std::string parentJoint;              // the joint it bends against ("" = the skeleton's parent)
+  double gain = 1.0;                    // driver gain g >= 0: S_eff = 1 - g (1 - S)
+  double depthLimit = 0.0;              // smooth depth limit (model units), 0 = none
   double sigma = 1.0;                   // UV-to-model scale (model length / UV length), > 0
 };
 

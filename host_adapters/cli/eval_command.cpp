@@ -1,0 +1,189 @@
+// `furrow eval RIG.json [--pose POSE.json | --frames A:B] --out FILE`: evaluates the rig's posed,
+// wrinkled mesh headlessly and writes it. A frame range goes to one animated glTF (skeleton
+// animation + one morph target per line with weights h(t)) or to one OBJ / static glTF per frame
+// with a %04d pattern in the name.
+#include "cli_common.h"
+#include "cli_registry.h"
+
+#include <furrow/nodes/animation_export.h>
+#include <furrow/nodes/objects.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+namespace furrow::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvalOptions {
+  std::string rig, pose, frames, out, output, mode, skinning;
+  double fps = 0;
+  bool stats = false, quiet = false;
+};
+
+std::pair<int, int> parseFrames(const std::string& text) {
+  const auto colon = text.find(':');
+  try {
+    size_t used = 0;
+    const int a = std::stoi(text.substr(0, colon), &used);
+    if (used != (colon == std::string::npos ? text.size() : colon)) throw std::invalid_argument("");
+    int b = a;
+    if (colon != std::string::npos) {
+      b = std::stoi(text.substr(colon + 1), &used);
+      if (used != text.size() - colon - 1) throw std::invalid_argument("");
+    }
+    if (b < a) throw UsageError("--frames " + text + ": the last frame is before the first");
+    return {a, b};
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw UsageError("--frames " + text + ": expected A:B (integers, inclusive) or one frame A");
+  }
+}
+
+// The plug to read: --output, else the output of the only node of type "skin".
+std::string outputPlug(graph::Graph& g, const std::string& requested) {
+  if (!requested.empty()) return requested;
+  std::vector<std::string> skins;
+  for (const auto& node : g.nodeNames())
+    if (g.nodeType(node).name() == "skin") skins.push_back(node);
+  if (skins.size() != 1)
+    throw UsageError("the rig has " + std::to_string(skins.size()) + " nodes of type 'skin'; name the output with --output NODE.PLUG");
+  return skins.front() + ".mesh";
+}
+
+void setOnNodesOfType(graph::Graph& g, const std::string& type, const std::string& plug, const std::string& value) {
+  bool any = false;
+  for (const auto& node : g.nodeNames()) {
+    if (g.nodeType(node).name() != type) continue;
+    g.setValue(node + "." + plug, value);
+    any = true;
+  }
+  if (!any) throw UsageError("the rig has no node of type '" + type + "' to set '" + plug + "' on");
+}
+
+std::string framePath(const std::string& pattern, int frame) {
+  if (pattern.find('%') == std::string::npos) return pattern;
+  char buffer[4096];
+  std::snprintf(buffer, sizeof buffer, pattern.c_str(), frame);
+  return buffer;
+}
+
+void progress(int done, int total) {
+  const int width = 40, filled = total ? done * width / total : width;
+  std::cerr << "\r  [" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
+            << "] " << done << "/" << total << " frames" << std::flush;
+  if (done == total) std::cerr << "\n";
+}
+
+void runEval(const EvalOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  if (!fs::exists(o.rig)) throw UsageError(o.rig + ": no such rig file");
+  const std::string ext = fs::path(o.out).extension().string();
+  if (ext != ".glb" && ext != ".gltf" && ext != ".obj")
+    throw UsageError("--out " + o.out + ": the extension must be .glb, .gltf or .obj");
+  auto graph = loadRigOrReport(o.rig);
+  const std::string plug = outputPlug(*graph, o.output);
+  if (!o.pose.empty()) {
+    if (!fs::exists(o.pose)) throw UsageError("--pose " + o.pose + ": no such file");
+    setOnNodesOfType(*graph, "pose", "file", fs::absolute(o.pose).string());
+  }
+  if (!o.mode.empty()) setOnNodesOfType(*graph, "wrinkleDeformer", "mode", o.mode);
+  if (!o.skinning.empty()) setOnNodesOfType(*graph, "skin", "method", o.skinning);
+
+  const auto [first, last] = o.frames.empty() ? std::pair{0, 0} : parseFrames(o.frames);
+  const int count = last - first + 1;
+  const bool animated = count > 1 && ext != ".obj" && o.out.find('%') == std::string::npos;
+  if (count > 1 && !animated && o.out.find('%') == std::string::npos)
+    throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
+  graph::EvaluationContext context = graph->context();
+  if (o.fps > 0) context.fps = o.fps;
+
+  std::vector<std::shared_ptr<const nodes::PosedMeshObject>> frames;
+  std::map<std::string, double> seconds;
+  const auto start = Clock::now();
+  for (int f = first; f <= last; ++f) {
+    context.frame = f;
+    context.time = f / context.fps;
+    graph->setContext(context);
+    graph->resetStatistics();
+    const auto frame = std::dynamic_pointer_cast<const nodes::PosedMeshObject>(graph->get<graph::ObjectPtr>(plug));
+    if (!frame) throw UsageError("--output " + plug + " is not a posed mesh (a skin node's output)");
+    for (const auto& node : graph->nodeNames()) seconds[node] += graph->statistics(node).seconds;
+    if (animated) {
+      frames.push_back(frame);
+    } else {
+      const fs::path file = framePath(o.out, f);
+      if (file.has_parent_path()) fs::create_directories(file.parent_path());
+      nodes::writePosedMesh(file, *frame);
+      if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
+    }
+    if (count > 1 && !o.quiet) progress(f - first + 1, count);
+  }
+  const double evalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (animated) {
+    const fs::path file = o.out;
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    const auto& d = frames.front()->deformation;
+    if (d && d->mode == animation::WrinkleMode::SkinnedNormal)
+      std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates skinnedNormal\n";
+    nodes::writeAnimatedGltf(file, frames, {context.fps});
+    if (!o.quiet)
+      std::cout << "wrote " << file.string() << " (" << frames.front()->positions.rows() << " vertices, " << count
+                << " frames at " << context.fps << " fps, " << (d ? d->depths.size() : 0) << " morph targets)\n";
+  } else if (count > 1 && !o.quiet) {
+    std::cout << "wrote " << count << " files " << o.out << "\n";
+  }
+  for (const auto& node : graph->nodeNames())
+    for (const auto& w : graph->nodeWarnings(node)) std::cerr << "warning: node '" << node << "': " << w << "\n";
+  if (o.stats && !frames.empty() && frames.front()->deformation) {
+    const auto& names = frames.front()->deformation->binding->lineNames;
+    std::cout << "line depth h (mm): frame " << first << " -> frame " << last << " (min .. max over the frames)\n";
+    for (size_t l = 0; l < names.size(); ++l) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& f : frames) {
+        lo = std::min(lo, f->deformation->depths[static_cast<Eigen::Index>(l)]);
+        hi = std::max(hi, f->deformation->depths[static_cast<Eigen::Index>(l)]);
+      }
+      std::cout << "  " << std::left << std::setw(22) << names[l] << std::right << std::fixed << std::setprecision(3)
+                << std::setw(8) << 1000 * frames.front()->deformation->depths[static_cast<Eigen::Index>(l)] << " ->"
+                << std::setw(7) << 1000 * frames.back()->deformation->depths[static_cast<Eigen::Index>(l)] << "  ("
+                << 1000 * lo << " .. " << 1000 * hi << ")\n";
+    }
+  }
+  if (o.stats) {
+    std::cout << "evaluated " << count << " frame(s) in " << std::fixed << std::setprecision(3) << evalSeconds
+              << " s; compute time per node (all frames):\n";
+    for (const auto& node : graph->nodeNames())
+      std::cout << "  " << std::left << std::setw(12) << node << std::right << std::setw(10) << std::setprecision(3)
+                << 1000 * seconds[node] << " ms" << std::setw(10) << std::setprecision(3)
+                << 1000 * seconds[node] / count << " ms/frame\n";
+  }
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Evaluate a rig's posed, wrinkled mesh and write it (glTF or OBJ)");
+  auto o = std::make_shared<EvalOptions>();
+  cmd->add_option("rig", o->rig, "Rig file (JSON)")->required();
+  cmd->add_option("--pose", o->pose, "Pose JSON (single pose or animation) replacing the rig's pose file");
+  cmd->add_option("--frames", o->frames, "Frame range A:B (inclusive) or one frame; default 0");
+  cmd->add_option("--out", o->out, "Output .glb/.gltf (a range: one animated file) or .obj (a range: pattern with %04d)")
+      ->required();
+  cmd->add_option("--output", o->output, "Plug to evaluate (default: the skin node's mesh)");
+  cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")->check(CLI::IsMember({"restSpace", "skinnedNormal"}));
+  cmd->add_option("--skinning", o->skinning, "Skinning method on every skin node")->check(CLI::IsMember({"lbs", "dqs"}));
+  cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--stats", o->stats, "Print compute time per node");
+  cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
+  cmd->callback([o] { runEval(*o); });
+}
+FURROW_CLI_COMMAND(addEvalCommand)
+
+}  // namespace furrow::cli

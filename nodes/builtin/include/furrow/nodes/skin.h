@@ -1,0 +1,31 @@
+#pragma once
+// Skin ("skin", version 1): the posed mesh — skinning of a rest mesh by the pose, with the
+// frame's wrinkle displacement applied in the same pass (before skinning in restSpace mode,
+// along the skinned normal after it in skinnedNormal mode; wrinkleDeformer.h).
+//
+// Reads:    restMesh (a Mesh or MergedMesh with skin weights and normals), skeleton, pose,
+//           deformation (optional WrinkleDeformation of the same mesh; unconnected = bare
+//           skinning), method (lbs: linear blend, what glTF viewers play; dqs: dual quaternions),
+//           wrinkleNormals (perturb the normals by the wrinkle's slope).
+// Computes: mesh (PosedMesh: N x 3 positions and unit normals over the rest mesh's topology, UVs
+//           and skin, which it shares; the pose and deformation that made it). One fused pass
+//           per frame (furrow::animation::FrameEvaluator).
+// Affects:  every input affects `mesh`.
+// Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
+//           previous compute while mesh, skeleton, binding, method and wrinkleNormals are the
+//           same, so a pose change costs FK + one pass over the vertices.
+// Errors:   a mesh without skin or normals, a joint index outside the skeleton, a deformation
+//           bound to another mesh, an invalid pose (NaN, non-unit rotation: naming the joint).
+// Threading: compute is const; the cached evaluator is used under a mutex (graph.h: one compute
+//           per graph at a time; the lock guards graphs that share published objects).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class Skin final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

@@ -1,0 +1,102 @@
+#include "furrow/nodes/pose.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/animation/pose_file.h>
+
+#include <filesystem>
+
+namespace furrow::nodes {
+
+using graph::Json;
+
+// The parsed pose file, kept on the published pose so the next frame need not re-read it.
+struct PoseObjectCache {
+  std::filesystem::path path;
+  std::filesystem::file_time_type modified;
+  const SkeletonObject* skeleton = nullptr;
+  animation::PoseAnimation animation;
+};
+
+void PoseNode::declare(graph::NodeTypeBuilder& t) {
+  t.doc("The skeleton's pose at the context frame: a pose file (single pose or keyed animation) "
+        "sampled at that frame, with a host's per-joint overrides on top.");
+  t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton (meshSource.skeleton).");
+  t.input("file", "").path().doc("Pose JSON file (nodes/animation/README.md); empty = the rest pose.");
+  t.input("joints", Json::object())
+      .doc("Overrides {\"<joint>\": {\"rotation\": [x, y, z, w], \"translation\": [x, y, z]}} over the file's pose.");
+  t.input("space", "local").choices({"local", "model"})
+      .doc("local: overrides replace the joint's local TRS (glTF channels); model: they are model-space targets.");
+  t.objectOutput("pose", std::string(PoseObject::kTypeName)).doc("The pose at the context frame.");
+  t.output("keyCount", graph::ValueType::Int).doc("Keys in the pose file (0 without one).");
+  t.output("firstFrame", graph::ValueType::Double).doc("First key's frame.");
+  t.output("lastFrame", graph::ValueType::Double).doc("Last key's frame.");
+  t.affects({"skeleton", "file", "joints", "space"}, {"pose", "keyCount", "firstFrame", "lastFrame"});
+  t.timeDependent({"pose"});
+}
+
+void PoseNode::compute(graph::ComputeContext& c) const {
+  auto skeleton = c.getObject<SkeletonObject>("skeleton");
+  const mesh::Skeleton& s = skeleton->skeleton;
+  auto result = std::make_shared<PoseObject>();
+  result->skeleton = skeleton;
+  result->frame = c.context().frame;
+  result->pose = animation::restPose(s);
+
+  const std::string& file = c.get<std::string>("file");
+  if (!file.empty()) {
+    const std::filesystem::path path = c.resolvePath(file);
+    std::error_code ec;
+    const auto modified = std::filesystem::last_write_time(path, ec);
+    std::shared_ptr<const PoseObjectCache> cache;
+    if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("pose")); previous && *previous) {
+      auto old = std::static_pointer_cast<const PoseObject>(*previous)->fileCache;
+      if (old && old->path == path && !ec && old->modified == modified && old->skeleton == skeleton.get()) cache = old;
+    }
+    if (!cache) {
+      auto fresh = std::make_shared<PoseObjectCache>();
+      fresh->path = path;
+      fresh->modified = modified;
+      fresh->skeleton = skeleton.get();
+      fresh->animation = animation::readPoseAnimation(path, s);
+      cache = std::move(fresh);
+    }
+    animation::samplePoseAnimation(cache->animation, c.context().frame, result->pose);
+    c.set("keyCount", graph::Int(cache->animation.keys.size()));
+    c.set("firstFrame", cache->animation.firstFrame());
+    c.set("lastFrame", cache->animation.lastFrame());
+    result->fileCache = std::move(cache);
+  } else {
+    c.set("keyCount", graph::Int(0));
+    c.set("firstFrame", 0.0);
+    c.set("lastFrame", 0.0);
+  }
+
+  const Json& joints = c.get<Json>("joints");
+  if (!joints.empty()) {
+    const animation::Pose overrides =
+        animation::parsePoseJoints(joints, s, "node '" + c.nodeName() + "' input 'joints'");
+    if (c.get<std::string>("space") == "model") {
+      std::vector<animation::ModelSpaceJointPose> targets;
+      for (int j = 0; j < s.jointCount(); ++j) {
+        const auto& o = overrides.joints[static_cast<size_t>(j)];
+        if (o.rotation || o.translation) targets.push_back({j, o.rotation, o.translation});
+      }
+      animation::setModelSpaceJoints(result->pose, s, targets);
+    } else {
+      for (int j = 0; j < s.jointCount(); ++j) {
+        const auto& o = overrides.joints[static_cast<size_t>(j)];
+        auto& target = result->pose.joints[static_cast<size_t>(j)];
+        if (o.rotation) target.rotation = o.rotation;
+        if (o.translation) target.translation = o.translation;
+      }
+    }
+  }
+  animation::validatePose(result->pose, s);
+  c.set("pose", graph::ObjectPtr(std::move(result)));
+}
+
+FURROW_BUILTIN_NODE(PoseNode, "pose", 1)
+
+}  // namespace furrow::nodes

@@ -1,0 +1,96 @@
+#include "furrow/nodes/skin.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/animation/frame_evaluator.h>
+
+#include <mutex>
+
+namespace furrow::nodes {
+
+// The prepared evaluator and what it was built from (identity of the inputs, by object).
+struct SkinEvaluatorCache {
+  graph::ObjectPtr rest;
+  std::shared_ptr<const SkeletonObject> skeleton;
+  std::shared_ptr<const WrinkleBindingObject> binding;
+  animation::FrameEvaluatorOptions options;
+  std::mutex mutex;
+  std::unique_ptr<animation::FrameEvaluator> evaluator;
+
+  bool matches(const graph::ObjectPtr& r, const std::shared_ptr<const SkeletonObject>& s,
+               const std::shared_ptr<const WrinkleBindingObject>& b, const animation::FrameEvaluatorOptions& o) const {
+    return rest == r && skeleton == s && binding == b && options.skinning == o.skinning &&
+           options.wrinkle_mode == o.wrinkle_mode && options.wrinkle_normals == o.wrinkle_normals;
+  }
+};
+
+void Skin::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Skins the rest mesh by the pose, applying the frame's wrinkle displacement in the same pass.");
+  t.objectInput("restMesh", "").doc("The rest mesh: a Mesh or MergedMesh with skin weights and normals.");
+  t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton.");
+  t.objectInput("pose", std::string(PoseObject::kTypeName)).doc("The pose (pose.pose).");
+  t.objectInput("deformation", std::string(WrinkleDeformationObject::kTypeName))
+      .doc("The frame's wrinkle displacement (wrinkleDeformer.deformation); unconnected = none.");
+  t.input("method", "lbs").choices({"lbs", "dqs"}).doc("lbs: linear blend skinning (glTF's); dqs: dual quaternions.");
+  t.input("wrinkleNormals", true).doc("Tilt the normals with the wrinkle's slope (shading).");
+  t.objectOutput("mesh", std::string(PosedMeshObject::kTypeName)).doc("The posed, wrinkled mesh.");
+  t.affects({"restMesh", "skeleton", "pose", "deformation", "method", "wrinkleNormals"}, {"mesh"});
+}
+
+void Skin::compute(graph::ComputeContext& c) const {
+  const graph::ObjectPtr& rest = c.get<graph::ObjectPtr>("restMesh");
+  if (!rest) throw std::invalid_argument("input 'restMesh': no mesh connected");
+  const mesh::TriangleMesh* restMesh = restMeshOf(*rest);
+  if (!restMesh || dynamic_cast<const PosedMeshObject*>(rest.get()))
+    throw std::invalid_argument("input 'restMesh': expects a Mesh or MergedMesh object, got " + std::string(rest->typeName()));
+  auto skeleton = c.getObject<SkeletonObject>("skeleton");
+  auto pose = c.getObject<PoseObject>("pose");
+  std::shared_ptr<const WrinkleDeformationObject> deformation;
+  if (const auto& d = c.get<graph::ObjectPtr>("deformation")) {
+    deformation = std::static_pointer_cast<const WrinkleDeformationObject>(d);
+    if (deformation->binding->merged.get() != rest.get())
+      throw std::invalid_argument("input 'deformation' was bound to another mesh than input 'restMesh'");
+  }
+  animation::FrameEvaluatorOptions options;
+  options.skinning = c.get<std::string>("method") == "dqs" ? animation::SkinningMethod::DualQuaternion
+                                                           : animation::SkinningMethod::LinearBlend;
+  options.wrinkle_mode = deformation ? deformation->mode : animation::WrinkleMode::RestSpace;
+  options.wrinkle_normals = c.get<bool>("wrinkleNormals");
+  const auto binding = deformation ? deformation->binding : nullptr;
+
+  std::shared_ptr<SkinEvaluatorCache> cache;
+  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("mesh")); previous && *previous) {
+    auto old = std::static_pointer_cast<const PosedMeshObject>(*previous)->evaluatorCache;
+    if (old && old->matches(rest, skeleton, binding, options)) cache = old;
+  }
+  if (!cache) {
+    cache = std::make_shared<SkinEvaluatorCache>();
+    cache->rest = rest;
+    cache->skeleton = skeleton;
+    cache->binding = binding;
+    cache->options = options;
+    try {
+      cache->evaluator = std::make_unique<animation::FrameEvaluator>(
+          *restMesh, skeleton->skeleton, binding ? binding->binding : animation::WrinkleBinding{}, options);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(std::string("input 'restMesh': ") + e.what());
+    }
+  }
+  auto result = std::make_shared<PosedMeshObject>();
+  result->rest = rest;
+  result->restMesh = restMesh;
+  result->pose = pose;
+  result->deformation = deformation;
+  {
+    std::lock_guard<std::mutex> lock(cache->mutex);
+    cache->evaluator->evaluate(pose->pose, deformation ? deformation->depths : Eigen::VectorXd(), result->positions,
+                               result->normals);
+  }
+  result->evaluatorCache = std::move(cache);
+  c.set("mesh", graph::ObjectPtr(std::move(result)));
+}
+
+FURROW_BUILTIN_NODE(Skin, "skin", 1)
+
+}  // namespace furrow::nodes

@@ -1,0 +1,129 @@
+#include "furrow/nodes/wrinkle_deformer.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/region/wrinkle_lines.h>
+
+#include <cmath>
+#include <limits>
+
+namespace furrow::nodes {
+
+using graph::ValueType;
+
+namespace {
+
+// Which ends of each line are free (not a shared end or T-junction with another line).
+std::vector<std::array<bool, 2>> freeEnds(const region::LineSet& set) {
+  std::vector<std::array<bool, 2>> free(set.lines.size(), {true, true});
+  auto mark = [&](int line, const Eigen::Vector2d& p) {
+    if (line < 0 || line >= static_cast<int>(set.lines.size())) return;
+    const auto& pts = set.lines[static_cast<size_t>(line)].points;
+    const double tol = 1e-9;
+    if ((pts.front() - p).norm() <= tol) free[static_cast<size_t>(line)][0] = false;
+    if ((pts.back() - p).norm() <= tol) free[static_cast<size_t>(line)][1] = false;
+  };
+  for (const region::Junction& j : set.junctions) {
+    if (j.kind == region::Junction::Kind::Crossing) continue;
+    mark(j.line, j.point);
+    if (j.kind == region::Junction::Kind::SharedEnd) mark(j.other_line, j.point);
+  }
+  return free;
+}
+
+double lengthModel(const region::WrinkleLine& line) {
+  double uv = 0;
+  for (size_t k = 0; k + 1 < line.points.size(); ++k) uv += (line.points[k + 1] - line.points[k]).norm();
+  return uv * line.sigma;  // the merge's arc lengths use the same scale
+}
+
+std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const MergedMeshObject>& merged) {
+  const merge::MergedMesh& m = merged->merged;
+  const region::LineSet& set = merged->regionMeshes->regions->lines->set;
+  const int n = m.mesh.vertexCount();
+  const auto free = freeEnds(set);
+  std::vector<double> total(set.lines.size());
+  std::vector<animation::WrinkleLineShape> shapes;
+  auto result = std::make_shared<WrinkleBindingObject>();
+  for (size_t l = 0; l < set.lines.size(); ++l) {
+    const region::WrinkleLine& line = set.lines[l];
+    total[l] = lengthModel(line);
+    shapes.push_back({line.a0, region::reachModel(line) / line.a0});
+    result->lineNames.push_back(line.name);
+  }
+  animation::WrinkleVertexAttributes attributes;
+  attributes.line = Eigen::Map<const Eigen::VectorXi>(m.wrinkle.line.data(), n);
+  attributes.rest_distance = m.wrinkle.distance;
+  attributes.rest_normal = m.wrinkle.rest_normal;
+  attributes.taper = Eigen::VectorXd::Zero(n);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < n; ++v) {
+    const int l = m.wrinkle.line[static_cast<size_t>(v)];
+    if (l < 0) continue;
+    const region::WrinkleLine& line = set.lines[static_cast<size_t>(l)];
+    const double s = m.wrinkle.arc_length[v];
+    double toFreeEnd = inf;
+    if (free[static_cast<size_t>(l)][0]) toFreeEnd = std::min(toFreeEnd, std::max(0.0, s));
+    if (free[static_cast<size_t>(l)][1]) toFreeEnd = std::min(toFreeEnd, std::max(0.0, total[static_cast<size_t>(l)] - s));
+    const double fade = m.wrinkle.clip_fade[v];
+    attributes.taper[v] = line.taper > 0 ? animation::wrinkleTaper(toFreeEnd, line.taper, fade) : fade;
+  }
+  result->binding = animation::bindWrinkles(attributes, shapes);
+  animation::computeWrinkleNormalDeltas(result->binding, m.mesh.positions, m.mesh.triangles);
+  result->merged = merged;
+  return result;
+}
+
+}  // namespace
+
+void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
+  t.doc("The wrinkle displacement of the frame: each wrinkle vertex moves by h(t) phi(x0/a0) taper "
+        "along its rest normal, in rest space before skinning or along the skinned normal after it.");
+  t.objectInput("merged", std::string(MergedMeshObject::kTypeName)).doc("The merged mesh (merge.merged).");
+  t.input("depth", std::vector<double>{}).doc("h per line (wrinkleSolver.depth); empty = all 0.");
+  t.input("mode", "restSpace").choices({"restSpace", "skinnedNormal"})
+      .doc("restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal.");
+  t.objectOutput("binding", std::string(WrinkleBindingObject::kTypeName)).doc("Per-vertex weights and directions (bind time).");
+  t.objectOutput("deformation", std::string(WrinkleDeformationObject::kTypeName)).doc("This frame's displacement.");
+  t.output("maxDepth", ValueType::Double).doc("Deepest line this frame (model units).");
+  t.affects({"merged"}, {"binding", "deformation", "maxDepth"});
+  t.affects({"depth", "mode"}, {"deformation", "maxDepth"});
+}
+
+void WrinkleDeformer::compute(graph::ComputeContext& c) const {
+  auto merged = c.getObject<MergedMeshObject>("merged");
+  std::shared_ptr<const WrinkleBindingObject> binding;
+  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("binding")); previous && *previous) {
+    auto old = std::static_pointer_cast<const WrinkleBindingObject>(*previous);
+    if (old->merged == merged) binding = old;
+  }
+  if (!binding) binding = bindMergedMesh(merged);
+
+  const auto& depth = c.get<std::vector<double>>("depth");
+  const int lineCount = binding->binding.line_count;
+  auto deformation = std::make_shared<WrinkleDeformationObject>();
+  deformation->binding = binding;
+  deformation->mode = c.get<std::string>("mode") == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
+                                                                    : animation::WrinkleMode::RestSpace;
+  if (depth.empty()) {
+    deformation->depths = Eigen::VectorXd::Zero(lineCount);
+  } else {
+    if (static_cast<int>(depth.size()) != lineCount)
+      throw std::invalid_argument("input 'depth' has " + std::to_string(depth.size()) + " entries, the merged mesh " +
+                                  std::to_string(lineCount) + " lines");
+    for (int l = 0; l < lineCount; ++l) {
+      if (!(depth[static_cast<size_t>(l)] >= 0.0) || !std::isfinite(depth[static_cast<size_t>(l)]))
+        throw std::invalid_argument("input 'depth': line '" + binding->lineNames[static_cast<size_t>(l)] +
+                                    "' has depth " + std::to_string(depth[static_cast<size_t>(l)]) + " (must be finite, >= 0)");
+    }
+    deformation->depths = Eigen::Map<const Eigen::VectorXd>(depth.data(), lineCount);
+  }
+  c.set("maxDepth", lineCount ? deformation->depths.maxCoeff() : 0.0);
+  c.set("binding", graph::ObjectPtr(binding));
+  c.set("deformation", graph::ObjectPtr(std::move(deformation)));
+}
+
+FURROW_BUILTIN_NODE(WrinkleDeformer, "wrinkleDeformer", 1)
+
+}  // namespace furrow::nodes
