@@ -1,11 +1,13 @@
-// `furrow demo`: evaluates the bundled sample rig (the WebXR hand with palm and finger creases)
-// and writes what it computed: the region picture and data, and each line's depth over a bend.
+// `furrow demo`: evaluates the bundled sample rig (the WebXR hand with palm, finger and knuckle
+// wrinkles) and writes what it computed: the region picture and data, the merged mesh, and the
+// hand closing to a fist as an animated glTF with each line's depth per frame.
 #include "cli_common.h"
 #include "cli_registry.h"
+#include "frame_loop.h"
 
 #include <furrow/mesh/write_mesh.h>
+#include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/objects.h>
-#include <furrow/profile/solve_profile.h>
 #include <furrow/region/region_io.h>
 
 #include <chrono>
@@ -76,26 +78,37 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   written.push_back(outDir / "hand_merged.glb");
   writeText(outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n", written);
 
-  // Depth over a bend of each line's joint (paper Eq. 7 read as S = (pi - theta) / pi on the
-  // flexion side), with the gain and depth limit a hand rig wants (paper-notes section 8).
-  profile::ProfileSolveOptions options;
-  options.gain = 0.25;
-  graph::Json table = graph::Json::array();
-  std::cout << "  crease depth h (mm) at a bend of 0 / 30 / 60 / 90 degrees (exact, gain 0.25, limit 3 h0):\n";
-  for (const auto& line : lines.lines) {
-    options.depth_limit = profile::DepthLimit{3 * line.h0, 0.5};
-    graph::Json row = {{"line", line.name}, {"joint", line.joint}, {"a0", line.a0}, {"h0", line.h0}, {"h", graph::Json::array()}};
-    std::cout << "    " << std::left << std::setw(22) << line.name << std::right;
-    for (double degrees : {0.0, 30.0, 60.0, 90.0}) {
-      const double theta = degrees * std::numbers::pi / 180.0;
-      const auto s = profile::solveProfile(line.a0, line.h0, (std::numbers::pi - theta) / std::numbers::pi, options);
-      row["h"].push_back(s.depth);
-      std::cout << std::setw(8) << std::setprecision(3) << 1000 * s.depth;
-    }
-    std::cout << "\n";
-    table.push_back(row);
+  // The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
+  // -> deformer -> skin, exported as one animated glTF and the depth of every line per frame.
+  const std::string plug = posedMeshPlug(*graph, "");
+  const int first = static_cast<int>(std::floor(graph->get<double>("pose.firstFrame")));
+  const int last = static_cast<int>(std::ceil(graph->get<double>("pose.lastFrame")));
+  std::cout << "  posing frames " << first << ".." << last << " (" << graph->get<std::string>("pose.file") << "):\n";
+  std::vector<PosedMeshPtr> frames;
+  const auto poseStart = Clock::now();
+  forEachFrame(*graph, plug, {first, last, graph->context().fps, true}, [&](int, const PosedMeshPtr& f) { frames.push_back(f); });
+  const double poseSeconds = std::chrono::duration<double>(Clock::now() - poseStart).count();
+  std::cout << "  " << frames.size() << " frames in " << std::setprecision(3) << poseSeconds << " s ("
+            << std::setprecision(2) << 1000 * poseSeconds / static_cast<double>(frames.size()) << " ms per frame)\n";
+  const auto& names = frames.front()->deformation->binding->lineNames;
+  graph::Json depths = {{"fps", graph->context().fps}, {"lines", names}, {"frames", graph::Json::array()}};
+  for (const auto& f : frames) {
+    graph::Json row = graph::Json::array();
+    for (Eigen::Index l = 0; l < f->deformation->depths.size(); ++l) row.push_back(f->deformation->depths[l]);
+    depths["frames"].push_back({{"frame", f->pose->frame}, {"depth", row}});
   }
-  writeText(outDir / "profiles.json", table.dump(1) + "\n", written);
+  writeText(outDir / "depths.json", depths.dump(1) + "\n", written);
+  nodes::writeAnimatedGltf(outDir / "hand_fist.glb", frames, {graph->context().fps});
+  written.push_back(outDir / "hand_fist.glb");
+  std::cout << "  line depth h (mm) at frames";
+  const std::vector<size_t> shown{0, frames.size() / 4, frames.size() / 2, 3 * frames.size() / 4, frames.size() - 1};
+  for (size_t k : shown) std::cout << std::setw(8) << frames[k]->pose->frame;
+  std::cout << std::fixed << "\n";
+  for (size_t l = 0; l < names.size(); ++l) {
+    std::cout << "    " << std::left << std::setw(22) << names[l] << std::right;
+    for (size_t k : shown) std::cout << std::setw(8) << std::setprecision(3) << 1000 * frames[k]->deformation->depths[static_cast<Eigen::Index>(l)];
+    std::cout << "\n";
+  }
   std::cout << "  wrote:\n";
   for (const auto& f : written) std::cout << "    " << f.string() << " (" << fs::file_size(f) << " bytes)\n";
 }

@@ -4,12 +4,13 @@
 // with a %04d pattern in the name.
 #include "cli_common.h"
 #include "cli_registry.h"
+#include "frame_loop.h"
 
 #include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/objects.h>
 
 #include <chrono>
-#include <cstdio>
+#include <cctype>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -46,17 +47,6 @@ std::pair<int, int> parseFrames(const std::string& text) {
   }
 }
 
-// The plug to read: --output, else the output of the only node of type "skin".
-std::string outputPlug(graph::Graph& g, const std::string& requested) {
-  if (!requested.empty()) return requested;
-  std::vector<std::string> skins;
-  for (const auto& node : g.nodeNames())
-    if (g.nodeType(node).name() == "skin") skins.push_back(node);
-  if (skins.size() != 1)
-    throw UsageError("the rig has " + std::to_string(skins.size()) + " nodes of type 'skin'; name the output with --output NODE.PLUG");
-  return skins.front() + ".mesh";
-}
-
 void setOnNodesOfType(graph::Graph& g, const std::string& type, const std::string& plug, const std::string& value) {
   bool any = false;
   for (const auto& node : g.nodeNames()) {
@@ -67,18 +57,20 @@ void setOnNodesOfType(graph::Graph& g, const std::string& type, const std::strin
   if (!any) throw UsageError("the rig has no node of type '" + type + "' to set '" + plug + "' on");
 }
 
+// The file of one frame: the pattern's one %d / %0Nd replaced by the frame number (formatted by
+// hand: the pattern is user input and never reaches printf).
 std::string framePath(const std::string& pattern, int frame) {
-  if (pattern.find('%') == std::string::npos) return pattern;
-  char buffer[4096];
-  std::snprintf(buffer, sizeof buffer, pattern.c_str(), frame);
-  return buffer;
-}
-
-void progress(int done, int total) {
-  const int width = 40, filled = total ? done * width / total : width;
-  std::cerr << "\r  [" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
-            << "] " << done << "/" << total << " frames" << std::flush;
-  if (done == total) std::cerr << "\n";
+  const auto percent = pattern.find('%');
+  if (percent == std::string::npos) return pattern;
+  size_t end = percent + 1;
+  const bool zeros = end < pattern.size() && pattern[end] == '0';
+  size_t width = 0;
+  while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end]))) width = width * 10 + static_cast<size_t>(pattern[end++] - '0');
+  if (end >= pattern.size() || pattern[end] != 'd' || width > 16 || pattern.find('%', end) != std::string::npos)
+    throw UsageError("--out " + pattern + ": the frame pattern must be one %d or %0Nd (e.g. hand_%04d.obj)");
+  std::string number = std::to_string(frame);
+  if (number.size() < width) number.insert(number[0] == '-' ? 1 : 0, width - number.size(), zeros ? '0' : ' ');
+  return pattern.substr(0, percent) + number + pattern.substr(end + 1);
 }
 
 void runEval(const EvalOptions& o) {
@@ -87,44 +79,32 @@ void runEval(const EvalOptions& o) {
   const std::string ext = fs::path(o.out).extension().string();
   if (ext != ".glb" && ext != ".gltf" && ext != ".obj")
     throw UsageError("--out " + o.out + ": the extension must be .glb, .gltf or .obj");
-  auto graph = loadRigOrReport(o.rig);
-  const std::string plug = outputPlug(*graph, o.output);
-  if (!o.pose.empty()) {
-    if (!fs::exists(o.pose)) throw UsageError("--pose " + o.pose + ": no such file");
-    setOnNodesOfType(*graph, "pose", "file", fs::absolute(o.pose).string());
-  }
-  if (!o.mode.empty()) setOnNodesOfType(*graph, "wrinkleDeformer", "mode", o.mode);
-  if (!o.skinning.empty()) setOnNodesOfType(*graph, "skin", "method", o.skinning);
-
   const auto [first, last] = o.frames.empty() ? std::pair{0, 0} : parseFrames(o.frames);
   const int count = last - first + 1;
   const bool animated = count > 1 && ext != ".obj" && o.out.find('%') == std::string::npos;
   if (count > 1 && !animated && o.out.find('%') == std::string::npos)
     throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
-  graph::EvaluationContext context = graph->context();
-  if (o.fps > 0) context.fps = o.fps;
+  if (o.out.find('%') != std::string::npos) framePath(o.out, first);  // a bad pattern fails before any work
+  if (!o.pose.empty() && !fs::exists(o.pose)) throw UsageError("--pose " + o.pose + ": no such file");
 
-  std::vector<std::shared_ptr<const nodes::PosedMeshObject>> frames;
+  auto graph = loadRigOrReport(o.rig);
+  const std::string plug = posedMeshPlug(*graph, o.output);
+  if (!o.pose.empty()) setOnNodesOfType(*graph, "pose", "file", fs::absolute(o.pose).string());
+  if (!o.mode.empty()) setOnNodesOfType(*graph, "wrinkleDeformer", "mode", o.mode);
+  if (!o.skinning.empty()) setOnNodesOfType(*graph, "skin", "method", o.skinning);
+
+  FrameLoopOptions loop{first, last, o.fps > 0 ? o.fps : graph->context().fps, !o.quiet};
+  std::vector<PosedMeshPtr> frames;
   std::map<std::string, double> seconds;
   const auto start = Clock::now();
-  for (int f = first; f <= last; ++f) {
-    context.frame = f;
-    context.time = f / context.fps;
-    graph->setContext(context);
-    graph->resetStatistics();
-    const auto frame = std::dynamic_pointer_cast<const nodes::PosedMeshObject>(graph->get<graph::ObjectPtr>(plug));
-    if (!frame) throw UsageError("--output " + plug + " is not a posed mesh (a skin node's output)");
-    for (const auto& node : graph->nodeNames()) seconds[node] += graph->statistics(node).seconds;
-    if (animated) {
-      frames.push_back(frame);
-    } else {
-      const fs::path file = framePath(o.out, f);
-      if (file.has_parent_path()) fs::create_directories(file.parent_path());
-      nodes::writePosedMesh(file, *frame);
-      if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
-    }
-    if (count > 1 && !o.quiet) progress(f - first + 1, count);
-  }
+  forEachFrame(*graph, plug, loop, [&](int f, const PosedMeshPtr& frame) {
+    if (animated || o.stats) frames.push_back(frame);
+    if (animated) return;
+    const fs::path file = framePath(o.out, f);
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    nodes::writePosedMesh(file, *frame);
+    if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
+  }, &seconds);
   const double evalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (animated) {
     const fs::path file = o.out;
@@ -132,10 +112,10 @@ void runEval(const EvalOptions& o) {
     const auto& d = frames.front()->deformation;
     if (d && d->mode == animation::WrinkleMode::SkinnedNormal)
       std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates skinnedNormal\n";
-    nodes::writeAnimatedGltf(file, frames, {context.fps});
+    nodes::writeAnimatedGltf(file, frames, {loop.fps});
     if (!o.quiet)
       std::cout << "wrote " << file.string() << " (" << frames.front()->positions.rows() << " vertices, " << count
-                << " frames at " << context.fps << " fps, " << (d ? d->depths.size() : 0) << " morph targets)\n";
+                << " frames at " << loop.fps << " fps, " << (d ? d->depths.size() : 0) << " morph targets)\n";
   } else if (count > 1 && !o.quiet) {
     std::cout << "wrote " << count << " files " << o.out << "\n";
   }

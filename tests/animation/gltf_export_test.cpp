@@ -11,34 +11,10 @@
 #include "test_support.h"
 #include "wrinkled_finger.h"
 
-#include <tiny_gltf.h>
-
-#include <cstring>
-#include <optional>
+#include "gltf_playback.h"
 
 using namespace furrow;
 using namespace furrow::animation;
-
-namespace {
-
-/// A float accessor as rows x width doubles (tight or strided buffer views).
-Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> readFloats(const tinygltf::Model& m, int index, int width) {
-  const tinygltf::Accessor& a = m.accessors.at(static_cast<size_t>(index));
-  EXPECT_EQ(a.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
-  const tinygltf::BufferView& view = m.bufferViews.at(static_cast<size_t>(a.bufferView));
-  const unsigned char* base = m.buffers.at(static_cast<size_t>(view.buffer)).data.data() + view.byteOffset + a.byteOffset;
-  const size_t stride = view.byteStride ? view.byteStride : sizeof(float) * static_cast<size_t>(width);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(static_cast<Eigen::Index>(a.count), width);
-  for (size_t r = 0; r < a.count; ++r)
-    for (int c = 0; c < width; ++c) {
-      float f;
-      std::memcpy(&f, base + r * stride + sizeof(float) * static_cast<size_t>(c), sizeof f);
-      out(static_cast<Eigen::Index>(r), c) = f;
-    }
-  return out;
-}
-
-}  // namespace
 
 TEST(GltfExport, ViewerPlaybackOfMorphTargetsMatchesTheRestSpaceEvaluation) {
   const auto w = test::makeWrinkledFinger();
@@ -64,59 +40,17 @@ TEST(GltfExport, ViewerPlaybackOfMorphTargetsMatchesTheRestSpaceEvaluation) {
   test::TempDir dir;
   mesh::writeGltf(dir / "finger.glb", w.finger.mesh, &s, extras);
 
-  tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, (dir / "finger.glb").string())) << err;
-  ASSERT_EQ(model.meshes.size(), 1u);
-  const tinygltf::Primitive& prim = model.meshes[0].primitives.at(0);
-  ASSERT_EQ(prim.targets.size(), 2u);
-  const auto positions = readFloats(model, prim.attributes.at("POSITION"), 3);
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> targets;
-  for (const auto& t : prim.targets) targets.push_back(readFloats(model, t.at("POSITION"), 3));
-  // Channels: node -> joint through the skin's joint list.
-  const tinygltf::Skin& skin = model.skins.at(0);
-  ASSERT_EQ(model.animations.size(), 1u);
-  mesh::Animation played;
-  std::optional<mesh::MorphWeightTrack> weights;
-  for (const auto& channel : model.animations[0].channels) {
-    const tinygltf::AnimationSampler& sampler = model.animations[0].samplers.at(static_cast<size_t>(channel.sampler));
-    EXPECT_EQ(sampler.interpolation, "LINEAR");
-    const auto input = readFloats(model, sampler.input, 1);
-    std::vector<double> t(input.data(), input.data() + input.size());
-    if (channel.target_path == "weights") {
-      const auto flat = readFloats(model, sampler.output, 1);  // K * targets values, frame-major
-      ASSERT_EQ(flat.size(), static_cast<Eigen::Index>(2 * t.size()));
-      weights = mesh::MorphWeightTrack{t, {}, mesh::Interpolation::Linear};
-      weights->weights = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          flat.data(), static_cast<Eigen::Index>(t.size()), 2);
-      continue;
-    }
-    mesh::JointTrack track;
-    track.joint = static_cast<int>(std::find(skin.joints.begin(), skin.joints.end(), channel.target_node) - skin.joints.begin());
-    track.path = channel.target_path == "rotation" ? mesh::JointTrack::Path::Rotation : mesh::JointTrack::Path::Translation;
-    track.times = t;
-    track.values = readFloats(model, sampler.output, channel.target_path == "rotation" ? 4 : 3);
-    played.joint_tracks.push_back(track);
-  }
-  ASSERT_TRUE(weights);
-  const mesh::LoadedMesh reread = mesh::readMesh(dir / "finger.glb");  // skeleton and skin as stored
+  const test_support::GltfPlayback viewer(dir / "finger.glb");
+  ASSERT_EQ(viewer.targetCount(), 2u);
+  ASSERT_TRUE(viewer.hasWeights());
   FrameEvaluator evaluator(w.finger.mesh, s, b);
   const double size = (w.finger.mesh.positions.colwise().maxCoeff() - w.finger.mesh.positions.colwise().minCoeff()).norm();
   for (double t : {0.0, 0.1, 0.25, 0.5, 0.77, 1.0, 2.0}) {
-    mesh::Positions morphed = positions;
-    const Eigen::VectorXd h = sampleMorphWeights(*weights, t);
-    for (size_t l = 0; l < targets.size(); ++l) morphed += h[static_cast<Eigen::Index>(l)] * targets[l];
-    mesh::Positions viewer, ours;
-    mesh::Normals no_normals, n;
-    linearBlendSkinning(morphed, no_normals, reread.mesh.joints, reread.mesh.weights,
-                        skinningMatrices(*reread.skeleton, sampleGltfAnimation(played, *reread.skeleton, t)), viewer, n);
+    mesh::Positions ours;
+    mesh::Normals n;
     evaluator.evaluate(samplePoseAnimationAtTime(bend, t), sampleMorphWeights(*animation.morph_weights, t), ours, n);
-    EXPECT_LT((viewer - ours).rowwise().norm().maxCoeff(), 1e-5 * size) << "t = " << t;
+    EXPECT_LT((viewer.play(t) - ours).rowwise().norm().maxCoeff(), 1e-5 * size) << "t = " << t;
     // Not vacuous: without the targets the viewer would be off by the crease depth.
-    mesh::Positions unmorphed;
-    linearBlendSkinning(positions, no_normals, reread.mesh.joints, reread.mesh.weights,
-                        skinningMatrices(*reread.skeleton, sampleGltfAnimation(played, *reread.skeleton, t)), unmorphed, n);
-    EXPECT_GT((unmorphed - ours).rowwise().norm().maxCoeff(), 0.9 * h.minCoeff());
+    EXPECT_GT((viewer.play(t, false) - ours).rowwise().norm().maxCoeff(), 0.9 * viewer.weightsAt(t).minCoeff());
   }
 }

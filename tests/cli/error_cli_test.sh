@@ -24,4 +24,14 @@ expect 1 "cannot open the rig file" -- "$furrow" validate "$out/missing.json"
 expect 2 "" -- "$furrow" profile --a0 -1 --h0 0.1 --s 0.9
 expect 2 "" -- "$furrow" nosuchcommand
 expect 1 "unknown node type 'nope'" -- "$furrow" nodes nope
+# furrow eval: bad ranges, extensions and files are usage errors (2); a rig without a skin node
+# and a rig whose pose cannot be evaluated are errors (1) naming the node.
+printf '{"format": 1, "nodes": [{"type": "wrinkleLines", "name": "lines"}], "connections": []}' > "$out/noskin.json"
+expect 2 "expected A:B" -- "$furrow" eval "$out/noskin.json" --frames 3:x --out "$out/x.glb"
+expect 2 "the last frame is before the first" -- "$furrow" eval "$out/noskin.json" --frames 5:2 --out "$out/x.glb"
+expect 2 "must be .glb, .gltf or .obj" -- "$furrow" eval "$out/noskin.json" --out "$out/x.fbx"
+expect 2 "no such file" -- "$furrow" eval "$out/noskin.json" --pose "$out/nopose.json" --out "$out/x.glb"
+expect 2 "0 nodes of type 'skin'" -- "$furrow" eval "$out/noskin.json" --out "$out/x.glb"
+expect 2 "needs a frame pattern" -- "$furrow" eval "$out/noskin.json" --frames 0:3 --out "$out/x.obj"
+expect 2 "must be one %d or %0Nd" -- "$furrow" eval "$out/noskin.json" --frames 0:3 --out "$out/x_%s.obj"
 exit $fail

@@ -6,19 +6,32 @@ furrow=$1 source=$2 out=$3
 [ -f "$source/samples/assets/left.glb" ] || { echo "sample hand missing (samples/fetch_sample.sh)"; exit 77; }
 rm -rf "$out" && mkdir -p "$out"
 "$furrow" validate "$source/samples/hand_rig.json" | tee "$out/validate.txt"
-grep -q "OK (5 nodes, 5 connections" "$out/validate.txt"
+grep -q "OK (10 nodes, 17 connections" "$out/validate.txt"
 "$furrow" info "$source/samples/hand_rig.json" --evaluate > "$out/info.txt"
-grep -q "LineSet: 18 lines" "$out/info.txt"
+grep -q "LineSet: 22 lines" "$out/info.txt"
 "$furrow" demo --out "$out/demo" | tee "$out/demo.txt"
-for f in region.svg region.json profiles.json hand_merged.glb; do
+for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do
   [ -s "$out/demo/$f" ] || { echo "demo did not write $f"; exit 1; }
 done
-# Depth at rest is h0, and the crease deepens with the bend (first line: h0 = 0.4 mm).
-grep -E "^ +palm-distal +0\.400 " "$out/demo.txt"
+# Depth at rest is h0 (first line: 0.4 mm); the palm crease deepens as the hand closes, the
+# knuckle wrinkle on the back flattens.
+grep -E "^ +palm-distal +0\.400 +0\.[4-9][0-9]{2} .* 1\.[0-9]{3}$" "$out/demo.txt"
+grep -E "^ +knuckle-index-pip +0\.150 .* 0\.000$" "$out/demo.txt"
 # Determinism: a second run writes byte-identical files.
 "$furrow" demo --out "$out/demo2" > /dev/null
-for f in region.svg region.json profiles.json hand_merged.glb; do cmp "$out/demo/$f" "$out/demo2/$f"; done
+for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do cmp "$out/demo/$f" "$out/demo2/$f"; done
 status=0
-bash "$source/tools/validate_gltf.sh" "$out/demo/hand_merged.glb" || status=$?
+# furrow eval: an animated glTF of a range (twice: byte-identical), OBJ frames by a pattern, one
+# posed frame from a pose file.
+"$furrow" eval "$source/samples/hand_rig.json" --frames 0:48 --out "$out/eval/fist.glb" --stats | tee "$out/eval.txt"
+grep -q "49 frames at 24 fps, 22 morph targets" "$out/eval.txt"
+"$furrow" eval "$source/samples/hand_rig.json" --frames 0:48 --out "$out/eval/fist2.glb" --quiet
+cmp "$out/eval/fist.glb" "$out/eval/fist2.glb"
+cmp "$out/eval/fist.glb" "$out/demo/hand_fist.glb"
+"$furrow" eval "$source/samples/hand_rig.json" --frames 46:48 --out "$out/eval/fist_%04d.obj" --quiet
+for f in 0046 0047 0048; do [ -s "$out/eval/fist_$f.obj" ] || { echo "eval did not write fist_$f.obj"; exit 1; }; done
+"$furrow" eval "$source/samples/hand_rig.json" --pose "$source/samples/poses/fist.json" --frames 48 --out "$out/eval/one.obj" --quiet
+cmp "$out/eval/one.obj" "$out/eval/fist_0048.obj"
+bash "$source/tools/validate_gltf.sh" "$out/demo/hand_merged.glb" "$out/demo/hand_fist.glb" || status=$?
 [ "$status" -eq 77 ] && echo "glTF validator not available: merged file not validated"
 [ "$status" -eq 0 ] || [ "$status" -eq 77 ]

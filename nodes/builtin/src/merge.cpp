@@ -37,6 +37,7 @@ void Merge::compute(graph::ComputeContext& c) const {
   options.cut_margin = c.get<double>("cutMargin");
   options.clip_margin = c.get<double>("clipMargin");
   options.clip_fade_length = c.get<double>("clipFadeLength");
+  options.line_set = &meshes->regions->lines->set;  // unchanged groups keep regions of an older set
   auto result = std::make_shared<MergedMeshObject>();
   result->merged = merge::mergeRegions(base->mesh, groups, options);
   result->regionMeshes = meshes;

@@ -19,13 +19,16 @@ void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
       .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
   t.input("depthLimitKnee", 0.5).range(0.0, 0.999)
       .doc("For lines with a depthLimit L: depths up to knee * L pass unchanged, above they saturate towards L.");
+  t.input("warmStart", false)
+      .doc("Seed Newton with the previous frame's result: fewer steps, but results then depend on the frame order "
+           "(equal only to the solver tolerance, not bit for bit).");
   t.output("depth", ValueType::DoubleArray).doc("h per line (model units).");
   t.output("halfWidth", ValueType::DoubleArray).doc("a per line (model units).");
   t.output("stretched", ValueType::IntArray).doc("1 where the skin is stretched past flat (h = 0).");
   t.output("iterations", ValueType::IntArray).doc("Newton steps per line.");
   t.output("depthLimited", ValueType::IntArray).doc("1 where the depth limit changed h.");
   t.output("depthRatio", ValueType::DoubleArray).doc("Unlimited h / a per line: the next frame's warm start.");
-  t.affects({"lineSet", "shrink", "method", "depthLimitKnee"},
+  t.affects({"lineSet", "shrink", "method", "depthLimitKnee", "warmStart"},
             {"depth", "halfWidth", "stretched", "iterations", "depthLimited", "depthRatio"});
 }
 
@@ -40,7 +43,7 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
                                                                : profile::SolveMethod::exact;
   const double knee = c.get<double>("depthLimitKnee");
   const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
-  const bool useWarm = warm && warm->size() == n;
+  const bool useWarm = c.get<bool>("warmStart") && warm && warm->size() == n;
 
   std::vector<double> depth(n), halfWidth(n), ratio(n);
   std::vector<Int> stretched(n), iterations(n), limited(n);

@@ -67,7 +67,7 @@ Numbering numberVertices(const std::vector<char>& keep_base, int new_count) {
 MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups, const MergeOptions& options) {
   validateOptions(options);
   validateBase(base);
-  const region::LineSet& lines = validateGroups(groups);
+  const region::LineSet& lines = validateGroups(groups, options.line_set);
   const int n = base.vertexCount(), nf = base.triangleCount(), ng = static_cast<int>(groups.size());
   const mesh::UvCharts charts = mesh::computeUvCharts(base, options.charts);
   const mesh::UvLocator locator(base.uvs, base.triangles, charts.triangle_chart);

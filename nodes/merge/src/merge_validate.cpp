@@ -48,16 +48,34 @@ void validateBase(const mesh::TriangleMesh& base) {
                          " outside [0, " + std::to_string(n) + ")");
 }
 
-const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups) {
-  const region::LineSet* lines = nullptr;
+namespace {
+
+// What the merge reads of a line: the same in both sets means the region is still valid.
+bool sameLine(const region::WrinkleLine& a, const region::WrinkleLine& b) {
+  return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.h0 == b.h0 && a.reach == b.reach &&
+         a.taper == b.taper && a.sigma == b.sigma;
+}
+
+}  // namespace
+
+const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, const region::LineSet* current) {
+  const region::LineSet* lines = current;
   for (size_t g = 0; g < groups.size(); ++g) {
     const std::string at = "merge: group " + std::to_string(g);
     const MergeGroup& group = groups[g];
     if (!group.region || !group.mesh) throw MergeError(at + ": region and mesh must both be set");
     if (!group.region->line_set) throw MergeError(at + ": the region has no line set");
-    if (lines && lines != group.region->line_set)
-      throw MergeError(at + ": its region refers to another LineSet than group 0's (one merge, one line set)");
-    lines = group.region->line_set;
+    if (lines && lines != group.region->line_set) {
+      if (!current) throw MergeError(at + ": its region refers to another LineSet than group 0's (one merge, one line set)");
+      for (int l : group.region->lines) {
+        const auto& built = group.region->line_set->lines;
+        if (l < 0 || static_cast<size_t>(l) >= built.size() || static_cast<size_t>(l) >= current->lines.size() ||
+            !sameLine(built[static_cast<size_t>(l)], current->lines[static_cast<size_t>(l)]))
+          throw MergeError(at + ": its region was built from other lines than the current line set's (line " +
+                           std::to_string(l) + "); rebuild the region");
+      }
+    }
+    if (!lines) lines = group.region->line_set;
     const region::RegionMesh& rm = *group.mesh;
     const long nv = rm.uv.rows();
     if (rm.uv.cols() != 2 || rm.triangles.cols() != 3 || static_cast<long>(rm.site.size()) != nv || rm.distance_model.size() != nv)

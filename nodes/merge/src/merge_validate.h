@@ -13,8 +13,9 @@ namespace furrow::merge::detail {
 std::string formatUv(const Eigen::Vector2d& p);
 void validateOptions(const MergeOptions& options);
 void validateBase(const mesh::TriangleMesh& base);
-// Returns the groups' common LineSet (an empty one when there are no groups).
-const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups);
+// Returns the LineSet the attributes refer to: `current` if given (a group built from another
+// set must have the same lines there), else the groups' common one (empty without groups).
+const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, const region::LineSet* current);
 // The chart holding every point of every line of the region; MergeError naming the line and
 // point if one lies outside every chart or the group spans two charts.
 int chartOfGroup(const region::Region& region, int group, const mesh::UvLocator& locator, const mesh::UvCharts& charts);

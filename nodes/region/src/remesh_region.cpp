@@ -9,6 +9,7 @@
 #include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "cgal_time_stamp.h"
 #include "segment_grid.h"
 
 #include <algorithm>
@@ -25,9 +26,10 @@ namespace {
 
 using Eigen::Vector2d;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Delaunay_mesh_vertex_base_2<K>;
-using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Vb = detail::TimeStamped<CGAL::Delaunay_mesh_vertex_base_2<K>>;
+using Fb = detail::TimeStamped<CGAL::Delaunay_mesh_face_base_2<K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+static_assert(CGAL::internal::Has_timestamp<Tds::Vertex>::value && CGAL::internal::Has_timestamp<Tds::Face>::value);
 using CDT = CGAL::Constrained_triangulation_plus_2<
     CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>>;
 

@@ -1,6 +1,8 @@
 // The only translation unit that includes CGAL's segment Delaunay graph (about 20 s to compile).
 #include "sdg_edges.h"
 
+#include "cgal_time_stamp.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
 #include <CGAL/Segment_Delaunay_graph_hierarchy_2.h>
@@ -40,7 +42,33 @@ struct MergeInfo {
 };
 
 using ST = CGAL::Segment_Delaunay_graph_storage_traits_with_info_2<Gt, SiteRef, ConvertInfo, MergeInfo>;
-using SDG = CGAL::Segment_Delaunay_graph_hierarchy_2<Gt, ST>;
+using Tds = CGAL::Triangulation_data_structure_2<
+    TimeStamped<CGAL::Segment_Delaunay_graph_hierarchy_vertex_base_2<CGAL::Segment_Delaunay_graph_vertex_base_2<ST>>>,
+    TimeStamped<CGAL::Segment_Delaunay_graph_face_base_2<Gt>>>;
+static_assert(CGAL::internal::Has_timestamp<Tds::Vertex>::value && CGAL::internal::Has_timestamp<Tds::Face>::value);
+using SDG = CGAL::Segment_Delaunay_graph_hierarchy_2<Gt, ST, CGAL::Tag_false, Tds>;
+
+bool siteLess(const SiteRef& a, const SiteRef& b) {
+  return std::tie(a.line, a.vertex, a.segment) < std::tie(b.line, b.vertex, b.segment);
+}
+bool pointLess(const Vector2d& a, const Vector2d& b) { return std::tie(a.x(), a.y()) < std::tie(b.x(), b.y()); }
+
+// One orientation and one order for the edges, whatever order the graph's containers hold them in.
+void canonicalise(std::vector<RawEdge>& edges) {
+  for (RawEdge& e : edges) {
+    if (!siteLess(e.b, e.a)) continue;
+    std::swap(e.a, e.b);
+    std::swap(e.v0, e.v1);
+    std::swap(e.exact0, e.exact1);
+    std::swap(e.s0, e.s1);
+  }
+  std::sort(edges.begin(), edges.end(), [](const RawEdge& x, const RawEdge& y) {
+    if (siteLess(x.a, y.a) || siteLess(y.a, x.a)) return siteLess(x.a, y.a);
+    if (siteLess(x.b, y.b) || siteLess(y.b, x.b)) return siteLess(x.b, y.b);
+    if (x.v0 != y.v0) return pointLess(x.v0, y.v0);
+    return pointLess(x.v1, y.v1);
+  });
+}
 
 Vector2d toEigen(const K::Point_2& p) { return {p.x(), p.y()}; }
 
@@ -211,6 +239,7 @@ std::vector<RawEdge> segmentVoronoiEdges(const LineSet& lines, const std::vector
     }
     out.push_back(e);
   }
+  canonicalise(out);
   return out;
 }
 

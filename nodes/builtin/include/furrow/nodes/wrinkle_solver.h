@@ -4,13 +4,14 @@
 // depth limit (its record in wrinkleLines.lines).
 //
 // Reads:    lineSet (LineSet), shrink (S per line, wrinkleDriver.shrink), method (exact: skin length
-//           kept, Eq. 6; approx: Eq. 9), depthLimitKnee (for lines with a depthLimit).
+//           kept, Eq. 6; approx: Eq. 9), depthLimitKnee (for lines with a depthLimit), warmStart.
 // Computes: per line: depth (h after the depth limit, model units: the line's morph weight),
 //           halfWidth (a), stretched (1 where the skin is stretched past flat, h = 0), iterations,
 //           depthLimited, depthRatio (unlimited h / a, the next frame's warm start).
 // Affects:  every input affects every output.
-// Warm start: the previous depthRatio seeds Newton when it has one entry per line; the result is
-//           the same to the solver tolerance (|G - C| <= 1e-12 C) either way.
+// Warm start: off by default, so the same rig and pose give bit-identical depths whatever was
+//           evaluated before. With warmStart on, the previous depthRatio seeds Newton (1-2 steps
+//           instead of 4-7); results then agree only to the solver tolerance (|G - C| <= 1e-12 C).
 // Errors:   a shrink array whose size is not the line count; the kernel's errors (S <= 0, S_eff <= 0)
 //           naming the line.
 // Warnings: "depth limit active on lines ...".

@@ -57,10 +57,15 @@ struct MergeOptions {
   // UV distance to the clip edges, converted with the line's sigma). 0 = the line's reach A.
   double clip_fade_length = 0.0;
   mesh::UvChartOptions charts;  // how charts are found (weld and UV tolerance)
+  // The line set the output's line ids refer to; null = the groups' common one. Given, a group
+  // whose region was built from another LineSet (an unchanged group kept by an incremental
+  // rebuild) is accepted if its lines are the same in both sets, else MergeError.
+  const region::LineSet* line_set = nullptr;
 };
 
 // One group to merge. Both pointers must be non-null and outlive the call; every group's
-// region->line_set must be the same LineSet (the line ids of the attributes index it).
+// region->line_set must be the same LineSet (the line ids of the attributes index it), unless
+// MergeOptions::line_set names the current one.
 struct MergeGroup {
   const region::Region* region = nullptr;    // the group's lines (via line_set) and boundary
   const region::RegionMesh* mesh = nullptr;  // its mesh, in the base mesh's UV space

@@ -1,0 +1,51 @@
+#include "frame_loop.h"
+
+#include "cli_registry.h"
+
+#include <iostream>
+
+namespace furrow::cli {
+
+std::string posedMeshPlug(graph::Graph& g, const std::string& requested) {
+  if (!requested.empty()) return requested;
+  std::vector<std::string> skins;
+  for (const auto& node : g.nodeNames())
+    if (g.nodeType(node).name() == "skin") skins.push_back(node);
+  if (skins.size() != 1)
+    throw UsageError("the rig has " + std::to_string(skins.size()) +
+                     " nodes of type 'skin'; name the output with --output NODE.PLUG");
+  return skins.front() + ".mesh";
+}
+
+namespace {
+
+void drawProgress(int done, int total) {
+  const int width = 40, filled = total ? done * width / total : width;
+  std::cerr << "\r  [" << std::string(static_cast<size_t>(filled), '#')
+            << std::string(static_cast<size_t>(width - filled), '.') << "] " << done << "/" << total << " frames"
+            << std::flush;
+  if (done == total) std::cerr << "\n";
+}
+
+}  // namespace
+
+void forEachFrame(graph::Graph& g, const std::string& plug, const FrameLoopOptions& o,
+                  const std::function<void(int, const PosedMeshPtr&)>& onFrame, std::map<std::string, double>* seconds) {
+  graph::EvaluationContext context = g.context();
+  context.fps = o.fps;
+  const int total = o.last - o.first + 1;
+  for (int f = o.first; f <= o.last; ++f) {
+    context.frame = f;
+    context.time = f / o.fps;
+    g.setContext(context);
+    if (seconds) g.resetStatistics();
+    auto mesh = std::dynamic_pointer_cast<const nodes::PosedMeshObject>(g.get<graph::ObjectPtr>(plug));
+    if (!mesh) throw UsageError(plug + " is not a posed mesh (a skin node's output)");
+    if (seconds)
+      for (const auto& node : g.nodeNames()) (*seconds)[node] += g.statistics(node).seconds;
+    onFrame(f, mesh);
+    if (o.progress && total > 1) drawProgress(f - o.first + 1, total);
+  }
+}
+
+}  // namespace furrow::cli
