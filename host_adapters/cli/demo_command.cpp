@@ -102,7 +102,7 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   written.push_back(outDir / "hand_fist.glb");
   std::cout << "  line depth h (mm) at frames";
   const std::vector<size_t> shown{0, frames.size() / 4, frames.size() / 2, 3 * frames.size() / 4, frames.size() - 1};
-  for (size_t k : shown) std::cout << std::setw(8) << frames[k]->pose->frame;
+  for (size_t k : shown) std::cout << std::setw(8) << static_cast<int>(frames[k]->pose->frame);
   std::cout << std::fixed << "\n";
   for (size_t l = 0; l < names.size(); ++l) {
     std::cout << "    " << std::left << std::setw(22) << names[l] << std::right;

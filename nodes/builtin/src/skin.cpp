@@ -60,9 +60,18 @@ void Skin::compute(graph::ComputeContext& c) const {
   const auto binding = deformation ? deformation->binding : nullptr;
 
   std::shared_ptr<SkinEvaluatorCache> cache;
+  auto result = std::make_shared<PosedMeshObject>();
   if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("mesh")); previous && *previous) {
-    auto old = std::static_pointer_cast<const PosedMeshObject>(*previous)->evaluatorCache;
-    if (old && old->matches(rest, skeleton, binding, options)) cache = old;
+    const auto& old = static_cast<const PosedMeshObject&>(**previous);
+    if (old.evaluatorCache && old.evaluatorCache->matches(rest, skeleton, binding, options)) cache = old.evaluatorCache;
+    // The last frame's arrays, if nobody but the graph holds that frame any more: reusing them
+    // saves an allocation and the first-touch page faults of 2 x N x 3 doubles per frame. The
+    // object is about to be replaced and no reader can see it, so taking its arrays is safe.
+    if (previous->use_count() == 1 && old.positions.rows() == restMesh->vertexCount()) {
+      auto& reusable = const_cast<PosedMeshObject&>(old);
+      result->positions.swap(reusable.positions);
+      result->normals.swap(reusable.normals);
+    }
   }
   if (!cache) {
     cache = std::make_shared<SkinEvaluatorCache>();
@@ -77,7 +86,6 @@ void Skin::compute(graph::ComputeContext& c) const {
       throw std::invalid_argument(std::string("input 'restMesh': ") + e.what());
     }
   }
-  auto result = std::make_shared<PosedMeshObject>();
   result->rest = rest;
   result->restMesh = restMesh;
   result->pose = pose;

@@ -13,7 +13,8 @@
 // Affects:  every input affects `mesh`.
 // Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
 //           previous compute while mesh, skeleton, binding, method and wrinkleNormals are the
-//           same, so a pose change costs FK + one pass over the vertices.
+//           same, so a pose change costs FK + one pass over the vertices; the previous frame's
+//           position / normal arrays are reused when no one but the graph holds that frame.
 // Errors:   a mesh without skin or normals, a joint index outside the skeleton, a deformation
 //           bound to another mesh, an invalid pose (NaN, non-unit rotation: naming the joint).
 // Threading: compute is const; the cached evaluator is used under a mutex (graph.h: one compute
