@@ -181,10 +181,20 @@ TEST(MeshGltfWrite, MorphTargetsAndAnimationsAreEmitted) {
   const int out = j["animations"][0]["samplers"][1]["output"];
   EXPECT_EQ(j["accessors"][out]["count"], 4);  // 2 times x 2 targets
 
-  // The mesh itself still reads back unchanged (targets/animations are noted, not applied).
+  // The mesh itself reads back unchanged (targets are noted, not applied); the animation reads
+  // back as written, to float precision.
   const LoadedMesh read = readGltf(dir / "rig.gltf");
   expectSameMeshAtFloatPrecision(finger.mesh, read.mesh);
-  EXPECT_EQ(read.warnings.size(), 2u);
+  EXPECT_EQ(read.warnings.size(), 1u);  // "morph targets ignored"
+  ASSERT_EQ(read.animations.size(), 1u);
+  ASSERT_EQ(read.animations[0].joint_tracks.size(), 1u);
+  const JointTrack& track = read.animations[0].joint_tracks[0];
+  EXPECT_EQ(track.joint, 1);
+  EXPECT_EQ(track.path, JointTrack::Path::Rotation);
+  ASSERT_EQ(track.values.rows(), extras.animations[0].joint_tracks[0].values.rows());
+  EXPECT_LT((track.values - extras.animations[0].joint_tracks[0].values).cwiseAbs().maxCoeff(), 1e-7);
+  ASSERT_TRUE(read.animations[0].morph_weights);
+  EXPECT_LT((read.animations[0].morph_weights->weights - extras.animations[0].morph_weights->weights).cwiseAbs().maxCoeff(), 1e-7);
 }
 
 TEST(MeshGltfWrite, RejectsInconsistentExtras) {

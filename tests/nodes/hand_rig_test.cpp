@@ -214,6 +214,17 @@ TEST_F(HandRig, ExportedGltfReplaysTheEvaluationAtEveryFrame) {
   }
   EXPECT_LT(worst, 1e-5 * size);
   EXPECT_GT(withoutTargets, 1e-4);  // not vacuous: the targets carry the creases (~0.4-1 mm)
+
+  // The pose node plays a glTF file's skin animation too: the exported one gives the same hand.
+  g().setValue("pose.file", (dir / "fist.glb").string());
+  EXPECT_EQ(g().get<double>("pose.lastFrame"), 48.0);
+  double worstPose = 0;
+  for (int f = 0; f <= 48; f += 8) {
+    setFrame(g(), f);
+    worstPose = std::max(worstPose, (posed()->positions - frames[static_cast<size_t>(f)]->positions).rowwise().norm().maxCoeff());
+  }
+  EXPECT_LT(worstPose, 1e-5 * size);  // float keys in the file
+  g().setValue("pose.file", std::string("poses/fist.json"));
 }
 
 TEST_F(HandRig, TheSameRigAndPoseGiveBitIdenticalMeshes) {

@@ -3,7 +3,12 @@
 #include "furrow/nodes/objects.h"
 #include "registration.h"
 
+#include <furrow/animation/pose_animation.h>
 #include <furrow/animation/pose_file.h>
+#include <furrow/mesh/read_mesh.h>
+
+#include <cctype>
+#include <optional>
 
 #include <filesystem>
 
@@ -14,16 +19,49 @@ using graph::Json;
 // The parsed pose file, kept on the published pose so the next frame need not re-read it.
 struct PoseObjectCache {
   std::filesystem::path path;
+  std::string animationName;
   std::filesystem::file_time_type modified;
   const SkeletonObject* skeleton = nullptr;
-  animation::PoseAnimation animation;
+  animation::PoseAnimation animation;   // a pose JSON file
+  std::optional<mesh::Animation> gltf;  // or a glTF file's animation
 };
+
+namespace {
+
+bool isGltf(const std::filesystem::path& path) {
+  std::string e = path.extension().string();
+  for (auto& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return e == ".glb" || e == ".gltf";
+}
+
+// The named (or first) animation of a glTF file whose skin has the skeleton's joints.
+mesh::Animation readGltfAnimation(const std::filesystem::path& path, const std::string& name, const mesh::Skeleton& s) {
+  const mesh::LoadedMesh file = mesh::readMesh(path);
+  if (!file.skeleton) throw std::invalid_argument(path.string() + ": no skin, so no joint animation");
+  const auto& joints = file.skeleton->joints;
+  if (joints.size() != s.joints.size())
+    throw std::invalid_argument(path.string() + ": its skin has " + std::to_string(joints.size()) + " joints, the skeleton " +
+                                std::to_string(s.joints.size()));
+  for (size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].name != s.joints[j].name)
+      throw std::invalid_argument(path.string() + ": skin joint " + std::to_string(j) + " is '" + joints[j].name +
+                                  "', the skeleton's '" + s.joints[j].name + "'");
+  if (file.animations.empty()) throw std::invalid_argument(path.string() + ": the file has no animation");
+  if (name.empty()) return file.animations.front();
+  for (const auto& a : file.animations)
+    if (a.name == name) return a;
+  throw std::invalid_argument(path.string() + ": no animation named '" + name + "'");
+}
+
+}  // namespace
 
 void PoseNode::declare(graph::NodeTypeBuilder& t) {
   t.doc("The skeleton's pose at the context frame: a pose file (single pose or keyed animation) "
         "sampled at that frame, with a host's per-joint overrides on top.");
   t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton (meshSource.skeleton).");
-  t.input("file", "").path().doc("Pose JSON file (nodes/animation/README.md); empty = the rest pose.");
+  t.input("file", "").path()
+      .doc("Pose JSON file (nodes/animation/README.md), or a .glb/.gltf whose skin animation is played; empty = the rest pose.");
+  t.input("animation", "").doc("glTF files: the animation's name; empty = the first.");
   t.input("joints", Json::object())
       .doc("Overrides {\"<joint>\": {\"rotation\": [x, y, z, w], \"translation\": [x, y, z]}} over the file's pose.");
   t.input("space", "local").choices({"local", "model"})
@@ -32,7 +70,7 @@ void PoseNode::declare(graph::NodeTypeBuilder& t) {
   t.output("keyCount", graph::ValueType::Int).doc("Keys in the pose file (0 without one).");
   t.output("firstFrame", graph::ValueType::Double).doc("First key's frame.");
   t.output("lastFrame", graph::ValueType::Double).doc("Last key's frame.");
-  t.affects({"skeleton", "file", "joints", "space"}, {"pose", "keyCount", "firstFrame", "lastFrame"});
+  t.affects({"skeleton", "file", "animation", "joints", "space"}, {"pose", "keyCount", "firstFrame", "lastFrame"});
   t.timeDependent({"pose"});
 }
 
@@ -49,23 +87,43 @@ void PoseNode::compute(graph::ComputeContext& c) const {
     const std::filesystem::path path = c.resolvePath(file);
     std::error_code ec;
     const auto modified = std::filesystem::last_write_time(path, ec);
+    const std::string& animationName = c.get<std::string>("animation");
     std::shared_ptr<const PoseObjectCache> cache;
     if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("pose")); previous && *previous) {
       auto old = std::static_pointer_cast<const PoseObject>(*previous)->fileCache;
-      if (old && old->path == path && !ec && old->modified == modified && old->skeleton == skeleton.get()) cache = old;
+      if (old && old->path == path && old->animationName == animationName && !ec && old->modified == modified &&
+          old->skeleton == skeleton.get())
+        cache = old;
     }
     if (!cache) {
       auto fresh = std::make_shared<PoseObjectCache>();
       fresh->path = path;
+      fresh->animationName = animationName;
       fresh->modified = modified;
       fresh->skeleton = skeleton.get();
-      fresh->animation = animation::readPoseAnimation(path, s);
+      if (isGltf(path)) fresh->gltf = readGltfAnimation(path, animationName, s);
+      else fresh->animation = animation::readPoseAnimation(path, s);
       cache = std::move(fresh);
     }
-    animation::samplePoseAnimation(cache->animation, c.context().frame, result->pose);
-    c.set("keyCount", graph::Int(cache->animation.keys.size()));
-    c.set("firstFrame", cache->animation.firstFrame());
-    c.set("lastFrame", cache->animation.lastFrame());
+    if (cache->gltf) {
+      result->pose = animation::sampleGltfAnimation(*cache->gltf, s, c.context().time);
+      double first = 0, last = 0;
+      size_t keys = 0;
+      for (const auto& track : cache->gltf->joint_tracks) {
+        if (track.times.empty()) continue;
+        first = keys ? std::min(first, track.times.front()) : track.times.front();
+        last = keys ? std::max(last, track.times.back()) : track.times.back();
+        keys = std::max(keys, track.times.size());
+      }
+      c.set("keyCount", graph::Int(keys));
+      c.set("firstFrame", first * c.context().fps);
+      c.set("lastFrame", last * c.context().fps);
+    } else {
+      animation::samplePoseAnimation(cache->animation, c.context().frame, result->pose);
+      c.set("keyCount", graph::Int(cache->animation.keys.size()));
+      c.set("firstFrame", cache->animation.firstFrame());
+      c.set("lastFrame", cache->animation.lastFrame());
+    }
     result->fileCache = std::move(cache);
   } else {
     c.set("keyCount", graph::Int(0));

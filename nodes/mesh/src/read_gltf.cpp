@@ -5,6 +5,7 @@
 #include "furrow/mesh/vertex_normals.h"
 
 #include "gltf_context.h"
+#include "read_gltf_animations.h"
 
 #include <tiny_gltf.h>
 
@@ -249,7 +250,6 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   if (model.meshes.size() > 1)
     result.warnings.push_back(file + ": " + std::to_string(model.meshes.size() - 1) + " other mesh(es) ignored; using mesh " +
                               std::to_string(node.mesh) + " ('" + gmesh.name + "') of node " + std::to_string(chosen));
-  if (!model.animations.empty()) result.warnings.push_back(file + ": animations ignored");
   if (gmesh.primitives.empty()) ctx.fail("mesh " + std::to_string(node.mesh) + " has no primitives");
 
   std::vector<Positions> positions;
@@ -325,7 +325,10 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
 
   if (skinned) {
     result.skeleton = readSkeleton(ctx, node.skin, chosen);
+    result.animations = readGltfAnimations(ctx, *result.skeleton, chosen, static_cast<int>(gmesh.primitives[0].targets.size()),
+                                           result.warnings);
   } else {
+    if (!model.animations.empty()) result.warnings.push_back(file + ": animations of an unskinned mesh ignored");
     Skeleton scene;
     scene.nodes = readNodes(ctx);
     const Eigen::Matrix4d g = nodeGlobalTransforms(scene)[static_cast<size_t>(chosen)];

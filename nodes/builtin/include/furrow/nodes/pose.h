@@ -2,7 +2,9 @@
 // Pose ("pose", version 1): the skeleton's pose at the evaluation context's frame.
 //
 // Reads:    skeleton (Skeleton), file (a pose JSON file, a single pose or a keyed animation, see
-//           nodes/animation/README.md; "" = the rest pose), joints (JSON object: a host's
+//           nodes/animation/README.md; or a .glb / .gltf whose skin has the skeleton's joints: its
+//           animation `animation` (default the first) is sampled at the context TIME, glTF LINEAR /
+//           STEP semantics; "" = the rest pose), joints (JSON object: a host's
 //           overrides, {"<joint>": {"rotation": [x, y, z, w], "translation": [x, y, z]}}, applied
 //           over the file's sample), space (local: the overrides replace the joint node's local
 //           rotation / translation, glTF channel semantics; model: they are the joint's model-space
@@ -10,7 +12,7 @@
 //           context frame (the file is sampled there: slerp / lerp between keys, clamped at the
 //           ends).
 // Computes: pose (a Pose object), keyCount (keys in the file, 0 without one), firstFrame and
-//           lastFrame (the file's key range).
+//           lastFrame (the file's key range, in frames; glTF key times times the context fps).
 // Affects:  every input affects every output; `pose` is time dependent, so a frame change
 //           recomputes this node and what reads the pose, nothing else.
 // Caching:  the parsed file is reused from the previous compute while the path, the file's

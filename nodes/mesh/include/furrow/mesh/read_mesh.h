@@ -3,6 +3,7 @@
 
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/skeleton.h"
+#include "furrow/mesh/write_mesh.h"
 #include "furrow/mesh/types.h"
 
 #include <filesystem>
@@ -15,6 +16,9 @@ namespace furrow::mesh {
 struct LoadedMesh {
   TriangleMesh mesh;
   std::optional<Skeleton> skeleton;  ///< set iff the mesh is skinned (glTF only)
+  /// glTF only, skinned meshes: the file's animations (joint channels; morph weights of the mesh
+  /// node), in file order. LINEAR / STEP samplers; CUBICSPLINE channels are skipped (warning).
+  std::vector<Animation> animations;
   std::string mesh_name;             ///< glTF mesh name / first OBJ object name
   Warnings warnings;                 ///< non-fatal notes, in the order they arose
 };
@@ -35,7 +39,8 @@ struct ReadOptions {
 /// Attributes: POSITION, NORMAL (computed if missing, warning), TEXCOORD_0 (required), JOINTS_0
 /// (unsigned byte/short) and WEIGHTS_0 (float or normalised unsigned byte/short). JOINTS_1 /
 /// WEIGHTS_1: the four largest influences are kept and renormalised, with a warning. Morph targets
-/// and animations in the input are ignored (warning). Images are not decoded.
+/// are ignored (warning); animations of a skinned mesh are read (LoadedMesh::animations), those
+/// of an unskinned one ignored (warning). Images are not decoded.
 /// Skeleton: the skin's joints in skin order, inverse bind matrices (identity if absent), the
 /// whole node hierarchy with rest TRS (node matrices decomposed).
 /// Errors (MeshFileError naming the file and the field): missing/unreadable file, not glTF,

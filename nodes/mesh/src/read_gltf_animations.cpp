@@ -1,0 +1,87 @@
+#include "read_gltf_animations.h"
+
+#include <string>
+
+namespace furrow::mesh::detail {
+
+namespace {
+
+constexpr std::initializer_list<int> kAnimationTypes = {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                                        TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+
+}  // namespace
+
+std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton& skeleton, int mesh_node,
+                                          int target_count, Warnings& warnings) {
+  const tinygltf::Model& model = ctx.model();
+  std::vector<int> joint_of_node(model.nodes.size(), -1);
+  for (int j = 0; j < skeleton.jointCount(); ++j) joint_of_node[static_cast<size_t>(skeleton.joints[j].node)] = j;
+  std::vector<Animation> out;
+  for (size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& ga = model.animations[a];
+    const std::string who = "animation " + std::to_string(a) + " ('" + ga.name + "')";
+    Animation anim;
+    anim.name = ga.name;
+    for (size_t c = 0; c < ga.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = ga.channels[c];
+      const std::string at = who + " channel " + std::to_string(c);
+      if (ch.sampler < 0 || ch.sampler >= static_cast<int>(ga.samplers.size())) ctx.fail(at + " refers to a missing sampler");
+      const tinygltf::AnimationSampler& s = ga.samplers[static_cast<size_t>(ch.sampler)];
+      if (s.interpolation == "CUBICSPLINE") {
+        warnings.push_back(ctx.path() + ": " + at + ": CUBICSPLINE interpolation is not supported; channel skipped");
+        continue;
+      }
+      const Interpolation interpolation = s.interpolation == "STEP" ? Interpolation::Step : Interpolation::Linear;
+      const auto input = ctx.read(s.input, at + " input", TINYGLTF_TYPE_SCALAR, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+      std::vector<double> times(input.data(), input.data() + input.size());
+      if (ch.target_path == "weights") {
+        if (ch.target_node != mesh_node || target_count == 0) {
+          warnings.push_back(ctx.path() + ": " + at + ": weights of another node skipped");
+          continue;
+        }
+        const auto flat = ctx.read(s.output, at + " output", TINYGLTF_TYPE_SCALAR, kAnimationTypes, true);
+        if (flat.size() != static_cast<Eigen::Index>(times.size()) * target_count)
+          ctx.fail(at + ": " + std::to_string(flat.size()) + " weights for " + std::to_string(times.size()) + " keys and " +
+                   std::to_string(target_count) + " morph targets");
+        MorphWeightTrack track;
+        track.times = times;
+        track.interpolation = interpolation;
+        track.weights = Eigen::Map<const RowMatrixXd>(flat.data(), static_cast<Eigen::Index>(times.size()), target_count);
+        anim.morph_weights = std::move(track);
+        continue;
+      }
+      const int joint = ch.target_node >= 0 && ch.target_node < static_cast<int>(joint_of_node.size())
+                            ? joint_of_node[static_cast<size_t>(ch.target_node)] : -1;
+      if (joint < 0) {
+        warnings.push_back(ctx.path() + ": " + at + ": targets node " + std::to_string(ch.target_node) +
+                           ", not a joint of the skin; skipped");
+        continue;
+      }
+      JointTrack track;
+      track.joint = joint;
+      track.times = times;
+      track.interpolation = interpolation;
+      if (ch.target_path == "rotation") {
+        track.path = JointTrack::Path::Rotation;
+        track.values = ctx.read(s.output, at + " output", TINYGLTF_TYPE_VEC4, kAnimationTypes, true);
+      } else if (ch.target_path == "translation" || ch.target_path == "scale") {
+        track.path = ch.target_path == "scale" ? JointTrack::Path::Scale : JointTrack::Path::Translation;
+        track.values = ctx.read(s.output, at + " output", TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+      } else {
+        ctx.fail(at + ": unknown target path '" + ch.target_path + "'");
+      }
+      if (track.values.rows() != static_cast<Eigen::Index>(times.size()))
+        ctx.fail(at + ": " + std::to_string(times.size()) + " key times but " + std::to_string(track.values.rows()) + " values");
+      anim.joint_tracks.push_back(std::move(track));
+    }
+    if (anim.joint_tracks.empty() && !anim.morph_weights) {
+      warnings.push_back(ctx.path() + ": " + who + " animates nothing Furrow reads; skipped");
+      continue;
+    }
+    out.push_back(std::move(anim));
+  }
+  return out;
+}
+
+}  // namespace furrow::mesh::detail
