@@ -53,8 +53,8 @@ mesh::Animation toGltfAnimation(const PoseAnimation& animation, const std::strin
 /// Samples a glTF-form animation (e.g. one built by toGltfAnimation, or any mesh::Animation) at
 /// `seconds`, clamped at each track's ends; Linear = slerp / lerp, Step = the value of the last
 /// key <= t. Tracks of joints that no track touches are left at rest; morph weights are ignored
-/// (sampleMorphWeights). Note: the glTF reader (mesh::readGltf) does not expose the file's
-/// animations, so this samples animations built in code or handed over by a host.
+/// (sampleMorphWeights). Animations come from code (toGltfAnimation), a host, or a file
+/// (mesh::readGltf's LoadedMesh::animations; the pose node plays them).
 /// Errors: InvalidPoseInput for a joint index out of range, a Scale track (a Pose has no scale),
 /// times not strictly increasing, values of the wrong shape, non-unit rotations. O(tracks * keys).
 Pose sampleGltfAnimation(const mesh::Animation& animation, const mesh::Skeleton& skeleton, double seconds);
