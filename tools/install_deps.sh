@@ -9,6 +9,7 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev libcli11-dev
   python3-dev python3-numpy python3-pybind11
   nodejs npm
+  blender
 )
 missing=()
 for p in "${packages[@]}"; do
