@@ -109,15 +109,22 @@ TEST_F(HandRig, PalmCreasesDeepenAndKnuckleWrinklesFlattenAsTheHandCloses) {
     for (size_t l = 0; l < depth.size(); ++l) {
       const double h0 = lines->set.lines[l].h0;
       // Frame 0 of fist.json keys the rest transforms recomputed (to ~1e-12), so S = 1 - O(1e-9).
-      if (frame == 0) EXPECT_NEAR(depth[l], h0, 1e-6 * h0) << names[l] << ": the rest pose gives h0";
-      if (!previous.empty()) {
-        if (isKnuckle(names[l])) EXPECT_LE(depth[l], previous[l] + 1e-15) << names[l] << " at frame " << frame;
-        else EXPECT_GE(depth[l], previous[l] - 1e-15) << names[l] << " at frame " << frame;
+      if (frame == 0) {
+        EXPECT_NEAR(depth[l], h0, 1e-6 * h0) << names[l] << ": the rest pose gives h0";
       }
-      if (frame == 48) {
-        if (isKnuckle(names[l])) EXPECT_LT(depth[l], 0.05 * h0) << names[l] << " flattens in the fist";
-        else EXPECT_GT(depth[l], 1.5 * h0) << names[l] << " deepens in the fist";
-        if (!isKnuckle(names[l])) EXPECT_LE(depth[l], lines->set.lines[l].depthLimit) << names[l];
+      const bool knuckle = isKnuckle(names[l]);
+      if (!previous.empty() && knuckle) {
+        EXPECT_LE(depth[l], previous[l] + 1e-15) << names[l] << " at frame " << frame;
+      }
+      if (!previous.empty() && !knuckle) {
+        EXPECT_GE(depth[l], previous[l] - 1e-15) << names[l] << " at frame " << frame;
+      }
+      if (frame == 48 && knuckle) {
+        EXPECT_LT(depth[l], 0.05 * h0) << names[l] << " flattens in the fist";
+      }
+      if (frame == 48 && !knuckle) {
+        EXPECT_GT(depth[l], 1.5 * h0) << names[l] << " deepens in the fist";
+        EXPECT_LE(depth[l], lines->set.lines[l].depthLimit) << names[l];
       }
     }
     previous = depth;
