@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -22,20 +23,41 @@ namespace furrow::test_support {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-/// A float accessor as rows x width doubles (tight or strided buffer views).
+/// A float accessor as rows x width doubles (tight or strided buffer views; sparse accessors
+/// applied over their base, or over zeros when they have no bufferView).
 inline RowMatrix readGltfFloats(const tinygltf::Model& m, int index, int width) {
   const tinygltf::Accessor& a = m.accessors.at(static_cast<size_t>(index));
   EXPECT_EQ(a.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
-  const tinygltf::BufferView& view = m.bufferViews.at(static_cast<size_t>(a.bufferView));
-  const unsigned char* base = m.buffers.at(static_cast<size_t>(view.buffer)).data.data() + view.byteOffset + a.byteOffset;
-  const size_t stride = view.byteStride ? view.byteStride : sizeof(float) * static_cast<size_t>(width);
-  RowMatrix out(static_cast<Eigen::Index>(a.count), width);
-  for (size_t r = 0; r < a.count; ++r)
-    for (int c = 0; c < width; ++c) {
-      float f;
-      std::memcpy(&f, base + r * stride + sizeof(float) * static_cast<size_t>(c), sizeof f);
-      out(static_cast<Eigen::Index>(r), c) = f;
+  auto floatAt = [](const unsigned char* p) {
+    float f;
+    std::memcpy(&f, p, sizeof f);
+    return static_cast<double>(f);
+  };
+  RowMatrix out = RowMatrix::Zero(static_cast<Eigen::Index>(a.count), width);
+  if (a.bufferView >= 0) {
+    const tinygltf::BufferView& view = m.bufferViews.at(static_cast<size_t>(a.bufferView));
+    const unsigned char* base = m.buffers.at(static_cast<size_t>(view.buffer)).data.data() + view.byteOffset + a.byteOffset;
+    const size_t stride = view.byteStride ? view.byteStride : sizeof(float) * static_cast<size_t>(width);
+    for (size_t r = 0; r < a.count; ++r)
+      for (int c = 0; c < width; ++c)
+        out(static_cast<Eigen::Index>(r), c) = floatAt(base + r * stride + sizeof(float) * static_cast<size_t>(c));
+  }
+  if (a.sparse.isSparse) {
+    const auto& iv = m.bufferViews.at(static_cast<size_t>(a.sparse.indices.bufferView));
+    const auto& vv = m.bufferViews.at(static_cast<size_t>(a.sparse.values.bufferView));
+    const unsigned char* indices = m.buffers.at(static_cast<size_t>(iv.buffer)).data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
+    const unsigned char* values = m.buffers.at(static_cast<size_t>(vv.buffer)).data.data() + vv.byteOffset + a.sparse.values.byteOffset;
+    for (int k = 0; k < a.sparse.count; ++k) {
+      std::uint32_t row = 0;
+      switch (a.sparse.indices.componentType) {
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: row = indices[k]; break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t r16; std::memcpy(&r16, indices + 2 * k, 2); row = r16; break; }
+        default: std::memcpy(&row, indices + 4 * static_cast<size_t>(k), 4);
+      }
+      for (int c = 0; c < width; ++c)
+        out(static_cast<Eigen::Index>(row), c) = floatAt(values + sizeof(float) * (static_cast<size_t>(k) * width + c));
     }
+  }
   return out;
 }
 

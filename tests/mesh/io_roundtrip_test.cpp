@@ -197,6 +197,52 @@ TEST(MeshGltfWrite, MorphTargetsAndAnimationsAreEmitted) {
   EXPECT_LT((read.animations[0].morph_weights->weights - extras.animations[0].morph_weights->weights).cwiseAbs().maxCoeff(), 1e-7);
 }
 
+// A target that moves a few vertices is written sparse: its rows only, zeros implicit, and the
+// bounds count the zeros (the validator recomputes them over every row).
+TEST(MeshGltfWrite, FewRowTargetsAreSparse) {
+  TempDir dir;
+  const ProceduralFinger finger = makeProceduralFinger();
+  const int n = finger.mesh.vertexCount();
+  MorphTarget target;
+  target.name = "line";
+  target.positions = Displacements::Zero(n, 3);
+  target.normals = Displacements::Zero(n, 3);
+  const std::vector<int> moved{3, 17, n - 1};
+  for (int v : moved) {
+    target.positions.row(v) = -0.002 * finger.mesh.normals.row(v);
+    target.normals.row(v) << 0.1, 0.0, -0.1;
+  }
+  GltfExtras extras;
+  extras.morph_targets.push_back(target);
+  writeGltf(dir / "sparse.gltf", finger.mesh, &finger.skeleton, extras);
+  const nlohmann::json j = nlohmann::json::parse(test::readText(dir / "sparse.gltf"));
+  const auto& attrs = j["meshes"][0]["primitives"][0]["targets"][0];
+  for (const char* name : {"POSITION", "NORMAL"}) {
+    const auto& a = j["accessors"][attrs[name].get<int>()];
+    EXPECT_FALSE(a.contains("bufferView")) << name;
+    EXPECT_EQ(a["count"], n) << name;
+    ASSERT_TRUE(a.contains("sparse")) << name;
+    EXPECT_EQ(a["sparse"]["count"], moved.size()) << name;
+  }
+  const auto& position = j["accessors"][attrs["POSITION"].get<int>()];
+  for (int c = 0; c < 3; ++c) {
+    double lo = 0, hi = 0;  // the implicit zeros
+    for (int v : moved) {
+      lo = std::min(lo, static_cast<double>(static_cast<float>(target.positions(v, c))));
+      hi = std::max(hi, static_cast<double>(static_cast<float>(target.positions(v, c))));
+    }
+    EXPECT_EQ(position["min"][c].get<double>(), lo);
+    EXPECT_EQ(position["max"][c].get<double>(), hi);
+  }
+  // Dense when asked, and the mesh still reads back.
+  GltfWriteOptions dense;
+  dense.sparse_targets = false;
+  writeGltf(dir / "dense.gltf", finger.mesh, &finger.skeleton, extras, dense);
+  const nlohmann::json d = nlohmann::json::parse(test::readText(dir / "dense.gltf"));
+  EXPECT_FALSE(d["accessors"][d["meshes"][0]["primitives"][0]["targets"][0]["POSITION"].get<int>()].contains("sparse"));
+  expectSameMeshAtFloatPrecision(finger.mesh, readGltf(dir / "sparse.gltf").mesh);
+}
+
 TEST(MeshGltfWrite, RejectsInconsistentExtras) {
   TempDir dir;
   const ProceduralFinger finger = makeProceduralFinger();

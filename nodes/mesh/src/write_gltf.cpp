@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -52,6 +53,41 @@ class BufferBuilder {
       // Bounds of the float values actually stored, as the validator recomputes them.
       a.minValues.assign(static_cast<size_t>(values.cols()), INFINITY);
       a.maxValues.assign(static_cast<size_t>(values.cols()), -INFINITY);
+      for (size_t i = 0; i < flat.size(); ++i) {
+        const size_t c = i % static_cast<size_t>(values.cols());
+        a.minValues[c] = std::min<double>(a.minValues[c], flat[i]);
+        a.maxValues[c] = std::max<double>(a.maxValues[c], flat[i]);
+      }
+    }
+    return push(a);
+  }
+
+  /// Sparse float accessor of `count` rows that are zero except `rows` (ascending), whose values
+  /// are `values` (rows.size() x C). No base bufferView: the zeros are implicit. min/max count
+  /// the implicit zeros when `bounds` (the validator checks them over all rows).
+  int addSparseFloat(const std::vector<std::uint32_t>& rows, const RowMatrixXd& values, size_t count, int type, bool bounds,
+                     int* shared_indices_view) {
+    std::vector<float> flat(static_cast<size_t>(values.size()));
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+      for (Eigen::Index c = 0; c < values.cols(); ++c)
+        flat[static_cast<size_t>(i * values.cols() + c)] = static_cast<float>(values(i, c));
+    tinygltf::Accessor a;
+    a.bufferView = -1;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.count = count;
+    a.type = type;
+    if (*shared_indices_view < 0) *shared_indices_view = addView(rows, 0);
+    a.sparse.isSparse = true;
+    a.sparse.count = static_cast<int>(rows.size());
+    a.sparse.indices.bufferView = *shared_indices_view;
+    a.sparse.indices.byteOffset = 0;
+    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    a.sparse.values.bufferView = addView(flat, 0);
+    a.sparse.values.byteOffset = 0;
+    if (bounds) {
+      const bool implicitZeros = rows.size() < count;
+      a.minValues.assign(static_cast<size_t>(values.cols()), implicitZeros ? 0.0 : INFINITY);
+      a.maxValues.assign(static_cast<size_t>(values.cols()), implicitZeros ? 0.0 : -INFINITY);
       for (size_t i = 0; i < flat.size(); ++i) {
         const size_t c = i % static_cast<size_t>(values.cols());
         a.minValues[c] = std::min<double>(a.minValues[c], flat[i]);
@@ -217,9 +253,26 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
       if (target.normals.rows() != 0 && target.normals.rows() != n) invalid(who + " normals have the wrong row count");
       if (!target.positions.allFinite() || !target.normals.allFinite()) invalid(who + " has non-finite values");
       std::map<std::string, int> attributes;
-      attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-      if (target.normals.rows() > 0)
-        attributes["NORMAL"] = buffers.addFloat(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      // A target that moves few vertices (a wrinkle line's) is written sparse: its rows, not N.
+      std::vector<std::uint32_t> rows;
+      for (Eigen::Index v = 0; v < n; ++v)
+        if (!target.positions.row(v).isZero(0) || (target.normals.rows() > 0 && !target.normals.row(v).isZero(0)))
+          rows.push_back(static_cast<std::uint32_t>(v));
+      if (options.sparse_targets && 2 * rows.size() < static_cast<size_t>(n)) {
+        auto pick = [&](const Displacements& all) {
+          RowMatrixXd picked(static_cast<Eigen::Index>(rows.size()), 3);
+          for (size_t k = 0; k < rows.size(); ++k) picked.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
+          return picked;
+        };
+        int indices = -1;
+        attributes["POSITION"] = buffers.addSparseFloat(rows, pick(target.positions), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, true, &indices);
+        if (target.normals.rows() > 0)
+          attributes["NORMAL"] = buffers.addSparseFloat(rows, pick(target.normals), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, false, &indices);
+      } else {
+        attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+        if (target.normals.rows() > 0)
+          attributes["NORMAL"] = buffers.addFloat(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+      }
       prim.targets.push_back(attributes);
       names.emplace_back(target.name);
     }

@@ -57,6 +57,9 @@ struct GltfWriteOptions {
   bool embed_buffers = true;
   bool pretty_print = true;       ///< .gltf only
   std::string mesh_name = "Mesh";
+  /// Morph targets that move fewer than half the vertices are written as sparse accessors (their
+  /// rows only; glTF 2.0 sparse, read by three.js, Blender, Babylon, the Khronos validator).
+  bool sparse_targets = true;
   std::string generator = "Furrow";
 };
 
