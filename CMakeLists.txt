@@ -17,8 +17,9 @@ option(FURROW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 find_program(FURROW_CCACHE ccache)
 if(FURROW_CCACHE)
-  # A base directory makes cached objects reusable across clones in different folders.
-  set(furrow_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${FURROW_CCACHE})
+  # A base directory (and not hashing the build folder, which -g would) makes cached objects
+  # reusable across clones in different folders; debug info then names the first clone's paths.
+  set(furrow_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${FURROW_CCACHE})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${furrow_launcher})
   set(CMAKE_C_COMPILER_LAUNCHER ${furrow_launcher})
 endif()
