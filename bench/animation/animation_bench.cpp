@@ -1,15 +1,19 @@
 // Per-frame cost of the wrinkle rig on the sample hand: FrameEvaluator (FK + wrinkle displacement
-// + LBS, fused) against bare LBS of the same mesh, and DQS against LBS. BM_HandRatios measures
-// all three interleaved in the same loop (thread CPU time) and reports the ratios as counters (goal: frame / LBS
-// <= 1.2). "copies" > 1 concatenates the hand that many times to show how the cost scales with N.
+// + LBS, fused) against bare LBS of the same mesh, and DQS against LBS. BM_HandRatios measures all
+// three interleaved in the same loop (thread CPU time) and reports the ratios as counters (goal:
+// frame / LBS <= 1.2). The argument is a number of Loop subdivision steps (mesh::loopSubdivide:
+// 2 steps = 16x the triangles, skin weights carried through); BM_Growth runs the hand and its
+// 2-step subdivision interleaved and reports how the cost grows against the vertex count.
 //
-// The hand has no wrinkle lines yet (the region and merge stages make them), so the benchmark
-// gives it synthetic ones: a ring crease at every finger MCP / PIP / DIP joint (12 lines), the
-// vertices within the reach A = k a0 of the joint's plane, about a third of the mesh.
+// The kernels are measured on their own here, so the hand gets synthetic lines: a ring crease at
+// every finger MCP / PIP / DIP joint (12 lines), the vertices within the reach A = k a0 of the
+// joint's plane (a fixed width in metres, so the same fraction of any density). The whole rig
+// through the graph is bench/nodes/hand_rig_bench.cpp.
 #include "furrow/animation/frame_evaluator.h"
 #include "furrow/animation/dual_quaternion_skinning.h"
 #include "furrow/animation/linear_blend_skinning.h"
 #include "furrow/animation/pose_file.h"
+#include "furrow/mesh/loop_subdivision.h"
 #include "furrow/mesh/read_mesh.h"
 
 #include <benchmark/benchmark.h>
@@ -34,34 +38,13 @@ struct Rig {
   double wrinkle_fraction = 0;
 };
 
-mesh::TriangleMesh replicate(const mesh::TriangleMesh& m, int copies) {
-  if (copies == 1) return m;
-  mesh::TriangleMesh out;
-  const int n = m.vertexCount(), f = m.triangleCount();
-  out.positions.resize(n * copies, 3);
-  out.normals.resize(n * copies, 3);
-  out.uvs.resize(n * copies, 2);
-  out.joints.resize(n * copies, 4);
-  out.weights.resize(n * copies, 4);
-  out.triangles.resize(f * copies, 3);
-  for (int c = 0; c < copies; ++c) {
-    out.positions.middleRows(c * n, n) = m.positions;
-    out.normals.middleRows(c * n, n) = m.normals;
-    out.uvs.middleRows(c * n, n) = m.uvs;
-    out.joints.middleRows(c * n, n) = m.joints;
-    out.weights.middleRows(c * n, n) = m.weights;
-    out.triangles.middleRows(c * f, f) = m.triangles.array() + c * n;
-  }
-  return out;
-}
-
-const Rig& rig(int copies) {
+const Rig& rig(int loop_steps) {
   static std::map<int, Rig> cache;
-  auto it = cache.find(copies);
+  auto it = cache.find(loop_steps);
   if (it != cache.end()) return it->second;
-  Rig& r = cache[copies];
+  Rig& r = cache[loop_steps];
   const mesh::LoadedMesh hand = mesh::readMesh(FURROW_SOURCE_DIR "/samples/assets/left.glb");
-  r.mesh = replicate(hand.mesh, copies);
+  r.mesh = loop_steps == 0 ? hand.mesh : mesh::loopSubdivide(hand.mesh, loop_steps);
   r.skeleton = *hand.skeleton;
   const JointTransforms rest = mesh::jointGlobalRestTransforms(r.skeleton);
   std::vector<int> crease_joints;
@@ -99,6 +82,13 @@ const Rig& rig(int copies) {
     r.skinning.push_back(skinningMatrices(r.skeleton, r.poses.back()));
   }
   return r;
+}
+
+// Thread CPU time, not wall time: the machine is shared, and a preempted interval would skew a ratio.
+double threadNanoseconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
 }
 
 void BM_HandBareLbs(benchmark::State& state) {
@@ -145,7 +135,7 @@ void BM_HandFrameNoWrinkles(benchmark::State& state) {
 }
 
 void BM_HandForwardKinematics(benchmark::State& state) {
-  const Rig& r = rig(1);
+  const Rig& r = rig(0);
   JointTransforms g, k;
   size_t f = 0;
   for (auto _ : state) {
@@ -175,25 +165,19 @@ void BM_HandRatios(benchmark::State& state) {
   FrameEvaluator evaluator(r.mesh, r.skeleton, r.binding);
   mesh::Positions p;
   mesh::Normals n;
-  // Thread CPU time, not wall time: the machine is shared, and a preempted interval would skew a ratio.
-  const auto now = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
-  };
   double lbs = 0, frame = 0, dqs = 0;
   size_t f = 0;
   for (auto _ : state) {
-    const auto t0 = now();
+    const auto t0 = threadNanoseconds();
     linearBlendSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
     benchmark::DoNotOptimize(p.data());
-    const auto t1 = now();
+    const auto t1 = threadNanoseconds();
     evaluator.evaluate(r.poses[f], r.depths[f], p, n);
     benchmark::DoNotOptimize(p.data());
-    const auto t2 = now();
+    const auto t2 = threadNanoseconds();
     dualQuaternionSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
     benchmark::DoNotOptimize(p.data());
-    const auto t3 = now();
+    const auto t3 = threadNanoseconds();
     lbs += t1 - t0;
     frame += t2 - t1;
     dqs += t3 - t2;
@@ -205,12 +189,51 @@ void BM_HandRatios(benchmark::State& state) {
   state.counters["frame_us"] = frame / 1e3 / static_cast<double>(state.iterations());
 }
 
+// Base and dense meshes interleaved: cost growth dense / base for the frame and for bare LBS.
+void BM_Growth(benchmark::State& state) {
+  const Rig& base = rig(0);
+  const Rig& dense = rig(2);
+  FrameEvaluator base_evaluator(base.mesh, base.skeleton, base.binding);
+  FrameEvaluator dense_evaluator(dense.mesh, dense.skeleton, dense.binding);
+  mesh::Positions base_p, dense_p;  // one buffer per mesh: a resize per call would be timed too
+  mesh::Normals base_n, dense_n;
+  double base_frame = 0, dense_frame = 0, base_lbs = 0, dense_lbs = 0;
+  size_t f = 0;
+  for (auto _ : state) {
+    const double t0 = threadNanoseconds();
+    base_evaluator.evaluate(base.poses[f], base.depths[f], base_p, base_n);
+    benchmark::DoNotOptimize(base_p.data());
+    const double t1 = threadNanoseconds();
+    dense_evaluator.evaluate(dense.poses[f], dense.depths[f], dense_p, dense_n);
+    benchmark::DoNotOptimize(dense_p.data());
+    const double t2 = threadNanoseconds();
+    linearBlendSkinning(base.mesh.positions, base.mesh.normals, base.mesh.joints, base.mesh.weights,
+                        base.skinning[f], base_p, base_n);
+    benchmark::DoNotOptimize(base_p.data());
+    const double t3 = threadNanoseconds();
+    linearBlendSkinning(dense.mesh.positions, dense.mesh.normals, dense.mesh.joints, dense.mesh.weights,
+                        dense.skinning[f], dense_p, dense_n);
+    benchmark::DoNotOptimize(dense_p.data());
+    const double t4 = threadNanoseconds();
+    base_frame += t1 - t0;
+    dense_frame += t2 - t1;
+    base_lbs += t3 - t2;
+    dense_lbs += t4 - t3;
+    f = (f + 1) % base.poses.size();
+  }
+  state.counters["frame_growth"] = dense_frame / base_frame;
+  state.counters["lbs_growth"] = dense_lbs / base_lbs;
+  state.counters["vertex_growth"] = static_cast<double>(dense.mesh.vertexCount()) / base.mesh.vertexCount();
+  state.counters["triangle_growth"] = static_cast<double>(dense.mesh.triangleCount()) / base.mesh.triangleCount();
+}
+
 }  // namespace
 
-BENCHMARK(BM_HandBareLbs)->Arg(1)->Arg(16);
-BENCHMARK(BM_HandFrame)->Arg(1)->Arg(16);
-BENCHMARK(BM_HandFrameNoWrinkles)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandBareLbs)->Arg(0)->Arg(2);
+BENCHMARK(BM_HandFrame)->Arg(0)->Arg(2);
+BENCHMARK(BM_HandFrameNoWrinkles)->Arg(0)->Arg(2);
 BENCHMARK(BM_HandForwardKinematics);
-BENCHMARK(BM_HandBareDqs)->Arg(1)->Arg(16);
-BENCHMARK(BM_HandRatios)->Arg(1)->Arg(16);
+BENCHMARK(BM_HandBareDqs)->Arg(0)->Arg(2);
+BENCHMARK(BM_HandRatios)->Arg(0)->Arg(2);
+BENCHMARK(BM_Growth);
 BENCHMARK_MAIN();
