@@ -1,13 +1,13 @@
 #include "furrow/nodes/profile_solver.h"
 
 #include "registration.h"
+#include "solved_entries.h"
 
 #include <furrow/profile/errors.h>
 #include <furrow/profile/solve_profile.h>
 
 namespace furrow::nodes {
 
-using graph::Int;
 using graph::ValueType;
 
 void ProfileSolver::declare(graph::NodeTypeBuilder& t) {
@@ -30,10 +30,7 @@ void ProfileSolver::declare(graph::NodeTypeBuilder& t) {
   t.output("h", ValueType::DoubleArray).doc("Depth h per entry (after the depth limit).");
   t.output("A", ValueType::DoubleArray).doc("Reach A = S_eff A0 per entry.");
   t.output("effectiveShrink", ValueType::DoubleArray).doc("S_eff per entry.");
-  t.output("stretched", ValueType::IntArray).doc("1 where the skin is stretched past flat (h = 0).");
-  t.output("iterations", ValueType::IntArray).doc("Newton steps per entry (0 for approx).");
-  t.output("depthLimited", ValueType::IntArray).doc("1 where the depth limit changed h.");
-  t.output("depthRatio", ValueType::DoubleArray).doc("Unlimited h / a: the next frame's warm start.");
+  declareDiagnostics(t, "entry");
   t.output("restArcLength", ValueType::Double).doc("C = G(h0, a0), the skin length kept.");
   t.affects({"a0", "h0", "restReach", "shrink", "method", "gain", "depthLimit", "depthLimitKnee"},
             {"a", "h", "A", "effectiveShrink", "stretched", "iterations", "depthLimited",
@@ -56,39 +53,24 @@ void ProfileSolver::compute(graph::ComputeContext& c) const {
   const bool useWarm = warm && warm->size() == shrink.size();
 
   const size_t n = shrink.size();
-  std::vector<double> a(n), h(n), A(n), sEff(n), ratio(n);
-  std::vector<Int> stretched(n), iterations(n), limited(n);
-  size_t limitedCount = 0;
+  SolvedEntries solved(n);
   for (size_t i = 0; i < n; ++i) {
     if (useWarm) options.warm_start_depth_ratio = (*warm)[i];
-    profile::ProfileSolution s;
     try {
-      s = profile::solveProfile(a0, h0, shrink[i], options);
+      solved.store(i, profile::solveProfile(a0, h0, shrink[i], options));
     } catch (const profile::InvalidProfileInput& e) {
       throw std::invalid_argument(n == 1 ? std::string(e.what())
                                          : "entry " + std::to_string(i) + ": " + e.what());
     }
-    a[i] = s.half_width;
-    h[i] = s.depth;
-    A[i] = s.reach;
-    sEff[i] = s.effective_shrink;
-    ratio[i] = s.depth_ratio;
-    stretched[i] = s.stretched;
-    iterations[i] = s.iterations;
-    limited[i] = s.depth_limit_active;
-    limitedCount += s.depth_limit_active;
   }
-  if (limitedCount > 0) {
-    c.warn("depth limit active at " + std::to_string(limitedCount) + " of " + std::to_string(n) + " entries");
+  if (solved.limitedCount > 0) {
+    c.warn("depth limit active at " + std::to_string(solved.limitedCount) + " of " + std::to_string(n) + " entries");
   }
-  c.set("a", std::move(a));
-  c.set("h", std::move(h));
-  c.set("A", std::move(A));
-  c.set("effectiveShrink", std::move(sEff));
-  c.set("stretched", std::move(stretched));
-  c.set("iterations", std::move(iterations));
-  c.set("depthLimited", std::move(limited));
-  c.set("depthRatio", std::move(ratio));
+  c.set("a", std::move(solved.halfWidth));
+  c.set("h", std::move(solved.depth));
+  c.set("A", std::move(solved.reach));
+  c.set("effectiveShrink", std::move(solved.effectiveShrink));
+  solved.publishDiagnostics(c);
   c.set("restArcLength", profile::restArcLength(a0, h0, options.rest_reach));
 }
 

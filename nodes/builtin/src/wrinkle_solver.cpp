@@ -2,12 +2,12 @@
 
 #include "furrow/nodes/objects.h"
 #include "registration.h"
+#include "solved_entries.h"
 
 #include <furrow/profile/solve_profile.h>
 
 namespace furrow::nodes {
 
-using graph::Int;
 using graph::ValueType;
 
 void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
@@ -24,10 +24,7 @@ void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
            "(equal only to the solver tolerance, not bit for bit).");
   t.output("depth", ValueType::DoubleArray).doc("h per line (model units).");
   t.output("halfWidth", ValueType::DoubleArray).doc("a per line (model units).");
-  t.output("stretched", ValueType::IntArray).doc("1 where the skin is stretched past flat (h = 0).");
-  t.output("iterations", ValueType::IntArray).doc("Newton steps per line.");
-  t.output("depthLimited", ValueType::IntArray).doc("1 where the depth limit changed h.");
-  t.output("depthRatio", ValueType::DoubleArray).doc("Unlimited h / a per line: the next frame's warm start.");
+  declareDiagnostics(t, "line");
   t.affects({"lineSet", "shrink", "method", "depthLimitKnee", "warmStart"},
             {"depth", "halfWidth", "stretched", "iterations", "depthLimited", "depthRatio"});
 }
@@ -45,8 +42,7 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
   const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
   const bool useWarm = c.get<bool>("warmStart") && warm && warm->size() == n;
 
-  std::vector<double> depth(n), halfWidth(n), ratio(n);
-  std::vector<Int> stretched(n), iterations(n), limited(n);
+  SolvedEntries solved(n);
   std::string limitedNames;
   for (size_t l = 0; l < n; ++l) {
     const region::WrinkleLine& line = lines->set.lines[l];
@@ -56,27 +52,17 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
     options.gain = line.gain;
     if (line.depthLimit > 0) options.depth_limit = profile::DepthLimit{line.depthLimit, knee};
     if (useWarm) options.warm_start_depth_ratio = (*warm)[l];
-    profile::ProfileSolution s;
     try {
-      s = profile::solveProfile(line.a0, line.h0, shrink[l], options);
+      solved.store(l, profile::solveProfile(line.a0, line.h0, shrink[l], options));
     } catch (const std::exception& e) {
       throw std::invalid_argument("line '" + line.name + "': " + e.what());
     }
-    depth[l] = s.depth;
-    halfWidth[l] = s.half_width;
-    ratio[l] = s.depth_ratio;
-    stretched[l] = s.stretched;
-    iterations[l] = s.iterations;
-    limited[l] = s.depth_limit_active;
-    if (s.depth_limit_active) limitedNames += (limitedNames.empty() ? "" : ", ") + line.name;
+    if (solved.depthLimited[l]) limitedNames += (limitedNames.empty() ? "" : ", ") + line.name;
   }
   if (!limitedNames.empty()) c.warn("depth limit active on lines " + limitedNames);
-  c.set("depth", std::move(depth));
-  c.set("halfWidth", std::move(halfWidth));
-  c.set("stretched", std::move(stretched));
-  c.set("iterations", std::move(iterations));
-  c.set("depthLimited", std::move(limited));
-  c.set("depthRatio", std::move(ratio));
+  c.set("depth", std::move(solved.depth));
+  c.set("halfWidth", std::move(solved.halfWidth));
+  solved.publishDiagnostics(c);
 }
 
 FURROW_BUILTIN_NODE(WrinkleSolver, "wrinkleSolver", 1)
