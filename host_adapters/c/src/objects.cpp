@@ -19,6 +19,16 @@ FurrowObject* hold(graph::ObjectPtr object) {
   return handle.release();
 }
 
+// The plug, which must hold objects (FURROW_ERROR_WRONG_TYPE otherwise).
+ResolvedPlug resolveObjectPlug(graph::Graph& g, const char* plug) {
+  ResolvedPlug resolved = resolvePlug(g, plug);
+  if (resolved.spec->type != graph::ValueType::Object) {
+    fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' is " + typeNameOf(resolved.spec->type) +
+                                      ", not an object");
+  }
+  return resolved;
+}
+
 }  // namespace
 
 extern "C" {
@@ -27,11 +37,7 @@ FurrowStatus furrow_graph_get_object(FurrowGraph* graph, const char* plug, Furro
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     requireArgument(object, "object");
-    const ResolvedPlug resolved = resolvePlug(g, plug);
-    if (resolved.spec->type != graph::ValueType::Object) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' is " + typeNameOf(resolved.spec->type) +
-                                        ", not an object");
-    }
+    const ResolvedPlug resolved = resolveObjectPlug(g, plug);
     const graph::Value& value = g.value(resolved.address);
     const auto* held = std::get_if<graph::ObjectPtr>(&value);
     *object = held && *held ? hold(*held) : nullptr;
@@ -42,11 +48,7 @@ FurrowStatus furrow_graph_set_object(FurrowGraph* graph, const char* plug, const
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     requireArgument(object, "object");
-    const ResolvedPlug resolved = resolvePlug(g, plug);
-    if (resolved.spec->type != graph::ValueType::Object) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' is " + typeNameOf(resolved.spec->type) +
-                                        ", not an object");
-    }
+    const ResolvedPlug resolved = resolveObjectPlug(g, plug);
     if (resolved.spec->direction != graph::Direction::In) {
       fail(FURROW_ERROR_INVALID_VALUE, "plug '" + resolved.address + "' is an output; only inputs can be set");
     }
