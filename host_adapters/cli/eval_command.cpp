@@ -94,12 +94,20 @@ void runEval(const EvalOptions& o) {
   if (!o.skinning.empty()) setOnNodesOfType(*graph, "skin", "method", o.skinning);
 
   FrameLoopOptions loop{first, last, o.fps > 0 ? o.fps : graph->context().fps, !o.quiet};
-  std::vector<PosedMeshPtr> frames;
+  std::vector<PosedMeshPtr> frames;     // an animated file needs them all
+  std::vector<Eigen::VectorXd> depths;  // --stats needs only the line depths (a frame would pin its arrays)
+  std::vector<std::string> lineNames;
   std::map<std::string, double> seconds;
   const auto start = Clock::now();
   forEachFrame(*graph, plug, loop, [&](int f, const PosedMeshPtr& frame) {
-    if (animated || o.stats) frames.push_back(frame);
-    if (animated) return;
+    if (o.stats && frame->deformation) {
+      if (lineNames.empty()) lineNames = frame->deformation->binding->lineNames;
+      depths.push_back(frame->deformation->depths);
+    }
+    if (animated) {
+      frames.push_back(frame);
+      return;
+    }
     const fs::path file = framePath(o.out, f);
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
     nodes::writePosedMesh(file, *frame);
@@ -121,18 +129,17 @@ void runEval(const EvalOptions& o) {
   }
   for (const auto& node : graph->nodeNames())
     for (const auto& w : graph->nodeWarnings(node)) std::cerr << "warning: node '" << node << "': " << w << "\n";
-  if (o.stats && !frames.empty() && frames.front()->deformation) {
-    const auto& names = frames.front()->deformation->binding->lineNames;
+  if (!depths.empty()) {
     std::cout << "line depth h (mm): frame " << first << " -> frame " << last << " (min .. max over the frames)\n";
-    for (size_t l = 0; l < names.size(); ++l) {
-      double lo = 1e300, hi = -1e300;
-      for (const auto& f : frames) {
-        lo = std::min(lo, f->deformation->depths[static_cast<Eigen::Index>(l)]);
-        hi = std::max(hi, f->deformation->depths[static_cast<Eigen::Index>(l)]);
+    for (size_t l = 0; l < lineNames.size(); ++l) {
+      const auto at = static_cast<Eigen::Index>(l);
+      double lo = depths.front()[at], hi = lo;
+      for (const auto& d : depths) {
+        lo = std::min(lo, d[at]);
+        hi = std::max(hi, d[at]);
       }
-      std::cout << "  " << std::left << std::setw(22) << names[l] << std::right << std::fixed << std::setprecision(3)
-                << std::setw(8) << 1000 * frames.front()->deformation->depths[static_cast<Eigen::Index>(l)] << " ->"
-                << std::setw(7) << 1000 * frames.back()->deformation->depths[static_cast<Eigen::Index>(l)] << "  ("
+      std::cout << "  " << std::left << std::setw(22) << lineNames[l] << std::right << std::fixed << std::setprecision(3)
+                << std::setw(8) << 1000 * depths.front()[at] << " ->" << std::setw(7) << 1000 * depths.back()[at] << "  ("
                 << 1000 * lo << " .. " << 1000 * hi << ")\n";
     }
   }

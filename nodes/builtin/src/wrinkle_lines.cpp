@@ -8,6 +8,7 @@
 #include <furrow/region/read_lines.h>
 #include <furrow/rig/line_scale.h>
 
+#include <memory>
 #include <sstream>
 
 namespace furrow::nodes {
@@ -33,6 +34,18 @@ void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
             {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy"});
 }
 
+namespace {
+
+struct BaseUv {
+  explicit BaseUv(const mesh::TriangleMesh& m)
+      : base(m), charts(mesh::computeUvCharts(m)), locator(m.uvs, m.triangles, charts.triangle_chart) {}
+  const mesh::TriangleMesh& base;
+  mesh::UvCharts charts;
+  mesh::UvLocator locator;
+};
+
+}  // namespace
+
 void WrinkleLines::compute(graph::ComputeContext& c) const {
   const Json& records = c.get<Json>("lines");
   const Vec2 lo = c.get<Vec2>("chartMin"), hi = c.get<Vec2>("chartMax");
@@ -47,10 +60,14 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   region::LineValidationOptions options;
   options.chart = parsed.chart;
   options.snap_tolerance = c.get<double>("snapTolerance");
-  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh")) {
-    const auto& base = static_cast<const MeshObject&>(*meshObject).mesh;
-    const mesh::UvCharts charts = mesh::computeUvCharts(base);
-    const mesh::UvLocator locator(base.uvs, base.triangles, charts.triangle_chart);
+  // The base mesh's charts and UV locator, built once: they measure sigma and lift the points.
+  std::unique_ptr<BaseUv> uv;
+  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh"))
+    uv = std::make_unique<BaseUv>(static_cast<const MeshObject&>(*meshObject).mesh);
+  if (uv) {
+    const auto& base = uv->base;
+    const auto& charts = uv->charts;
+    const auto& locator = uv->locator;
     for (size_t i = 0; i < parsed.lines.size(); ++i) {
       auto& line = parsed.lines[i];
       const rig::LineScale scale =
@@ -70,7 +87,7 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
     options.chart.max = base.uvs.colwise().maxCoeff().transpose();
   }
   object->set = region::validateLines(parsed.lines, options);
-  if (c.get<graph::ObjectPtr>("mesh")) {
+  if (uv) {
     // One UV scale per group: the region of a group is built in UV, and lines that meet with
     // different UV reaches leave notches (and, at shared end points, unclosable boundaries).
     // The group's scale is the length-weighted mean of its lines' measured scales (a line
@@ -94,14 +111,12 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
     }
     if (changed) object->set = region::validateLines(std::move(parsed.lines), options);
   }
-  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh")) {
-    const auto& base = static_cast<const MeshObject&>(*meshObject).mesh;
-    const mesh::UvCharts charts = mesh::computeUvCharts(base);
-    const mesh::UvLocator locator(base.uvs, base.triangles, charts.triangle_chart);
+  if (uv) {
+    const auto& base = uv->base;
     for (size_t i = 0; i < object->set.lines.size(); ++i) {
       std::vector<Eigen::Vector3d> lifted;
-      for (const Vec2& uv : object->set.lines[i].points) {
-        const auto at = locator.nearest(uv, chart[i]);
+      for (const Vec2& point : object->set.lines[i].points) {
+        const auto at = uv->locator.nearest(point, chart[i]);
         if (!at) throw std::invalid_argument("line '" + object->set.lines[i].name + "': a point is not on its UV chart");
         Eigen::Vector3d p = Eigen::Vector3d::Zero();
         for (int k = 0; k < 3; ++k) p += at->barycentric[k] * base.positions.row(base.triangles(at->triangle, k)).transpose();
