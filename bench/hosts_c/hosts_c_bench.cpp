@@ -125,7 +125,7 @@ void BM_HandFrame(benchmark::State& state) {
     furrow_object_release(mesh);
   };
   auto viaCpp = [&] {
-    cpp->setContext(graph::EvaluationContext{frame / 24.0, frame, 24.0});
+    cpp->setContext(graph::EvaluationContext::atFrame(frame));
     cpp->setValue("pose.joints", poseJson(quats));
     const graph::ObjectPtr mesh = cpp->get<graph::ObjectPtr>("skin.mesh");
     const nodes::MeshView view = *nodes::meshViewOf(*mesh);
@@ -188,7 +188,7 @@ void BM_DriverFrame(benchmark::State& state) {
     graph::Mat4 matrix;
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 4; ++k) matrix(r, k) = m[4 * r + k];
-    cpp->setContext(graph::EvaluationContext{frame / 24.0, frame, 24.0});
+    cpp->setContext(graph::EvaluationContext::atFrame(frame));
     cpp->setValue("driver.jointCurrent", matrix);
     sum += cpp->get<std::vector<double>>("solver.h")[0];
   };

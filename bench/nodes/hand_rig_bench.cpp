@@ -24,12 +24,7 @@ double threadNanoseconds() {
   return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
 }
 
-void setFrame(graph::Graph& g, int frame) {
-  graph::EvaluationContext c;
-  c.frame = frame;
-  c.time = frame / c.fps;
-  g.setContext(c);
-}
+void setFrame(graph::Graph& g, int frame) { g.setContext(graph::EvaluationContext::atFrame(frame)); }
 
 void BM_HandRigFrameVersusBareLbs(benchmark::State& state) {
   const std::filesystem::path rig = FURROW_SOURCE_DIR "/samples/hand_rig.json";

@@ -31,13 +31,9 @@ void drawProgress(int done, int total) {
 
 void forEachFrame(graph::Graph& g, const std::string& plug, const FrameLoopOptions& o,
                   const std::function<void(int, const PosedMeshPtr&)>& onFrame, std::map<std::string, double>* seconds) {
-  graph::EvaluationContext context = g.context();
-  context.fps = o.fps;
   const int total = o.last - o.first + 1;
   for (int f = o.first; f <= o.last; ++f) {
-    context.frame = f;
-    context.time = f / o.fps;
-    g.setContext(context);
+    g.setContext(graph::EvaluationContext::atFrame(f, o.fps));
     if (seconds) g.resetStatistics();
     auto mesh = std::dynamic_pointer_cast<const nodes::PosedMeshObject>(g.get<graph::ObjectPtr>(plug));
     if (!mesh) throw UsageError(plug + " is not a posed mesh (a skin node's output)");

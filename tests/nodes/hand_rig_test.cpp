@@ -37,12 +37,7 @@ std::unique_ptr<graph::Graph> loadHandRig() {
   return g;
 }
 
-void setFrame(graph::Graph& g, double frame) {
-  graph::EvaluationContext c;
-  c.frame = frame;
-  c.time = frame / c.fps;
-  g.setContext(c);
-}
+void setFrame(graph::Graph& g, double frame) { g.setContext(graph::EvaluationContext::atFrame(frame)); }
 
 double meshSize(const mesh::TriangleMesh& m) {
   return (m.positions.colwise().maxCoeff() - m.positions.colwise().minCoeff()).norm();

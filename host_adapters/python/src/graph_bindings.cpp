@@ -154,7 +154,7 @@ void bindGraph(py::module_& m) {
              if (fps) c.fps = *fps;
              if (!(c.fps > 0) || !std::isfinite(c.fps)) throw GraphError("set_context: fps must be > 0");
              if (frame && time) throw GraphError("set_context: give frame or time, not both");
-             if (frame) c.frame = *frame, c.time = *frame / c.fps;
+             if (frame) c = graph::EvaluationContext::atFrame(*frame, c.fps);
              else if (time) c.time = *time, c.frame = *time * c.fps;
              else c.time = c.frame / c.fps;
              if (!std::isfinite(c.time) || !std::isfinite(c.frame)) throw GraphError("set_context: time must be finite");

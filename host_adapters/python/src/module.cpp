@@ -26,10 +26,7 @@ double benchEvalFrames(graph::Graph& g, const py::list& poses, const std::string
   const auto start = std::chrono::steady_clock::now();
   for (int round = 0; round < rounds; ++round) {
     for (size_t frame = 0; frame < joints.size(); ++frame) {
-      graph::EvaluationContext context = g.context();
-      context.frame = static_cast<double>(frame);
-      context.time = context.frame / context.fps;
-      g.setContext(context);
+      g.setContext(graph::EvaluationContext::atFrame(static_cast<double>(frame), g.context().fps));
       g.setValue(poseNode + ".joints", joints[frame]);
       const auto view = nodes::meshViewOf(*g.get<graph::ObjectPtr>(meshPlug));
       checksum += view->positions[0];

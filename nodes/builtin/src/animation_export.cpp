@@ -3,20 +3,9 @@
 #include <furrow/animation/wrinkle_morph_targets.h>
 #include <furrow/mesh/write_mesh.h>
 
-#include <algorithm>
-#include <cctype>
 
 namespace furrow::nodes {
 
-namespace {
-
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string e = path.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return e;
-}
-
-}  // namespace
 
 void writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
                        const AnimationExportOptions& options) {
@@ -82,7 +71,7 @@ void writePosedMesh(const std::filesystem::path& path, const PosedMeshObject& fr
   posed.normals = frame.normals;
   posed.uvs = frame.restMesh->uvs;
   posed.triangles = frame.restMesh->triangles;
-  if (lowerExtension(path) == ".obj") {
+  if (mesh::lowercaseExtension(path) == ".obj") {
     mesh::writeObj(path, posed);
   } else {
     mesh::writeGltf(path, posed, nullptr);

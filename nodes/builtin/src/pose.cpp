@@ -7,7 +7,6 @@
 #include <furrow/animation/pose_file.h>
 #include <furrow/mesh/read_mesh.h>
 
-#include <cctype>
 #include <optional>
 
 #include <filesystem>
@@ -29,8 +28,7 @@ struct PoseObjectCache {
 namespace {
 
 bool isGltf(const std::filesystem::path& path) {
-  std::string e = path.extension().string();
-  for (auto& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string e = mesh::lowercaseExtension(path);
   return e == ".glb" || e == ".gltf";
 }
 

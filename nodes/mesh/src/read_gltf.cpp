@@ -353,8 +353,7 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
 }
 
 LoadedMesh readMesh(const std::filesystem::path& path, const ReadOptions& options) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".gltf" || ext == ".glb") return readGltf(path, options);
   if (ext == ".obj") return readObj(path, options);
   throw MeshFileError(path.string(), "unknown mesh format '" + ext + "' (expected .gltf, .glb or .obj)");

@@ -325,9 +325,7 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
     addAnimation(model, buffers, extras.animations[a], skeleton, mesh_node, targets, a);
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) & ~size_t{3}, 0);
 
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool binary = options.binary.value_or(ext == ".glb");
+  const bool binary = options.binary.value_or(lowercaseExtension(path) == ".glb");
   tinygltf::TinyGLTF writer;
   const std::string file = path.string();
   if (!binary && !options.embed_buffers) {

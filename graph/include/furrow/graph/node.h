@@ -28,6 +28,9 @@ struct EvaluationContext {
   double time = 0.0;   // seconds
   double frame = 0.0;  // frames; hosts keep time = frame / fps
   double fps = 24.0;
+
+  // The context at `frame`, with time = frame / fps.
+  static EvaluationContext atFrame(double frame, double fps = 24.0) { return {frame / fps, frame, fps}; }
 };
 
 class Node {

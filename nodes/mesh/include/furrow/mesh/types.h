@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <cctype>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,6 +41,14 @@ struct TriangleMesh {
   int triangleCount() const { return static_cast<int>(triangles.rows()); }
   bool hasSkin() const { return joints.rows() > 0; }
 };
+
+/// A file's extension in lower case, with its dot (".glb"; "" if none): what the readers and
+/// writers choose the format by.
+inline std::string lowercaseExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
 
 /// Non-fatal notes from a reader or kernel (e.g. "normals missing, computed"). Libraries never
 /// print; callers decide what to show.
