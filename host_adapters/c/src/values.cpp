@@ -76,6 +76,15 @@ std::vector<T> arrayFrom(const T* data, size_t count) {
   return count > 0 ? std::vector<T>(data, data + count) : std::vector<T>{};
 }
 
+// The plug, which must have a JSON form: anything but objects (FURROW_ERROR_WRONG_TYPE).
+ResolvedPlug resolveJsonPlug(graph::Graph& g, const char* plug) {
+  ResolvedPlug resolved = resolvePlug(g, plug);
+  if (resolved.spec->type == ValueType::Object) {
+    fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' holds objects, which have no JSON form");
+  }
+  return resolved;
+}
+
 }  // namespace
 
 extern "C" {
@@ -222,10 +231,7 @@ FurrowStatus furrow_graph_set_json(FurrowGraph* graph, const char* plug, const c
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     requireArgument(json, "json");
-    const ResolvedPlug resolved = resolvePlug(g, plug);
-    if (resolved.spec->type == ValueType::Object) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' holds objects, which have no JSON form");
-    }
+    const ResolvedPlug resolved = resolveJsonPlug(g, plug);
     requireInput(resolved);
     graph::Json parsed;
     try {
@@ -245,10 +251,7 @@ FurrowStatus furrow_graph_get_json(FurrowGraph* graph, const char* plug, const c
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     requireArgument(json, "json");
-    const ResolvedPlug resolved = resolvePlug(g, plug);
-    if (resolved.spec->type == ValueType::Object) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' holds objects, which have no JSON form");
-    }
+    const ResolvedPlug resolved = resolveJsonPlug(g, plug);
     const Value& value = g.value(resolved.address);
     const auto* record = std::get_if<graph::Json>(&value);
     graph->text = record ? record->dump() : graph::valueToJson(value).dump();

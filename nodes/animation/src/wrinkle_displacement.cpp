@@ -114,12 +114,16 @@ void computeWrinkleNormalDeltas(WrinkleBinding& b, const mesh::Positions& p, con
   }
 }
 
-void validateWrinkleDepths(const WrinkleBinding& b, const Eigen::VectorXd& depths) {
+void validateWrinkleDepths(const WrinkleBinding& b, const Eigen::VectorXd& depths, const std::vector<std::string>& line_names) {
   if (depths.size() != b.line_count)
     throw InvalidPoseInput("wrinkle depths: " + std::to_string(depths.size()) + " values for " +
                            std::to_string(b.line_count) + " lines");
+  const bool named = line_names.size() == static_cast<size_t>(b.line_count);
   for (int l = 0; l < b.line_count; ++l)
-    if (!(std::isfinite(depths[l]) && depths[l] >= 0)) fail("line " + std::to_string(l) + ": depth h must be finite and >= 0", depths[l]);
+    if (!(std::isfinite(depths[l]) && depths[l] >= 0))
+      fail((named ? "line '" + line_names[static_cast<size_t>(l)] + "' (" + std::to_string(l) + ")" : "line " + std::to_string(l)) +
+               ": depth h must be finite and >= 0",
+           depths[l]);
 }
 
 void displaceRestSpace(const WrinkleBinding& b, const Eigen::VectorXd& depths, mesh::Positions& positions,

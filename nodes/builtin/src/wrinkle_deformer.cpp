@@ -106,18 +106,12 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   deformation->binding = binding;
   deformation->mode = c.get<std::string>("mode") == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
                                                                     : animation::WrinkleMode::RestSpace;
-  if (depth.empty()) {
-    deformation->depths = Eigen::VectorXd::Zero(lineCount);
-  } else {
-    if (static_cast<int>(depth.size()) != lineCount)
-      throw std::invalid_argument("input 'depth' has " + std::to_string(depth.size()) + " entries, the merged mesh " +
-                                  std::to_string(lineCount) + " lines");
-    for (int l = 0; l < lineCount; ++l) {
-      if (!(depth[static_cast<size_t>(l)] >= 0.0) || !std::isfinite(depth[static_cast<size_t>(l)]))
-        throw std::invalid_argument("input 'depth': line '" + binding->lineNames[static_cast<size_t>(l)] +
-                                    "' has depth " + std::to_string(depth[static_cast<size_t>(l)]) + " (must be finite, >= 0)");
-    }
-    deformation->depths = Eigen::Map<const Eigen::VectorXd>(depth.data(), lineCount);
+  deformation->depths = depth.empty() ? Eigen::VectorXd::Zero(lineCount)
+                                      : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(depth.data(), static_cast<Eigen::Index>(depth.size())));
+  try {
+    animation::validateWrinkleDepths(binding->binding, deformation->depths, binding->lineNames);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("input 'depth': ") + e.what());
   }
   c.set("maxDepth", lineCount ? deformation->depths.maxCoeff() : 0.0);
   c.set("binding", graph::ObjectPtr(binding));

@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace furrow::animation {
@@ -79,8 +80,10 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std
 void computeWrinkleNormalDeltas(WrinkleBinding& binding, const mesh::Positions& rest_positions,
                                 const mesh::Triangles& triangles);
 
-/// Checks a frame's depths: L entries, finite, >= 0. Throws InvalidPoseInput naming the line.
-void validateWrinkleDepths(const WrinkleBinding& binding, const Eigen::VectorXd& depths);
+/// Checks a frame's depths: L entries, finite, >= 0. Throws InvalidPoseInput naming the line (by
+/// line_names[l] too when given: L names).
+void validateWrinkleDepths(const WrinkleBinding& binding, const Eigen::VectorXd& depths,
+                           const std::vector<std::string>& line_names = {});
 
 /// Mode 1 in place, on bind-space data: positions += h u; if normals is non-null and the binding
 /// has normal deltas, normals = normalize(n + h delta). Only wrinkle vertices are touched.
