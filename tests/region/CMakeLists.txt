@@ -1,6 +1,10 @@
 furrow_add_test(NAME furrow_region_tests
-  SOURCES lines_test.cpp region_test.cpp remesh_test.cpp
+  SOURCES lines_test.cpp region_test.cpp remesh_test.cpp region_generator_test.cpp
   DEPS Furrow::region)
+
+# The generator's long run (100,000 sets; tens of minutes): built, not a ctest.
+add_executable(furrow_region_stress region_stress.cpp)
+target_link_libraries(furrow_region_stress PRIVATE Furrow::region)
 
 # The CLI on the sample palm lines (SVG and JSON written and parseable) and on a bad file (exit 2).
 if(TARGET furrow)

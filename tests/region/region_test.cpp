@@ -71,25 +71,44 @@ TEST_P(RegionCase, RegionAndNearestSiteAgreeWithBruteForce) {
   }
 }
 
+// Contour level k is { p : min over l of d_l(p) / a_l = k }, the reach's { p : min over l of
+// (d_l(p) - R_l) = 0 }: every contour vertex lies on it, measured by brute force, or (where the
+// chords of two lines' offsets cross) inside it by at most the chord tolerance.
 TEST_P(RegionCase, ContourVerticesLieOnTheirLevel) {
   const LineSet set = validateLines(test::caseLines(GetParam()));
   for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
     const Region r = buildRegion(set, g);
     std::vector<int> seen(r.levels.size(), 0);
+    int exact = 0, total = 0;
     for (const auto& c : r.contours) {
       ++seen[c.level];
-      for (const auto& p : c.points)
-        ASSERT_NEAR(test::bruteNearest(set, p, r.lines).distance, r.levels[c.level].distance, 1e-9)
-            << "level " << c.level << " at " << p.transpose();
+      const Level& lev = r.levels[c.level];
+      for (const auto& p : c.points) {
+        double value = INFINITY, a = 0.0;
+        for (int l : r.lines) {
+          const double d = test::bruteNearest(set, p, {l}).distance;
+          const double v = lev.is_reach ? d - reachUv(set.lines[l]) : d / halfWidthUv(set.lines[l]);
+          if (v < value) value = v, a = halfWidthUv(set.lines[l]);
+        }
+        const double target = lev.is_reach ? 0.0 : lev.over_a, unit = lev.is_reach ? a : 1.0;
+        const double tolerance = RegionOptions{}.arc_tolerance * unit;
+        ASSERT_LE(value, target + 1e-9 / (lev.is_reach ? 1.0 : a)) << "level " << c.level << " at " << p.transpose();
+        ASSERT_GE(value, target - tolerance) << "level " << c.level << " at " << p.transpose();
+        exact += std::abs(value - target) <= 1e-9 / (lev.is_reach ? 1.0 : a);
+        ++total;
+      }
     }
     for (size_t k = 0; k < seen.size(); ++k) EXPECT_GT(seen[k], 0) << "level " << k << " has no contour";
-    // Default levels: x/a in {0.25, ..., 5} below the reach 20/3 a, plus the reach.
-    for (int l : r.lines) {
-      int own = 0;
-      for (const auto& lev : r.levels)
-        if (std::abs(lev.distance / halfWidthUv(set.lines[l]) - lev.over_a) < 1e-12) ++own;
-      EXPECT_GE(own, 1);
+    EXPECT_GE(exact, total * 99 / 100) << "contour vertices on their level to 1e-9";
+    // Default levels: every x/a in {0.25, ..., 5} that lies below the reach of some line, then the reach.
+    size_t expected = 0;
+    for (double k : RegionOptions{}.levels) {
+      bool used = false;
+      for (int l : r.lines) used = used || k * halfWidthUv(set.lines[l]) < reachUv(set.lines[l]);
+      expected += used;
     }
+    ASSERT_EQ(r.levels.size(), expected + 1);
+    EXPECT_TRUE(r.levels.back().is_reach);
   }
 }
 
@@ -104,12 +123,8 @@ TEST_P(RegionCase, BoundaryRingsAreOrientedAndHolesMatchTheLoop) {
       holes += static_cast<int>(poly.holes.size());
     }
   }
-  // With one reach per group the region is the union of offsets: the only hole is the loop's.
-  // (With different reaches, points nearer to a short-reach line beyond its reach are outside,
-  // which can leave small holes where three lines meet: not counted here.)
-  bool one_reach = true;
-  for (const auto& l : set.lines) one_reach = one_reach && reachUv(l) == reachUv(set.lines[0]);
-  if (one_reach) EXPECT_EQ(holes, GetParam().name == "closed_loop_hole" ? 1 : 0);
+  // The region is the union of the lines' offsets: the only hole is the loop's.
+  EXPECT_EQ(holes, GetParam().name == "closed_loop_hole" ? 1 : 0);
 }
 
 TEST_P(RegionCase, VoronoiEdgesAreEquidistantFromTheirSites) {
@@ -120,9 +135,6 @@ TEST_P(RegionCase, VoronoiEdgesAreEquidistantFromTheirSites) {
     for (size_t k = 0; k < e.points.size(); ++k) {
       const double d = test::bruteNearest(set, e.points[k], r.lines).distance;
       ASSERT_NEAR(d, e.distance[k], 1e-9);
-      if (e.level[k] >= 0) {
-        ASSERT_NEAR(d, r.levels[e.level[k]].distance, 1e-9);
-      }
     }
 }
 

@@ -59,15 +59,11 @@ TEST_P(RemeshCase, VertexDistanceAndSiteAgreeWithBruteForce) {
         ASSERT_NEAR((p - pts[s.vertex]).norm(), s.distance, 1e-9);
       }
       ASSERT_NEAR(m.distance_model[i], s.distance * b.set.lines[s.line].sigma, 1e-12);
-      // Within the reach of its line, or on the wall to a line of larger reach (equidistant up to
-      // the arc tolerance: the wall is a sampled parabola where it bounds the region).
-      double reach = reachUv(b.set.lines[s.line]);
-      for (int l : b.regions[g].lines) {
-        const NearestSite other = test::bruteNearest(b.set, p, {l});
-        if (other.distance - s.distance <= 2.0 * b.regions[g].arc_tolerance_uv)
-          reach = std::max(reach, reachUv(b.set.lines[l]));
-      }
-      ASSERT_LE(s.distance, reach + 1e-9);
+      // Within the reach of some line of the group (the region is the union of their offsets).
+      double beyond = INFINITY;
+      for (int l : b.regions[g].lines)
+        beyond = std::min(beyond, test::bruteNearest(b.set, p, {l}).distance - reachUv(b.set.lines[l]));
+      ASSERT_LE(beyond, 1e-9) << "vertex " << i;
     }
   }
 }

@@ -10,7 +10,25 @@ namespace {
 
 bool sameOptions(const region::RemeshOptions& a, const region::RemeshOptions& b) {
   return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size &&
-         a.angle_bound == b.angle_bound && a.min_cell_angle_deg == b.min_cell_angle_deg;
+         a.angle_bound == b.angle_bound;
+}
+
+// Refuses, before meshing anything, a rig whose meshes would pass the budget.
+void checkVertexBudget(const RegionsObject& regions, const region::RemeshOptions& options) {
+  double total = 0.0, worst = 0.0;
+  size_t worst_group = 0;
+  for (size_t g = 0; g < regions.groups.size(); ++g) {
+    const double estimate = region::estimateRemeshVertices(*regions.groups[g].region, options);
+    total += estimate;
+    if (estimate > worst) worst = estimate, worst_group = g;
+  }
+  if (!(total <= static_cast<double>(Remesh::kVertexBudget)))
+    throw std::invalid_argument("the region meshes would need about " +
+                                std::to_string(static_cast<long long>(std::min(total, 9e18))) +
+                                " vertices, over the budget of " + std::to_string(Remesh::kVertexBudget) +
+                                " per rig (group " + std::to_string(worst_group) + " alone about " +
+                                std::to_string(static_cast<long long>(std::min(worst, 9e18))) +
+                                "): raise plug 'spacing' or the lines' a0");
 }
 
 }  // namespace
@@ -23,13 +41,12 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
   t.input("growth", 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
   t.input("maxSize", 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
   t.input("angleBound", 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
-  t.input("minCellAngle", 10.0).range(0.0, 90.0).doc("Voronoi edges of end-point cells narrower than this (deg) are not constraints.");
   t.objectOutput("regionMeshes", std::string(RegionMeshesObject::kTypeName)).doc("Mesh of every group's region.");
   t.output("vertexCount", graph::ValueType::Int).doc("Vertices over all groups.");
   t.output("triangleCount", graph::ValueType::Int).doc("Triangles over all groups.");
   t.output("minAngle", graph::ValueType::Double).doc("Smallest triangle angle (degrees).");
   t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups meshed anew by the last evaluation.");
-  t.affects({"regions", "spacing", "growth", "maxSize", "angleBound", "minCellAngle"},
+  t.affects({"regions", "spacing", "growth", "maxSize", "angleBound"},
             {"regionMeshes", "vertexCount", "triangleCount", "minAngle", "rebuiltGroups"});
 }
 
@@ -40,7 +57,6 @@ void Remesh::compute(graph::ComputeContext& c) const {
   options.growth = c.get<double>("growth");
   options.max_size = c.get<double>("maxSize");
   options.angle_bound = c.get<double>("angleBound");
-  options.min_cell_angle_deg = c.get<double>("minCellAngle");
   const RegionMeshesObject* previous = nullptr;
   if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("regionMeshes")); p && *p) {
     previous = static_cast<const RegionMeshesObject*>(p->get());
@@ -49,6 +65,7 @@ void Remesh::compute(graph::ComputeContext& c) const {
   auto result = std::make_shared<RegionMeshesObject>();
   result->regions = regions;
   result->options = options;
+  checkVertexBudget(*regions, options);
   std::vector<graph::Int> rebuilt;
   graph::Int vertices = 0, triangles = 0;
   double minAngle = 180.0;

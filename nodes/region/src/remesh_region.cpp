@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 #include <unordered_map>
 #include <numbers>
@@ -92,20 +93,22 @@ class ProfileCriteria {
   const SizeField* field_;
 };
 
-// Merges constraint points closer than eps onto the first one seen (lines are inserted first,
-// so their points are kept exactly).
+// Merges constraint points closer than eps onto the first one seen, so grid-rounding debris of
+// the contours never forces the mesher below the spacing. Line points are registered first and
+// exactly (`keep`): they are never moved, only other points onto them.
 class PointSnapper {
  public:
   explicit PointSnapper(double eps) : eps_(eps) {}
-  Vector2d operator()(const Vector2d& p) {
+  Vector2d operator()(const Vector2d& p, bool keep = false) {
     const long cx = static_cast<long>(std::floor(p.x() / eps_)), cy = static_cast<long>(std::floor(p.y() / eps_));
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy) {
-        auto it = grid_.find({cx + dx, cy + dy});
-        if (it == grid_.end()) continue;
-        for (const Vector2d& q : it->second)
-          if ((q - p).norm() <= eps_) return q;
-      }
+    if (!keep)
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy) {
+          auto it = grid_.find({cx + dx, cy + dy});
+          if (it == grid_.end()) continue;
+          for (const Vector2d& q : it->second)
+            if ((q - p).norm() <= eps_) return q;
+        }
     grid_[{cx, cy}].push_back(p);
     return p;
   }
@@ -123,9 +126,8 @@ double minAngleDeg(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
   return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / std::numbers::pi;
 }
 
-}  // namespace
 
-RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
+void checkOptions(const RemeshOptions& o) {
   auto check = [](const char* name, double v, bool ok) {
     if (!std::isfinite(v) || !ok)
       throw std::invalid_argument(std::string("RemeshOptions::") + name + " = " + std::to_string(v) + " is invalid");
@@ -134,83 +136,75 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
   check("growth", o.growth, o.growth >= 0.0);
   check("max_size", o.max_size, o.max_size >= 0.0);
   check("angle_bound", o.angle_bound, o.angle_bound > 0.0 && o.angle_bound <= 0.125);
-  if (o.max_vertices < 3) throw std::invalid_argument("RemeshOptions::max_vertices = " + std::to_string(o.max_vertices) + " is invalid");
-  check("min_cell_angle_deg", o.min_cell_angle_deg, o.min_cell_angle_deg >= 0.0 && o.min_cell_angle_deg < 180.0);
-  const LineSet& ls = *region.line_set;
+  if (o.max_vertices < 3)
+    throw std::invalid_argument("RemeshOptions::max_vertices = " + std::to_string(o.max_vertices) + " is invalid");
+}
 
+SizeField makeSizeField(const Region& region, const RemeshOptions& o) {
+  const LineSet& ls = *region.line_set;
   SizeField field{&region, {}, {}, o.growth, o.max_size};
   field.spacing.assign(ls.lines.size(), 0.0);
   field.half_width.assign(ls.lines.size(), 1.0);
-  Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   for (int l : region.lines) {
-    const WrinkleLine& line = ls.lines[l];
+    const WrinkleLine& line = ls.lines[static_cast<size_t>(l)];
     field.spacing[l] = (o.spacing > 0.0 ? o.spacing : 0.5 * line.a0) / line.sigma;
     field.half_width[l] = halfWidthUv(line);
   }
-  for (const auto& poly : region.boundary)
-    for (const auto& p : poly.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  PointSnapper snap(4e-9 * (hi - lo).norm());
+  return field;
+}
 
-  std::vector<std::vector<Vector2d>> polylines;
-  // 1. The lines, split at their spacing.
+double polylineLength(const std::vector<Vector2d>& pts) {
+  double length = 0.0;
+  for (size_t s = 0; s + 1 < pts.size(); ++s) length += (pts[s + 1] - pts[s]).norm();
+  return length;
+}
+
+// The lines, each split into pieces no longer than its spacing.
+std::vector<std::vector<Vector2d>> splitLines(const Region& region, const SizeField& field) {
+  const LineSet& ls = *region.line_set;
+  std::vector<std::vector<Vector2d>> out;
   for (int l : region.lines) {
-    const auto& pts = ls.lines[l].points;
+    const auto& pts = ls.lines[static_cast<size_t>(l)].points;
     std::vector<Vector2d> poly{pts[0]};
     for (size_t s = 0; s + 1 < pts.size(); ++s) {
       const int n = std::max(1, static_cast<int>(std::ceil((pts[s + 1] - pts[s]).norm() / field.spacing[l] - 1e-9)));
       for (int k = 1; k < n; ++k) poly.push_back(pts[s] + (pts[s + 1] - pts[s]) * (static_cast<double>(k) / n));
       poly.push_back(pts[s + 1]);
     }
-    polylines.push_back(std::move(poly));
+    out.push_back(std::move(poly));
   }
-  // 2. Voronoi edges, except the sides of sliver cells of end points.
-  std::map<std::pair<double, double>, std::vector<std::pair<int, double>>> incident;  // point -> (edge, angle)
-  for (int k = 0; k < static_cast<int>(region.voronoi_edges.size()); ++k) {
-    const auto& e = region.voronoi_edges[k];
-    if (!e.incident || e.points.size() < 2) continue;
-    const Vector2d d = e.points[1] - e.points[0];
-    incident[{e.points[0].x(), e.points[0].y()}].push_back({k, std::atan2(d.y(), d.x())});
-  }
-  std::vector<bool> skip(region.voronoi_edges.size(), false);
-  const double min_cell = o.min_cell_angle_deg * std::numbers::pi / 180.0;
-  for (const auto& [p, list] : incident)
-    for (size_t i = 0; i < list.size(); ++i)
-      for (size_t j = i + 1; j < list.size(); ++j) {
-        double diff = std::abs(list[i].second - list[j].second);
-        diff = std::min(diff, 2.0 * std::numbers::pi - diff);
-        if (diff < min_cell) skip[list[i].first] = skip[list[j].first] = true;
-      }
-  for (size_t k = 0; k < region.voronoi_edges.size(); ++k)
-    if (!skip[k]) polylines.push_back(region.voronoi_edges[k].points);
-  // 3. Contours.
-  for (const auto& c : region.contours) {
-    polylines.push_back(c.points);
-    if (c.closed) polylines.back().push_back(c.points.front());
-  }
+  return out;
+}
 
-  CDT cdt;
-  RegionMesh mesh;
-  for (auto& poly : polylines) {
+// Lines first (their points kept exactly), then every contour ring (the boundary's among them).
+int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, double region_size) {
+  double min_spacing = std::numeric_limits<double>::infinity();
+  for (int l : region.lines) min_spacing = std::min(min_spacing, field.spacing[l]);
+  PointSnapper snap(std::max(1e-6 * min_spacing, 4e-9 * region_size));
+  int count = 0;
+  auto insert = [&](const std::vector<Vector2d>& poly, bool keep) {
     std::vector<K::Point_2> pts;
-    for (const auto& p : poly) {
-      const Vector2d q = snap(p);
+    for (const Vector2d& p : poly) {
+      const Vector2d q = snap(p, keep);
       if (pts.empty() || pts.back() != K::Point_2(q.x(), q.y())) pts.emplace_back(q.x(), q.y());
     }
-    if (pts.size() < 2) continue;
+    if (pts.size() < 2) return;
     cdt.insert_constraint(pts.begin(), pts.end());
-    ++mesh.constraint_count;
+    ++count;
+  };
+  for (const auto& line : splitLines(region, field)) insert(line, true);
+  for (const Contour& c : region.contours) {
+    std::vector<Vector2d> ring = c.points;
+    ring.push_back(c.points.front());
+    insert(ring, false);
   }
-  // Step by step, so a pathological input fails loudly instead of refining forever.
-  CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
-  mesher.init();
-  while (mesher.step_by_step_refine_mesh())
-    if (static_cast<long>(cdt.number_of_vertices()) > o.max_vertices)
-      throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + " exceeded " +
-                               std::to_string(o.max_vertices) + " vertices (RemeshOptions::max_vertices)");
+  return count;
+}
 
-  // Faces inside the region polygon: flood from the infinite faces, switching sides across the
-  // constrained edges that lie on a boundary ring (contours and Voronoi edges inside the region
-  // also close loops, so plain odd/even nesting over all constraints would be wrong).
+// Faces inside the region polygon: flood from the infinite faces, switching sides across the
+// constrained edges that lie on a boundary ring (closed contours inside the region also close
+// loops, so plain odd/even nesting over all constraints would be wrong).
+std::unordered_map<const void*, int> insideFaces(const CDT& cdt, const Region& region, double region_size) {
   std::vector<detail::GridSegment> ring_segments;
   for (const auto& poly : region.boundary) {
     auto add = [&](const std::vector<Vector2d>& ring) {
@@ -221,7 +215,7 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
   }
   detail::SegmentGrid rings;
   rings.build(std::move(ring_segments));
-  const double on_ring = 1e-10 * (hi - lo).norm();
+  const double on_ring = 1e-10 * region_size;
   auto isBoundary = [&](CDT::Face_handle f, int i) {
     if (!cdt.is_constrained({f, i})) return false;
     const auto& a = f->vertex((i + 1) % 3)->point();
@@ -250,15 +244,20 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
       queue.push_back(g);
     }
   }
+  return side;
+}
 
+RegionMesh extractMesh(const CDT& cdt, const Region& region, const std::unordered_map<const void*, int>& side) {
+  const LineSet& ls = *region.line_set;
+  RegionMesh mesh;
   std::map<CDT::Vertex_handle, int> index;
   std::vector<Eigen::Vector3i> tris;
   std::vector<Vector2d> uv;
   mesh.min_angle_deg = 180.0;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (side.at(&*f) != 1) continue;
     Vector2d p[3];
     for (int k = 0; k < 3; ++k) p[k] = {f->vertex(k)->point().x(), f->vertex(k)->point().y()};
-    if (side[&*f] != 1) continue;
     Eigen::Vector3i t;
     for (int k = 0; k < 3; ++k) {
       auto [it, inserted] = index.try_emplace(f->vertex(k), static_cast<int>(uv.size()));
@@ -279,6 +278,74 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
   mesh.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
   for (size_t i = 0; i < tris.size(); ++i) mesh.triangles.row(static_cast<Eigen::Index>(i)) = tris[i].transpose();
   if (tris.empty()) mesh.min_angle_deg = 0.0;
+  return mesh;
+}
+
+// Vertex density of a well-shaped mesh of edge length h: 2 / (sqrt(3) h^2).
+constexpr double kVerticesPerSquaredEdge = 1.1547005383792517;
+
+}  // namespace
+
+double estimateRemeshVertices(const Region& region, const RemeshOptions& o) {
+  checkOptions(o);
+  const LineSet& ls = *region.line_set;
+  const SizeField field = makeSizeField(region, o);
+  // Gaps between consecutive levels x / a: the mesher cannot use edges much longer than twice the
+  // gap across a contour band.
+  std::vector<double> ratios;
+  for (const Level& lev : region.levels) ratios.push_back(lev.over_a);
+  std::sort(ratios.begin(), ratios.end());
+  double vertices = 0.0;
+  for (int l : region.lines) {
+    const WrinkleLine& line = ls.lines[static_cast<size_t>(l)];
+    const double length = polylineLength(line.points), a = field.half_width[l], reach = reachUv(line);
+    vertices += length / field.spacing[l] + 1.0;  // the split line itself
+    constexpr int kSteps = 64;
+    for (int k = 0; k < kSteps; ++k) {
+      const double x = (k + 0.5) / kSteps * reach;
+      double gap = reach;
+      double below = 0.0;
+      for (double r : ratios) {
+        if (r * a >= x) { gap = r * a - below; break; }
+        below = r * a;
+      }
+      double h = std::min(field.spacing[l] * (1.0 + o.growth * x / a), 2.0 * gap);
+      if (o.max_size > 0.0) h = std::min(h, o.max_size);
+      // Area of the band [x, x + dx] around a polyline of this length, both sides and both ends.
+      const double band = (2.0 * length + 2.0 * std::numbers::pi * x) * (reach / kSteps);
+      vertices += kVerticesPerSquaredEdge * band / (h * h);
+    }
+  }
+  return vertices;
+}
+
+RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
+  checkOptions(o);
+  // 1. Refuse at once what would exceed the vertex budget (no allocation first).
+  const double estimate = estimateRemeshVertices(region, o);
+  if (!(estimate <= static_cast<double>(o.max_vertices)))
+    throw std::invalid_argument("remesh of group " + std::to_string(region.group) + " would need about " +
+                                std::to_string(static_cast<long long>(std::min(estimate, 9e18))) +
+                                " vertices, over the budget of " + std::to_string(o.max_vertices) +
+                                " (RemeshOptions::max_vertices): raise the spacing or a0");
+  // 2. Size field and constraints: the lines, split at their spacing, and every contour ring.
+  const SizeField field = makeSizeField(region, o);
+  Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const auto& poly : region.boundary)
+    for (const auto& p : poly.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double region_size = (hi - lo).norm();
+  CDT cdt;
+  const int constraints = insertConstraints(cdt, region, field, region_size);
+  // 3. Refinement, step by step, so a pathological input fails loudly instead of refining forever.
+  CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
+  mesher.init();
+  while (mesher.step_by_step_refine_mesh())
+    if (static_cast<long>(cdt.number_of_vertices()) > o.max_vertices)
+      throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + " exceeded " +
+                               std::to_string(o.max_vertices) + " vertices (RemeshOptions::max_vertices)");
+  // 4. The faces inside the boundary, with their vertices' sites.
+  RegionMesh mesh = extractMesh(cdt, region, insideFaces(cdt, region, region_size));
+  mesh.constraint_count = constraints;
   return mesh;
 }
 

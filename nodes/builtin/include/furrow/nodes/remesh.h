@@ -4,14 +4,16 @@
 // Reads:    regions (Regions), spacing (edge length along the lines, model units; 0 = a0 / 2 of
 //           each line), growth (how fast triangles grow away from the line, per unit of x / a),
 //           maxSize (upper bound of edge length in UV; 0 = none), angleBound (CGAL's bound B on
-//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees), minCellAngle (degrees).
+//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees).
 // Computes: regionMeshes (a RegionMeshes object: per group UV vertices, triangles, per-vertex
 //           nearest site and distance in UV and model units; furrow::region::remeshRegion), and
 //           vertexCount, triangleCount, minAngle over all groups, rebuiltGroups.
 // Incremental: a group whose region object is the one meshed last time (VoronoiRegion reuses
 //           unchanged groups' regions) and whose options are unchanged keeps its mesh.
 // Affects:  every input affects every output.
-// Errors:   bad options (spacing < 0, growth < 0, angleBound outside (0, 0.125]).
+// Errors:   bad options (spacing < 0, growth < 0, angleBound outside (0, 0.125]); a rig whose
+//           meshes would need more than kVertexBudget vertices in all (estimated before any
+//           group is meshed; the message gives the estimate and the worst group).
 // Threading: compute is const and stateless; one compute per graph at a time (graph.h).
 #include <furrow/graph/node.h>
 
@@ -19,6 +21,8 @@ namespace furrow::nodes {
 
 class Remesh final : public graph::Node {
  public:
+  // Vertices of all region meshes of one rig together.
+  static constexpr long kVertexBudget = 2'000'000;
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

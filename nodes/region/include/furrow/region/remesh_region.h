@@ -1,12 +1,14 @@
 #pragma once
 // Triangle mesh of a group's region (paper section 3.3, Fig. 4).
 //
-// Constraints: every wrinkle line (split at the line spacing), every contour and every Voronoi
-// edge of the region (CGAL Constrained_triangulation_plus_2 over a constrained Delaunay
+// Constraints: every wrinkle line (split at the line spacing) and every contour ring, the region
+// boundary among them (CGAL Constrained_triangulation_plus_2 over a constrained Delaunay
 // triangulation with exact predicates), refined by Delaunay_mesher_2 to the angle bound and to a
 // size that follows the profile: size(x) = spacing * (1 + growth * x / a), x the distance to the
-// nearest site. Faces are kept when they lie inside the region boundary polygon (flood fill that
-// switches sides only across constrained edges on a boundary ring).
+// nearest site. Contour points closer than 1 % of the spacing merge, so grid-rounding debris never
+// drives refinement. Faces are kept when they lie inside the region boundary polygon (flood fill
+// that switches sides only across constrained edges on a boundary ring).
+// Before anything is allocated, the vertex count is estimated and a mesh over the budget is refused.
 // So an edge loop lies exactly on every line (the crease is a kink) and vertices lie on every
 // contour level. Per vertex, the nearest site and distance are recomputed after refinement.
 #include "furrow/region/nearest_site.h"
@@ -28,12 +30,9 @@ struct RemeshOptions {
   // CGAL's bound B on sin^2 of the smallest angle; 0.125 ~ 20.7 degrees, the largest bound with
   // guaranteed termination. Angles between input constraints smaller than that remain.
   double angle_bound = 0.125;
-  // Voronoi edges bounding an end point's cell narrower than this (degrees) are not constraints:
-  // at a nearly straight polyline vertex the cell is a sliver that would only force tiny
-  // triangles. Its contour arcs are kept.
-  double min_cell_angle_deg = 10.0;
-  // Refinement stops with std::runtime_error beyond this many vertices (a guard, not a target).
-  long max_vertices = 5'000'000;
+  // Vertex budget of one group's mesh: a mesh whose estimate (estimateRemeshVertices) is larger is
+  // refused at once; refinement that still passes it stops with std::runtime_error.
+  long max_vertices = 2'000'000;
 };
 
 struct RegionMesh {
@@ -46,8 +45,14 @@ struct RegionMesh {
 };
 
 // Errors: std::invalid_argument for bad options (spacing < 0, growth < 0, angle_bound not in
-// (0, 0.125], non-finite values, max_vertices < 3); std::runtime_error past max_vertices.
+// (0, 0.125], non-finite values, max_vertices < 3) and for a mesh whose estimate is over
+// max_vertices (the message gives the estimate); std::runtime_error if refinement passes it anyway.
 // Complexity: O(m log m) for m output vertices (Delaunay refinement), m ~ area / local size^2.
 RegionMesh remeshRegion(const Region& region, const RemeshOptions& options = {});
+
+// Vertices the mesh of `region` would have (within a factor of about 2): the integral of the
+// vertex density 2 / (sqrt(3) size^2) over the region, size the size field bounded by twice the
+// gap between contour levels. O(lines * levels); allocates nothing proportional to the estimate.
+double estimateRemeshVertices(const Region& region, const RemeshOptions& options = {});
 
 }  // namespace furrow::region

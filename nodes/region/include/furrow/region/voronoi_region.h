@@ -1,18 +1,21 @@
 #pragma once
 // Deformation region of one group of wrinkle lines (paper section 3.2, Fig. 2-3).
 //
-// The segment Voronoi diagram of the group's lines (CGAL Segment_Delaunay_graph_hierarchy_2 with
-// the filtered traits; sites: every noded segment and its end points) gives, for every point,
-// its nearest site. The region is the set of points within the reach of their nearest site's
-// line, R = A / sigma (UV): { p : d(p) <= R(line(site(p))) }, which is the union of the lines'
-// offsets at their reach when the lines of a group share one reach.
+// The region of a group is the set of points within the reach of some line of the group,
+// { p : min over lines l of (d_l(p) - R_l) <= 0 }, R = A / sigma (UV): the union of every line's
+// round-ended offset at its reach. Contour level k is { p : min over l of d_l(p) / a_l = k }: the
+// boundary of the union of the offsets at k a_l (lines whose reach is below k a_l drop out).
+// Both are computed as Boolean unions of offsets (Clipper, integer coordinates): there is no
+// assembly step that could fail, whatever the lines (shared ends, T-junctions, crossings, close
+// parallels, nearly collinear points, lines of different widths and reaches).
 //
-// Contours are built exactly inside each Voronoi cell, as the paper's diagram allows: the level
-// set at distance x is a parallel line piece in a segment's cell and a circular arc in an end
-// point's cell. Crossing points with Voronoi edges are computed once and shared by the edge and
-// both cells' contour pieces, so every contour vertex is at distance x from its site to ~1e-15.
-// Arcs are polygons inscribed in the true arc with chord error <= arc_tolerance * a (UV): the
-// region polygon lies inside the true region and contains every point with d <= R - tolerance.
+// Offsets are polygons inscribed in the true curves: straight parts lie at the exact distance,
+// arcs are chords with error <= arc_tolerance * a (UV), ring vertices are moved onto their exact
+// level (to ~1e-15) where they were built for their nearest line. So the region polygon lies inside
+// the true region and contains every point with d <= R - tolerance.
+//
+// The segment Voronoi diagram of the lines (CGAL Segment_Delaunay_graph_hierarchy_2) is kept
+// clipped to the region for pictures and statistics; the mesh does not depend on it.
 #include "furrow/region/nearest_site.h"
 #include "furrow/region/wrinkle_lines.h"
 
@@ -27,8 +30,10 @@ struct RegionOptions {
   // Contour levels in units of the line's half-width a (x / a). Levels at or beyond the reach are
   // dropped; the reach itself is always a level (the region boundary).
   std::vector<double> levels{0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0};
-  // Maximum chord error of arc approximations, as a fraction of the line's a (UV). Default 0.01.
+  // Maximum chord error of arc approximations, as a fraction of the line's a (UV). Default 0.01,
+  // range [kMinArcTolerance, 0.5].
   double arc_tolerance = 0.01;
+  static constexpr double kMinArcTolerance = 1e-4;
 };
 
 // A site of the segment Voronoi diagram: a segment interior (segment >= 0, vertex == -1) or an
@@ -46,19 +51,16 @@ struct Level {
 };
 
 // A Voronoi edge clipped to the region (d <= the larger reach of its two sites), as a polyline.
-// Parabolic arcs are sampled within the arc tolerance; every level crossing is a vertex.
+// Parabolic arcs are sampled within the arc tolerance.
 struct VoronoiEdge {
   std::vector<Eigen::Vector2d> points;
   std::vector<double> distance;  // UV distance to the two sites at each point
-  std::vector<int> level;        // Region::levels index of a crossing point, else -1
   SiteRef sites[2];
   bool parabolic = false;
-  // Separates an end point from one of its own segments (starts at that point, points[0]).
-  bool incident = false;
 };
 
-// A contour polyline at one level; closed curves repeat no point (closed == true). Oriented with
-// the nearer sites on the left.
+// A contour ring at one level (closed, no repeated point). Oriented with the lines on the left:
+// outer rings counter-clockwise, rings around holes clockwise.
 struct Contour {
   int level = -1;
   bool closed = false;
@@ -76,21 +78,21 @@ struct Region {
   std::vector<int> lines;
   std::vector<Level> levels;  // ascending distance
   std::vector<VoronoiEdge> voronoi_edges;
-  std::vector<Contour> contours;  // every level, including the reach
-  std::vector<BoundaryPolygon> boundary;
+  std::vector<Contour> contours;  // every level, including the reach (the boundary's rings)
+  std::vector<BoundaryPolygon> boundary;  // ordered by the first point of the outer ring
   double arc_tolerance_uv = 0.0;  // largest chord error used (UV)
   std::shared_ptr<const SiteIndex> sites;  // refers to the LineSet: keep it alive
   const LineSet* line_set = nullptr;
 
   NearestSite nearest(const Eigen::Vector2d& p) const { return sites->nearest(p); }
-  // d(p) <= reach of the nearest site's line.
+  // d_l(p) <= R_l for some line l of the group (brute force over its segments).
   bool contains(const Eigen::Vector2d& p) const;
 };
 
 // Builds the region of `lines.groups[group]`.
-// Errors: std::invalid_argument for a bad group index or options (levels <= 0, tolerance <= 0);
-// std::runtime_error if the boundary cannot be closed (a bug or a degenerate input: please report).
-// Complexity: O(n log n) for n segments (Voronoi diagram), plus O(n * levels) contour pieces.
+// Errors: std::invalid_argument for a bad group index or options (a level <= 0 or not finite,
+// arc_tolerance outside [1e-4, 0.5]). Any LineSet that validateLines accepts gives a region.
+// Complexity: O((n + m) log (n + m)) per level for n segments and m arc points (Clipper's sweep).
 Region buildRegion(const LineSet& lines, int group, const RegionOptions& options = {});
 
 }  // namespace furrow::region
