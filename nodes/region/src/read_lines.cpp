@@ -111,6 +111,12 @@ LinesDocument parseLinesJson(const json& doc, const std::string& source) {
     if (!found) fail(source, "rig has no node of type \"wrinkleLines\"");
     return out;
   }
+  // A lines file: its top-level keys are a closed set (a typo such as "sigmaa" would otherwise
+  // silently fall back to the default). Blocks inside a rig node's values hold other plugs too.
+  static const std::set<std::string> top_level{"lines", "sigma", "chart"};
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (!top_level.count(it.key()))
+      fail(source, "unknown top-level key \"" + it.key() + "\" (expected \"lines\", \"sigma\", \"chart\")");
   parseBlock(doc, source, out, chart_seen);
   return out;
 }

@@ -1,5 +1,6 @@
 #include "furrow/region/wrinkle_lines.h"
 
+#include "furrow/region/clean_strokes.h"
 #include "furrow/region/nearest_site.h"
 #include "segment_grid.h"
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -37,10 +39,26 @@ std::string fmt(const Vector2d& p) { return "(" + fmt(p.x()) + ", " + fmt(p.y())
 double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 double orient(const Vector2d& a, const Vector2d& b, const Vector2d& c) { return cross(b - a, c - a); }
 
-void checkLine(const WrinkleLine& l, int i, const LineValidationOptions& o) {
-  if (l.name.empty()) fail(l, i, "empty name");
-  if (l.points.size() < 2)
-    fail(l, i, "needs at least 2 points, has " + std::to_string(l.points.size()));
+double chartDiagonal(const UvChart& chart) {
+  if (chart.polygon.empty()) return (chart.max - chart.min).norm();
+  Vector2d lo = chart.polygon[0], hi = lo;
+  for (const Vector2d& p : chart.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return (hi - lo).norm();
+}
+
+void checkOptions(const LineValidationOptions& o, double diagonal) {
+  if (!std::isfinite(diagonal) || !(diagonal > 0.0))
+    throw LineError("chart: diagonal = " + fmt(diagonal) + " must be finite and > 0");
+  if (!std::isfinite(o.snap_tolerance) || !(o.snap_tolerance >= 0.0) || o.snap_tolerance > 0.1 * diagonal)
+    throw LineError("snap_tolerance = " + fmt(o.snap_tolerance) + " must be finite, >= 0 and <= 0.1 of the chart diagonal (" +
+                    fmt(0.1 * diagonal) + ")");
+  if (!std::isfinite(o.simplify_tolerance) || !(o.simplify_tolerance >= 0.0) || o.simplify_tolerance > 0.5)
+    throw LineError("simplify_tolerance = " + fmt(o.simplify_tolerance) + " must be in [0, 0.5] (a fraction of a0)");
+  if (o.max_points_per_line < 2) throw LineError("max_points_per_line must be >= 2");
+}
+
+// Field checks, then magnitudes against the chart diagonal D (UV): see wrinkle_lines.h.
+void checkParameters(const WrinkleLine& l, int i, double diagonal) {
   auto param = [&](const char* field, double v, bool ok, const std::string& rule) {
     if (!std::isfinite(v)) fail(l, i, std::string(field) + " is not finite");
     if (!ok) fail(l, i, std::string(field) + " = " + fmt(v) + " must be " + rule);
@@ -49,24 +67,49 @@ void checkLine(const WrinkleLine& l, int i, const LineValidationOptions& o) {
   param("h0", l.h0, l.h0 >= 0.0, ">= 0");
   param("taper", l.taper, l.taper >= 0.0, ">= 0");
   param("sigma", l.sigma, l.sigma > 0.0, "> 0");
-  param("gain", l.gain, l.gain >= 0.0, ">= 0");
+  param("gain", l.gain, l.gain >= 0.0 && l.gain <= 100.0, "in [0, 100]");
   param("depthLimit", l.depthLimit, l.depthLimit >= 0.0, ">= 0 (0 = none)");
   if (l.reach) param("reach", *l.reach, *l.reach > 2.0 * l.a0, "> 2 a0 = " + fmt(2.0 * l.a0));
+  const double reach = reachModel(l);
+  const std::string sig = " (sigma = " + fmt(l.sigma) + ")";
+  const double a_uv = l.a0 / l.sigma, reach_uv = reach / l.sigma, taper_uv = l.taper / l.sigma;
+  if (!(a_uv >= 1e-6 * diagonal))
+    fail(l, i, "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " is below 1e-6 of the chart diagonal (" + fmt(diagonal) +
+                   "): a0 = " + fmt(l.a0) + " is too small for this chart");
+  if (!(reach_uv <= diagonal))
+    fail(l, i, std::string(l.reach ? "reach" : "reach (default 20/3 a0)") + " / sigma = " + fmt(reach_uv) + " UV" + sig +
+                   " exceeds the chart diagonal (" + fmt(diagonal) + "): reach = " + fmt(reach) + " is too large");
+  if (!(taper_uv <= diagonal))
+    fail(l, i, "taper / sigma = " + fmt(taper_uv) + " UV" + sig + " exceeds the chart diagonal (" + fmt(diagonal) + ")");
+  if (!(l.h0 <= reach)) fail(l, i, "h0 = " + fmt(l.h0) + " exceeds the reach " + fmt(reach) + " (model units)");
+  if (!(l.depthLimit <= reach))
+    fail(l, i, "depthLimit = " + fmt(l.depthLimit) + " exceeds the reach " + fmt(reach) + " (model units)");
+}
+
+void checkLine(const WrinkleLine& l, int i, const LineValidationOptions& o, double diagonal) {
+  if (l.name.empty()) fail(l, i, "empty name");
+  if (l.points.size() < 2)
+    fail(l, i, "needs at least 2 points, has " + std::to_string(l.points.size()));
+  if (l.points.size() > static_cast<size_t>(o.max_points_per_line))
+    fail(l, i, "has " + std::to_string(l.points.size()) + " points, more than max_points_per_line = " +
+                   std::to_string(o.max_points_per_line));
+  checkParameters(l, i, diagonal);
+  double length = 0.0;
   for (size_t j = 0; j < l.points.size(); ++j) {
     const Vector2d& p = l.points[j];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
       fail(l, i, "point " + std::to_string(j) + " is not finite");
     if (!o.chart.contains(p)) fail(l, i, "point " + std::to_string(j) + " " + fmt(p) + " is outside the UV chart");
-    if (j > 0 && (p - l.points[j - 1]).norm() <= 1e-12)
-      fail(l, i, "point " + std::to_string(j) + " duplicates point " + std::to_string(j - 1) +
-                     " (zero-length segment)");
+    if (j > 0) length = std::max(length, (p - l.points[0]).norm());
   }
+  if (length <= 1e-12) fail(l, i, "has zero length (all " + std::to_string(l.points.size()) + " points coincide)");
 }
 
 struct Split {
   double t;
   Vector2d p;
 };
+using Splits = std::vector<std::vector<std::vector<Split>>>;  // per line, per segment
 
 double segmentDistance(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
   const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -78,6 +121,300 @@ double segmentDistance(const Vector2d& a, const Vector2d& b, const Vector2d& c, 
 int findRoot(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
+}
+
+detail::SegmentGrid buildGrid(const std::vector<WrinkleLine>& lines) {
+  std::vector<detail::GridSegment> segs;
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    for (int s = 0; s + 1 < static_cast<int>(lines[i].points.size()); ++s)
+      segs.push_back({lines[i].points[s], lines[i].points[s + 1], i, s});
+  detail::SegmentGrid g;
+  g.build(std::move(segs));
+  return g;
+}
+
+Splits emptySplits(const std::vector<WrinkleLine>& lines) {
+  Splits splits(lines.size());
+  for (size_t i = 0; i < lines.size(); ++i) splits[i].resize(lines[i].points.size() - 1);
+  return splits;
+}
+
+[[noreturn]] void overlapError(const std::vector<WrinkleLine>& lines, const detail::GridSegment& s,
+                               const detail::GridSegment& u, const std::string& how) {
+  throw LineError(lineLabel(lines[s.line], s.line) + " segment " + std::to_string(s.segment) + " overlaps " +
+                  lineLabel(lines[u.line], u.line) + " segment " + std::to_string(u.segment) + how);
+}
+
+// Step 2a: ends within tol of an earlier end move onto it (first end in line order wins).
+void snapEnds(std::vector<WrinkleLine>& lines, double tol, std::vector<Junction>& junctions) {
+  std::vector<std::pair<int, int>> ends;  // (line, point index)
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+    ends.push_back({i, 0});
+    ends.push_back({i, static_cast<int>(lines[i].points.size()) - 1});
+  }
+  for (size_t e = 0; e < ends.size(); ++e) {
+    Vector2d& p = lines[ends[e].first].points[ends[e].second];
+    for (size_t f = 0; f < e; ++f) {
+      const Vector2d& q = lines[ends[f].first].points[ends[f].second];
+      if ((p - q).norm() <= tol) {
+        if (p != q || ends[f].first != ends[e].first)
+          junctions.push_back({Junction::Kind::SharedEnd, ends[e].first, ends[f].first, q});
+        p = q;
+        break;
+      }
+    }
+  }
+}
+
+// Step 2b: vertices on another segment's interior: ends within tol move onto it (a nearby vertex
+// of another line wins over its segments' interiors), any other vertex within 1e-12; the
+// segment is split at the vertex (T-junction).
+Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector<Junction>& junctions) {
+  const int L = static_cast<int>(lines.size());
+  Splits splits = emptySplits(lines);
+  const detail::SegmentGrid grid = buildGrid(lines);
+  std::map<std::pair<double, double>, Vector2d> moved;  // end clusters move together
+  for (int i = 0; i < L; ++i) {
+    const int n = static_cast<int>(lines[i].points.size());
+    for (int j = 0; j < n; ++j) {
+      const bool is_end = (j == 0 || j == n - 1);
+      const double r = is_end ? std::max(tol, 1e-12) : 1e-12;
+      const Vector2d p = lines[i].points[j];
+      const auto key = std::make_pair(p.x(), p.y());
+      if (is_end && moved.count(key)) {
+        lines[i].points[j] = moved[key];
+        continue;
+      }
+      const Vector2d* best_v = nullptr;
+      int best_v_line = -1, best_k = -1;
+      double best_vd = INFINITY, best_d = INFINITY, best_t = 0.0;
+      grid.visitBox(p.array() - r, p.array() + r, [&](int k) {
+        const auto& g = grid.segments()[k];
+        if (g.a == p || g.b == p) return;
+        for (const Vector2d* v : {&g.a, &g.b}) {
+          const double dv = (*v - p).norm();
+          if (is_end && g.line != i && dv <= r && dv < best_vd) best_vd = dv, best_v = v, best_v_line = g.line;
+        }
+        double t = 0.0;
+        const double d = pointSegmentDistance(p, g.a, g.b, &t);
+        if (d <= r && d < best_d && (g.a - p).norm() > r && (g.b - p).norm() > r) best_d = d, best_k = k, best_t = t;
+      });
+      if (best_v) {
+        moved[key] = *best_v;
+        lines[i].points[j] = *best_v;
+        junctions.push_back({Junction::Kind::TJunction, i, best_v_line, *best_v});
+        continue;
+      }
+      if (best_k < 0) continue;
+      const auto& g = grid.segments()[best_k];
+      const Vector2d foot = is_end ? Vector2d(g.a + best_t * (g.b - g.a)) : p;
+      if (is_end) {
+        moved[key] = foot;
+        lines[i].points[j] = foot;
+        junctions.push_back({Junction::Kind::TJunction, i, g.line, foot});
+      }
+      splits[g.line][g.segment].push_back({best_t, foot});
+    }
+  }
+  return splits;
+}
+
+// Step 4: proper crossings: the intersection point becomes a vertex of both segments. Collinear
+// segments that overlap are refused here (both lines named).
+Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junction>& junctions) {
+  Splits splits = emptySplits(lines);
+  const detail::SegmentGrid grid = buildGrid(lines);
+  const auto& segs = grid.segments();
+  for (int k = 0; k < static_cast<int>(segs.size()); ++k) {
+    const auto& s = segs[k];
+    std::set<int> seen;
+    grid.visitBox(s.a.cwiseMin(s.b), s.a.cwiseMax(s.b), [&](int m) {
+      if (m <= k || !seen.insert(m).second) return;
+      const auto& u = segs[m];
+      if (s.a == u.a || s.a == u.b || s.b == u.a || s.b == u.b) {
+        // Sharing a vertex: only a collinear overlap is an error.
+        const Vector2d& shared = (s.a == u.a || s.a == u.b) ? s.a : s.b;
+        const Vector2d so = (s.a == shared ? s.b : s.a) - shared, uo = (u.a == shared ? u.b : u.a) - shared;
+        if (std::abs(cross(so, uo)) <= 1e-12 * so.norm() * uo.norm() && so.dot(uo) > 0.0)
+          overlapError(lines, s, u, " (collinear, from the shared point " + fmt(shared) + ")");
+        return;
+      }
+      const double o1 = orient(s.a, s.b, u.a), o2 = orient(s.a, s.b, u.b);
+      const double o3 = orient(u.a, u.b, s.a), o4 = orient(u.a, u.b, s.b);
+      const double scale = (s.b - s.a).norm() * (u.b - u.a).norm();
+      if (std::abs(o1) <= 1e-14 * scale && std::abs(o2) <= 1e-14 * scale) {
+        if (segmentDistance(s.a, s.b, u.a, u.b) <= 1e-12) overlapError(lines, s, u, " (collinear)");
+        return;
+      }
+      if (!(((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))) return;
+      const double ts = o3 / (o3 - o4), tu = o1 / (o1 - o2);
+      const Vector2d x = s.a + ts * (s.b - s.a);
+      // A crossing at a vertex of one segment only splits the other one at that vertex.
+      auto nearVertex = [&](const detail::GridSegment& g, double t) -> const Vector2d* {
+        if ((x - g.a).norm() <= 1e-12 || t <= 0.0) return &g.a;
+        if ((x - g.b).norm() <= 1e-12 || t >= 1.0) return &g.b;
+        return nullptr;
+      };
+      const Vector2d* vs = nearVertex(s, ts);
+      const Vector2d* vu = nearVertex(u, tu);
+      const Vector2d p = vs ? *vs : (vu ? *vu : x);
+      if (!vs) splits[s.line][s.segment].push_back({ts, p});
+      if (!vu) splits[u.line][u.segment].push_back({tu, p});
+      junctions.push_back({Junction::Kind::Crossing, s.line, u.line, p});
+    });
+  }
+  return splits;
+}
+
+// Inserts the split points into their segments; `source` (per line, per point: drawn point
+// index or -1) follows. A segment shorter than 1e-12 afterwards is an error.
+void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<std::vector<int>>& source, double tol) {
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::vector<Vector2d> pts;
+    std::vector<int> src;
+    const auto& in = lines[i].points;
+    for (size_t s = 0; s < in.size(); ++s) {
+      pts.push_back(in[s]);
+      src.push_back(source[i][s]);
+      if (s + 1 == in.size()) break;
+      auto& sp = splits[i][s];
+      std::sort(sp.begin(), sp.end(), [](const Split& a, const Split& b) {
+        return a.t < b.t || (a.t == b.t && (a.p.x() < b.p.x() || (a.p.x() == b.p.x() && a.p.y() < b.p.y())));
+      });
+      for (const Split& x : sp) {
+        if (x.p == pts.back() || x.p == in[s + 1]) continue;
+        pts.push_back(x.p);
+        src.push_back(-1);
+      }
+    }
+    for (size_t j = 1; j < pts.size(); ++j)
+      if ((pts[j] - pts[j - 1]).norm() <= 1e-12)
+        fail(lines[i], static_cast<int>(i), "segment at input point " + std::to_string(std::max(src[j], src[j - 1])) +
+                                                " collapses to zero length after snapping (snap_tolerance " + fmt(tol) + ")");
+    lines[i].points = std::move(pts);
+    source[i] = std::move(src);
+  }
+}
+
+// Step 3: each line cleaned with its ends, inserted points and points shared with another line
+// fixed. Fills out.max_deviation (model units) and out.dropped_points.
+void cleanLines(std::vector<WrinkleLine>& lines, std::vector<std::vector<int>>& source, const std::vector<int>& drawn_count,
+                double fraction, LineSet& out) {
+  std::map<std::pair<double, double>, std::set<size_t>> owners;
+  for (size_t i = 0; i < lines.size(); ++i)
+    for (const Vector2d& p : lines[i].points) owners[{p.x(), p.y()}].insert(i);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    auto& l = lines[i];
+    std::vector<char> fixed(l.points.size(), 0);
+    for (size_t j = 0; j < l.points.size(); ++j)
+      fixed[j] = source[i][j] < 0 || owners[{l.points[j].x(), l.points[j].y()}].size() > 1;
+    const CleanedStroke c = cleanStroke(l.points, fraction * l.a0 / l.sigma, fixed);
+    std::vector<int> src;
+    for (int k : c.kept) src.push_back(source[i][static_cast<size_t>(k)]);
+    l.points = c.points;
+    source[i] = std::move(src);
+    out.max_deviation.push_back(c.max_deviation * l.sigma);
+    const auto kept_drawn = std::count_if(source[i].begin(), source[i].end(), [](int s) { return s >= 0; });
+    out.dropped_points.push_back(drawn_count[i] - static_cast<int>(kept_drawn));
+  }
+}
+
+// Arc-length intervals of segment [a, b] (parameter in [0, 1]) within `delta` of segment [c, d]:
+// the distance is convex along [a, b], so the set is one interval, found by bisection.
+std::optional<std::pair<double, double>> nearInterval(const Vector2d& a, const Vector2d& b, const Vector2d& c,
+                                                      const Vector2d& d, double delta) {
+  auto f = [&](double t) { return pointSegmentDistance(a + t * (b - a), c, d); };
+  double lo = 0.0, hi = 1.0;  // golden-section search for the minimum
+  for (int it = 0; it < 80 && hi - lo > 1e-12; ++it) {
+    const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
+    if (f(m1) <= f(m2)) hi = m2; else lo = m1;
+  }
+  const double tmin = 0.5 * (lo + hi);
+  if (f(tmin) > delta) return std::nullopt;
+  auto edge = [&](double inside, double outside) {
+    if (f(outside) <= delta) return outside;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (f(mid) <= delta ? inside : outside) = mid;
+    }
+    return inside;
+  };
+  return std::make_pair(edge(tmin, 0.0), edge(tmin, 1.0));
+}
+
+// Step 5a: two lines closer than delta = 0.5 min(a_i, a_j) over a stretch longer than
+// 4 max(a_i, a_j) (UV, along either line) are the same crease drawn twice: refused.
+void checkOverlaps(const std::vector<WrinkleLine>& lines) {
+  const detail::SegmentGrid grid = buildGrid(lines);
+  const auto& segs = grid.segments();
+  std::vector<std::vector<double>> start(lines.size());  // arc length at each point
+  for (size_t i = 0; i < lines.size(); ++i) {
+    start[i].push_back(0.0);
+    for (size_t k = 1; k < lines[i].points.size(); ++k)
+      start[i].push_back(start[i].back() + (lines[i].points[k] - lines[i].points[k - 1]).norm());
+  }
+  std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> near;  // (along, other) -> intervals
+  for (const auto& s : segs) {
+    const double r = 0.5 * halfWidthUv(lines[s.line]);
+    std::set<int> seen;
+    grid.visitBox(s.a.cwiseMin(s.b).array() - r, s.a.cwiseMax(s.b).array() + r, [&](int m) {
+      const auto& u = segs[m];
+      if (u.line == s.line || !seen.insert(m).second) return;
+      const double delta = 0.5 * std::min(halfWidthUv(lines[s.line]), halfWidthUv(lines[u.line]));
+      const auto iv = nearInterval(s.a, s.b, u.a, u.b, delta);
+      if (!iv) return;
+      const double len = (s.b - s.a).norm(), at = start[s.line][s.segment];
+      near[{s.line, u.line}].push_back({at + iv->first * len, at + iv->second * len});
+    });
+  }
+  for (auto& [pair, intervals] : near) {
+    const auto& [i, j] = pair;
+    const double limit = 4.0 * std::max(halfWidthUv(lines[i]), halfWidthUv(lines[j]));
+    std::sort(intervals.begin(), intervals.end());
+    double from = intervals[0].first, to = intervals[0].second;
+    for (size_t k = 0; k <= intervals.size(); ++k) {
+      if (k < intervals.size() && intervals[k].first <= to + 1e-12) {
+        to = std::max(to, intervals[k].second);
+        continue;
+      }
+      if (to - from > limit)
+        throw LineError(lineLabel(lines[i], i) + " and " + lineLabel(lines[j], j) + " overlap: closer than " +
+                        fmt(0.5 * std::min(halfWidthUv(lines[i]), halfWidthUv(lines[j]))) + " UV (half the smaller a0 / sigma) along " +
+                        fmt(to - from) + " UV of \"" + lines[i].name + "\" from arc length " + fmt(from) +
+                        " (limit 4 a0 / sigma = " + fmt(limit) + "); draw one line, or keep them apart");
+      if (k < intervals.size()) from = intervals[k].first, to = intervals[k].second;
+    }
+  }
+}
+
+// Step 5b: groups: touching lines or lines closer than the sum of their reaches.
+void groupLines(const std::vector<WrinkleLine>& lines, LineSet& out) {
+  const int L = static_cast<int>(lines.size());
+  std::vector<int> parent(L);
+  std::iota(parent.begin(), parent.end(), 0);
+  const detail::SegmentGrid grid = buildGrid(lines);
+  double max_reach = 0.0;
+  for (const auto& l : lines) max_reach = std::max(max_reach, reachUv(l));
+  const auto& segs = grid.segments();
+  for (const auto& s : segs) {
+    const double r = reachUv(lines[s.line]) + max_reach;
+    grid.visitBox(s.a.cwiseMin(s.b).array() - r, s.a.cwiseMax(s.b).array() + r, [&](int m) {
+      const auto& u = segs[m];
+      if (u.line <= s.line || findRoot(parent, u.line) == findRoot(parent, s.line)) return;
+      if (segmentDistance(s.a, s.b, u.a, u.b) < reachUv(lines[s.line]) + reachUv(lines[u.line]))
+        parent[findRoot(parent, u.line)] = findRoot(parent, s.line);
+    });
+  }
+  out.group_of_line.assign(L, -1);
+  for (int i = 0; i < L; ++i) {
+    const int root = findRoot(parent, i);
+    if (out.group_of_line[root] < 0) {
+      out.group_of_line[root] = static_cast<int>(out.groups.size());
+      out.groups.emplace_back();
+    }
+    out.group_of_line[i] = out.group_of_line[root];
+    out.groups[out.group_of_line[i]].push_back(i);
+  }
 }
 
 }  // namespace
@@ -101,213 +438,29 @@ bool UvChart::contains(const Vector2d& p) const {
 }
 
 LineSet validateLines(std::vector<WrinkleLine> lines, const LineValidationOptions& options) {
-  if (!(options.snap_tolerance >= 0.0) || !std::isfinite(options.snap_tolerance))
-    throw LineError("snap_tolerance = " + fmt(options.snap_tolerance) + " must be finite and >= 0");
+  const double diagonal = chartDiagonal(options.chart);
+  checkOptions(options, diagonal);
   std::set<std::string> names;
   for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
-    checkLine(lines[i], i, options);
+    checkLine(lines[i], i, options, diagonal);
     if (!names.insert(lines[i].name).second) fail(lines[i], i, "duplicate name");
   }
-  const int L = static_cast<int>(lines.size());
   const double tol = options.snap_tolerance;
   LineSet out;
-
-  // 1. Ends within tol of an earlier end move onto it (first end in line order wins).
-  std::vector<std::pair<int, int>> ends;  // (line, point index)
-  for (int i = 0; i < L; ++i) {
-    ends.push_back({i, 0});
-    ends.push_back({i, static_cast<int>(lines[i].points.size()) - 1});
+  std::vector<int> drawn_count;
+  for (const auto& l : lines) {
+    drawn_count.push_back(static_cast<int>(l.points.size()));
+    out.source_index.emplace_back(l.points.size());
+    std::iota(out.source_index.back().begin(), out.source_index.back().end(), 0);
   }
-  for (size_t e = 0; e < ends.size(); ++e) {
-    Vector2d& p = lines[ends[e].first].points[ends[e].second];
-    for (size_t f = 0; f < e; ++f) {
-      const Vector2d& q = lines[ends[f].first].points[ends[f].second];
-      if ((p - q).norm() <= tol) {
-        if (p != q || ends[f].first != ends[e].first)
-          out.junctions.push_back({Junction::Kind::SharedEnd, ends[e].first, ends[f].first, q});
-        p = q;
-        break;
-      }
-    }
-  }
-
-  // 2. Vertices on another segment's interior: ends within tol move onto it, any other vertex
-  //    within 1e-12; the segment is split at the vertex (T-junction).
-  std::vector<std::vector<std::vector<Split>>> splits(L);
-  for (int i = 0; i < L; ++i) splits[i].resize(lines[i].points.size() - 1);
-  auto buildGrid = [&]() {
-    std::vector<detail::GridSegment> segs;
-    for (int i = 0; i < L; ++i)
-      for (int s = 0; s + 1 < static_cast<int>(lines[i].points.size()); ++s)
-        segs.push_back({lines[i].points[s], lines[i].points[s + 1], i, s});
-    detail::SegmentGrid g;
-    g.build(std::move(segs));
-    return g;
-  };
-  {
-    const detail::SegmentGrid grid = buildGrid();
-    std::map<std::pair<double, double>, Vector2d> moved;  // end clusters move together
-    for (int i = 0; i < L; ++i) {
-      const int n = static_cast<int>(lines[i].points.size());
-      for (int j = 0; j < n; ++j) {
-        const bool is_end = (j == 0 || j == n - 1);
-        const double r = is_end ? std::max(tol, 1e-12) : 1e-12;
-        Vector2d p = lines[i].points[j];
-        const auto key = std::make_pair(p.x(), p.y());
-        if (is_end && moved.count(key)) {
-          lines[i].points[j] = moved[key];
-          continue;
-        }
-        // A nearby vertex of another line wins over its segments' interiors.
-        const Vector2d* best_v = nullptr;
-        int best_v_line = -1;
-        double best_vd = INFINITY;
-        int best_k = -1;
-        double best_d = INFINITY, best_t = 0.0;
-        grid.visitBox(p.array() - r, p.array() + r, [&](int k) {
-          const auto& g = grid.segments()[k];
-          if (g.a == p || g.b == p) return;
-          for (const Vector2d* v : {&g.a, &g.b}) {
-            const double dv = (*v - p).norm();
-            if (is_end && g.line != i && dv <= r && dv < best_vd) {
-              best_vd = dv;
-              best_v = v;
-              best_v_line = g.line;
-            }
-          }
-          double t = 0.0;
-          const double d = pointSegmentDistance(p, g.a, g.b, &t);
-          if (d <= r && d < best_d && (g.a - p).norm() > r && (g.b - p).norm() > r) {
-            best_d = d;
-            best_k = k;
-            best_t = t;
-          }
-        });
-        if (best_v) {
-          moved[key] = *best_v;
-          lines[i].points[j] = *best_v;
-          out.junctions.push_back({Junction::Kind::TJunction, i, best_v_line, *best_v});
-          continue;
-        }
-        if (best_k < 0) continue;
-        const auto& g = grid.segments()[best_k];
-        Vector2d foot = is_end ? Vector2d(g.a + best_t * (g.b - g.a)) : p;
-        if (is_end) {
-          moved[key] = foot;
-          lines[i].points[j] = foot;
-          out.junctions.push_back({Junction::Kind::TJunction, i, g.line, foot});
-        }
-        splits[g.line][g.segment].push_back({best_t, foot});
-      }
-    }
-  }
-
-  // 3. Proper crossings: the intersection point becomes a vertex of both segments.
-  {
-    const detail::SegmentGrid grid = buildGrid();
-    const auto& segs = grid.segments();
-    for (int k = 0; k < static_cast<int>(segs.size()); ++k) {
-      const auto& s = segs[k];
-      std::set<int> seen;
-      grid.visitBox(s.a.cwiseMin(s.b), s.a.cwiseMax(s.b), [&](int m) {
-        if (m <= k || !seen.insert(m).second) return;
-        const auto& u = segs[m];
-        if (s.a == u.a || s.a == u.b || s.b == u.a || s.b == u.b) {
-          // Sharing a vertex: only a collinear overlap is an error.
-          const Vector2d& shared = (s.a == u.a || s.a == u.b) ? s.a : s.b;
-          const Vector2d so = (s.a == shared ? s.b : s.a) - shared, uo = (u.a == shared ? u.b : u.a) - shared;
-          if (std::abs(cross(so, uo)) <= 1e-12 * so.norm() * uo.norm() && so.dot(uo) > 0.0)
-            throw LineError(lineLabel(lines[s.line], s.line) + " segment " + std::to_string(s.segment) +
-                            " overlaps " + lineLabel(lines[u.line], u.line) + " segment " +
-                            std::to_string(u.segment));
-          return;
-        }
-        const double o1 = orient(s.a, s.b, u.a), o2 = orient(s.a, s.b, u.b);
-        const double o3 = orient(u.a, u.b, s.a), o4 = orient(u.a, u.b, s.b);
-        const double scale = (s.b - s.a).norm() * (u.b - u.a).norm();
-        if (std::abs(o1) <= 1e-14 * scale && std::abs(o2) <= 1e-14 * scale) {
-          if (segmentDistance(s.a, s.b, u.a, u.b) <= 1e-12)
-            throw LineError(lineLabel(lines[s.line], s.line) + " segment " + std::to_string(s.segment) +
-                            " overlaps " + lineLabel(lines[u.line], u.line) + " segment " +
-                            std::to_string(u.segment));
-          return;
-        }
-        if (!(((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))))
-          return;
-        const double ts = o3 / (o3 - o4), tu = o1 / (o1 - o2);
-        const Vector2d x = s.a + ts * (s.b - s.a);
-        // A crossing at a vertex of one segment only splits the other one at that vertex.
-        auto nearVertex = [&](const detail::GridSegment& g, double t) -> const Vector2d* {
-          if ((x - g.a).norm() <= 1e-12 || t <= 0.0) return &g.a;
-          if ((x - g.b).norm() <= 1e-12 || t >= 1.0) return &g.b;
-          return nullptr;
-        };
-        const Vector2d* vs = nearVertex(s, ts);
-        const Vector2d* vu = nearVertex(u, tu);
-        const Vector2d p = vs ? *vs : (vu ? *vu : x);
-        if (!vs) splits[s.line][s.segment].push_back({ts, p});
-        if (!vu) splits[u.line][u.segment].push_back({tu, p});
-        out.junctions.push_back({Junction::Kind::Crossing, s.line, u.line, p});
-      });
-    }
-  }
-
-  // 4. Apply the splits.
-  out.source_index.resize(L);
-  for (int i = 0; i < L; ++i) {
-    std::vector<Vector2d> pts;
-    std::vector<int> src;
-    const auto& in = lines[i].points;
-    for (size_t s = 0; s < in.size(); ++s) {
-      pts.push_back(in[s]);
-      src.push_back(static_cast<int>(s));
-      if (s + 1 == in.size()) break;
-      auto& sp = splits[i][s];
-      std::sort(sp.begin(), sp.end(), [](const Split& a, const Split& b) {
-        return a.t < b.t || (a.t == b.t && (a.p.x() < b.p.x() || (a.p.x() == b.p.x() && a.p.y() < b.p.y())));
-      });
-      for (const Split& x : sp) {
-        if (x.p == pts.back() || x.p == in[s + 1]) continue;
-        pts.push_back(x.p);
-        src.push_back(-1);
-      }
-    }
-    for (size_t j = 1; j < pts.size(); ++j)
-      if ((pts[j] - pts[j - 1]).norm() <= 1e-12)
-        fail(lines[i], i, "segment at input point " + std::to_string(std::max(src[j], src[j - 1])) +
-                              " collapses to zero length after snapping (snap_tolerance " + fmt(tol) + ")");
-    lines[i].points = std::move(pts);
-    out.source_index[i] = std::move(src);
-  }
-
-  // 5. Groups: touching lines or lines closer than the sum of their reaches.
-  std::vector<int> parent(L);
-  std::iota(parent.begin(), parent.end(), 0);
-  {
-    const detail::SegmentGrid grid = buildGrid();
-    double max_reach = 0.0;
-    for (const auto& l : lines) max_reach = std::max(max_reach, reachUv(l));
-    const auto& segs = grid.segments();
-    for (const auto& s : segs) {
-      const double r = reachUv(lines[s.line]) + max_reach;
-      grid.visitBox(s.a.cwiseMin(s.b).array() - r, s.a.cwiseMax(s.b).array() + r, [&](int m) {
-        const auto& u = segs[m];
-        if (u.line <= s.line || findRoot(parent, u.line) == findRoot(parent, s.line)) return;
-        if (segmentDistance(s.a, s.b, u.a, u.b) < reachUv(lines[s.line]) + reachUv(lines[u.line]))
-          parent[findRoot(parent, u.line)] = findRoot(parent, s.line);
-      });
-    }
-  }
-  out.group_of_line.assign(L, -1);
-  for (int i = 0; i < L; ++i) {
-    const int root = findRoot(parent, i);
-    if (out.group_of_line[root] < 0) {
-      out.group_of_line[root] = static_cast<int>(out.groups.size());
-      out.groups.emplace_back();
-    }
-    out.group_of_line[i] = out.group_of_line[root];
-    out.groups[out.group_of_line[i]].push_back(i);
-  }
+  snapEnds(lines, tol, out.junctions);
+  Splits t_splits = attachToSegments(lines, tol, out.junctions);
+  applySplits(lines, t_splits, out.source_index, tol);
+  cleanLines(lines, out.source_index, drawn_count, options.simplify_tolerance, out);
+  Splits crossings = splitCrossings(lines, out.junctions);
+  applySplits(lines, crossings, out.source_index, tol);
+  checkOverlaps(lines);
+  groupLines(lines, out);
   out.lines = std::move(lines);
   return out;
 }

@@ -7,7 +7,8 @@
 //     (the lines of every wrinkleLines node, in node order).
 // LINE = {"name": str, "points": [[u, v], ...], "a0": num, "h0": num, "reach": num?, "taper": num?,
 //         "joint": str?, "sigma": num?}; CHART = {"min": [u, v], "max": [u, v]} or {"polygon": [[u, v], ...]}.
-// Unknown keys in a line are errors (they are usually typos).
+// Unknown keys in a line, and unknown top-level keys of a lines file, are errors (they are usually
+// typos); a rig node's values may hold other keys (its other plugs).
 #include "furrow/region/wrinkle_lines.h"
 
 #include <nlohmann/json.hpp>

@@ -50,7 +50,15 @@ struct LineValidationOptions {
   // UV distance under which a line end snaps onto another line's end (both move to the first
   // end in line order) or onto another line's interior (the end moves onto it and the other
   // line's segment is split there: a T-junction). Default 1e-4 (0.1 px of a 1k texture).
+  // Must be finite, >= 0 and <= 0.1 of the chart diagonal.
   double snap_tolerance = 1e-4;
+  // Stroke cleaning tolerance as a fraction of each line's a0 (model units; the UV tolerance is
+  // simplify_tolerance * a0 / sigma): the cleaned line stays within it of the drawn stroke
+  // (clean_strokes.h). Default 1/20; 0 drops only duplicates and exactly collinear points.
+  // Must be finite and in [0, 0.5].
+  double simplify_tolerance = 1.0 / 20.0;
+  // Points per drawn line above this are refused (naming the count) before any work.
+  int max_points_per_line = 1'000'000;
 };
 
 // How a line end was attached to another line during validation.
@@ -73,13 +81,30 @@ struct LineSet {
   // Lines that touch, or whose regions could overlap (distance < reach_i + reach_j, in UV), form
   // one group. Groups are ordered by their smallest line id; line ids ascend within a group.
   std::vector<std::vector<int>> groups;
+  // Stroke cleaning, per line: the largest distance (MODEL units) of a drawn point (after
+  // snapping) from the cleaned segment that replaces it, and how many drawn points were dropped.
+  std::vector<double> max_deviation;
+  std::vector<int> dropped_points;
 };
 
-// Validates, snaps, nodes and groups `lines`.
-// Errors (LineError): fewer than 2 points, a non-finite coordinate or parameter, a zero-length
-// segment (consecutive duplicate points), a point outside the chart, a0 <= 0, h0 < 0,
-// reach <= 2 a0, taper < 0, sigma <= 0, empty or duplicate names, collinear overlapping lines.
-// Complexity: O(n) expected for n segments spread evenly (uniform grid), O(n^2) worst case.
+// Validates, snaps, cleans, nodes and groups `lines`, in this order:
+//   1. checks (below), all before any work;
+//   2. ends snap onto earlier ends, then onto other lines' vertices or segment interiors
+//      (T-junctions: the foot becomes a vertex of the other line);
+//   3. stroke cleaning (cleanStroke, tolerance simplify_tolerance * a0 / sigma UV) with the ends,
+//      the T-junction feet and every point shared with another line kept fixed;
+//   4. crossings become shared vertices of both lines;
+//   5. overlap check, groups.
+// Errors (LineError naming the line by name and index, and the field or point): fewer than 2
+// points or more than max_points_per_line; a non-finite coordinate or parameter; a line of zero
+// length (all points coincide); a point outside the chart; a0 <= 0; h0 < 0; reach <= 2 a0;
+// taper < 0; sigma <= 0; gain < 0 or > 100; depthLimit < 0; magnitudes out of scale with the
+// chart (diagonal D, UV): a0 / sigma < 1e-6 D, reach / sigma > D, taper / sigma > D, h0 > reach,
+// depthLimit > reach; empty or duplicate names; two lines that overlap (collinear segments, or
+// closer than half the smaller half-width over a stretch longer than 4 times the larger
+// half-width: both lines named); a segment that collapses after snapping. Consecutive duplicate
+// points, collinear runs and tiny segments are NOT errors: cleaning removes them.
+// Complexity: O(n log n) expected for n points spread evenly (uniform grid), O(n^2) worst case.
 LineSet validateLines(std::vector<WrinkleLine> lines, const LineValidationOptions& options = {});
 
 }  // namespace furrow::region

@@ -1,0 +1,173 @@
+#include "furrow/region/clean_strokes.h"
+
+#include "furrow/region/nearest_site.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace furrow::region {
+namespace {
+
+using Eigen::Vector2d;
+
+constexpr double kDuplicate = 1e-12;
+
+// Step 1: indices of the drawn points without consecutive duplicates. In a run of coincident
+// points the first fixed one (or, with none fixed, the first one; at the line's end, the last
+// one) stands for the run. The result keeps index 0 and n - 1.
+std::vector<int> withoutDuplicates(const std::vector<Vector2d>& p, const std::vector<char>& fixed) {
+  const int n = static_cast<int>(p.size());
+  std::vector<int> out;
+  std::vector<char> out_fixed;
+  for (int i = 0; i < n; ++i) {
+    const bool f = i == 0 || i == n - 1 || fixed[static_cast<size_t>(i)];
+    if (!out.empty() && (p[static_cast<size_t>(i)] - p[static_cast<size_t>(out.back())]).norm() <= kDuplicate) {
+      if (f && !out_fixed.back()) {
+        out.back() = i;
+        out_fixed.back() = 1;
+      }
+      continue;
+    }
+    out.push_back(i);
+    out_fixed.push_back(f ? 1 : 0);
+  }
+  if (out.size() == 1 && n > 1) out.push_back(n - 1);  // every point coincides: keep both ends
+  return out;
+}
+
+// Step 2: Douglas-Peucker over idx[from..to] (positions into idx), marking kept positions.
+void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx, int from, int to,
+                    double tolerance, std::vector<char>& keep) {
+  std::vector<std::pair<int, int>> stack{{from, to}};
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j - i < 2) continue;
+    const Vector2d& a = p[static_cast<size_t>(idx[static_cast<size_t>(i)])];
+    const Vector2d& b = p[static_cast<size_t>(idx[static_cast<size_t>(j)])];
+    double worst = -1.0;
+    int at = -1;
+    for (int k = i + 1; k < j; ++k) {
+      const double d = pointSegmentDistance(p[static_cast<size_t>(idx[static_cast<size_t>(k)])], a, b);
+      if (d > worst) worst = d, at = k;
+    }
+    if (worst <= tolerance) continue;
+    keep[static_cast<size_t>(at)] = 1;
+    stack.push_back({i, at});
+    stack.push_back({at, j});
+  }
+}
+
+// Step 3 on a doubly linked list of kept drawn indices: drop free ends of tiny segments.
+class TinyMerger {
+ public:
+  TinyMerger(const std::vector<Vector2d>& drawn, std::vector<int> kept, const std::vector<char>& fixed,
+             double tolerance)
+      : p_(drawn), kept_(std::move(kept)), tol_(tolerance) {
+    const int m = static_cast<int>(kept_.size());
+    next_.resize(static_cast<size_t>(m));
+    prev_.resize(static_cast<size_t>(m));
+    free_.resize(static_cast<size_t>(m));
+    for (int k = 0; k < m; ++k) {
+      next_[static_cast<size_t>(k)] = k + 1 < m ? k + 1 : -1;
+      prev_[static_cast<size_t>(k)] = k - 1;
+      const int d = kept_[static_cast<size_t>(k)];
+      free_[static_cast<size_t>(k)] = k > 0 && k + 1 < m && !(fixed.empty() ? false : fixed[static_cast<size_t>(d)]);
+    }
+  }
+
+  std::vector<int> run() {
+    int cur = 0;
+    while (cur >= 0 && next_[static_cast<size_t>(cur)] >= 0) {
+      const int nxt = next_[static_cast<size_t>(cur)];
+      if (length(cur, nxt) >= tol_) {
+        cur = nxt;
+        continue;
+      }
+      // Candidates: drop nxt (segment cur -> next(nxt)) or drop cur (segment prev(cur) -> nxt).
+      const double drop_next = free_[static_cast<size_t>(nxt)] ? deviation(cur, next_[static_cast<size_t>(nxt)]) : INFINITY;
+      const double drop_cur = free_[static_cast<size_t>(cur)] ? deviation(prev_[static_cast<size_t>(cur)], nxt) : INFINITY;
+      if (drop_next <= tol_ && drop_next <= drop_cur) {
+        unlink(nxt);
+      } else if (drop_cur <= tol_) {
+        const int back = prev_[static_cast<size_t>(cur)];
+        unlink(cur);
+        cur = back;
+      } else {
+        cur = nxt;
+      }
+    }
+    std::vector<int> out;
+    for (int k = 0; k >= 0; k = next_[static_cast<size_t>(k)]) out.push_back(kept_[static_cast<size_t>(k)]);
+    return out;
+  }
+
+ private:
+  double length(int a, int b) const { return (pt(b) - pt(a)).norm(); }
+  const Vector2d& pt(int k) const { return p_[static_cast<size_t>(kept_[static_cast<size_t>(k)])]; }
+  double deviation(int a, int b) const {
+    return rangeDeviation(p_, kept_[static_cast<size_t>(a)], kept_[static_cast<size_t>(b)], pt(a), pt(b));
+  }
+  void unlink(int k) {
+    const int a = prev_[static_cast<size_t>(k)], b = next_[static_cast<size_t>(k)];
+    next_[static_cast<size_t>(a)] = b;
+    prev_[static_cast<size_t>(b)] = a;
+  }
+
+  const std::vector<Vector2d>& p_;
+  std::vector<int> kept_;
+  double tol_;
+  std::vector<int> next_, prev_;
+  std::vector<char> free_;
+};
+
+}  // namespace
+
+double rangeDeviation(const std::vector<Vector2d>& drawn, int first, int last, const Vector2d& a,
+                      const Vector2d& b) {
+  double worst = 0.0;
+  for (int k = first; k <= last; ++k) worst = std::max(worst, pointSegmentDistance(drawn[static_cast<size_t>(k)], a, b));
+  return worst;
+}
+
+CleanedStroke cleanStroke(const std::vector<Vector2d>& points, double tolerance, const std::vector<char>& fixed) {
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+    throw std::invalid_argument("cleanStroke: tolerance must be finite and >= 0");
+  if (!fixed.empty() && fixed.size() != points.size())
+    throw std::invalid_argument("cleanStroke: " + std::to_string(fixed.size()) + " fixed flags for " +
+                                std::to_string(points.size()) + " points");
+  CleanedStroke out;
+  if (points.size() < 2) {
+    out.points = points;
+    for (size_t i = 0; i < points.size(); ++i) out.kept.push_back(static_cast<int>(i));
+    return out;
+  }
+  const std::vector<char> none(points.size(), 0);
+  const std::vector<char>& is_fixed = fixed.empty() ? none : fixed;
+  const std::vector<int> idx = withoutDuplicates(points, is_fixed);
+  const int m = static_cast<int>(idx.size());
+  std::vector<char> keep(static_cast<size_t>(m), 0);
+  keep.front() = keep.back() = 1;
+  for (int k = 0; k < m; ++k) keep[static_cast<size_t>(k)] |= is_fixed[static_cast<size_t>(idx[static_cast<size_t>(k)])];
+  for (int from = 0; from + 1 < m;) {
+    int to = from + 1;
+    while (!keep[static_cast<size_t>(to)]) ++to;
+    douglasPeucker(points, idx, from, to, 0.5 * tolerance, keep);
+    from = to;
+  }
+  std::vector<int> kept;
+  for (int k = 0; k < m; ++k)
+    if (keep[static_cast<size_t>(k)]) kept.push_back(idx[static_cast<size_t>(k)]);
+  out.kept = TinyMerger(points, std::move(kept), is_fixed, tolerance).run();
+  for (size_t k = 0; k < out.kept.size(); ++k) {
+    out.points.push_back(points[static_cast<size_t>(out.kept[k])]);
+    if (k > 0)
+      out.max_deviation = std::max(out.max_deviation, rangeDeviation(points, out.kept[k - 1], out.kept[k],
+                                                                     out.points[k - 1], out.points[k]));
+  }
+  out.dropped = static_cast<int>(points.size() - out.kept.size());
+  return out;
+}
+
+}  // namespace furrow::region
