@@ -1,5 +1,5 @@
 furrow_add_test(NAME furrow_region_tests
-  SOURCES lines_test.cpp region_test.cpp remesh_test.cpp
+  SOURCES lines_test.cpp clean_strokes_test.cpp region_test.cpp remesh_test.cpp
   DEPS Furrow::region)
 
 # The CLI on the sample palm lines (SVG and JSON written and parseable) and on a bad file (exit 2).

@@ -14,8 +14,8 @@ using Eigen::Vector2d;
 constexpr double kDuplicate = 1e-12;
 
 // Step 1: indices of the drawn points without consecutive duplicates. In a run of coincident
-// points the first fixed one (or, with none fixed, the first one; at the line's end, the last
-// one) stands for the run. The result keeps index 0 and n - 1.
+// points an end of the line, else the first fixed one, else the first one stands for the run.
+// The result keeps index 0 and n - 1.
 std::vector<int> withoutDuplicates(const std::vector<Vector2d>& p, const std::vector<char>& fixed) {
   const int n = static_cast<int>(p.size());
   std::vector<int> out;
@@ -23,7 +23,7 @@ std::vector<int> withoutDuplicates(const std::vector<Vector2d>& p, const std::ve
   for (int i = 0; i < n; ++i) {
     const bool f = i == 0 || i == n - 1 || fixed[static_cast<size_t>(i)];
     if (!out.empty() && (p[static_cast<size_t>(i)] - p[static_cast<size_t>(out.back())]).norm() <= kDuplicate) {
-      if (f && !out_fixed.back()) {
+      if ((f && !out_fixed.back()) || (i == n - 1 && out.size() > 1)) {  // the line's last point wins
         out.back() = i;
         out_fixed.back() = 1;
       }

@@ -168,12 +168,17 @@ void snapEnds(std::vector<WrinkleLine>& lines, double tol, std::vector<Junction>
 
 // Step 2b: vertices on another segment's interior: ends within tol move onto it (a nearby vertex
 // of another line wins over its segments' interiors), any other vertex within 1e-12; the
-// segment is split at the vertex (T-junction).
+// segment is split at the vertex (T-junction). An end never attaches to its own line (near its
+// end a drawn stroke jitters within the tolerance; a closed loop is an end snapped to the other
+// end in snapEnds); an end already shared with another line's end stays.
 Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector<Junction>& junctions) {
   const int L = static_cast<int>(lines.size());
   Splits splits = emptySplits(lines);
   const detail::SegmentGrid grid = buildGrid(lines);
   std::map<std::pair<double, double>, Vector2d> moved;  // end clusters move together
+  std::map<std::pair<double, double>, std::set<int>> end_owners;  // shared ends (snapEnds) stay
+  for (int i = 0; i < L; ++i)
+    for (const Vector2d& e : {lines[i].points.front(), lines[i].points.back()}) end_owners[{e.x(), e.y()}].insert(i);
   for (int i = 0; i < L; ++i) {
     const int n = static_cast<int>(lines[i].points.size());
     for (int j = 0; j < n; ++j) {
@@ -185,12 +190,14 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
         lines[i].points[j] = moved[key];
         continue;
       }
+      if (is_end && end_owners[key].size() > 1) continue;
       const Vector2d* best_v = nullptr;
       int best_v_line = -1, best_k = -1;
       double best_vd = INFINITY, best_d = INFINITY, best_t = 0.0;
       grid.visitBox(p.array() - r, p.array() + r, [&](int k) {
         const auto& g = grid.segments()[k];
         if (g.a == p || g.b == p) return;
+        if (is_end && g.line == i) return;  // jitter at a stroke's end is not a junction
         for (const Vector2d* v : {&g.a, &g.b}) {
           const double dv = (*v - p).norm();
           if (is_end && g.line != i && dv <= r && dv < best_vd) best_vd = dv, best_v = v, best_v_line = g.line;
@@ -267,8 +274,10 @@ Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junctio
 }
 
 // Inserts the split points into their segments; `source` (per line, per point: drawn point
-// index or -1) follows. A segment shorter than 1e-12 afterwards is an error.
-void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<std::vector<int>>& source, double tol) {
+// index or -1) follows. With `refuse_collapse`, a segment shorter than 1e-12 afterwards is an
+// error (before cleaning, drawn duplicates are expected and cleaning drops them).
+void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<std::vector<int>>& source, double tol,
+                 bool refuse_collapse) {
   for (size_t i = 0; i < lines.size(); ++i) {
     std::vector<Vector2d> pts;
     std::vector<int> src;
@@ -287,7 +296,7 @@ void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<st
         src.push_back(-1);
       }
     }
-    for (size_t j = 1; j < pts.size(); ++j)
+    for (size_t j = 1; refuse_collapse && j < pts.size(); ++j)
       if ((pts[j] - pts[j - 1]).norm() <= 1e-12)
         fail(lines[i], static_cast<int>(i), "segment at input point " + std::to_string(std::max(src[j], src[j - 1])) +
                                                 " collapses to zero length after snapping (snap_tolerance " + fmt(tol) + ")");
@@ -455,10 +464,10 @@ LineSet validateLines(std::vector<WrinkleLine> lines, const LineValidationOption
   }
   snapEnds(lines, tol, out.junctions);
   Splits t_splits = attachToSegments(lines, tol, out.junctions);
-  applySplits(lines, t_splits, out.source_index, tol);
+  applySplits(lines, t_splits, out.source_index, tol, false);
   cleanLines(lines, out.source_index, drawn_count, options.simplify_tolerance, out);
   Splits crossings = splitCrossings(lines, out.junctions);
-  applySplits(lines, crossings, out.source_index, tol);
+  applySplits(lines, crossings, out.source_index, tol, true);
   checkOverlaps(lines);
   groupLines(lines, out);
   out.lines = std::move(lines);

@@ -8,8 +8,9 @@
 //           `tolerance` of each other both ways: each cleaned segment is a chord of the drawn
 //           stroke between two of its points). The two end points and every fixed point are
 //           kept, in order. Steps:
-//             1. consecutive duplicates (|p_i+1 - p_i| <= 1e-12) are dropped: the first fixed
-//                point of a run of coincident points (ends count as fixed) stands for the run;
+//             1. consecutive duplicates (|p_i+1 - p_i| <= 1e-12) are dropped: in a run of
+//                coincident points an end of the line, else the first fixed point, else the
+//                first point stands for the run;
 //             2. Douglas-Peucker with tolerance / 2 between consecutive fixed points (an explicit
 //                stack, no recursion: O(n log n) expected, O(n^2) worst case, O(n) memory);
 //             3. tiny segments (shorter than `tolerance`) are merged: a free end of the segment is
