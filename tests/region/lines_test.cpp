@@ -1,4 +1,5 @@
 // WrinkleLines: validation errors, JSON schema, snapping, junctions and groups.
+#include "furrow/region/nearest_site.h"
 #include "furrow/region/read_lines.h"
 #include "furrow/region/wrinkle_lines.h"
 #include "region_test_util.h"
@@ -7,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <limits>
 
 namespace furrow::region {
@@ -34,8 +36,53 @@ TEST(WrinkleLines, FewerThanTwoPoints) {
   expectLineError(okPlus(line("lonely", {{0.5, 0.5}})), {"\"lonely\"", "#1", "at least 2 points"});
 }
 
-TEST(WrinkleLines, DuplicatePointIsZeroLengthSegment) {
-  expectLineError(okPlus(line("dup", {{0.5, 0.5}, {0.6, 0.5}, {0.6, 0.5}})), {"\"dup\"", "point 2", "zero-length"});
+TEST(WrinkleLines, DuplicatePointsAreCleanedNotRefused) {
+  const LineSet s = validateLines(okPlus(line("dup", {{0.5, 0.5}, {0.6, 0.5}, {0.6, 0.5}, {0.7, 0.52}})));
+  const auto& pts = s.lines[1].points;
+  for (size_t k = 1; k < pts.size(); ++k) EXPECT_GT((pts[k] - pts[k - 1]).norm(), 1e-12);
+  EXPECT_EQ(pts.back(), Vector2d(0.7, 0.52));
+  EXPECT_EQ(s.dropped_points[1], 1);
+  expectLineError(okPlus(line("dot", {{0.5, 0.5}, {0.5, 0.5}, {0.5, 0.5}})), {"\"dot\"", "#1", "zero length"});
+}
+
+TEST(WrinkleLines, DrawnStrokeIsSimplifiedWithinTolerance) {
+  // 301 points along a gentle arc with 1e-5 jitter; a0 = 0.02 model, sigma 2: tolerance
+  // a0 / 20 = 1e-3 model = 5e-4 UV.
+  std::vector<Vector2d> pts;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = k / 300.0;
+    pts.push_back({0.2 + 0.5 * t + 1e-5 * std::sin(37.0 * k), 0.5 + 0.05 * std::sin(3.0 * t) + 1e-5 * std::cos(53.0 * k)});
+  }
+  const LineSet s = validateLines({line("arc", pts, 0.02, 2.0)});
+  EXPECT_LT(s.lines[0].points.size(), 30u);
+  EXPECT_EQ(s.dropped_points[0], static_cast<int>(pts.size() - s.lines[0].points.size()));
+  EXPECT_GT(s.max_deviation[0], 0.0);
+  EXPECT_LE(s.max_deviation[0], 0.02 / 20);
+  for (const Vector2d& p : pts) {
+    double d = INFINITY;
+    for (size_t k = 0; k + 1 < s.lines[0].points.size(); ++k)
+      d = std::min(d, pointSegmentDistance(p, s.lines[0].points[k], s.lines[0].points[k + 1]));
+    EXPECT_LE(d, 5e-4);
+  }
+  // A finer tolerance keeps more points; 0 keeps every non-collinear one.
+  LineValidationOptions fine;
+  fine.simplify_tolerance = 0.005;
+  EXPECT_GT(validateLines({line("arc", pts, 0.02, 2.0)}, fine).lines[0].points.size(), s.lines[0].points.size());
+  fine.simplify_tolerance = 0.0;
+  EXPECT_EQ(validateLines({line("arc", pts, 0.02, 2.0)}, fine).lines[0].points.size(), pts.size());
+}
+
+TEST(WrinkleLines, JunctionsSurviveCleaning) {
+  // A densely drawn bar; a leg ends on one of its drawn points, another leg near its interior:
+  // both stay junctions (vertices of the bar) after the bar is cleaned to a few points.
+  std::vector<Vector2d> bar;
+  for (int k = 0; k <= 200; ++k) bar.push_back({0.2 + 0.003 * k, 0.5});
+  const LineSet s = validateLines({line("bar", bar), line("leg", {{0.5, 0.3}, bar[100]}),
+                                   line("leg2", {{0.65, 0.3}, {0.6505, 0.49996}})});
+  const auto& cleaned = s.lines[0].points;
+  EXPECT_LE(cleaned.size(), 4u);
+  EXPECT_NE(std::find(cleaned.begin(), cleaned.end(), s.lines[1].points.back()), cleaned.end());
+  EXPECT_NE(std::find(cleaned.begin(), cleaned.end(), s.lines[2].points.back()), cleaned.end());
 }
 
 TEST(WrinkleLines, NonFiniteValues) {
@@ -78,8 +125,64 @@ TEST(WrinkleLines, ParameterRanges) {
   expectLineError(okPlus(line("", {{0.5, 0.5}, {0.6, 0.5}})), {"#1", "empty name"});
 }
 
+TEST(WrinkleLines, MagnitudesOutOfScaleWithTheChartAreRefused) {
+  auto with = [](auto edit) {
+    WrinkleLine l = line("m", {{0.5, 0.5}, {0.6, 0.5}});
+    edit(l);
+    return okPlus(l);
+  };
+  expectLineError(with([](WrinkleLine& l) { l.a0 = 1e308; }), {"\"m\"", "#1", "reach", "chart diagonal"});
+  expectLineError(with([](WrinkleLine& l) { l.reach = 1e308; }), {"\"m\"", "reach", "chart diagonal"});
+  expectLineError(with([](WrinkleLine& l) { l.gain = 1e308; }), {"\"m\"", "gain", "[0, 100]"});
+  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e-300; }), {"\"m\"", "sigma", "exceeds the chart diagonal"});
+  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e300; }), {"\"m\"", "a0 / sigma", "below 1e-6"});
+  expectLineError(with([](WrinkleLine& l) { l.a0 = 1e-7 * 0.36, l.h0 = 0, l.sigma = 0.36; }), {"\"m\"", "a0", "too small"});
+  expectLineError(with([](WrinkleLine& l) { l.h0 = 1e308; }), {"\"m\"", "h0", "exceeds the reach"});
+  expectLineError(with([](WrinkleLine& l) { l.depthLimit = 1e308; }), {"\"m\"", "depthLimit", "exceeds the reach"});
+  expectLineError(with([](WrinkleLine& l) { l.depthLimit = INFINITY; }), {"\"m\"", "depthLimit", "not finite"});
+  expectLineError(with([](WrinkleLine& l) { l.taper = 1e308; }), {"\"m\"", "taper", "chart diagonal"});
+  // The bounds scale with the chart: the same reach fits a chart 10 times larger.
+  WrinkleLine wide = line("w", {{0.5, 0.5}, {0.6, 0.5}});
+  wide.reach = 3.0;
+  expectLineError({wide}, {"\"w\"", "reach"});
+  LineValidationOptions big;
+  big.chart.max = {10.0, 10.0};
+  EXPECT_NO_THROW(validateLines({wide}, big));
+}
+
+TEST(WrinkleLines, OptionsAndPointCountsAreChecked) {
+  LineValidationOptions o;
+  o.simplify_tolerance = 0.8;
+  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}})}, {"simplify_tolerance", "[0, 0.5]"}, o);
+  o = {};
+  o.snap_tolerance = 1.0;
+  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}})}, {"snap_tolerance", "chart diagonal"}, o);
+  o = {};
+  o.max_points_per_line = 10;
+  std::vector<Vector2d> many;
+  for (int k = 0; k < 11; ++k) many.push_back({0.2 + 0.01 * k, 0.5});
+  expectLineError({line("long", many)}, {"\"long\"", "11 points", "max_points_per_line = 10"}, o);
+}
+
+TEST(WrinkleLines, NearParallelOverlapNamesBothLines) {
+  // 50 parallel lines 1e-4 UV apart (a = 0.01 UV): the same crease drawn 50 times.
+  std::vector<WrinkleLine> lines;
+  for (int k = 0; k < 50; ++k) lines.push_back(line("p" + std::to_string(k), {{0.2, 0.5 + 1e-4 * k}, {0.6, 0.5 + 1e-4 * k}}));
+  expectLineError(lines, {"line \"p0\" (#0)", "line \"p1\" (#1)", "overlap"});
+  // A near-collinear overlap along part of both lines.
+  expectLineError({line("a", {{0.2, 0.5}, {0.5, 0.5}}), line("b", {{0.4, 0.5003}, {0.7, 0.5003}})}, {"\"a\"", "\"b\"", "overlap"});
+  // Lines at 2 a apart, lines crossing at 30 degrees and branches sharing an end at 30 degrees
+  // are not overlaps.
+  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.2, 0.52}, {0.6, 0.52}})}));
+  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
+                                 line("b", {{0.4 - 0.1 * std::cos(M_PI / 6), 0.5 - 0.1 * std::sin(M_PI / 6)},
+                                            {0.4 + 0.1 * std::cos(M_PI / 6), 0.5 + 0.1 * std::sin(M_PI / 6)}})}));
+  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
+                                 line("b", {{0.6, 0.5}, {0.6 - 0.2 * std::cos(M_PI / 6), 0.5 + 0.2 * std::sin(M_PI / 6)}})}));
+}
+
 TEST(WrinkleLines, CollinearOverlapIsAnError) {
-  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.4, 0.5}, {0.8, 0.5}})}, {"overlaps"});
+  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.4, 0.5}, {0.8, 0.5}})}, {"\"a\"", "\"b\"", "overlap"});
 }
 
 TEST(WrinkleLines, DefaultReachPreservesVolume) {
@@ -173,6 +276,7 @@ TEST(LinesJson, ErrorsNameLineAndPoint) {
   expectParseError(R"({"lines": 3})", {"lines", "array"});
   expectParseError(R"({"format": 1, "nodes": [{"type": "mesh"}]})", {"no node of type \"wrinkleLines\""});
   expectParseError(R"([1, 2])", {"f.json", "object"});
+  expectParseError(R"({"sigmaa": 2, "lines": []})", {"f.json", "unknown top-level key \"sigmaa\""});
 }
 
 TEST(LinesJson, ReadsSamplePalmFile) {
