@@ -13,3 +13,7 @@ if(TARGET furrow)
             -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_lines.json -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_region_cli.cmake)
 endif()
+
+# The wrinkleLines node in a graph on a base mesh: what it accepts merges, what merge would refuse
+# it refuses itself.
+furrow_add_test(NAME furrow_lines_node_tests SOURCES lines_node_test.cpp DEPS Furrow::nodes)

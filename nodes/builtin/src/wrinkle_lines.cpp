@@ -8,6 +8,7 @@
 #include <furrow/region/read_lines.h>
 #include <furrow/rig/line_scale.h>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 
@@ -25,13 +26,19 @@ void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.input("chartMin", Vec2(0, 0)).doc("UV chart lower corner (without a mesh).");
   t.input("chartMax", Vec2(1, 1)).doc("UV chart upper corner (without a mesh).");
   t.input("snapTolerance", 1e-4).minimum(0.0).doc("UV distance under which line ends snap.");
+  t.input("simplifyTolerance", region::LineValidationOptions{}.simplify_tolerance)
+      .range(0.0, 0.5)
+      .doc("Stroke cleaning tolerance as a fraction of each line's a0 (model units): drawn points closer than it to the cleaned line are dropped.");
   t.objectOutput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated, noded, grouped lines.");
   t.output("groupCount", graph::ValueType::Int).doc("Number of line groups (one region each).");
   t.output("lineNames", graph::ValueType::StringArray).doc("Line names, in line order.");
   t.output("lineSigma", graph::ValueType::DoubleArray).doc("UV-to-model scale per line.");
   t.output("anisotropy", graph::ValueType::DoubleArray).doc("UV layout anisotropy under each line.");
-  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance"},
-            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy"});
+  t.output("lineDeviation", graph::ValueType::DoubleArray)
+      .doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
+  t.output("droppedPoints", graph::ValueType::IntArray).doc("Per line: drawn points removed by stroke cleaning.");
+  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance", "simplifyTolerance"},
+            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy", "lineDeviation", "droppedPoints"});
 }
 
 namespace {
@@ -43,6 +50,52 @@ struct BaseUv {
   mesh::UvCharts charts;
   mesh::UvLocator locator;
 };
+
+// Drawn strokes can have 100,000 points: sample each segment fewer times (at least once, at its
+// midpoint) so measuring the scale stays O(4096 + segments) locator queries per line.
+int scaleSamplesPerSegment(size_t points) {
+  return static_cast<int>(std::clamp<size_t>(4096 / std::max<size_t>(points - 1, 1), 1, 16));
+}
+
+std::string formatUv(const Vec2& p) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "(" << p.x() << ", " << p.y() << ")";
+  return os.str();
+}
+
+// What merge requires of the validated lines (merge_validate.cpp, chartOfGroup): every noded
+// point lies in a UV triangle of the base mesh, of its line's chart, and every group lies in one
+// chart. Checked here so that what wrinkleLines accepts never fails there.
+void checkLinesOnCharts(const region::LineSet& set, const BaseUv& uv, const std::vector<int>& chart, const std::string& node) {
+  for (size_t i = 0; i < set.lines.size(); ++i) {
+    const auto& line = set.lines[i];
+    for (size_t k = 0; k < line.points.size(); ++k) {
+      const int source = set.source_index[i][k];
+      const std::string where = "node '" + node + "': line '" + line.name + "' (#" + std::to_string(i) + "), " +
+                                (source >= 0 ? "point " + std::to_string(source) : "junction point") + " " + formatUv(line.points[k]);
+      const auto at = uv.locator.locate(line.points[k]);
+      if (!at) {
+        const auto near = uv.locator.nearest(line.points[k], chart[i]);
+        throw std::invalid_argument(where + " lies outside every UV chart of the base mesh (" +
+                                    (near ? std::to_string(near->distance) + " UV from chart " + std::to_string(chart[i]) : std::string("no chart")) +
+                                    "); move it inside");
+      }
+      const int c = uv.charts.triangle_chart[static_cast<size_t>(at->triangle)];
+      if (c != chart[i])
+        throw std::invalid_argument(where + " lies in UV chart " + std::to_string(c) + " but the line lies in chart " +
+                                    std::to_string(chart[i]) + ": a line must stay inside one chart");
+    }
+  }
+  for (const auto& group : set.groups)
+    for (int id : group)
+      if (chart[static_cast<size_t>(id)] != chart[static_cast<size_t>(group[0])])
+        throw std::invalid_argument("node '" + node + "': line '" + set.lines[static_cast<size_t>(id)].name + "' (chart " +
+                                    std::to_string(chart[static_cast<size_t>(id)]) + ") and line '" +
+                                    set.lines[static_cast<size_t>(group[0])].name + "' (chart " +
+                                    std::to_string(chart[static_cast<size_t>(group[0])]) +
+                                    ") are one group (their regions meet) but lie in different UV charts; move them apart");
+}
 
 }  // namespace
 
@@ -60,6 +113,7 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   region::LineValidationOptions options;
   options.chart = parsed.chart;
   options.snap_tolerance = c.get<double>("snapTolerance");
+  options.simplify_tolerance = c.get<double>("simplifyTolerance");
   // The base mesh's charts and UV locator, built once: they measure sigma and lift the points.
   std::unique_ptr<BaseUv> uv;
   if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh"))
@@ -71,7 +125,8 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
     for (size_t i = 0; i < parsed.lines.size(); ++i) {
       auto& line = parsed.lines[i];
       const rig::LineScale scale =
-          rig::estimateLineScale(base, locator, charts.triangle_chart, line.name, line.points);
+          rig::estimateLineScale(base, locator, charts.triangle_chart, line.name, line.points,
+                                 scaleSamplesPerSegment(line.points.size()));
       if (!records[i].contains("sigma")) line.sigma = scale.sigma;
       chart[i] = scale.chart;
       anisotropy[i] = scale.anisotropy;
@@ -112,6 +167,7 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
     if (changed) object->set = region::validateLines(std::move(parsed.lines), options);
   }
   if (uv) {
+    checkLinesOnCharts(object->set, *uv, chart, c.nodeName());
     const auto& base = uv->base;
     for (size_t i = 0; i < object->set.lines.size(); ++i) {
       std::vector<Eigen::Vector3d> lifted;
@@ -139,6 +195,8 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   c.set("lineNames", std::move(names));
   c.set("lineSigma", std::move(sigma));
   c.set("anisotropy", std::move(anisotropy));
+  c.set("lineDeviation", object->set.max_deviation);
+  c.set("droppedPoints", std::vector<graph::Int>(object->set.dropped_points.begin(), object->set.dropped_points.end()));
   c.set("lineSet", graph::ObjectPtr(std::move(object)));
 }
 

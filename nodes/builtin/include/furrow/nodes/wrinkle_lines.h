@@ -6,16 +6,22 @@
 //           Mesh: when connected, each line's UV-to-model scale sigma is measured on it and every
 //           point must lie in one of its UV charts), sigma (the scale used without a mesh, for
 //           lines that give none), chartMin/chartMax (the UV chart without a mesh),
-//           snapTolerance (UV distance under which line ends snap together or onto a line).
+//           snapTolerance (UV distance under which line ends snap together or onto a line),
+//           simplifyTolerance (stroke cleaning tolerance, a fraction of each line's a0, default
+//           1/20: drawn points within it of the cleaned line are dropped; clean_strokes.h).
 //           With a mesh, the lines of one group share one scale (the length-weighted mean of
 //           their measured ones), so a group's region is one offset distance in UV.
 // Computes: lineSet (a LineSet object: noded lines, junctions, groups), groupCount, lineNames,
-//           lineSigma (per line), anisotropy (per line; 1 = conformal UV layout), from
+//           lineSigma (per line), anisotropy (per line; 1 = conformal UV layout), lineDeviation
+//           (per line: largest distance, model units, of a drawn point from the cleaned line),
+//           droppedPoints (per line: drawn points removed by cleaning), from
 //           furrow::region::validateLines and furrow::rig::estimateLineScale.
 // Affects:  every input affects every output.
-// Errors:   the line and point at fault: fewer than 2 points, zero-length or duplicate points,
-//           non-finite values, outside the chart, a0 <= 0, h0 < 0, reach <= 2 a0, a line across two
-//           UV charts; unknown keys in a line record.
+// Errors:   everything validateLines refuses (wrinkle_lines.h: the line and the field or point
+//           at fault, magnitudes out of scale with the chart, overlapping lines), unknown keys in
+//           a line record; with a mesh, also everything merge would refuse later: a point
+//           (drawn or junction) outside every UV triangle of the mesh (even 0.0003 UV outside),
+//           a line across two UV charts, a group whose lines lie in different charts.
 // Warnings: lines on a strongly anisotropic UV layout (> 1.5), whose widths across the line are
 //           off by that factor.
 // Threading: compute is const and stateless; one compute per graph at a time (graph.h).
