@@ -131,11 +131,12 @@ TEST(WrinkleLines, MagnitudesOutOfScaleWithTheChartAreRefused) {
     edit(l);
     return okPlus(l);
   };
-  expectLineError(with([](WrinkleLine& l) { l.a0 = 1e308; }), {"\"m\"", "#1", "reach", "chart diagonal"});
+  expectLineError(with([](WrinkleLine& l) { l.a0 = 1e308; }), {"\"m\"", "#1", "a0", "too large"});
+  expectLineError(with([](WrinkleLine& l) { l.a0 = 0.3; }), {"\"m\"", "#1", "reach (default 20/3 a0)", "chart diagonal"});
   expectLineError(with([](WrinkleLine& l) { l.reach = 1e308; }), {"\"m\"", "reach", "chart diagonal"});
   expectLineError(with([](WrinkleLine& l) { l.gain = 1e308; }), {"\"m\"", "gain", "[0, 100]"});
-  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e-300; }), {"\"m\"", "sigma", "exceeds the chart diagonal"});
-  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e300; }), {"\"m\"", "a0 / sigma", "below 1e-6"});
+  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e-300; }), {"\"m\"", "sigma too small", "half the chart diagonal"});
+  expectLineError(with([](WrinkleLine& l) { l.sigma = 1e300; }), {"\"m\"", "a0 / sigma", "below 1e-6", "sigma too large"});
   expectLineError(with([](WrinkleLine& l) { l.a0 = 1e-7 * 0.36, l.h0 = 0, l.sigma = 0.36; }), {"\"m\"", "a0", "too small"});
   expectLineError(with([](WrinkleLine& l) { l.h0 = 1e308; }), {"\"m\"", "h0", "exceeds the reach"});
   expectLineError(with([](WrinkleLine& l) { l.depthLimit = 1e308; }), {"\"m\"", "depthLimit", "exceeds the reach"});

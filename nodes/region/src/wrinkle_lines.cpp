@@ -29,7 +29,7 @@ std::string lineLabel(const WrinkleLine& l, int i) {
 
 std::string fmt(double v) {
   std::ostringstream os;
-  os.precision(17);
+  os.precision(15);  // 0.36 reads as 0.36, still enough to find the point
   os << v;
   return os.str();
 }
@@ -75,10 +75,13 @@ void checkParameters(const WrinkleLine& l, int i, double diagonal) {
   const double a_uv = l.a0 / l.sigma, reach_uv = reach / l.sigma, taper_uv = l.taper / l.sigma;
   if (!(a_uv >= 1e-6 * diagonal))
     fail(l, i, "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " is below 1e-6 of the chart diagonal (" + fmt(diagonal) +
-                   "): a0 = " + fmt(l.a0) + " is too small for this chart");
+                   "): a0 = " + fmt(l.a0) + " too small or sigma too large for this chart");
+  if (!(a_uv <= 0.5 * diagonal))
+    fail(l, i, "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " exceeds half the chart diagonal (" + fmt(0.5 * diagonal) +
+                   "): a0 = " + fmt(l.a0) + " too large or sigma too small for this chart");
   if (!(reach_uv <= diagonal))
     fail(l, i, std::string(l.reach ? "reach" : "reach (default 20/3 a0)") + " / sigma = " + fmt(reach_uv) + " UV" + sig +
-                   " exceeds the chart diagonal (" + fmt(diagonal) + "): reach = " + fmt(reach) + " is too large");
+                   " exceeds the chart diagonal (" + fmt(diagonal) + "): reach = " + fmt(reach) + " too large or sigma too small");
   if (!(taper_uv <= diagonal))
     fail(l, i, "taper / sigma = " + fmt(taper_uv) + " UV" + sig + " exceeds the chart diagonal (" + fmt(diagonal) + ")");
   if (!(l.h0 <= reach)) fail(l, i, "h0 = " + fmt(l.h0) + " exceeds the reach " + fmt(reach) + " (model units)");

@@ -99,7 +99,7 @@ struct LineSet {
 // points or more than max_points_per_line; a non-finite coordinate or parameter; a line of zero
 // length (all points coincide); a point outside the chart; a0 <= 0; h0 < 0; reach <= 2 a0;
 // taper < 0; sigma <= 0; gain < 0 or > 100; depthLimit < 0; magnitudes out of scale with the
-// chart (diagonal D, UV): a0 / sigma < 1e-6 D, reach / sigma > D, taper / sigma > D, h0 > reach,
+// chart (diagonal D, UV): a0 / sigma < 1e-6 D or > D / 2, reach / sigma > D, taper / sigma > D, h0 > reach,
 // depthLimit > reach; empty or duplicate names; two lines that overlap (collinear segments, or
 // closer than half the smaller half-width over a stretch longer than 4 times the larger
 // half-width: both lines named); a segment that collapses after snapping. Consecutive duplicate
