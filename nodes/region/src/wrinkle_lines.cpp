@@ -201,6 +201,8 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
         const auto& g = grid.segments()[k];
         if (g.a == p || g.b == p) return;
         if (is_end && g.line == i) return;  // jitter at a stroke's end is not a junction
+        if ((p.array() < g.a.array().min(g.b.array()) - r).any() || (p.array() > g.a.array().max(g.b.array()) + r).any())
+          return;  // cheap box test first: dense strokes put hundreds of segments in a cell
         for (const Vector2d* v : {&g.a, &g.b}) {
           const double dv = (*v - p).norm();
           if (is_end && g.line != i && dv <= r && dv < best_vd) best_vd = dv, best_v = v, best_v_line = g.line;
