@@ -90,10 +90,13 @@ class TinyMerger {
       const double drop_cur = free_[static_cast<size_t>(cur)] ? deviation(prev_[static_cast<size_t>(cur)], nxt) : INFINITY;
       if (drop_next <= tol_ && drop_next <= drop_cur) {
         unlink(nxt);
+        // cur has a new successor: dropping cur from the segment before it may now fit.
+        if (prev_[static_cast<size_t>(cur)] >= 0) cur = prev_[static_cast<size_t>(cur)];
       } else if (drop_cur <= tol_) {
         const int back = prev_[static_cast<size_t>(cur)];
         unlink(cur);
-        cur = back;
+        // back has a new successor: re-examine the segment before it too.
+        cur = prev_[static_cast<size_t>(back)] >= 0 ? prev_[static_cast<size_t>(back)] : back;
       } else {
         cur = nxt;
       }
