@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <algorithm>
 #include <limits>
@@ -123,6 +124,67 @@ TEST(WrinkleLines, ParameterRanges) {
   expectLineError(okPlus(l), {"\"p\"", "sigma"});
   expectLineError(okPlus(line("ok", {{0.5, 0.5}, {0.6, 0.5}})), {"\"ok\"", "duplicate name"});
   expectLineError(okPlus(line("", {{0.5, 0.5}, {0.6, 0.5}})), {"#1", "empty name"});
+}
+
+TEST(WrinkleLines, AnEndJitteringBackNeverAttachesToItsOwnLine) {
+  // The last drawn point comes back to 3e-5 from the stroke's own last segment: jitter, not a
+  // T-junction of the line with itself (which collapsed the line before).
+  const LineSet s = validateLines({line("hook", {{0.2, 0.5}, {0.4, 0.5}, {0.45, 0.5}, {0.4400, 0.50003}})});
+  EXPECT_TRUE(s.junctions.empty());
+  EXPECT_EQ(s.lines[0].points.front(), Vector2d(0.2, 0.5));
+  EXPECT_EQ(s.lines[0].points.back(), Vector2d(0.44, 0.50003));
+}
+
+TEST(WrinkleLines, EndsOfThreeLinesNearOnePointBecomeOneJunction) {
+  // Three strokes whose ends lie within 1e-4 of each other (a remesh crash before): one point.
+  const LineSet s = validateLines({line("a", {{0.3, 0.5}, {0.5, 0.5}}), line("b", {{0.50006, 0.50003}, {0.6, 0.6}}),
+                                   line("c", {{0.49997, 0.50005}, {0.5, 0.3}})});
+  EXPECT_EQ(s.lines[1].points.front(), s.lines[0].points.back());
+  EXPECT_EQ(s.lines[2].points.front(), s.lines[0].points.back());
+  EXPECT_EQ(s.groups.size(), 1u);
+}
+
+TEST(WrinkleLines, RandomInputsGiveALineSetOrALineError) {
+  // Not drawable on purpose: random points (duplicates, loops, overlaps, crossings) and random
+  // magnitudes. Whatever happens is a LineSet or a LineError, never another exception or a crash.
+  uint64_t state = 99;
+  auto next = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return (state >> 11) * 0x1.0p-53;
+  };
+  const double magnitudes[] = {0.0, 1e-300, 1e-9, 1e-3, 0.01, 0.1, 3.0, 1e308, -1.0};
+  int accepted = 0, refused = 0;
+  for (int set = 0; set < 2000; ++set) {
+    std::vector<WrinkleLine> lines;
+    const int count = 1 + static_cast<int>(next() * 4);
+    for (int i = 0; i < count; ++i) {
+      std::vector<Vector2d> pts;
+      const int n = 1 + static_cast<int>(next() * 8);
+      for (int k = 0; k < n; ++k) {
+        const double r = next();
+        if (r < 0.2 && !pts.empty()) pts.push_back(pts.back());                          // duplicate
+        else if (r < 0.3 && !pts.empty()) pts.push_back(pts.front());                    // loop
+        else if (r < 0.4 && !lines.empty()) pts.push_back(lines[0].points[0]);           // shared
+        else pts.push_back({0.3 + 0.4 * next(), 0.3 + 0.4 * next()});
+      }
+      WrinkleLine l = line("l" + std::to_string(i), pts, next() < 0.8 ? 0.002 + 0.02 * next() : magnitudes[static_cast<int>(next() * 9)]);
+      if (next() < 0.1) l.sigma = magnitudes[static_cast<int>(next() * 9)];
+      if (next() < 0.1) l.gain = magnitudes[static_cast<int>(next() * 9)];
+      if (next() < 0.1) l.reach = magnitudes[static_cast<int>(next() * 9)];
+      lines.push_back(std::move(l));
+    }
+    try {
+      const LineSet s = validateLines(lines);
+      ++accepted;
+      for (const auto& l : s.lines)
+        for (size_t k = 1; k < l.points.size(); ++k) ASSERT_GT((l.points[k] - l.points[k - 1]).norm(), 1e-12) << "set " << set;
+    } catch (const LineError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("line"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(refused, 100);
 }
 
 TEST(WrinkleLines, MagnitudesOutOfScaleWithTheChartAreRefused) {
