@@ -158,6 +158,39 @@ TEST(CleanStroke, MergesTinySegments) {
   EXPECT_LE(c.max_deviation, 1e-3);
 }
 
+// Does any pair of non-adjacent segments cross (brute force)?
+bool selfCrosses(const Polyline& l) {
+  auto orient = [](const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  for (size_t i = 0; i + 1 < l.size(); ++i)
+    for (size_t j = i + 2; j + 1 < l.size(); ++j) {
+      const double o1 = orient(l[i], l[i + 1], l[j]), o2 = orient(l[i], l[i + 1], l[j + 1]);
+      const double o3 = orient(l[j], l[j + 1], l[i]), o4 = orient(l[j], l[j + 1], l[i + 1]);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    }
+  return false;
+}
+
+TEST(CleanStroke, CutsASmallLoop) {
+  // A straight stroke with a pigtail of 0.8 tolerances drawn at x = 0.5 (jitter crossing itself).
+  const double tol = 1e-3;
+  Polyline drawn;
+  for (int k = 0; k <= 10; ++k) drawn.push_back({0.05 * k, 0.0});
+  const Polyline loop{{0.5, 0.0}, {0.5008, 0.0006}, {0.4996, 0.0008}, {0.4994, -0.0003}, {0.5010, -0.0002}};
+  drawn.insert(drawn.begin() + 11, loop.begin() + 1, loop.end());
+  for (int k = 11; k <= 20; ++k) drawn.push_back({0.05 * k, 0.0});
+  ASSERT_TRUE(selfCrosses(drawn));
+  const CleanedStroke c = cleanStroke(drawn, tol);
+  EXPECT_FALSE(selfCrosses(c.points));
+  EXPECT_LE(c.max_deviation, tol);
+  for (const Vector2d& p : drawn) EXPECT_LE(distanceToPolyline(p, c.points), tol);
+  // A loop larger than the tolerance is the drawing: kept.
+  Polyline big = drawn;
+  for (size_t k = 11; k < 15; ++k) big[k] = Vector2d(0.5, 0.0) + (big[k] - Vector2d(0.5, 0.0)) * 10.0;
+  EXPECT_TRUE(selfCrosses(cleanStroke(big, tol).points));
+}
+
 TEST(CleanStroke, DegenerateInputsGiveAResult) {
   EXPECT_EQ(cleanStroke({{0.5, 0.5}, {0.5, 0.5}, {0.5, 0.5}}, 1e-3).points.size(), 2u);  // keeps both ends
   EXPECT_EQ(cleanStroke({{0.5, 0.5}, {0.6, 0.5}}, 0.0).points.size(), 2u);

@@ -2,6 +2,7 @@
 
 #include "furrow/region/nearest_site.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -59,7 +60,7 @@ void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx,
   }
 }
 
-// Step 3 on a doubly linked list of kept drawn indices: drop free ends of tiny segments.
+// Step 4 on a doubly linked list of kept drawn indices: drop free ends of tiny segments.
 class TinyMerger {
  public:
   TinyMerger(const std::vector<Vector2d>& drawn, std::vector<int> kept, const std::vector<char>& fixed,
@@ -125,6 +126,48 @@ class TinyMerger {
   std::vector<char> free_;
 };
 
+double orient(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+bool properlyCross(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+}
+
+// Step 3: small self-loops. Jitter larger than the tolerance leaves zigzags that cross
+// themselves; where segment a crosses segment b (b at most kLoopWindow segments later) and the
+// vertices between them are free, they are dropped if the shortcut stays within the tolerance.
+constexpr int kLoopWindow = 16;
+
+void cutSmallLoops(const std::vector<Vector2d>& p, std::vector<int>& kept, const std::vector<char>& fixed, double tolerance) {
+  const auto at = [&](int k) -> const Vector2d& { return p[static_cast<size_t>(kept[static_cast<size_t>(k)])]; };
+  // Deviation of the shortcut that drops kept positions [lo, hi] (all free), else infinity.
+  const auto shortcut = [&](int lo, int hi) -> double {
+    if (lo < 1 || hi > static_cast<int>(kept.size()) - 2) return INFINITY;
+    for (int k = lo; k <= hi; ++k)
+      if (fixed[static_cast<size_t>(kept[static_cast<size_t>(k)])]) return INFINITY;
+    return rangeDeviation(p, kept[static_cast<size_t>(lo - 1)], kept[static_cast<size_t>(hi + 1)], at(lo - 1), at(hi + 1));
+  };
+  for (int a = 0; a + 3 < static_cast<int>(kept.size()); ++a) {
+    const int last = std::min(a + kLoopWindow, static_cast<int>(kept.size()) - 2);
+    for (int b = a + 2; b <= last; ++b) {
+      if (!properlyCross(at(a), at(a + 1), at(b), at(b + 1))) continue;
+      // Drop the loop's inner points, with one more point after or before it if that fits better.
+      int lo = a + 1, hi = b;
+      double best = shortcut(a + 1, b);
+      for (auto [l, h] : {std::pair{a + 1, b + 1}, std::pair{a, b}}) {
+        const double d = shortcut(l, h);
+        if (d < best) best = d, lo = l, hi = h;
+      }
+      if (best > tolerance) continue;
+      kept.erase(kept.begin() + lo, kept.begin() + hi + 1);
+      a = std::max(lo - 2, -1);  // look again from before the cut
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 double rangeDeviation(const std::vector<Vector2d>& drawn, int first, int last, const Vector2d& a,
@@ -162,6 +205,7 @@ CleanedStroke cleanStroke(const std::vector<Vector2d>& points, double tolerance,
   std::vector<int> kept;
   for (int k = 0; k < m; ++k)
     if (keep[static_cast<size_t>(k)]) kept.push_back(idx[static_cast<size_t>(k)]);
+  cutSmallLoops(points, kept, is_fixed, tolerance);
   out.kept = TinyMerger(points, std::move(kept), is_fixed, tolerance).run();
   for (size_t k = 0; k < out.kept.size(); ++k) {
     out.points.push_back(points[static_cast<size_t>(out.kept[k])]);

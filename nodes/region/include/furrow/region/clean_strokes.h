@@ -13,9 +13,15 @@
 //                first point stands for the run;
 //             2. Douglas-Peucker with tolerance / 2 between consecutive fixed points (an explicit
 //                stack, no recursion: O(n log n) expected, O(n^2) worst case, O(n) memory);
-//             3. tiny segments (shorter than `tolerance`) are merged: a free end of the segment is
+//             3. small self-loops (jitter beyond the tolerance crossing itself): where a
+//                segment crosses one at most 16 segments later, the free points between them
+//                (with one more after or before, whichever deviates least) are dropped if the
+//                shortcut keeps every drawn point it covers within `tolerance`;
+//             4. tiny segments (shorter than `tolerance`) are merged: a free end of the segment is
 //                dropped when the drawn points it covered stay within `tolerance` of the new
 //                segment (the half tolerance left by step 2 usually makes room for that).
+//           O(n log n) expected overall; steps 3 and 4 cost O(points kept * 16) plus the drawn
+//           points they re-check.
 //           A segment shorter than the tolerance therefore remains only when both its ends are
 //           fixed (or ends of the line), or when dropping either free end would move the line
 //           more than the tolerance away from the drawn stroke.
