@@ -1,6 +1,11 @@
 #include "furrow/graph/serialization.h"
 
+#include <functional>
+#include <optional>
+
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -20,16 +25,71 @@ std::string lineAndColumn(const std::string& text, size_t byte) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
+// Where the parser is while it reads a document ("nodes[2].values.a0"), so an error the parser
+// raises itself (a number out of double range) names the node and plug it belongs to.
+class JsonPathTracker {
+ public:
+  bool operator()(int, Json::parse_event_t event, Json& parsed) {
+    using E = Json::parse_event_t;
+    if (event == E::object_start || event == E::array_start) {
+      frames_.push_back({event == E::array_start, "", 0});
+    } else if (event == E::key && !frames_.empty()) {
+      frames_.back().key = parsed.get<std::string>();
+    } else if (event == E::object_end || event == E::array_end) {
+      if (!frames_.empty()) frames_.pop_back();
+      nextElement();
+    } else if (event == E::value) {
+      nextElement();
+    }
+    return true;
+  }
+  std::string path() const {
+    std::string out;
+    for (const auto& f : frames_) {
+      if (f.array) out += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty()) out += (out.empty() ? "" : ".") + f.key;
+    }
+    return out;
+  }
+
+ private:
+  void nextElement() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  struct Frame {
+    bool array;
+    std::string key;
+    size_t index;
+  };
+  std::vector<Frame> frames_;
+};
+
+// Every integer inside `json` fits Int (nlohmann keeps integers above INT64_MAX as unsigned,
+// which get<Int>() would wrap); the first one that does not is returned as text.
+std::optional<std::string> integerOutOfRange(const Json& json) {
+  if (json.is_number_unsigned() && json.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<Int>::max()))
+    return json.dump();
+  if (json.is_structured())
+    for (const auto& element : json)
+      if (auto bad = integerOutOfRange(element)) return bad;
+  return std::nullopt;
+}
+
 class Loader {
  public:
   Loader(const std::string& source, const Registry& registry) : source_(source), registry_(registry) {}
 
   std::unique_ptr<Graph> load(const std::string& text, const std::filesystem::path& baseDirectory) {
     Json rig;
+    JsonPathTracker tracker;
     try {
-      rig = Json::parse(text);
+      rig = Json::parse(text, std::ref(tracker));
     } catch (const Json::parse_error& e) {
       problem(lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": malformed JSON: " + e.what());
+      throw RigLoadError(problems_);
+    } catch (const Json::exception& e) {  // a number out of double range (1e400)
+      const std::string at = tracker.path();
+      problem((at.empty() ? "" : at + ": ") + "number out of range: " + e.what());
       throw RigLoadError(problems_);
     }
     auto graph = std::make_unique<Graph>(registry_);
@@ -89,8 +149,14 @@ class Loader {
     }
     int version = type->version();
     if (entry.contains("typeVersion")) {
-      if (!entry["typeVersion"].is_number_integer()) return problem(where + ": \"typeVersion\" must be an integer");
-      version = entry["typeVersion"];
+      const Json& v = entry["typeVersion"];
+      if (!v.is_number_integer()) return problem(where + ": \"typeVersion\" must be an integer");
+      // Compared before narrowing: 4294967297 must not wrap to 1.
+      if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                 : (v.get<std::int64_t>() > std::numeric_limits<int>::max() || v.get<std::int64_t>() < 1))
+        return problem(where + ": \"typeVersion\" " + v.dump() + " is out of range (node type '" + typeName +
+                       "' has version " + std::to_string(type->version()) + ")");
+      version = v.get<int>();
     }
     if (version > type->version()) {
       return problem(where + ": saved by version " + std::to_string(version) + " of node type '" +
@@ -122,9 +188,16 @@ class Loader {
         problem(where + ": plug '" + plugName + "' is an output; it cannot be given a value");
         continue;
       }
+      if (spec.type == ValueType::Int || spec.type == ValueType::IntArray)
+        if (auto bad = integerOutOfRange(json)) {
+          problem(where + ": plug '" + plugName + "': " + *bad + " does not fit a 64-bit integer");
+          continue;
+        }
       try {
         graph.setValue(name + "." + plugName, valueFromJson(json, spec.type));
       } catch (const GraphError& e) {
+        problem(where + ": plug '" + plugName + "': " + e.what());
+      } catch (const Json::exception& e) {  // a conversion the value reader did not anticipate
         problem(where + ": plug '" + plugName + "': " + e.what());
       }
     }
@@ -164,6 +237,8 @@ std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& s
 }
 
 std::unique_ptr<Graph> loadRig(const std::filesystem::path& file, const Registry& registry) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw RigLoadError({file.string() + ": is a directory, not a rig file"});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw RigLoadError({file.string() + ": cannot open the rig file"});
   std::stringstream text;

@@ -2,8 +2,12 @@
 
 #include "furrow/animation/errors.h"
 
+#include <furrow/mesh/atomic_file.h>
+#include <furrow/mesh/types.h>
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -16,10 +20,26 @@ using nlohmann::json;
 /// Rotations this close to unit length are kept bit for bit, so written files read back exactly.
 constexpr double kKeepVerbatim = 1e-15;
 
+/// The largest pose file read: 256 MiB (the whole file is parsed in memory).
+constexpr std::uintmax_t kMaxPoseFileBytes = std::uintmax_t{256} << 20;
+
+/// A translation may be at most this many times the skeleton's size (see translationLimit).
+constexpr double kTranslationPerSkeletonSize = 1e6;
+
+/// The largest translation a pose may give a joint: kTranslationPerSkeletonSize times the
+/// skeleton's size (its longest joint rest translation, at least 1 model unit). Far beyond any
+/// pose, far below what overflows the products of forward kinematics and skinning.
+double translationLimit(const mesh::Skeleton& skeleton) {
+  double size = 1.0;
+  for (const auto& joint : skeleton.joints) size = std::max(size, joint.rest_local.translation.norm());
+  return kTranslationPerSkeletonSize * size;
+}
+
 struct Reader {
   std::string file;
   const mesh::Skeleton& skeleton;
   const PoseFileOptions& options;
+  double max_translation = translationLimit(skeleton);
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw PoseFileError(file, where.empty() ? what : where + ": " + what);
@@ -71,21 +91,51 @@ struct Reader {
         jp.rotation = Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
         if (std::abs(len - 1.0) > kKeepVerbatim) jp.rotation->normalize();
       }
-      if (it->contains("translation")) jp.translation = vector<3>(it->at("translation"), at + ": translation");
+      if (it->contains("translation")) {
+        jp.translation = vector<3>(it->at("translation"), at + ": translation");
+        if (!(jp.translation->norm() <= max_translation)) {
+          std::ostringstream m;
+          m.precision(6);
+          m << "translation of length " << jp.translation->norm() << " exceeds the limit " << max_translation
+            << " (" << kTranslationPerSkeletonSize << " times the skeleton's size)";
+          fail(at, m.str());
+        }
+      }
     }
     return pose;
   }
 };
 
+// The 1-based line of the first occurrence of `token` in `text` (0 if absent): where a number the
+// parser could not hold (1e400) is, since the parser's own message does not say.
+size_t lineOf(const std::string& text, const std::string& token) {
+  const size_t at = text.find(token);
+  return at == std::string::npos ? 0 : 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 json parseFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw PoseFileError(file, "is a directory, not a pose file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxPoseFileBytes)
+    throw PoseFileError(file, "is " + std::to_string(size) + " bytes; pose files are limited to " +
+                                  std::to_string(kMaxPoseFileBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw PoseFileError(path.string(), "cannot open the file (missing or unreadable)");
+  if (!in) throw PoseFileError(file, "cannot open the file (missing or unreadable)");
   std::stringstream text;
   text << in.rdbuf();
+  const std::string content = text.str();
   try {
-    return json::parse(text.str());
-  } catch (const json::exception& e) {  // parse errors, and numbers out of double range
-    throw PoseFileError(path.string(), std::string("malformed JSON: ") + e.what());
+    return json::parse(content);
+  } catch (const json::parse_error& e) {
+    throw PoseFileError(file, std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {  // a number out of double range: name its line
+    const std::string message = e.what();
+    const auto open = message.find('\''), close = message.rfind('\'');
+    const size_t line = open != std::string::npos && close > open ? lineOf(content, message.substr(open + 1, close - open - 1)) : 0;
+    throw PoseFileError(file, (line ? "line " + std::to_string(line) + ": " : std::string()) +
+                                  "a number is out of range (not finite as a double): " + message);
   }
 }
 
@@ -128,11 +178,14 @@ void prettyPrint(std::ostream& out, const nlohmann::ordered_json& value, int ind
 }
 
 void writeJson(const std::filesystem::path& path, const nlohmann::ordered_json& doc) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw PoseFileError(path.string(), "cannot open the file for writing");
+  std::ostringstream out;
   prettyPrint(out, doc, 0);
   out << "\n";
-  if (!out) throw PoseFileError(path.string(), "write failed");
+  try {
+    mesh::writeFileAtomically(path, out.str());  // complete or not at all
+  } catch (const mesh::MeshFileError& e) {
+    throw PoseFileError(path.string(), e.what() + e.path().size() + 2);
+  }
 }
 
 }  // namespace

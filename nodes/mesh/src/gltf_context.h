@@ -2,6 +2,7 @@
 // Internal to furrow_mesh: bounds-checked reading of glTF accessors (tinygltf model) into
 // double arrays, with errors that name the file and the accessor.
 
+#include "furrow/mesh/read_mesh.h"
 #include "furrow/mesh/types.h"
 
 #include <tiny_gltf.h>
@@ -50,9 +51,13 @@ class GltfContext {
     if (a.sparse.isSparse) fail(who + " is sparse; sparse accessors are not supported");
     const int comps = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
     const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(a.componentType));
-    RowMatrixXd out = RowMatrixXd::Zero(static_cast<Eigen::Index>(a.count), comps);
-    if (a.count == 0) return out;
-    if (a.bufferView < 0) return out;  // glTF: an accessor without bufferView reads as zeros
+    if (a.count == 0) return RowMatrixXd::Zero(0, comps);
+    if (a.bufferView < 0) {  // glTF: an accessor without bufferView reads as zeros
+      if (a.count > kMaxZeroAccessorElements)
+        fail(who + " has " + std::to_string(a.count) + " elements and no bufferView; the limit is " +
+             std::to_string(kMaxZeroAccessorElements));
+      return RowMatrixXd::Zero(static_cast<Eigen::Index>(a.count), comps);
+    }
     if (a.bufferView >= static_cast<int>(model_.bufferViews.size())) fail(who + " refers to a missing bufferView");
     const tinygltf::BufferView& view = model_.bufferViews[a.bufferView];
     if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size()))
@@ -67,6 +72,8 @@ class GltfContext {
     const size_t available = a.byteOffset <= view.byteLength ? view.byteLength - a.byteOffset : 0;
     if (a.byteOffset > view.byteLength || element > available || (a.count - 1) > (available - element) / stride)
       fail(who + " reads past the end of its bufferView (file truncated or corrupt?)");
+    // Only now, with count * stride known to fit the bufferView, is the output allocated.
+    RowMatrixXd out(static_cast<Eigen::Index>(a.count), comps);
     const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
     for (size_t e = 0; e < a.count; ++e)
       for (int c = 0; c < comps; ++c)

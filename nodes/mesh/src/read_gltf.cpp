@@ -58,6 +58,26 @@ RestTransform nodeTransform(const GltfContext& ctx, const tinygltf::Node& node, 
   return t;
 }
 
+// With one parent per node, a cycle is a parent chain that comes back to itself. Each node's
+// chain is walked once (nodes already known to reach a root stop the walk): O(nodes).
+void refuseCycles(const GltfContext& ctx, const std::vector<SceneNode>& nodes) {
+  const int n = static_cast<int>(nodes.size());
+  std::vector<int> walk(static_cast<size_t>(n), -1);  // the start of the walk that visited a node
+  std::vector<char> rooted(static_cast<size_t>(n), 0);
+  for (int start = 0; start < n; ++start) {
+    int j = start;
+    while (j >= 0 && !rooted[static_cast<size_t>(j)] && walk[static_cast<size_t>(j)] != start) {
+      walk[static_cast<size_t>(j)] = start;
+      j = nodes[static_cast<size_t>(j)].parent;
+    }
+    if (j >= 0 && !rooted[static_cast<size_t>(j)])
+      ctx.fail("node " + std::to_string(j) + " ('" + nodes[static_cast<size_t>(j)].name +
+               "') is its own ancestor: the node hierarchy has a cycle");
+    for (int k = start; k >= 0 && !rooted[static_cast<size_t>(k)]; k = nodes[static_cast<size_t>(k)].parent)
+      rooted[static_cast<size_t>(k)] = 1;
+  }
+}
+
 std::vector<SceneNode> readNodes(const GltfContext& ctx) {
   const auto& nodes = ctx.model().nodes;
   const int n = static_cast<int>(nodes.size());
@@ -70,9 +90,11 @@ std::vector<SceneNode> readNodes(const GltfContext& ctx) {
   for (int i = 0; i < n; ++i)
     for (int c : out[i].children) {
       if (c < 0 || c >= n) ctx.fail("node " + std::to_string(i) + " has child " + std::to_string(c) + ", which does not exist");
-      if (out[c].parent >= 0 || c == i) ctx.fail("node " + std::to_string(c) + " has more than one parent");
+      if (c == i) ctx.fail("node " + std::to_string(i) + " ('" + out[i].name + "') is its own child");
+      if (out[c].parent >= 0) ctx.fail("node " + std::to_string(c) + " has more than one parent");
       out[c].parent = i;
     }
+  refuseCycles(ctx, out);
   return out;
 }
 
@@ -211,18 +233,67 @@ int readSkin(const GltfContext& ctx, const tinygltf::Primitive& p, const std::st
   return truncated;
 }
 
+uint32_t littleEndian32(const unsigned char* p) {
+  return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
+}
+
+// The GLB container (header, JSON chunk, optional BIN chunk) before tinygltf reads it: every
+// length against the file's size, chunk types, so a truncated file or a garbage BIN chunk is
+// refused naming what is wrong instead of being read as whatever bytes are there.
+void checkGlbContainer(const std::filesystem::path& path, std::uintmax_t size) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[20] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (size < 20 || !in) throw MeshFileError(file, "GLB: the file is shorter than its header (truncated)");
+  if (littleEndian32(header + 4) != 2)
+    throw MeshFileError(file, "GLB: container version " + std::to_string(littleEndian32(header + 4)) + " (expected 2)");
+  const uint64_t declared = littleEndian32(header + 8), json_length = littleEndian32(header + 12);
+  if (declared != size)
+    throw MeshFileError(file, "GLB: the header declares " + std::to_string(declared) + " bytes, the file has " +
+                                  std::to_string(size) + (declared > size ? " (truncated)" : ""));
+  if (std::memcmp(header + 16, "JSON", 4) != 0) throw MeshFileError(file, "GLB: the first chunk is not JSON");
+  const uint64_t bin_start = 20 + json_length;
+  if (bin_start > size) throw MeshFileError(file, "GLB: the JSON chunk runs past the end of the file (truncated)");
+  if (bin_start == size) return;
+  unsigned char chunk[8] = {};
+  in.seekg(static_cast<std::streamoff>(bin_start));
+  in.read(reinterpret_cast<char*>(chunk), sizeof chunk);
+  if (size - bin_start < 8 || !in) throw MeshFileError(file, "GLB: a chunk header after the JSON chunk is cut off (truncated)");
+  if (std::memcmp(chunk + 4, "BIN\0", 4) != 0)
+    throw MeshFileError(file, "GLB: the chunk after JSON is not a BIN chunk (garbage at byte " + std::to_string(bin_start) + ")");
+  const uint64_t bin_length = littleEndian32(chunk);
+  if (bin_start + 8 + bin_length > size)
+    throw MeshFileError(file, "GLB: the BIN chunk declares " + std::to_string(bin_length) + " bytes, " +
+                                  std::to_string(size - bin_start - 8) + " are in the file (truncated)");
+}
+
 }  // namespace
+
+std::uintmax_t checkMeshFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw MeshFileError(file, "is a directory, not a mesh file");
+  if (!std::filesystem::is_regular_file(status)) throw MeshFileError(file, "file not found");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw MeshFileError(file, "cannot read the file size (" + ec.message() + ")");
+  if (size > kMaxMeshFileBytes)
+    throw MeshFileError(file, "is " + std::to_string(size) + " bytes; mesh files are limited to " +
+                                  std::to_string(kMaxMeshFileBytes) + " bytes");
+  return size;
+}
 
 LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw MeshFileError(file, "file not found");
+  const std::uintmax_t size = checkMeshFile(path);
   char magic[4] = {0, 0, 0, 0};
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MeshFileError(file, "cannot open file");
     in.read(magic, 4);
   }
+  if (std::memcmp(magic, "glTF", 4) == 0) checkGlbContainer(path, size);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
   tinygltf::Model model;

@@ -13,8 +13,7 @@ namespace furrow::mesh {
 
 LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw MeshFileError(file, "file not found");
+  checkMeshFile(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

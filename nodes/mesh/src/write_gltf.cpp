@@ -1,7 +1,9 @@
 // glTF 2.0 writer (tinygltf; the Debian library carries the implementation, see read_gltf.cpp).
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/write_mesh.h"
+#include "furrow/mesh/atomic_file.h"
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -328,18 +330,24 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
   const bool binary = options.binary.value_or(lowercaseExtension(path) == ".glb");
   tinygltf::TinyGLTF writer;
   const std::string file = path.string();
-  if (!binary && !options.embed_buffers) {
-    if (!writer.WriteGltfSceneToFile(&model, file, false, false, options.pretty_print, false))
-      throw MeshFileError(file, "cannot write file (or its .bin buffer)");
-    return;
-  }
   std::ostringstream out;
   if (!writer.WriteGltfSceneToStream(&model, out, binary ? false : options.pretty_print, binary))
     throw MeshFileError(file, "tinygltf failed to serialise the model");
-  std::ofstream stream(path, std::ios::binary | std::ios::trunc);
-  const std::string bytes = out.str();
-  stream.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!stream) throw MeshFileError(file, "cannot write file");
+  AtomicFileSet files;
+  const std::filesystem::path staged = files.stage(path);
+  if (!binary && !options.embed_buffers) {
+    // The buffer goes to NAME.bin beside the file: both files are written, then renamed together.
+    std::filesystem::path bin = path;
+    bin.replace_extension(".bin");
+    const std::string bytes(model.buffers[0].data.begin(), model.buffers[0].data.end());
+    writeBytes(files.stage(bin), bytes, bin);
+    nlohmann::json doc = nlohmann::json::parse(out.str());
+    doc["buffers"][0]["uri"] = bin.filename().string();
+    writeBytes(staged, doc.dump(options.pretty_print ? 2 : -1), path);
+  } else {
+    writeBytes(staged, out.str(), path);
+  }
+  files.commit();
 }
 
 }  // namespace furrow::mesh

@@ -1,3 +1,4 @@
+#include "furrow/mesh/atomic_file.h"
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/write_mesh.h"
 
@@ -11,7 +12,9 @@ void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const
   checks.require_normals = mesh.normals.rows() > 0;
   validateMesh(mesh, nullptr, "writeObj", checks);
   const std::string file = path.string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(std::fopen(file.c_str(), "wb"), &std::fclose);
+  AtomicFileSet files;  // written to a temporary file beside `path`, renamed when complete
+  const std::filesystem::path staged = files.stage(path);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(std::fopen(staged.c_str(), "wb"), &std::fclose);
   if (!out) throw MeshFileError(file, "cannot open for writing");
   std::FILE* f = out.get();
   // "%.17g" is locale-independent for the C locale the library never changes.
@@ -32,7 +35,8 @@ void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const
     }
     std::fputc('\n', f);
   }
-  if (std::fflush(f) != 0 || std::ferror(f)) throw MeshFileError(file, "write failed");
+  if (std::fflush(f) != 0 || std::ferror(f) || std::fclose(out.release()) != 0) throw MeshFileError(file, "write failed");
+  files.commit();
 }
 
 }  // namespace furrow::mesh

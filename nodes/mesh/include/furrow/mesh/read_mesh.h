@@ -6,6 +6,7 @@
 #include "furrow/mesh/write_mesh.h"
 #include "furrow/mesh/types.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,6 +29,18 @@ struct ReadOptions {
   MeshCheckOptions checks;
 };
 
+/// The largest mesh file read (.glb, .gltf with its buffers read separately, .obj): 2 GiB. Readers
+/// hold the whole file in memory; a larger file is refused before it is read.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{2} << 30;
+
+/// Elements of a glTF accessor without a bufferView (it reads as zeros and costs no file bytes,
+/// so its count is bounded here instead of by the buffer): 16,777,216.
+inline constexpr std::uint64_t kMaxZeroAccessorElements = std::uint64_t{1} << 24;
+
+/// What every reader checks first: `path` is a regular file (MeshFileError "is a directory" or
+/// "file not found" otherwise) of at most kMaxMeshFileBytes. Returns its size in bytes.
+std::uintmax_t checkMeshFile(const std::filesystem::path& path);
+
 /// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
 ///
 /// Which mesh: the first node (in node order) that has both a mesh and a skin; if none, the first
@@ -43,8 +56,12 @@ struct ReadOptions {
 /// of an unskinned one ignored (warning). Images are not decoded.
 /// Skeleton: the skin's joints in skin order, inverse bind matrices (identity if absent), the
 /// whole node hierarchy with rest TRS (node matrices decomposed).
-/// Errors (MeshFileError naming the file and the field): missing/unreadable file, not glTF,
-/// truncated or corrupt buffers, accessors out of their buffer, points/lines primitives, missing
+/// Errors (MeshFileError naming the file and the field): missing/unreadable file, a directory,
+/// a file over kMaxMeshFileBytes, not glTF, a GLB container whose lengths disagree with the file
+/// size (truncated) or whose second chunk is not BIN, truncated or corrupt buffers, accessors
+/// whose count * stride runs past their bufferView (checked before anything is allocated), an
+/// accessor without bufferView of more than kMaxZeroAccessorElements, a node hierarchy with a
+/// cycle (names the node), points/lines primitives, missing
 /// POSITION or TEXCOORD_0, sparse accessors, primitives that differ in skinning, joint index
 /// outside the skin, weights not summing to 1 (ReadOptions::checks tolerance; first bad vertex),
 /// non-finite positions, indices out of range.
