@@ -3,6 +3,7 @@
 #include <furrow/nodes/builtin.h>
 
 #include <iostream>
+#include <set>
 
 namespace furrow::cli {
 
@@ -24,6 +25,24 @@ std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file) {
     for (const auto& p : e.problems) std::cerr << p << "\n";
     throw std::runtime_error(std::to_string(e.problems.size()) + " problem(s) in " + file);
   }
+}
+
+std::vector<std::string> outputsToEvaluate(const graph::Graph& g) {
+  std::set<std::string> read;
+  for (const auto& c : g.connections()) read.insert(c.source);
+  std::vector<std::string> out;
+  for (const auto& node : g.nodeNames()) {
+    std::vector<std::string> outputs;
+    bool anyRead = false;
+    for (const auto& plug : g.nodeType(node).plugs()) {
+      if (plug.direction != graph::Direction::Out) continue;
+      outputs.push_back(node + "." + plug.name);
+      anyRead = anyRead || read.count(outputs.back());
+    }
+    for (const auto& o : outputs)
+      if (!anyRead || read.count(o)) out.push_back(o);
+  }
+  return out;
 }
 
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh) {

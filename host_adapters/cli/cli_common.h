@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace furrow::cli {
 
@@ -17,6 +18,13 @@ graph::Registry& registry();
 // Loads a rig; on failure prints every problem to stderr and throws a std::runtime_error
 // summarising how many there were.
 std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file);
+
+// The outputs `validate` and `info --evaluate` pull, as "node.plug" in node order: every output
+// that something reads (a connection), and every output of a node none of whose outputs is read
+// (the rig's results, e.g. the skin's mesh). An unread output of a node whose other outputs are
+// read (an OBJ mesh source's skeleton, when only its mesh is connected) is not pulled: nothing
+// needs it, and a mesh without skin has no skeleton to give.
+std::vector<std::string> outputsToEvaluate(const graph::Graph& graph);
 
 // A mesh's UV triangles, for drawing under a region picture.
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh);

@@ -2,9 +2,11 @@
 // wrinkles) and writes what it computed: the region picture and data, the merged mesh, and the
 // hand closing to a fist as an animated glTF with each line's depth per frame.
 #include "cli_common.h"
+#include "cli_inputs.h"
 #include "cli_registry.h"
 #include "frame_loop.h"
 
+#include <furrow/mesh/atomic_file.h>
 #include <furrow/mesh/write_mesh.h>
 #include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/objects.h>
@@ -17,6 +19,7 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 
 namespace furrow::cli {
 namespace {
@@ -28,18 +31,17 @@ std::string defaultRig() {
   return (fs::path(FURROW_SOURCE_DIR) / "samples" / "hand_rig.json").string();
 }
 
-void writeText(const fs::path& file, const std::string& text, std::vector<fs::path>& written) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(file.string() + ": cannot write");
-  written.push_back(file);
+// Every output is staged beside its target and all are renamed into place at the end: a demo
+// that fails part way leaves the previous outputs (or none), never a mix.
+void writeText(mesh::AtomicFileSet& files, const fs::path& file, const std::string& text) {
+  mesh::writeBytes(files.stage(file), text, file);
 }
 
 void runDemo(const std::string& rigFile, const fs::path& outDir) {
   using Clock = std::chrono::steady_clock;
-  if (!fs::exists(rigFile)) throw UsageError(rigFile + ": no such rig file");
+  requireInputFile(rigFile, "--rig");
   fs::create_directories(outDir);
-  std::vector<fs::path> written;
+  mesh::AtomicFileSet files;
   std::cout << "furrow demo: rig " << rigFile << "\n";
   auto graph = loadRigOrReport(rigFile);
   const auto start = Clock::now();
@@ -68,15 +70,13 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   }
   const region::UvLayout layout = uvLayoutOf(base->mesh);
   {
-    std::ofstream svg(outDir / "region.svg");
+    std::ostringstream svg;
     region::writeRegionSvg(svg, lines, regions, regionMeshes, &layout);
-    if (!svg) throw std::runtime_error((outDir / "region.svg").string() + ": cannot write");
-    written.push_back(outDir / "region.svg");
+    writeText(files, outDir / "region.svg", svg.str());
   }
   const auto skeleton = graph->getObject<nodes::SkeletonObject>("hand.skeleton");
-  mesh::writeGltf(outDir / "hand_merged.glb", merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
-  written.push_back(outDir / "hand_merged.glb");
-  writeText(outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n", written);
+  mesh::writeGltf(files.stage(outDir / "hand_merged.glb"), merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
+  writeText(files, outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n");
 
   // The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
   // -> deformer -> skin, exported as one animated glTF and the depth of every line per frame.
@@ -97,9 +97,9 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     for (Eigen::Index l = 0; l < f->deformation->depths.size(); ++l) row.push_back(f->deformation->depths[l]);
     depths["frames"].push_back({{"frame", f->pose->frame}, {"depth", row}});
   }
-  writeText(outDir / "depths.json", depths.dump(1) + "\n", written);
-  nodes::writeAnimatedGltf(outDir / "hand_fist.glb", frames, {graph->context().fps});
-  written.push_back(outDir / "hand_fist.glb");
+  writeText(files, outDir / "depths.json", depths.dump(1) + "\n");
+  nodes::writeAnimatedGltf(files.stage(outDir / "hand_fist.glb"), frames, {graph->context().fps});
+  files.commit();
   std::cout << "  line depth h (mm) at frames";
   const std::vector<size_t> shown{0, frames.size() / 4, frames.size() / 2, 3 * frames.size() / 4, frames.size() - 1};
   for (size_t k : shown) std::cout << std::setw(8) << static_cast<int>(frames[k]->pose->frame);
@@ -110,7 +110,7 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     std::cout << "\n";
   }
   std::cout << "  wrote:\n";
-  for (const auto& f : written) std::cout << "    " << f.string() << " (" << fs::file_size(f) << " bytes)\n";
+  for (const auto& f : files.targets()) std::cout << "    " << f.string() << " (" << fs::file_size(f) << " bytes)\n";
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 // with a %04d pattern in the name.
 #include "cli_common.h"
 #include "cli_registry.h"
+#include "cli_inputs.h"
 #include "frame_loop.h"
+
+#include <furrow/mesh/atomic_file.h>
 
 #include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/objects.h>
@@ -15,6 +18,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace furrow::cli {
 namespace {
@@ -22,30 +26,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
-  std::string rig, pose, frames, out, output, mode, skinning;
+  std::string rig, pose, out, output, mode, skinning;
+  std::optional<std::string> frames;  // given (possibly empty: refused) or not (frame 0)
   double fps = 0;
   bool stats = false, quiet = false;
 };
-
-std::pair<int, int> parseFrames(const std::string& text) {
-  const auto colon = text.find(':');
-  try {
-    size_t used = 0;
-    const int a = std::stoi(text.substr(0, colon), &used);
-    if (used != (colon == std::string::npos ? text.size() : colon)) throw std::invalid_argument("");
-    int b = a;
-    if (colon != std::string::npos) {
-      b = std::stoi(text.substr(colon + 1), &used);
-      if (used != text.size() - colon - 1) throw std::invalid_argument("");
-    }
-    if (b < a) throw UsageError("--frames " + text + ": the last frame is before the first");
-    return {a, b};
-  } catch (const UsageError&) {
-    throw;
-  } catch (const std::exception&) {
-    throw UsageError("--frames " + text + ": expected A:B (integers, inclusive) or one frame A");
-  }
-}
 
 void setOnNodesOfType(graph::Graph& g, const std::string& type, const std::string& plug, const std::string& value) {
   bool any = false;
@@ -73,19 +58,51 @@ std::string framePath(const std::string& pattern, int frame) {
   return pattern.substr(0, percent) + number + pattern.substr(end + 1);
 }
 
-void runEval(const EvalOptions& o) {
-  using Clock = std::chrono::steady_clock;
-  if (!fs::exists(o.rig)) throw UsageError(o.rig + ": no such rig file");
-  const std::string ext = fs::path(o.out).extension().string();
+// What an animated glTF needs of a frame: its pose and line depths (writeAnimatedGltf reads the
+// rest mesh, pose and deformation only). Keeping this instead of the frame keeps 100,000 frames
+// in memory without their posed positions and normals.
+PosedMeshPtr slimFrame(const PosedMeshPtr& frame) {
+  auto slim = std::make_shared<nodes::PosedMeshObject>();
+  slim->rest = frame->rest;
+  slim->restMesh = frame->restMesh;
+  slim->pose = frame->pose;
+  slim->deformation = frame->deformation;
+  return slim;
+}
+
+// Every check that needs no evaluation, so a bad command line fails before any work.
+struct EvalPlan {
+  FrameRange frames;
+  bool animated = false, pattern = false;
+};
+
+EvalPlan planEval(const EvalOptions& o) {
+  requireInputFile(o.rig, "rig");
+  const std::string ext = mesh::lowercaseExtension(o.out);
   if (ext != ".glb" && ext != ".gltf" && ext != ".obj")
     throw UsageError("--out " + o.out + ": the extension must be .glb, .gltf or .obj");
-  const auto [first, last] = o.frames.empty() ? std::pair{0, 0} : parseFrames(o.frames);
-  const int count = last - first + 1;
-  const bool animated = count > 1 && ext != ".obj" && o.out.find('%') == std::string::npos;
-  if (count > 1 && !animated && o.out.find('%') == std::string::npos)
+  EvalPlan plan;
+  if (o.frames) plan.frames = parseFrameRange(*o.frames);
+  plan.pattern = o.out.find('%') != std::string::npos;
+  plan.animated = plan.frames.count() > 1 && ext != ".obj" && !plan.pattern;
+  if (plan.frames.count() > 1 && !plan.animated && !plan.pattern)
     throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
-  if (o.out.find('%') != std::string::npos) framePath(o.out, first);  // a bad pattern fails before any work
-  if (!o.pose.empty() && !fs::exists(o.pose)) throw UsageError("--pose " + o.pose + ": no such file");
+  if (plan.pattern) framePath(o.out, plan.frames.first);  // a bad pattern fails before any work
+  if (!o.pose.empty()) requireInputFile(o.pose, "--pose");
+  return plan;
+}
+
+// The staged (temporary) file for `target`, its folder created if missing.
+fs::path stageOutput(mesh::AtomicFileSet& files, const fs::path& target) {
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  return files.stage(target);
+}
+
+void runEval(const EvalOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const EvalPlan plan = planEval(o);
+  const int first = plan.frames.first, last = plan.frames.last, count = plan.frames.count();
+  const bool animated = plan.animated;
 
   auto graph = loadRigOrReport(o.rig);
   const std::string plug = posedMeshPlug(*graph, o.output);
@@ -93,8 +110,13 @@ void runEval(const EvalOptions& o) {
   if (!o.mode.empty()) setOnNodesOfType(*graph, "wrinkleDeformer", "mode", o.mode);
   if (!o.skinning.empty()) setOnNodesOfType(*graph, "skin", "method", o.skinning);
 
+  // Every file is written to a temporary beside its target and renamed only when all frames are
+  // written: a failure at any frame leaves none of them (and no half-written file).
+  mesh::AtomicFileSet files;
+  const fs::path first_target = animated ? fs::path(o.out) : fs::path(framePath(o.out, first));
+  fs::path first_staged = stageOutput(files, first_target);  // checks the target up front
   FrameLoopOptions loop{first, last, o.fps > 0 ? o.fps : graph->context().fps, !o.quiet};
-  std::vector<PosedMeshPtr> frames;     // an animated file needs them all
+  std::vector<PosedMeshPtr> frames;     // an animated file needs them all (slim: no positions)
   std::vector<Eigen::VectorXd> depths;  // --stats needs only the line depths (a frame would pin its arrays)
   std::vector<std::string> lineNames;
   std::map<std::string, double> seconds;
@@ -105,27 +127,26 @@ void runEval(const EvalOptions& o) {
       depths.push_back(frame->deformation->depths);
     }
     if (animated) {
-      frames.push_back(frame);
+      frames.push_back(slimFrame(frame));
       return;
     }
     const fs::path file = framePath(o.out, f);
-    if (file.has_parent_path()) fs::create_directories(file.parent_path());
-    nodes::writePosedMesh(file, *frame);
+    nodes::writePosedMesh(f == first ? first_staged : stageOutput(files, file), *frame);
     if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
   }, &seconds);
   const double evalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (animated) {
-    const fs::path file = o.out;
-    if (file.has_parent_path()) fs::create_directories(file.parent_path());
     const auto& d = frames.front()->deformation;
     if (d && d->mode == animation::WrinkleMode::SkinnedNormal)
       std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates skinnedNormal\n";
-    nodes::writeAnimatedGltf(file, frames, {loop.fps});
+    nodes::writeAnimatedGltf(first_staged, frames, {loop.fps});
+    files.commit();
     if (!o.quiet)
-      std::cout << "wrote " << file.string() << " (" << frames.front()->positions.rows() << " vertices, " << count
+      std::cout << "wrote " << o.out << " (" << frames.front()->restMesh->vertexCount() << " vertices, " << count
                 << " frames at " << loop.fps << " fps, " << (d ? d->depths.size() : 0) << " morph targets)\n";
-  } else if (count > 1 && !o.quiet) {
-    std::cout << "wrote " << count << " files " << o.out << "\n";
+  } else {
+    files.commit();
+    if (count > 1 && !o.quiet) std::cout << "wrote " << count << " files " << o.out << "\n";
   }
   for (const auto& node : graph->nodeNames())
     for (const auto& w : graph->nodeWarnings(node)) std::cerr << "warning: node '" << node << "': " << w << "\n";
@@ -160,13 +181,15 @@ void addEvalCommand(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   cmd->add_option("rig", o->rig, "Rig file (JSON)")->required();
   cmd->add_option("--pose", o->pose, "Pose JSON (single pose or animation) replacing the rig's pose file");
-  cmd->add_option("--frames", o->frames, "Frame range A:B (inclusive) or one frame; default 0");
+  cmd->add_option("--frames", o->frames,
+                  "Frame range A:B (inclusive, frames >= 0, at most " + std::to_string(kMaxFramesPerCommand) +
+                      " frames) or one frame; default 0");
   cmd->add_option("--out", o->out, "Output .glb/.gltf (a range: one animated file) or .obj (a range: pattern with %04d)")
       ->required();
   cmd->add_option("--output", o->output, "Plug to evaluate (default: the skin node's mesh)");
   cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")->check(CLI::IsMember({"restSpace", "skinnedNormal"}));
   cmd->add_option("--skinning", o->skinning, "Skinning method on every skin node")->check(CLI::IsMember({"lbs", "dqs"}));
-  cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(CLI::PositiveNumber);
+  cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(decimalNumber() & CLI::PositiveNumber);
   cmd->add_flag("--stats", o->stats, "Print compute time per node");
   cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
   cmd->callback([o] { runEval(*o); });

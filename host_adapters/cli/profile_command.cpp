@@ -6,6 +6,7 @@
 //
 // --s takes a number or START:STOP:N (N >= 1 values, evenly spaced, ends included); a range
 // prints a JSON array, solved in order with each exact solve warm-started from the previous one.
+#include "cli_inputs.h"
 #include "cli_registry.h"
 
 #include "furrow/profile/errors.h"
@@ -37,11 +38,7 @@ struct ProfileArguments {
 };
 
 double parseNumber(const std::string& text, const std::string& what) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || ptr != end) throw UsageError("--s: " + what + " '" + text + "' is not a number");
-  return value;
+  return furrow::cli::parseDecimal(text, "--s: " + what);
 }
 
 // "S" or "START:STOP:N".
@@ -130,17 +127,24 @@ void addProfileCommand(CLI::App& app) {
   auto args = std::make_shared<ProfileArguments>();
   CLI::App* command = app.add_subcommand(
       "profile", "Solve a wrinkle cross-section at shrink ratio S and print it as JSON");
-  command->add_option("--a0", args->a0, "Rest half-width a0 > 0 (model units)")->required();
-  command->add_option("--h0", args->h0, "Rest depth h0 >= 0 (model units)")->required();
+  command->add_option("--a0", args->a0, "Rest half-width a0 > 0 (model units)")->required()
+      ->check(furrow::cli::decimalNumber());
+  command->add_option("--h0", args->h0, "Rest depth h0 >= 0 (model units)")->required()
+      ->check(furrow::cli::decimalNumber());
   command->add_option("--s", args->shrink, "Shrink ratio S > 0, or a range START:STOP:N")->required();
-  command->add_option("--reach", args->reach, "Rest reach A0 > 2 a0 (default 20 a0 / 3, volume preserving)");
+  command->add_option("--reach", args->reach, "Rest reach A0 > 2 a0 (default 20 a0 / 3, volume preserving)")
+      ->check(furrow::cli::decimalNumber());
   command->add_option("--method", args->method, "exact (Eq. 6, safeguarded Newton-Halley) or approx (Eq. 9)")
       ->capture_default_str();
-  command->add_option("--gain", args->gain, "Driver gain g >= 0: S_eff = 1 - g (1 - S)")->capture_default_str();
-  command->add_option("--depth-limit", args->depth_limit, "Smooth depth limit L > 0 (model units)");
+  command->add_option("--gain", args->gain, "Driver gain g >= 0: S_eff = 1 - g (1 - S)")->capture_default_str()
+      ->check(furrow::cli::decimalNumber());
+  command->add_option("--depth-limit", args->depth_limit, "Smooth depth limit L > 0 (model units)")
+      ->check(furrow::cli::decimalNumber());
   command->add_option("--depth-limit-knee", args->knee, "Depths below knee * L pass unchanged, in [0, 1)")
-      ->capture_default_str();
-  command->add_option("--samples", args->samples, "Also print N >= 2 samples [x, f(x)] over [0, A]");
+      ->capture_default_str()
+      ->check(furrow::cli::decimalNumber());
+  command->add_option("--samples", args->samples, "Also print N >= 2 samples [x, f(x)] over [0, A]")
+      ->check(furrow::cli::integerNumber());
   command->callback([args] { runProfile(*args); });
 }
 

@@ -1,10 +1,14 @@
-// `furrow validate RIG.json`: loads the rig and evaluates every output, reporting every problem
-// at once (load problems, then compute errors, then warnings). Exit code 1 if any error.
+// `furrow validate RIG.json`: loads the rig and evaluates what it produces, reporting every
+// problem at once (load problems, then compute errors, then warnings). Exit code 1 if any error.
+//
+// What is evaluated: outputsToEvaluate (cli_common.h).
 #include "cli_common.h"
+#include "cli_inputs.h"
 #include "cli_registry.h"
 
 #include <iostream>
 #include <set>
+
 
 namespace furrow::cli {
 
@@ -13,6 +17,7 @@ void addValidateCommand(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   cmd->add_option("rig", *file, "Rig file (JSON)")->required();
   cmd->callback([file] {
+    requireInputFile(*file, "rig");
     std::unique_ptr<graph::Graph> g;
     try {
       g = graph::loadRig(*file, registry());
@@ -22,15 +27,14 @@ void addValidateCommand(CLI::App& app) {
     }
     std::set<std::string> errors;  // an upstream failure is reported once, by its origin
     size_t warnings = 0;
-    for (const auto& node : g->nodeNames()) {
-      for (const auto& plug : g->nodeType(node).plugs()) {
-        if (plug.direction != graph::Direction::Out) continue;
-        try {
-          g->value(node + "." + plug.name);
-        } catch (const graph::ComputeError& e) {
-          if (errors.insert(e.what()).second) std::cout << "error: " << *file << ": " << e.what() << "\n";
-        }
+    for (const auto& output : outputsToEvaluate(*g)) {
+      try {
+        g->value(output);
+      } catch (const graph::ComputeError& e) {
+        if (errors.insert(e.what()).second) std::cout << "error: " << *file << ": " << e.what() << "\n";
       }
+    }
+    for (const auto& node : g->nodeNames()) {
       for (const auto& w : g->nodeWarnings(node)) {
         std::cout << "warning: " << *file << ": node '" << node << "': " << w << "\n";
         ++warnings;
