@@ -87,7 +87,12 @@ EvalPlan planEval(const EvalOptions& o) {
   plan.animated = plan.frames.count() > 1 && ext != ".obj" && !plan.pattern;
   if (plan.frames.count() > 1 && !plan.animated && !plan.pattern)
     throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
-  if (plan.pattern) framePath(o.out, plan.frames.first);  // a bad pattern fails before any work
+  if (plan.pattern) {  // a bad pattern, or a frame's file that cannot be written, fails before any work
+    for (int f = plan.frames.first; f <= plan.frames.last; ++f) {
+      const fs::path file = framePath(o.out, f);
+      if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
+    }
+  }
   if (!o.pose.empty()) requireInputFile(o.pose, "--pose");
   return plan;
 }

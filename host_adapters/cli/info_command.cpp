@@ -3,7 +3,6 @@
 // With --evaluate, the object outputs among outputsToEvaluate (cli_common.h) are evaluated; one that fails is shown as "error: ..." and the command exits
 // with code 1 when ANY evaluated output is in error (after printing everything).
 #include "cli_common.h"
-#include "cli_inputs.h"
 #include "cli_registry.h"
 
 #include <iostream>
@@ -22,7 +21,6 @@ void addInfoCommand(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print as JSON");
   cmd->add_flag("--evaluate", *evaluate, "Also evaluate object outputs and summarise them");
   cmd->callback([file, json, evaluate] {
-    requireInputFile(*file, "rig");
     auto g = loadRigOrReport(*file);
     size_t failed = 0;
     const auto evaluated = outputsToEvaluate(*g);

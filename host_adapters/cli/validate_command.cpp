@@ -3,7 +3,6 @@
 //
 // What is evaluated: outputsToEvaluate (cli_common.h).
 #include "cli_common.h"
-#include "cli_inputs.h"
 #include "cli_registry.h"
 
 #include <iostream>
@@ -17,7 +16,6 @@ void addValidateCommand(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   cmd->add_option("rig", *file, "Rig file (JSON)")->required();
   cmd->callback([file] {
-    requireInputFile(*file, "rig");
     std::unique_ptr<graph::Graph> g;
     try {
       g = graph::loadRig(*file, registry());

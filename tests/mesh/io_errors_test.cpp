@@ -1,5 +1,6 @@
 // Every bad input the readers must reject, with a message naming the file and the fault.
 // Bad files are made by writing a good one and corrupting one field or byte.
+#include "furrow/mesh/atomic_file.h"
 #include "furrow/mesh/procedural_finger.h"
 #include "furrow/mesh/read_mesh.h"
 #include "furrow/mesh/write_mesh.h"
@@ -68,9 +69,9 @@ TEST(MeshReadErrors, CorruptJsonAndTruncatedGlb) {
   std::vector<unsigned char> bytes = test::readBytes(dir / "whole.glb");
   bytes.resize(bytes.size() / 2);
   test::writeBytes(dir / "half.glb", bytes);
-  EXPECT_THROW_WITH(readGltf(dir / "half.glb"), MeshFileError, "half.glb");
+  EXPECT_THROW_WITH(readGltf(dir / "half.glb"), MeshFileError, "half.glb", "truncated");
   test::writeBytes(dir / "tiny.glb", {'g', 'l', 'T', 'F', 2, 0});
-  EXPECT_THROW_WITH(readGltf(dir / "tiny.glb"), MeshFileError, "tiny.glb", "binary");
+  EXPECT_THROW_WITH(readGltf(dir / "tiny.glb"), MeshFileError, "tiny.glb", "GLB", "truncated");
 }
 
 TEST(MeshReadErrors, BufferShorterThanItsViews) {
@@ -276,4 +277,150 @@ TEST(MeshReadErrors, CorruptedAndTruncatedGlbNeverCrash) {
     }
   }
   EXPECT_GT(failures, 100);  // every truncation fails; most flips hit JSON or data checks
+}
+
+// --- The GLB container, accessor sizes and node hierarchies (checked before anything is allocated).
+
+namespace {
+
+uint32_t readU32(const std::vector<unsigned char>& b, size_t at) {
+  uint32_t v = 0;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+void writeU32(std::vector<unsigned char>& b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
+
+std::vector<unsigned char> fingerGlb(const TempDir& dir) {
+  const ProceduralFinger finger = makeProceduralFinger();
+  writeGltf(dir / "whole.glb", finger.mesh, &finger.skeleton);
+  return test::readBytes(dir / "whole.glb");
+}
+
+size_t binChunkStart(const std::vector<unsigned char>& glb) { return 20 + readU32(glb, 12); }
+
+// Every entry of a folder (what a failed write must not leave behind).
+std::vector<std::string> entries(const std::filesystem::path& folder) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(MeshReadErrors, GlbWhoseBinChunkIsGarbage) {
+  TempDir dir;
+  std::vector<unsigned char> glb = fingerGlb(dir);
+  const size_t bin = binChunkStart(glb);
+  std::memcpy(glb.data() + bin + 4, "JUNK", 4);  // the chunk type
+  test::writeBytes(dir / "junk.glb", glb);
+  EXPECT_THROW_WITH(readGltf(dir / "junk.glb"), MeshFileError, "junk.glb", "not a BIN chunk");
+}
+
+TEST(MeshReadErrors, GlbWhoseBinChunkIsTruncated) {
+  TempDir dir;
+  std::vector<unsigned char> glb = fingerGlb(dir);
+  glb.resize(glb.size() - 100);
+  writeU32(glb, 8, static_cast<uint32_t>(glb.size()));  // the header agrees with the file; the chunk does not
+  test::writeBytes(dir / "cut.glb", glb);
+  EXPECT_THROW_WITH(readGltf(dir / "cut.glb"), MeshFileError, "cut.glb", "BIN chunk declares", "truncated");
+}
+
+TEST(MeshReadErrors, GlbHeaderLengthDisagreesWithTheFile) {
+  TempDir dir;
+  std::vector<unsigned char> glb = fingerGlb(dir);
+  writeU32(glb, 8, static_cast<uint32_t>(glb.size() + 4096));
+  test::writeBytes(dir / "long.glb", glb);
+  EXPECT_THROW_WITH(readGltf(dir / "long.glb"), MeshFileError, "long.glb", "declares", "truncated");
+  writeU32(glb, 8, static_cast<uint32_t>(glb.size()));
+  writeU32(glb, 4, 1);
+  test::writeBytes(dir / "v1.glb", glb);
+  EXPECT_THROW_WITH(readGltf(dir / "v1.glb"), MeshFileError, "v1.glb", "container version 1");
+}
+
+TEST(MeshReadErrors, HugeAccessorCountIsRefusedBeforeAllocating) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const int pos = file.primitive()["attributes"]["POSITION"];
+  file.doc["accessors"][pos]["count"] = 1000000000;  // 12 GB of floats in a file of a few kB
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "POSITION", "past the end");
+  // Without a bufferView it reads as zeros, bounded by the documented limit instead of the bytes.
+  file.doc["accessors"][pos].erase("bufferView");
+  file.doc["accessors"][pos].erase("byteOffset");
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "POSITION", "no bufferView", "16777216");
+}
+
+TEST(MeshReadErrors, NodeHierarchyCycleNamesTheNode) {
+  TempDir dir;
+  EditableGltf file(dir);
+  json& nodes = file.doc["nodes"];
+  int root = -1, child = -1;
+  std::vector<bool> has_parent(nodes.size(), false);
+  for (const auto& n : nodes)
+    for (int c : n.value("children", std::vector<int>{})) has_parent[static_cast<size_t>(c)] = true;
+  for (size_t i = 0; i < nodes.size() && root < 0; ++i)
+    if (!has_parent[i] && nodes[i].contains("children")) root = static_cast<int>(i), child = nodes[i]["children"][0];
+  ASSERT_GE(root, 0);
+  nodes[static_cast<size_t>(child)]["children"].push_back(root);  // root -> child -> root
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "cycle", "node ");
+  nodes[static_cast<size_t>(child)]["children"] = json::array({child});
+  file.save();
+  EXPECT_THROW_WITH(readGltf(file.gltf), MeshFileError, "finger.gltf", "its own child");
+}
+
+TEST(MeshReadErrors, DirectoryIsNamedAsOne) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "mesh.glb");
+  std::filesystem::create_directories(dir / "mesh.obj");
+  EXPECT_THROW_WITH(readMesh(dir / "mesh.glb"), MeshFileError, "mesh.glb", "is a directory");
+  EXPECT_THROW_WITH(readMesh(dir / "mesh.obj"), MeshFileError, "mesh.obj", "is a directory");
+}
+
+// --- Atomic, all-or-nothing output.
+
+TEST(AtomicOutput, WritersRefuseTargetsTheyCannotReplaceAndLeaveNothing) {
+  TempDir dir;
+  const ProceduralFinger finger = makeProceduralFinger();
+  std::filesystem::create_directories(dir / "folder.obj");
+  EXPECT_THROW_WITH(writeObj(dir / "folder.obj", finger.mesh), MeshFileError, "folder.obj", "is a directory");
+  EXPECT_THROW_WITH(writeGltf(dir / "missing" / "x.glb", finger.mesh, &finger.skeleton), MeshFileError, "x.glb",
+                    "does not exist");
+  EXPECT_THROW_WITH(writeGltf("/dev/full", finger.mesh, &finger.skeleton, {}, {.binary = true}), MeshFileError,
+                    "/dev/full", "not a regular file");
+  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"folder.obj"});
+}
+
+TEST(AtomicOutput, AFileSetDiscardedBeforeCommitLeavesNoFileAndKeepsTheOldOnes) {
+  TempDir dir;
+  test::writeText(dir / "a.json", "old");
+  {
+    AtomicFileSet files;
+    writeBytes(files.stage(dir / "a.json"), "new a", dir / "a.json");
+    writeBytes(files.stage(dir / "b.svg"), "new b", dir / "b.svg");
+    EXPECT_THROW_WITH(files.stage(dir / "missing" / "c.svg"), MeshFileError, "c.svg", "does not exist");
+  }  // the command failed: nothing is renamed, every temporary removed
+  EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"a.json"});
+  EXPECT_EQ(test::readText(dir / "a.json"), "old");
+  AtomicFileSet files;
+  writeBytes(files.stage(dir / "a.json"), "new a", dir / "a.json");
+  writeBytes(files.stage(dir / "b.svg"), "new b", dir / "b.svg");
+  EXPECT_THROW_WITH(files.stage(dir / "b.svg"), MeshFileError, "b.svg", "written twice");
+  files.commit();
+  EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"a.json", "b.svg"}));
+  EXPECT_EQ(test::readText(dir / "a.json"), "new a");
+}
+
+TEST(AtomicOutput, ExternalBuffersAreWrittenBesideTheFileUnderItsName) {
+  TempDir dir;
+  const ProceduralFinger finger = makeProceduralFinger();
+  GltfWriteOptions options;
+  options.embed_buffers = false;
+  writeGltf(dir / "f.gltf", finger.mesh, &finger.skeleton, {}, options);
+  EXPECT_EQ(entries(dir.path()), (std::vector<std::string>{"f.bin", "f.gltf"}));
+  EXPECT_EQ(json::parse(test::readText(dir / "f.gltf"))["buffers"][0]["uri"], "f.bin");
+  const LoadedMesh back = readGltf(dir / "f.gltf");
+  EXPECT_EQ(back.mesh.vertexCount(), finger.mesh.vertexCount());
 }

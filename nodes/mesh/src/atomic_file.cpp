@@ -55,6 +55,8 @@ fs::path createTemporary(const fs::path& target) {
 
 }  // namespace
 
+void checkWritableTarget(const fs::path& target) { checkTarget(target); }
+
 AtomicFileSet::~AtomicFileSet() { discard(); }
 
 fs::path AtomicFileSet::stage(const fs::path& target) {

@@ -51,6 +51,10 @@ class AtomicFileSet {
   std::vector<std::filesystem::path> targets_, temporaries_;
 };
 
+/// The checks of AtomicFileSet::stage() without creating anything: lets a command refuse every
+/// target of a long job (e.g. one OBJ per frame) before it starts. Errors as stage().
+void checkWritableTarget(const std::filesystem::path& target);
+
 /// Writes `bytes` to `path` atomically (a one-file AtomicFileSet). Errors: MeshFileError naming
 /// `path` (see stage(); "write failed" for a short write, e.g. a full disk).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
