@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 struct EvalOptions {
   std::string rig, pose, out, output, mode, skinning;
   std::optional<std::string> frames;  // given (possibly empty: refused) or not (frame 0)
-  double fps = 0;
+  std::optional<double> fps;  // unset: the rig's
   bool stats = false, quiet = false;
 };
 
@@ -87,13 +87,14 @@ EvalPlan planEval(const EvalOptions& o) {
   plan.animated = plan.frames.count() > 1 && ext != ".obj" && !plan.pattern;
   if (plan.frames.count() > 1 && !plan.animated && !plan.pattern)
     throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
-  if (plan.pattern) {  // a bad pattern, or a frame's file that cannot be written, fails before any work
-    for (int f = plan.frames.first; f <= plan.frames.last; ++f) {
-      const fs::path file = framePath(o.out, f);
-      if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
-    }
+  // A bad pattern, or a file that cannot be written (a directory, a device), fails before any
+  // work. A missing folder is not an error: it is created.
+  for (int f = plan.frames.first; f <= (plan.pattern ? plan.frames.last : plan.frames.first); ++f) {
+    const fs::path file = plan.pattern ? fs::path(framePath(o.out, f)) : fs::path(o.out);
+    if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
   }
   if (!o.pose.empty()) requireInputFile(o.pose, "--pose");
+  if (o.fps && !(*o.fps > 0)) throw UsageError("--fps " + std::to_string(*o.fps) + ": must be > 0");
   return plan;
 }
 
@@ -120,7 +121,7 @@ void runEval(const EvalOptions& o) {
   mesh::AtomicFileSet files;
   const fs::path first_target = animated ? fs::path(o.out) : fs::path(framePath(o.out, first));
   fs::path first_staged = stageOutput(files, first_target);  // checks the target up front
-  FrameLoopOptions loop{first, last, o.fps > 0 ? o.fps : graph->context().fps, !o.quiet};
+  FrameLoopOptions loop{first, last, o.fps.value_or(graph->context().fps), !o.quiet};
   std::vector<PosedMeshPtr> frames;     // an animated file needs them all (slim: no positions)
   std::vector<Eigen::VectorXd> depths;  // --stats needs only the line depths (a frame would pin its arrays)
   std::vector<std::string> lineNames;
@@ -194,7 +195,7 @@ void addEvalCommand(CLI::App& app) {
   cmd->add_option("--output", o->output, "Plug to evaluate (default: the skin node's mesh)");
   cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")->check(CLI::IsMember({"restSpace", "skinnedNormal"}));
   cmd->add_option("--skinning", o->skinning, "Skinning method on every skin node")->check(CLI::IsMember({"lbs", "dqs"}));
-  cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(decimalNumber() & CLI::PositiveNumber);
+  cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(decimalNumber());
   cmd->add_flag("--stats", o->stats, "Print compute time per node");
   cmd->add_flag("--quiet", o->quiet, "No progress or summary output");
   cmd->callback([o] { runEval(*o); });

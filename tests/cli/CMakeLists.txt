@@ -6,3 +6,8 @@ set_tests_properties(furrow_cli_sample PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
 add_test(NAME furrow_cli_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/error_cli_test.sh $<TARGET_FILE:furrow> ${CMAKE_CURRENT_BINARY_DIR}/errors_out)
 set_tests_properties(furrow_cli_errors PROPERTIES TIMEOUT 120)
+# The bad-input suite (issue 16): >= 100 cases, exit code + culprit named + no file left behind.
+add_test(NAME furrow_cli_bad_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_out)
+set_tests_properties(furrow_cli_bad_inputs PROPERTIES TIMEOUT 600)

@@ -93,10 +93,10 @@ struct Reader {
       }
       if (it->contains("translation")) {
         jp.translation = vector<3>(it->at("translation"), at + ": translation");
-        if (!(jp.translation->norm() <= max_translation)) {
+        if (!(jp.translation->stableNorm() <= max_translation)) {  // stableNorm: 1e308 does not overflow to inf
           std::ostringstream m;
           m.precision(6);
-          m << "translation of length " << jp.translation->norm() << " exceeds the limit " << max_translation
+          m << "translation of length " << jp.translation->stableNorm() << " exceeds the limit " << max_translation
             << " (" << kTranslationPerSkeletonSize << " times the skeleton's size)";
           fail(at, m.str());
         }
