@@ -58,10 +58,11 @@ def rig(nodes, connections=(), **extra):
     d = {"format": 1, "nodes": nodes, "connections": [{"from": a, "to": b} for a, b in connections]}
     d.update(extra)
     return d
-def mesh_rig(mesh):
+def mesh_rig(mesh, remesh=None):
     return rig([{"type": "meshSource", "name": "hand", "values": {"file": mesh}},
                 {"type": "wrinkleLines", "name": "lines", "values": {"lines": line}},
-                {"type": "voronoiRegion", "name": "region"}, {"type": "remesh", "name": "remesh"}],
+                {"type": "voronoiRegion", "name": "region", "values": {"levels": [0.5, 1, 2]}},
+                {"type": "remesh", "name": "remesh", "values": remesh or {}}],
                [("hand.mesh", "lines.mesh"), ("lines.lineSet", "region.lineSet"), ("region.regions", "remesh.regions")])
 def lines_rig(lines=line, remesh=None):
     return rig([{"type": "wrinkleLines", "name": "lines", "values": {"lines": lines}},
@@ -69,7 +70,7 @@ def lines_rig(lines=line, remesh=None):
                 {"type": "remesh", "name": "remesh", "values": remesh or {}}],
                [("lines.lineSet", "region.lineSet"), ("region.regions", "remesh.regions")])
 def save(name, doc): json.dump(doc, open(f"{fx}/{name}", "w"))
-save("obj_rig.json", mesh_rig("grid.obj"))
+save("obj_rig.json", mesh_rig("grid.obj", {"spacing": 0.0005, "growth": 0.8}))
 save("lines_rig.json", lines_rig())
 save("missing_mesh.json", mesh_rig("nothing_here.glb"))
 save("dir_mesh.json", mesh_rig("a_folder.glb"))
@@ -343,6 +344,17 @@ out=$work/good && mkdir -p "$out"
 "$furrow" validate "$fx/obj_rig.json" > "$out/validate.txt" 2>&1 || { echo "FAILED: validate of a rig on an OBJ mesh"; cat "$out/validate.txt"; failed=$((failed + 1)); }
 grep -q "OK (4 nodes, 3 connections" "$out/validate.txt" || { echo "FAILED: validate OBJ rig output"; failed=$((failed + 1)); }
 "$furrow" info "$fx/obj_rig.json" --evaluate > "$out/info.txt" 2>&1 || { echo "FAILED: info --evaluate of a rig on an OBJ mesh"; failed=$((failed + 1)); }
+# `furrow region RIG` builds what the rig builds: its own region and remesh options (found by node
+# type; here non-default levels, spacing and growth), so the same vertex count as the rig's remesh
+# node; a flag overrides the rig's value.
+region_vertices() { sed -nE 's/^.* groups, ([0-9]+) vertices.*$/\1/p' "$1" | head -1; }
+"$furrow" region "$fx/obj_rig.json" --json "$out/region.json" > "$out/region.txt" 2>&1
+"$furrow" region "$fx/obj_rig.json" --json "$out/region2.json" --spacing 0.002 > "$out/region_override.txt" 2>&1
+rig_count=$(sed -nE 's/^ *out regionMeshes : RegionMeshes: [0-9]+ groups, ([0-9]+) vertices.*$/\1/p' "$out/info.txt")
+cli_count=$(region_vertices "$out/region.txt") override_count=$(region_vertices "$out/region_override.txt")
+echo "region vertices: rig's remesh node $rig_count, furrow region $cli_count, with --spacing 0.002 $override_count"
+[ -n "$rig_count" ] && [ "$rig_count" = "$cli_count" ] || { echo "FAILED: furrow region differs from the rig's remesh node"; failed=$((failed + 1)); }
+[ -n "$override_count" ] && [ "$override_count" -lt "$cli_count" ] || { echo "FAILED: --spacing did not override the rig"; failed=$((failed + 1)); }
 echo "cases: $cases, failed: $failed"
 [ "$cases" -ge 100 ] || { echo "FAILED: only $cases cases (the suite promises >= 100)"; failed=$((failed + 1)); }
 [ "$failed" -eq 0 ]

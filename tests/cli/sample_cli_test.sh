@@ -9,6 +9,11 @@ rm -rf "$out" && mkdir -p "$out"
 grep -q "OK (10 nodes, 17 connections" "$out/validate.txt"
 "$furrow" info "$source/samples/hand_rig.json" --evaluate > "$out/info.txt"
 grep -q "LineSet: 22 lines" "$out/info.txt"
+# furrow region on the rig uses the rig's own region and remesh nodes (spacing 0.0005 here): the
+# same vertex count as the rig's remesh node.
+"$furrow" region "$source/samples/hand_rig.json" --json "$out/region.json" | tee "$out/region.txt"
+rig_vertices=$(sed -nE 's/^ *out regionMeshes : RegionMeshes: [0-9]+ groups, ([0-9]+) vertices.*$/\1/p' "$out/info.txt")
+[ -n "$rig_vertices" ] && grep -q " groups, $rig_vertices vertices" "$out/region.txt"
 "$furrow" demo --out "$out/demo" | tee "$out/demo.txt"
 for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do
   [ -s "$out/demo/$f" ] || { echo "demo did not write $f"; exit 1; }
