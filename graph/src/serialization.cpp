@@ -237,8 +237,15 @@ std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& s
 }
 
 std::unique_ptr<Graph> loadRig(const std::filesystem::path& file, const Registry& registry) {
+  // The whole file is parsed in memory: 256 MiB is far beyond any rig (the sample is 12 kB; a
+  // 100,000-point line about 4 MB) and bounds what a wrong file can cost.
+  constexpr std::uintmax_t kMaxRigFileBytes = std::uintmax_t{256} << 20;
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw RigLoadError({file.string() + ": is a directory, not a rig file"});
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxRigFileBytes)
+    throw RigLoadError({file.string() + ": is " + std::to_string(size) + " bytes; rig files are limited to " +
+                        std::to_string(kMaxRigFileBytes) + " bytes"});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw RigLoadError({file.string() + ": cannot open the rig file"});
   std::stringstream text;
