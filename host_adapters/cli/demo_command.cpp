@@ -81,8 +81,13 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   // The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
   // -> deformer -> skin, exported as one animated glTF and the depth of every line per frame.
   const std::string plug = posedMeshPlug(*graph, "");
-  const int first = static_cast<int>(std::floor(graph->get<double>("pose.firstFrame")));
-  const int last = static_cast<int>(std::ceil(graph->get<double>("pose.lastFrame")));
+  // The range is checked as doubles, before any conversion to int (a pose file may say 1e300).
+  const double firstFrame = std::floor(graph->get<double>("pose.firstFrame"));
+  const double lastFrame = std::ceil(graph->get<double>("pose.lastFrame"));
+  if (!(lastFrame - firstFrame + 1 <= static_cast<double>(kMaxFramesPerCommand)) || std::abs(firstFrame) > 1e9)
+    throw UsageError("the pose file's frames " + std::to_string(firstFrame) + " .. " + std::to_string(lastFrame) +
+                     " are out of range or more than one command evaluates (" + std::to_string(kMaxFramesPerCommand) + " frames)");
+  const int first = static_cast<int>(firstFrame), last = static_cast<int>(lastFrame);
   std::cout << "  posing frames " << first << ".." << last << " (" << graph->get<std::string>("pose.file") << "):\n";
   std::vector<PosedMeshPtr> frames;
   const auto poseStart = Clock::now();

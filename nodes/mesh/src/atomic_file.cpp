@@ -61,11 +61,10 @@ AtomicFileSet::~AtomicFileSet() { discard(); }
 
 fs::path AtomicFileSet::stage(const fs::path& target) {
   checkTarget(target);
-  for (const auto& t : targets_) {
-    std::error_code ec;
-    if (t == target || fs::weakly_canonical(t, ec) == fs::weakly_canonical(target, ec))
-      fail(target, "is written twice by the same command");
-  }
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(target, ec);
+  if (!canonical_.insert(ec ? target.lexically_normal() : canonical).second)
+    fail(target, "is written twice by the same command");
   temporaries_.push_back(createTemporary(target));
   targets_.push_back(target);
   return temporaries_.back();

@@ -12,6 +12,7 @@
 // Threading: an AtomicFileSet belongs to one thread; separate sets may be used concurrently.
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +50,7 @@ class AtomicFileSet {
 
  private:
   std::vector<std::filesystem::path> targets_, temporaries_;
+  std::set<std::filesystem::path> canonical_;  // every staged target, to refuse one staged twice
 };
 
 /// The checks of AtomicFileSet::stage() without creating anything: lets a command refuse every
