@@ -34,7 +34,7 @@ std::string defaultRig() {
 // Every output is staged beside its target and all are renamed into place at the end: a demo
 // that fails part way leaves the previous outputs (or none), never a mix.
 void writeText(mesh::AtomicFileSet& files, const fs::path& file, const std::string& text) {
-  mesh::writeBytes(files.stage(file), text, file);
+  files.write(file, [&](const fs::path& staged) { mesh::writeBytes(staged, text, staged); });
 }
 
 void runDemo(const std::string& rigFile, const fs::path& outDir) {
@@ -75,7 +75,9 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     writeText(files, outDir / "region.svg", svg.str());
   }
   const auto skeleton = graph->getObject<nodes::SkeletonObject>("hand.skeleton");
-  mesh::writeGltf(files.stage(outDir / "hand_merged.glb"), merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
+  files.write(outDir / "hand_merged.glb", [&](const fs::path& staged) {
+    mesh::writeGltf(staged, merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
+  });
   writeText(files, outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n");
 
   // The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
@@ -103,7 +105,8 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     depths["frames"].push_back({{"frame", f->pose->frame}, {"depth", row}});
   }
   writeText(files, outDir / "depths.json", depths.dump(1) + "\n");
-  nodes::writeAnimatedGltf(files.stage(outDir / "hand_fist.glb"), frames, {graph->context().fps});
+  files.write(outDir / "hand_fist.glb",
+              [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {graph->context().fps}); });
   files.commit();
   std::cout << "  line depth h (mm) at frames";
   const std::vector<size_t> shown{0, frames.size() / 4, frames.size() / 2, 3 * frames.size() / 4, frames.size() - 1};

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -98,10 +99,10 @@ EvalPlan planEval(const EvalOptions& o) {
   return plan;
 }
 
-// The staged (temporary) file for `target`, its folder created if missing.
-fs::path stageOutput(mesh::AtomicFileSet& files, const fs::path& target) {
+// Writes `target` through `files` (staged, renamed at commit), its folder created if missing.
+void writeStaged(mesh::AtomicFileSet& files, const fs::path& target, const std::function<void(const fs::path&)>& writer) {
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  return files.stage(target);
+  files.write(target, writer);
 }
 
 void runEval(const EvalOptions& o) {
@@ -119,8 +120,6 @@ void runEval(const EvalOptions& o) {
   // Every file is written to a temporary beside its target and renamed only when all frames are
   // written: a failure at any frame leaves none of them (and no half-written file).
   mesh::AtomicFileSet files;
-  const fs::path first_target = animated ? fs::path(o.out) : fs::path(framePath(o.out, first));
-  fs::path first_staged = stageOutput(files, first_target);  // checks the target up front
   FrameLoopOptions loop{first, last, o.fps.value_or(graph->context().fps), !o.quiet};
   std::vector<PosedMeshPtr> frames;     // an animated file needs them all (slim: no positions)
   std::vector<Eigen::VectorXd> depths;  // --stats needs only the line depths (a frame would pin its arrays)
@@ -137,7 +136,7 @@ void runEval(const EvalOptions& o) {
       return;
     }
     const fs::path file = framePath(o.out, f);
-    nodes::writePosedMesh(f == first ? first_staged : stageOutput(files, file), *frame);
+    writeStaged(files, file, [&](const fs::path& staged) { nodes::writePosedMesh(staged, *frame); });
     if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
   }, &seconds);
   const double evalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -145,7 +144,7 @@ void runEval(const EvalOptions& o) {
     const auto& d = frames.front()->deformation;
     if (d && d->mode == animation::WrinkleMode::SkinnedNormal)
       std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates skinnedNormal\n";
-    nodes::writeAnimatedGltf(first_staged, frames, {loop.fps});
+    writeStaged(files, o.out, [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {loop.fps}); });
     files.commit();
     if (!o.quiet)
       std::cout << "wrote " << o.out << " (" << frames.front()->restMesh->vertexCount() << " vertices, " << count

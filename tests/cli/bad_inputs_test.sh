@@ -272,6 +272,9 @@ check "region svg to /dev/full" 1 "/dev/full: not a regular file" -- $furrow reg
 check "region json to an unwritable place" 1 "/proc/furrow.json: cannot write" -- $furrow region "$rig" --json /proc/furrow.json
 PREP="mkdir out.json" check "region json onto a directory" 1 "out.json: is a directory" -- $furrow region "$rig" --json out.json
 PREP="mkdir out.svg" check "region svg onto a directory, json given first" 1 "out.svg: is a directory" -- $furrow region "$rig" --json a.json --svg out.svg
+# A disk that fills up while writing (a file-size limit: writes fail with EFBIG, SIGXFSZ ignored).
+full_disk='ulimit -f "$0"; trap "" XFSZ; exec "$@"'  # bash -c "$full_disk" BLOCKS command...
+check "region json write fails part way (disk full): nothing left" 1 "big.json: write failed" -- bash -c "$full_disk" 8 $furrow region "$rig" --json big.json --svg b.svg
 check "region json and svg the same file" 1 "same.json: is written twice" -- $furrow region "$rig" --json same.json --svg same.json
 check "region rig without wrinkleLines" 2 "nolines.json has no wrinkleLines node" -- $furrow region "$fx/nolines.json" --json x.json
 check "region rig with two remesh nodes" 2 "two_remesh.json has 2 nodes of type 'remesh'" -- $furrow region "$fx/two_remesh.json" --json x.json
@@ -335,6 +338,8 @@ if [ "$have_sample" -eq 1 ]; then
   check "validate pose translation 1e308" 1 "joint 'wrist'.*exceeds the limit" -- $furrow validate "$fx/pose_far_rig.json"
   check "eval range with a pose failing: no glb left" 1 "joint 'wrist'" -- $H --pose "$fx/far.pose.json" --frames 0:2 --out anim.glb
   check "eval OBJ frames with a pose failing: no frame left" 1 "joint 'wrist'" -- $H --pose "$fx/far.pose.json" --frames 0:2 --out f_%04d.obj
+  check "eval animated glb write fails part way (disk full)" 1 "anim.glb: write failed" -- bash -c "$full_disk" 1000 $H --frames 0:2 --out anim.glb
+  check "eval OBJ frames write fails part way (disk full)" 1 "f_0000.obj: write failed" -- bash -c "$full_disk" 4000 $H --frames 0:2 --out f_%04d.obj
 else
   echo "sample hand missing: glTF and pose cases skipped"
 fi

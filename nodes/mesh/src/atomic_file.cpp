@@ -70,6 +70,17 @@ fs::path AtomicFileSet::stage(const fs::path& target) {
   return temporaries_.back();
 }
 
+void AtomicFileSet::write(const fs::path& target, const std::function<void(const fs::path&)>& writer) {
+  const fs::path temporary = stage(target);
+  try {
+    writer(temporary);
+  } catch (const MeshFileError& e) {
+    if (e.path() != temporary.string()) throw;
+    const std::string what = e.what();
+    fail(target, what.substr(std::min(what.size(), e.path().size() + 2)));  // "<temporary>: " dropped
+  }
+}
+
 void AtomicFileSet::commit() {
   for (size_t i = 0; i < temporaries_.size(); ++i) {
     std::error_code ec;

@@ -2,7 +2,9 @@
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/write_mesh.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace furrow::mesh {
@@ -35,7 +37,7 @@ void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const
     }
     std::fputc('\n', f);
   }
-  if (std::fflush(f) != 0 || std::ferror(f) || std::fclose(out.release()) != 0) throw MeshFileError(file, "write failed");
+  if (std::fflush(f) != 0 || std::ferror(f) || std::fclose(out.release()) != 0) throw MeshFileError(file, std::string("write failed (") + std::strerror(errno) + ")");
   files.commit();
 }
 

@@ -12,6 +12,7 @@
 // Threading: an AtomicFileSet belongs to one thread; separate sets may be used concurrently.
 
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -35,6 +36,10 @@ class AtomicFileSet {
   /// exist or is not a folder, the temporary file cannot be created (unwritable folder), or the
   /// same target is staged twice.
   std::filesystem::path stage(const std::filesystem::path& target);
+
+  /// Stages `target` and calls `writer` with the temporary path; a MeshFileError the writer throws
+  /// about the temporary file is rethrown naming `target` (the user never sees temporary names).
+  void write(const std::filesystem::path& target, const std::function<void(const std::filesystem::path&)>& writer);
 
   /// Renames every staged file onto its target, in staging order. Each staged file must have been
   /// written (MeshFileError naming the target if one is missing). On a failure the temporary files
