@@ -11,6 +11,14 @@ namespace furrow::cli {
 /// each frame's pose and line depths (not its mesh) until it is written; OBJ frames go to disk.
 inline constexpr long long kMaxFramesPerCommand = 100'000;
 
+/// Frames per second a command accepts (`--fps`): [0.001, 1,000,000]. Key times frame / fps stay
+/// normal, finite floats (glTF stores them as float).
+inline constexpr double kMinFps = 1e-3, kMaxFps = 1e6;
+
+/// The frames of an animated glTF must be below 2^24 = 16,777,216: past it, consecutive key times
+/// frame / fps are no longer distinct in float (glTF's key time type).
+inline constexpr long long kMaxAnimatedFrame = 1LL << 24;
+
 /// A decimal number as the command line accepts it: [+-]digits[.digits][(e|E)[+-]digits] (also
 /// ".5", "5."), finite in double precision. Refused, naming `option` and the text: empty text, hex
 /// floats (0x1p-3), nan / inf, anything trailing, a value out of double range (1e400, 1e-400).

@@ -95,7 +95,12 @@ EvalPlan planEval(const EvalOptions& o) {
     if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
   }
   if (!o.pose.empty()) requireInputFile(o.pose, "--pose");
-  if (o.fps && !(*o.fps > 0)) throw UsageError("--fps " + std::to_string(*o.fps) + ": must be > 0");
+  if (o.fps && !(*o.fps >= kMinFps && *o.fps <= kMaxFps))
+    throw UsageError("--fps " + std::to_string(*o.fps) + ": must be in [" + std::to_string(kMinFps) + ", " +
+                     std::to_string(kMaxFps) + "]");
+  if (plan.animated && plan.frames.last >= kMaxAnimatedFrame)
+    throw UsageError("--frames " + *o.frames + ": an animated glTF keys frames below " + std::to_string(kMaxAnimatedFrame) +
+                     " (float key times); write OBJ frames or renumber the range");
   return plan;
 }
 

@@ -289,6 +289,9 @@ check "eval hex fps" 2 "--fps.*0x10" -- $E --fps 0x10 --out x.glb
 check "eval empty fps" 2 "--fps.*empty" -- $E --fps '' --out x.glb
 check "eval inf fps" 2 "--fps.*inf" -- $E --fps inf --out x.glb
 check "eval negative fps" 2 "--fps" -- $E --fps -1 --out x.glb
+check "eval fps too small for float key times" 2 "--fps .*must be in \[0.001" -- $E --fps 1e-300 --out x.glb
+check "eval fps too large" 2 "--fps .*must be in" -- $E --fps 1e300 --out x.glb
+check "eval animated frames past float key times" 2 "--frames 20000000:20000002: an animated glTF keys frames below 16777216" -- $E --frames 20000000:20000002 --out x.glb
 check "eval empty frames" 2 "--frames: .*empty" -- $E --frames '' --out x.glb
 check "eval negative frame" 2 "--frames -1:3.*>= 0.*'-1'" -- $E --frames -1:3 --out x.glb
 check "eval frames backwards" 2 "--frames 5:2: the last frame is before the first" -- $E --frames 5:2 --out x.glb
