@@ -29,8 +29,9 @@ struct ReadOptions {
   MeshCheckOptions checks;
 };
 
-/// The largest mesh file read (.glb, .gltf with its buffers read separately, .obj): 2 GiB. Readers
-/// hold the whole file in memory; a larger file is refused before it is read.
+/// The largest mesh file read (.glb, .gltf, .obj): 2 GiB. Readers hold the whole file in memory; a
+/// larger file is refused before it is read. (A .gltf's external .bin buffers are not checked
+/// against it: tinygltf reads them as they are.)
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{2} << 30;
 
 /// Elements of a glTF accessor without a bufferView (it reads as zeros and costs no file bytes,
