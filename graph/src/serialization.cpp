@@ -25,20 +25,23 @@ std::string lineAndColumn(const std::string& text, size_t byte) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-// Where the parser is while it reads a document ("nodes[2].values.a0"), so an error the parser
-// raises itself (a number out of double range) names the node and plug it belongs to.
+// Where the parser is while it reads a document ("nodes[2] 'lines': values.a0"), so an error the
+// parser raises itself (a number out of double range) names the node and plug it belongs to. An
+// object's "name" is shown once it has been read (rig nodes give it before their values).
 class JsonPathTracker {
  public:
   bool operator()(int, Json::parse_event_t event, Json& parsed) {
     using E = Json::parse_event_t;
     if (event == E::object_start || event == E::array_start) {
-      frames_.push_back({event == E::array_start, "", 0});
+      frames_.push_back({event == E::array_start, "", "", 0});
     } else if (event == E::key && !frames_.empty()) {
       frames_.back().key = parsed.get<std::string>();
     } else if (event == E::object_end || event == E::array_end) {
       if (!frames_.empty()) frames_.pop_back();
       nextElement();
     } else if (event == E::value) {
+      if (!frames_.empty() && !frames_.back().array && frames_.back().key == "name" && parsed.is_string())
+        frames_.back().name = parsed.get<std::string>();
       nextElement();
     }
     return true;
@@ -46,8 +49,14 @@ class JsonPathTracker {
   std::string path() const {
     std::string out;
     for (const auto& f : frames_) {
-      if (f.array) out += "[" + std::to_string(f.index) + "]";
-      else if (!f.key.empty()) out += (out.empty() ? "" : ".") + f.key;
+      if (f.array) {
+        out += "[" + std::to_string(f.index) + "]";
+        continue;
+      }
+      if (!f.name.empty()) out += " '" + f.name + "':";
+      if (f.key.empty()) continue;
+      out += out.empty() ? "" : (out.back() == ':' ? " " : ".");
+      out += f.key;
     }
     return out;
   }
@@ -58,7 +67,7 @@ class JsonPathTracker {
   }
   struct Frame {
     bool array;
-    std::string key;
+    std::string key, name;
     size_t index;
   };
   std::vector<Frame> frames_;

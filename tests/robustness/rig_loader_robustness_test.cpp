@@ -84,7 +84,11 @@ TEST(RigLoader, NumbersOutOfDoubleRangeNameTheNodeAndPlugPath) {
       {"type": "wrinkleLines", "name": "lines", "values": {"lines": [{"name": "a", "points": [[0, 0], [1, 1]],
        "a0": 1e400, "h0": 0.1}]}}], "connections": []})";
   const std::string problems = loadProblems(lines, nodes::builtinRegistry());
-  EXPECT_NE(problems.find("rig.json: nodes[1].values.lines[0].a0: number out of range"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("rig.json: nodes[1] 'lines': values.lines[0] 'a': a0: number out of range"), std::string::npos) << problems;
+  // Named objects (the node, the line) are named; before a node's name is read, its index says where.
+  const std::string early = loadProblems(R"({"format": 1, "nodes": [{"type": "remesh", "values": {"growth": -1e400},
+      "name": "r"}]})", nodes::builtinRegistry());
+  EXPECT_NE(early.find("rig.json: nodes[0].values.growth: number out of range"), std::string::npos) << early;
   const std::string top = loadProblems(R"({"format": 1e999})", nodes::builtinRegistry());
   EXPECT_NE(top.find("rig.json: format: number out of range"), std::string::npos) << top;
 }

@@ -15,7 +15,7 @@
 // type version than registered, unknown plug, value of the wrong type or out of range,
 // duplicate node name, bad connection (unknown plug, type mismatch, cycle), a typeVersion
 // outside [1, INT_MAX] (never wrapped), an integer that does not fit Int, a number out of double
-// range (named by its JSON path: "nodes[1].values.lines[0].a0"); loadRig: a directory, a file
+// range (named by its JSON path: "nodes[1] 'lines': values.lines[0] 'palm': a0"); loadRig: a directory, a file
 // over 256 MiB. A rig with any
 // problem gives no graph at all: nothing is half-loaded. A node saved with an older type
 // version is passed through the type's migration first.
