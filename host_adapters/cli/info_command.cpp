@@ -1,7 +1,8 @@
 // `furrow info RIG.json`: the rig's nodes, their authored inputs and connections, and a summary
 // of every object output (meshes, line sets and their groups, ...), as text or JSON.
-// With --evaluate, the object outputs among outputsToEvaluate (cli_common.h) are evaluated; one that fails is shown as "error: ..." and the command exits
-// with code 1 when ANY evaluated output is in error (after printing everything).
+// With --evaluate, the object outputs among outputsToEvaluate (cli_common.h) are evaluated; one
+// that fails is shown as "error: ..." and the command exits with code 1 when ANY evaluated output
+// is in error (after printing everything).
 #include "cli_common.h"
 #include "cli_registry.h"
 
@@ -9,8 +10,9 @@
 #include <set>
 
 namespace furrow::cli {
-
+namespace {
 void printText(const std::string& file, const graph::Json& nodes, const graph::Json& connections);
+}  // namespace
 
 void addInfoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "Describe a rig: nodes, plugs, connections, objects");
@@ -68,6 +70,7 @@ void addInfoCommand(CLI::App& app) {
   });
 }
 
+namespace {
 void printText(const std::string& file, const graph::Json& nodes, const graph::Json& connections) {
   std::cout << file << ": " << nodes.size() << " nodes, " << connections.size() << " connections\n";
   for (const auto& n : nodes) {
@@ -82,6 +85,8 @@ void printText(const std::string& file, const graph::Json& nodes, const graph::J
   if (!connections.empty()) std::cout << "\nconnections:\n";
   for (const auto& c : connections) std::cout << "  " << c.get<std::string>() << "\n";
 }
+}  // namespace
+
 FURROW_CLI_COMMAND(addInfoCommand)
 
 }  // namespace furrow::cli

@@ -15,7 +15,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -51,11 +50,7 @@ std::vector<double> parseShrinkValues(const std::string& text, bool& is_range) {
     throw UsageError("--s: expected S or START:STOP:N, got '" + text + "'");
   const double start = parseNumber(text.substr(0, first), "START");
   const double stop = parseNumber(text.substr(first + 1, second - first - 1), "STOP");
-  const std::string count_text = text.substr(second + 1);
-  int count = 0;
-  const auto [ptr, error] = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
-  if (error != std::errc() || ptr != count_text.data() + count_text.size() || count < 1 || count > 1000000)
-    throw UsageError("--s: N must be an integer in [1, 1000000], got '" + count_text + "'");
+  const int count = static_cast<int>(furrow::cli::parseInteger(text.substr(second + 1), "--s: N", 1, 1000000));
   std::vector<double> values(count);
   for (int i = 0; i < count; ++i)
     values[i] = count == 1 ? start : start + (stop - start) * (static_cast<double>(i) / (count - 1));
