@@ -67,6 +67,9 @@ fs::path AtomicFileSet::stage(const fs::path& target) {
     fail(target, "is written twice by the same command");
   temporaries_.push_back(createTemporary(target));
   targets_.push_back(target);
+  // A replaced file keeps its permissions (the temporary has the default ones).
+  if (const auto status = fs::status(target, ec); !ec && fs::is_regular_file(status))
+    fs::permissions(temporaries_.back(), status.permissions(), ec);
   return temporaries_.back();
 }
 
