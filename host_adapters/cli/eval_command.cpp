@@ -71,6 +71,16 @@ PosedMeshPtr slimFrame(const PosedMeshPtr& frame) {
   return slim;
 }
 
+// `file` can be written once its missing folders are created: the nearest existing folder above
+// it is a folder, and the file itself (if its folder exists) passes mesh::checkWritableTarget.
+void checkOutputFile(const fs::path& file) {
+  fs::path folder = file.parent_path();
+  while (!folder.empty() && !fs::exists(folder)) folder = folder.parent_path();
+  if (!folder.empty() && !fs::is_directory(folder))
+    throw mesh::MeshFileError(file.string(), "cannot write: " + folder.string() + " is not a folder");
+  if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
+}
+
 // Every check that needs no evaluation, so a bad command line fails before any work.
 struct EvalPlan {
   FrameRange frames;
@@ -88,12 +98,10 @@ EvalPlan planEval(const EvalOptions& o) {
   plan.animated = plan.frames.count() > 1 && ext != ".obj" && !plan.pattern;
   if (plan.frames.count() > 1 && !plan.animated && !plan.pattern)
     throw UsageError("--out " + o.out + ": one OBJ per frame needs a frame pattern such as hand_%04d.obj");
-  // A bad pattern, or a file that cannot be written (a directory, a device), fails before any
-  // work. A missing folder is not an error: it is created.
-  for (int f = plan.frames.first; f <= (plan.pattern ? plan.frames.last : plan.frames.first); ++f) {
-    const fs::path file = plan.pattern ? fs::path(framePath(o.out, f)) : fs::path(o.out);
-    if (!file.has_parent_path() || fs::is_directory(file.parent_path())) mesh::checkWritableTarget(file);
-  }
+  // A bad pattern, or a file that cannot be written (a directory, a device, under a file), fails
+  // before any work. A missing folder is not an error: it is created.
+  for (int f = plan.frames.first; f <= (plan.pattern ? plan.frames.last : plan.frames.first); ++f)
+    checkOutputFile(plan.pattern ? fs::path(framePath(o.out, f)) : fs::path(o.out));
   if (!o.pose.empty()) requireInputFile(o.pose, "--pose");
   if (o.fps && !(*o.fps >= kMinFps && *o.fps <= kMaxFps))
     throw UsageError("--fps " + std::to_string(*o.fps) + ": must be in [" + std::to_string(kMinFps) + ", " +

@@ -13,19 +13,22 @@ rm -rf "$work" && mkdir -p "$work/fixtures" "$work/cases"
 fx=$work/fixtures
 cases=0 failed=0
 
-# check NAME CODE PATTERN -- command...   (runs in a fresh, empty folder; $PREP runs there first)
+# check NAME CODE PATTERN -- command...   (runs in a fresh, empty folder; $PREP runs there first,
+# and what it creates is allowed to stay)
 check() {
   local name=$1 code=$2 pattern=$3; shift 4
   cases=$((cases + 1))
   local dir=$work/cases/$(printf '%03d' "$cases")
   mkdir -p "$dir"
   (cd "$dir" && eval "${PREP:-true}")
+  local before
+  before=$(cd "$dir" && find . -type f | sort)  # what PREP made is not the command's
   (cd "$dir" && timeout 120 "$@" > "$dir.out" 2>&1)
   local got=$? problems=()
   [ "$got" -eq "$code" ] || problems+=("exit $got, want $code")
   grep -qE -- "$pattern" "$dir.out" || problems+=("message lacks /$pattern/")
   local left
-  left=$(cd "$dir" && find . -type f | sort | tr '\n' ' ')
+  left=$(cd "$dir" && comm -13 <(echo "$before") <(find . -type f | sort) | tr '\n' ' ')
   [ -z "$left" ] || problems+=("left files: $left")
   if [ ${#problems[@]} -gt 0 ]; then
     failed=$((failed + 1))
@@ -275,6 +278,7 @@ PREP="mkdir out.svg" check "region svg onto a directory, json given first" 1 "ou
 # A disk that fills up while writing (a file-size limit: writes fail with EFBIG, SIGXFSZ ignored).
 full_disk='ulimit -f "$0"; trap "" XFSZ; exec "$@"'  # bash -c "$full_disk" BLOCKS command...
 check "region json write fails part way (disk full): nothing left" 1 "big.json: write failed" -- bash -c "$full_disk" 8 $furrow region "$rig" --json big.json --svg b.svg
+PREP="echo old > a.json" check "region failing keeps the old output intact" 1 "missing/b.svg" -- bash -c '"$@"; status=$?; [ "$(cat a.json)" = old ] || exit 99; exit $status' - $furrow region "$rig" --json a.json --svg missing/b.svg
 check "region json and svg the same file" 1 "same.json: is written twice" -- $furrow region "$rig" --json same.json --svg same.json
 check "region rig without wrinkleLines" 2 "nolines.json has no wrinkleLines node" -- $furrow region "$fx/nolines.json" --json x.json
 check "region rig with two remesh nodes" 2 "two_remesh.json has 2 nodes of type 'remesh'" -- $furrow region "$fx/two_remesh.json" --json x.json
@@ -305,6 +309,7 @@ check "eval three-part frames" 2 "--frames 1:2:3" -- $E --frames 1:2:3 --out x.g
 check "eval frames with a space" 2 "--frames" -- $E --frames ' 1:2' --out x.glb
 check "eval unknown extension" 2 "--out x.fbx: the extension must be" -- $E --out x.fbx
 PREP="mkdir x.glb" check "eval out onto a directory" 1 "x.glb: is a directory" -- $E --out x.glb
+PREP="echo x > a_file" check "eval out under a file" 1 "a_file/sub/x.glb: cannot write: a_file is not a folder" -- $E --out a_file/sub/x.glb
 PREP="ln -s /dev/full full.glb" check "eval out to /dev/full" 1 "full.glb: not a regular file" -- $E --out full.glb --frames 0
 check "eval missing pose" 2 "--pose .*nopose.json: no such file" -- $E --pose "$fx/nopose.json" --out x.glb
 check "eval pose is a directory" 2 "--pose .*a_folder.json: is a directory" -- $E --pose "$fx/a_folder.json" --out x.glb
