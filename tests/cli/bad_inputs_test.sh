@@ -81,7 +81,7 @@ os.makedirs(f"{fx}/a_folder.glb", exist_ok=True)
 os.makedirs(f"{fx}/a_folder.json", exist_ok=True)
 save("fbx_mesh.json", mesh_rig("grid.fbx"))
 save("nouv_mesh.json", mesh_rig("nouv.obj"))
-for name in ["truncated", "garbage_bin", "huge_count", "cycle", "zero_huge"]:
+for name in ["truncated", "garbage_bin", "huge_count", "cycle", "zero_huge", "zero_bin", "random_bin"]:
     save(f"{name}_rig.json", mesh_rig(f"{name}.glb"))
 save("outside.json", lines_rig([{"name": "stray", "points": [[0.2, 0.2], [1.7, 0.2]], "a0": 0.01, "h0": 0.001}]))
 save("noskin.json", rig([{"type": "wrinkleLines", "name": "lines"}]))
@@ -142,6 +142,11 @@ def repack(d):  # the same BIN chunk after an edited JSON chunk
     return out
 open(f"{fx}/truncated.glb", "wb").write(glb[: len(glb) // 2])
 g = bytearray(glb); g[bin_at + 4: bin_at + 8] = b"\x13\x37\xbe\xef"; open(f"{fx}/garbage_bin.glb", "wb").write(g)
+bin_len = struct.unpack_from("<I", glb, bin_at)[0]
+import random; random.seed(16)
+g = bytearray(glb); g[bin_at + 8: bin_at + 8 + bin_len] = bytes(bin_len); open(f"{fx}/zero_bin.glb", "wb").write(g)
+g = bytearray(glb); g[bin_at + 8: bin_at + 8 + bin_len] = bytes(random.getrandbits(8) for _ in range(bin_len))
+open(f"{fx}/random_bin.glb", "wb").write(g)
 d = json.loads(glb[20:20 + json_len]); d["accessors"][d["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]["count"] = 1000000000
 open(f"{fx}/huge_count.glb", "wb").write(repack(d))
 d = json.loads(glb[20:20 + json_len]); a = d["accessors"][d["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]
@@ -333,6 +338,8 @@ if [ "$have_sample" -eq 1 ]; then
     check "$cmd accessor count 1e9" 1 "huge_count.glb.*POSITION.*past the end" -- $furrow $cmd "$fx/huge_count_rig.json"
     check "$cmd zero accessor 1e9" 1 "zero_huge.glb.*no bufferView.*16777216" -- $furrow $cmd "$fx/zero_huge_rig.json"
     check "$cmd node cycle" 1 "cycle.glb: node [0-9]+ .*cycle" -- $furrow $cmd "$fx/cycle_rig.json"
+    check "$cmd BIN chunk of zeros" 1 "zero_bin.glb: .*normal of vertex 0 is not unit length" -- $furrow $cmd "$fx/zero_bin_rig.json"
+    check "$cmd BIN chunk of random bytes" 1 "random_bin.glb: mesh 0 .* primitive 0: index 0 is [0-9]+, but the primitive has" -- $furrow $cmd "$fx/random_bin_rig.json"
   done
   check "region truncated glb" 2 "truncated.glb" -- $furrow region "$fx/truncated_rig.json" --json x.json
   H="$furrow eval $fx/hand_rig.json"
