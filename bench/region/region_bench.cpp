@@ -1,4 +1,5 @@
 // Region + remesh cost against the number of segments, and rebuilding one group out of N.
+#include "drawn_stroke.h"
 #include "furrow/region/remesh_region.h"
 #include "furrow/region/voronoi_region.h"
 #include "furrow/region/wrinkle_lines.h"
@@ -103,5 +104,40 @@ void BM_RebuildOneOfNGroups(benchmark::State& state) {
 BENCHMARK(BM_RebuildOneOfNGroups)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// A drawn stroke of N jittered points through the whole region stage (validateLines with stroke
+// cleaning, region, remesh) against the same curve drawn with 20 clean points, in one run:
+// `drawn_over_clean` is the cost a drawing tool's raw export adds (issue 11: under 1 s for 1,000
+// and for 100,000 points).
+double regionStageSeconds(const WrinkleLine& line, long* vertices) {
+  const auto start = std::chrono::steady_clock::now();
+  const LineSet set = validateLines({line});
+  *vertices = 0;
+  for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) *vertices += remeshRegion(buildRegion(set, g)).uv.rows();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_DrawnStrokeRegionStage(benchmark::State& state) {
+  WrinkleLine drawn;
+  drawn.name = "drawn";
+  drawn.a0 = 0.0004;
+  drawn.h0 = 0.0001;
+  drawn.sigma = 0.36;
+  WrinkleLine clean = drawn;
+  drawn.points = furrow::bench::jitteredStroke(static_cast<int>(state.range(0)));
+  clean.points = furrow::bench::jitteredStroke(20, 0.0);
+  double drawn_s = 0.0, clean_s = 0.0;
+  long drawn_v = 0, clean_v = 0;
+  for (auto _ : state) {
+    drawn_s += regionStageSeconds(drawn, &drawn_v);
+    clean_s += regionStageSeconds(clean, &clean_v);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["drawn_s"] = drawn_s / n;
+  state.counters["clean_s"] = clean_s / n;
+  state.counters["drawn_over_clean"] = drawn_s / clean_s;
+  state.counters["vertices"] = static_cast<double>(drawn_v);
+}
+BENCHMARK(BM_DrawnStrokeRegionStage)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -1,5 +1,6 @@
 #include "furrow/region/read_lines.h"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -122,6 +123,12 @@ LinesDocument parseLinesJson(const json& doc, const std::string& source) {
 }
 
 LinesDocument readLinesFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw LineError(path + ": is a directory, not a lines file");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxLinesFileBytes)
+    throw LineError(path + ": " + std::to_string(bytes) + " bytes, over the limit of " +
+                    std::to_string(kMaxLinesFileBytes) + " bytes for a lines file");
   std::ifstream in(path);
   if (!in) throw LineError(path + ": cannot open");
   json doc;

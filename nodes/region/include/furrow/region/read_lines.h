@@ -25,6 +25,10 @@ struct LinesDocument {
 
 // Errors: LineError naming `source`, the line (index and name) and the field or point index.
 LinesDocument parseLinesJson(const nlohmann::json& doc, const std::string& source = "lines");
-LinesDocument readLinesFile(const std::string& path);  // also LineError for unreadable / bad JSON
+// Lines files larger than this are refused before they are read (a drawn stroke of a million
+// points is about 40 MB of JSON).
+inline constexpr unsigned long long kMaxLinesFileBytes = 256ull << 20;
+// Also LineError for a directory, a file over kMaxLinesFileBytes, unreadable or bad JSON.
+LinesDocument readLinesFile(const std::string& path);
 
 }  // namespace furrow::region
