@@ -1,5 +1,6 @@
 #pragma once
-// The wrinkle displacement at a pose (paper-notes section 7).
+// The wrinkle displacement at a pose.
+// Method: docs/method.md#displacement-at-a-pose and docs/method.md#wrinkle-modes
 //
 // A wrinkle vertex v of line l, at rest distance x0 from its site, moves by
 //     d(v) = h_l(t) * phi(x0 / a0_l; k_l) * taper(v) * n(v)

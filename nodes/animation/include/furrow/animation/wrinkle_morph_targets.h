@@ -1,5 +1,6 @@
 #pragma once
 // glTF morph targets that reproduce the rest-space wrinkle displacement (WrinkleMode::RestSpace).
+// Method: docs/method.md#skinning-and-export
 
 #include "furrow/animation/wrinkle_displacement.h"
 #include "furrow/mesh/write_mesh.h"

@@ -1,6 +1,6 @@
 #pragma once
 // JointAngleDriver ("jointAngleDriver", version 1): skin shrink ratio S per wrinkle point from
-// the bend of one joint (paper Eq. 7-8 as read in paper-notes section 5).
+// the bend of one joint (paper Eq. 7-8 as read in docs/method.md#joint-driver).
 //
 // Reads:    the world transforms of the joint and of its parent at rest and now (parentRest,
 //           jointRest, parentCurrent, jointCurrent: rigid 4x4 matrices), the wrinkle points in rest

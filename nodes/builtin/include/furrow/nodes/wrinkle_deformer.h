@@ -1,6 +1,7 @@
 #pragma once
 // WrinkleDeformer ("wrinkleDeformer", version 1): the wrinkle displacement of one frame
-// (paper-notes section 7). A wrinkle vertex v of line l, at rest distance x0 from its site, moves by
+// (docs/method.md#displacement-at-a-pose). A wrinkle vertex v of line l, at rest distance x0 from
+// its site, moves by
 //     h_l(t) * phi(x0 / a0_l) * taper(v) * n0(v)
 // with h_l from wrinkleSolver, a0 the line's REST half-width, n0 the rest normal and taper the
 // smoothstep fade over the line's taper length at free line ends (ends not joined to another

@@ -1,6 +1,6 @@
 #pragma once
 // WrinkleDriver ("wrinkleDriver", version 1): each line's skin shrink ratio S from the bend of
-// the joint that drives it (paper Eq. 7-8 as read in paper-notes section 5) — the
+// the joint that drives it (paper Eq. 7-8 as read in docs/method.md#joint-driver) — the
 // jointAngleDriver of every line of a line set at once, fed by the skeleton and the pose.
 //
 // Reads:    lineSet (LineSet: per line its driving `joint`, the `parentJoint` it bends against

@@ -1,5 +1,6 @@
 #pragma once
 // Merge (paper section 3.3, Fig. 5): put the region meshes of the wrinkle groups into the base mesh.
+// Method: docs/method.md#merge-uv-charts-and-seams
 //
 // Per group, in the base mesh's UV space:
 //  1. Chart: every point of every line of the group must lie in one UV chart of the base mesh

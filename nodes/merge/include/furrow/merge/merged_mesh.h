@@ -1,7 +1,8 @@
 #pragma once
 // The merged mesh and what the wrinkle deformer needs per vertex, so that posing needs no search:
 // the deformer moves vertex v by  h(line[v], t) * phi(distance[v] / a0(line[v])) * clip_fade[v]
-// along rest_normal[v] (paper-notes section 7), looping over line_vertices[line] per line.
+// along rest_normal[v] (docs/method.md#displacement-at-a-pose), looping over line_vertices[line]
+// per line.
 // The topology is fixed here; posing never changes it.
 #include "furrow/mesh/types.h"
 

@@ -1,6 +1,7 @@
 #pragma once
 // Lifting a UV point to 3-D from the base triangle that contains it: position on a PN triangle
 // (or the flat triangle), interpolated normal and interpolated skin weights.
+// Method: docs/method.md#smooth-lift
 #include "furrow/mesh/types.h"
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 // The approximate depth of paper Eq. 9: the section [0, a] is replaced by a straight segment of
-// constant length, h^2 + a^2 = h0^2 + a0^2 with a = S a0 (paper-notes §3):
+// constant length, h^2 + a^2 = h0^2 + a0^2 with a = S a0 (docs/method.md#approximate-depth-eq-9):
 //   h = sqrt(h0^2 + (1 - S^2) a0^2)   while S < sqrt(1 + h0^2 / a0^2),   else h = 0 (stretched).
 // Limits: S -> 0 gives the deepest crease sqrt(h0^2 + a0^2); S = 1 gives h0.
 // The reach does not enter. The branch is taken as printed, S >= sqrt(1 + (h0/a0)^2) in double,

@@ -1,5 +1,6 @@
 #pragma once
 // Arc length of the wrinkle profile, G(h, a) = integral_0^A sqrt(1 + f'(x)^2) dx (paper Eq. 6).
+// Method: docs/method.md#arc-length-and-the-exact-solve
 //
 // Because f = h phi(x/a) (shape_function.h), G(h, a) = a * Gamma(h/a; k) with
 //   Gamma(r; k) = integral_0^k sqrt(1 + r^2 phi'(t)^2) dt,   k = A/a,

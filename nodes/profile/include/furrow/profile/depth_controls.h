@@ -1,5 +1,6 @@
 #pragma once
-// The two rig controls of paper-notes §8: a driver gain and a smooth depth limit.
+// The two rig controls a user looks for: a driver gain and a smooth depth limit.
+// Method: docs/method.md#gain-and-depth-limit
 //
 // Why: the exact solve is very sensitive (a 10% shrink deepens a shallow crease ~12x), so a rig
 // needs to map the driver's S into the range the skin really shortens (gain), and to cap the depth

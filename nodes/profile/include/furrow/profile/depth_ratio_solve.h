@@ -2,6 +2,7 @@
 // The exact incompressibility solve (paper Eq. 6) in normalised form: find r >= 0 with
 // Gamma(r; k) = T (arc_length.h), where T = C / a is the rest skin length over the current
 // half-width. In physical terms h = r a solves G(h, a) = C.
+// Method: docs/method.md#arc-length-and-the-exact-solve
 //
 // Method: Newton's method on r in Halley's form, safeguarded by a bracket. Gamma is convex and
 // increasing, so plain Newton started above the root would decrease monotonically to it; Halley's

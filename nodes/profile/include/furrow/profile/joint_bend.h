@@ -1,6 +1,6 @@
 #pragma once
 // The bend of one joint relative to its rest pose, as a single rotation about an arbitrary axis
-// (paper §4.2 and paper-notes §5). Never Euler angles: they pop at ball joints.
+// (paper §4.2; docs/method.md#joint-driver). Never Euler angles: they pop at ball joints.
 //
 // From world (model-space) transforms of the joint and of its parent, at rest and now, the
 // rotation of the child bone relative to the parent bone, expressed in rest space:
@@ -11,7 +11,8 @@
 //     Twist about the bone does not bend the skin and is ignored.
 //   axis_angle: the axis-angle of D itself (twist included in the angle).
 // The child bone axis u at rest is the direction parent -> joint at rest (the child continues the
-// parent: the straight rest pose of paper-notes §5), or a given axis in the joint's local frame.
+// parent: the straight rest pose of docs/method.md#joint-driver), or a given axis in the joint's
+// local frame.
 // A bend below 1e-12 rad (the rounding of the transform products at the rest pose) is reported as
 // angle 0 with no axis. swing_direction = normalise(axis x u) is the way the child bone swings: a point p is on the
 // inner (flexion) side when (p - centre) . swing_direction > 0 (joint_shrink.h).

@@ -1,6 +1,6 @@
 #pragma once
-// The joint-angle driver (paper Eq. 7-8 as read in paper-notes §5): the skin shrink ratio S at
-// each wrinkle point from the bend of one joint (joint_bend.h).
+// The joint-angle driver (paper Eq. 7-8, read as in docs/method.md#joint-driver): the skin shrink
+// ratio S at each wrinkle point from the bend of one joint (joint_bend.h).
 //
 // Side: a point p (rest space) is on the inner side when the child bone swings towards it,
 //   (p - centre) . swing_direction > 0; outer when < 0; none when = 0 or there is no bend.

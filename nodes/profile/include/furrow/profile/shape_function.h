@@ -1,9 +1,10 @@
 #pragma once
-// The wrinkle shape function f(x; a, h, A) (paper Eq. 1 and Eq. 2 as corrected in paper-notes §2).
+// The wrinkle shape function f(x; a, h, A) (paper Eq. 1 and Eq. 2, with the interval typo of Eq. 2
+// corrected). Method: docs/method.md#shape-function
 //
 // x is the distance from the wrinkle line along the skin (x >= 0, the same on both sides of the
 // line); f is the displacement along the surface normal (negative = into the skin). All lengths in
-// model units (paper-notes §4).
+// model units (docs/method.md#units-and-sigma).
 //
 //   section 1, x in [0, 2a]  (Eq. 1): f = 5h/(32a^3) x^3 - 29h/(32a^2) x^2 + 7h/(4a) x - h
 //   section 2, x in [2a, A]  (Eq. 2): f = h/(4D) x^3 - 3h(A+2a)/(8D) x^2 + 3hAa/(2D) x

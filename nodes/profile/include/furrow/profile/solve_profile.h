@@ -1,6 +1,7 @@
 #pragma once
 // One call from the rest profile and a shrink ratio to the posed profile: the kernel behind the
 // ProfileSolver node and `furrow profile`.
+// Method: docs/method.md#arc-length-and-the-exact-solve (and the sections after it)
 //
 //   S_eff = 1 - g (1 - S)                          gain (depth_controls.h)
 //   a = S_eff a0,  A = S_eff A0                     the reach keeps its ratio k = A0/a0

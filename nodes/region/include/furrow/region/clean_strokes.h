@@ -1,6 +1,7 @@
 #pragma once
 // Stroke cleaning: a drawn polyline (hundreds or thousands of jittered points, collinear runs,
 // near-duplicates, tiny segments) reduced to the few points that carry its shape.
+// Method: docs/method.md#wrinkle-lines-and-stroke-cleaning
 //
 // Reads:    the drawn UV points, a tolerance (UV) and optional per-point "fixed" flags.
 // Computes: a subsequence of the drawn points (`kept`) such that every drawn point lies within

@@ -1,5 +1,6 @@
 #pragma once
 // Triangle mesh of a group's region (paper section 3.3, Fig. 4).
+// Method: docs/method.md#region-mesh
 //
 // Constraints: every wrinkle line (split at the line spacing) and every contour ring, the region
 // boundary among them (CGAL Constrained_triangulation_plus_2 over a constrained Delaunay

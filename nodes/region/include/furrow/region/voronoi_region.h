@@ -1,5 +1,6 @@
 #pragma once
 // Deformation region of one group of wrinkle lines (paper section 3.2, Fig. 2-3).
+// Method: docs/method.md#deformation-region-and-contours
 //
 // The region of a group is the set of points within the reach of some line of the group,
 // { p : min over lines l of (d_l(p) - R_l) <= 0 }, R = A / sigma (UV): the union of every line's

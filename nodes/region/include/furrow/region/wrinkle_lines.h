@@ -3,7 +3,8 @@
 //
 // A wrinkle line is a polyline drawn in UV space. Its profile parameters (a0, h0, reach A, taper)
 // are in MODEL units; sigma (model length per UV length around the line) converts them to UV,
-// so the line's region is built in UV with radius A / sigma (paper-notes section 4).
+// so the line's region is built in UV with radius A / sigma (docs/method.md#units-and-sigma).
+// Method: docs/method.md#wrinkle-lines-and-stroke-cleaning
 #include <Eigen/Core>
 
 #include <optional>

@@ -1,5 +1,6 @@
 #pragma once
-// UV-to-model scale of a wrinkle line on its base mesh (paper-notes section 4).
+// UV-to-model scale of a wrinkle line on its base mesh.
+// Method: docs/method.md#units-and-sigma
 //
 // A line is drawn in UV, its profile is in model units: sigma = 3-D length / UV length converts
 // between them. Each base triangle maps UV to 3-D by an affine map J (3x2); a UV length L in
