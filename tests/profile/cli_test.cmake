@@ -3,7 +3,7 @@ if(NOT FURROW)
   message(FATAL_ERROR "pass -DFURROW=<path to the furrow tool>")
 endif()
 
-# 1. One S: h0/a0 = 0.1, S = 0.9 gives h/h0 = 12.2 (paper-notes §8).
+# 1. One S: h0/a0 = 0.1, S = 0.9 gives h/h0 = 12.2 (docs/method.md#gain-and-depth-limit).
 execute_process(COMMAND ${FURROW} profile --a0 1 --h0 0.1 --s 0.9 --samples 5
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)

@@ -1,5 +1,5 @@
-// Driver gain and smooth depth limit (paper-notes §8): formulas, continuity, monotonicity, bound,
-// and how solveProfile reports them.
+// Driver gain and smooth depth limit (docs/method.md#gain-and-depth-limit): formulas, continuity,
+// monotonicity, bound, and how solveProfile reports them.
 #include "furrow/profile/arc_length.h"
 #include "furrow/profile/depth_controls.h"
 #include "furrow/profile/errors.h"

@@ -1,5 +1,6 @@
 // Exact (Eq. 6) and approximate (Eq. 9) depth: agreement with bisection on the reference,
-// tolerance, warm start, monotonicity, stretched skin, Eq. 9 limits and paper-notes §8's table.
+// tolerance, warm start, monotonicity, stretched skin, Eq. 9 limits and the table of
+// docs/method.md#gain-and-depth-limit.
 #include "furrow/profile/approximate_depth.h"
 #include "furrow/profile/arc_length.h"
 #include "furrow/profile/depth_ratio_solve.h"
@@ -162,7 +163,7 @@ std::string threeFigures(double v) {
   return text;
 }
 
-// paper-notes §8, measured independently with a high-precision reference: h/h0, exact / Eq. 9.
+// docs/method.md#gain-and-depth-limit, measured independently with a high-precision reference: h/h0, exact / Eq. 9.
 TEST(ExactSolve, ReproducesSensitivityTable) {
   const double shrinks[] = {0.99, 0.95, 0.9, 0.8, 0.5};
   struct Row {
