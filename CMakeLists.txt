@@ -14,6 +14,11 @@ endif()
 option(FURROW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FURROW_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(FURROW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(FURROW_FUZZ "Instrument for libFuzzer (clang only; with FURROW_ONLY=tests/fuzz)" OFF)
+option(FURROW_TSAN "Build with ThreadSanitizer (with FURROW_ONLY=...;tests/threading)" OFF)
+# The fuzz and tsan presets build only the libraries (graph and nodes) plus these folders, e.g.
+# "tests/fuzz" or "host_adapters/c;tests/threading". Empty (the default): everything.
+set(FURROW_ONLY "" CACHE STRING "Build only graph, nodes and these folders (empty = everything)")
 
 find_program(FURROW_CCACHE ccache)
 if(FURROW_CCACHE)
@@ -28,6 +33,16 @@ if(FURROW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FURROW_FUZZ)
+  # Libraries get coverage instrumentation; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FURROW_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 include(GNUInstallDirs)
@@ -48,6 +63,12 @@ endif()
 
 add_subdirectory(graph)
 add_subdirectory(nodes)
+if(FURROW_ONLY)
+  foreach(folder ${FURROW_ONLY})
+    add_subdirectory(${folder})
+  endforeach()
+  return()  # a partial build: no samples, benches or install rules
+endif()
 add_subdirectory(host_adapters)
 add_subdirectory(samples)
 if(FURROW_BUILD_TESTS)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Builds Furrow and runs the whole test suite: once in Release, once under AddressSanitizer +
-# UBSan, then installs the SDK and builds the sample plugin out of tree against it.
-# Usage: tools/test.sh [release|asan|install]...   (default: all three)
+# UBSan, the libFuzzer targets for a minute each (clang-14, ASan + UBSan), the threading test
+# under ThreadSanitizer (clang-14), then installs the SDK and builds the sample plugin out of
+# tree against it.
+# Usage: tools/test.sh [release|asan|fuzz|tsan|install]...   (default: all five, in that order)
+# FURROW_FUZZ_SECONDS: how long each fuzz target runs (default 60).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${FURROW_JOBS:-$(nproc)}
 steps=("$@")
-[ "${#steps[@]}" -gt 0 ] || steps=(release asan install)
+[ "${#steps[@]}" -gt 0 ] || steps=(release asan fuzz tsan install)
 
 bash tools/install_deps.sh
 bash samples/fetch_sample.sh || echo "test.sh: the sample hand could not be fetched; tests that need it will skip"
@@ -27,9 +30,52 @@ run_preset() {
   ctest --preset "$preset"
 }
 
+# The fuzz and tsan presets need clang-14 and its runtimes (Debian: clang-14, libclang-rt-14-dev,
+# which has libFuzzer and the sanitizer runtimes).
+require_clang() {
+  command -v clang++-14 >/dev/null || {
+    echo "test.sh: clang++-14 is missing (apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 1; }
+}
+
+# Runs every fuzz target on a scratch copy of its committed corpus (libFuzzer adds to it), after
+# replaying its saved regressions; any crash, sanitizer report, leak or timeout fails the step.
+# Crash inputs are saved in build/fuzz/artifacts/<target>/.
+run_fuzz() {
+  require_clang
+  echo "=== configure + build (fuzz)"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$jobs"
+  local seconds=${FURROW_FUZZ_SECONDS:-60} target corpus exe
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  for target in rig_loader lines_reader pose_reader gltf_reader obj_reader; do
+    exe="build/fuzz/tests/fuzz/furrow_fuzz_$target"
+    mkdir -p "build/fuzz/artifacts/$target"
+    if compgen -G "tests/fuzz/regressions/$target/*" >/dev/null; then
+      echo "=== fuzz $target: replay regressions"
+      "$exe" -artifact_prefix="build/fuzz/artifacts/$target/" tests/fuzz/regressions/"$target"/*
+    fi
+    corpus=$(mktemp -d)
+    cp tests/fuzz/corpus/"$target"/* "$corpus"/
+    [ "$target" = gltf_reader ] && [ -f samples/assets/left.glb ] && cp samples/assets/left.glb "$corpus"/
+    echo "=== fuzz $target: ${seconds} s"
+    local log="build/fuzz/artifacts/$target/fuzz.log" status=0
+    "$exe" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="build/fuzz/artifacts/$target/" "$corpus" >"$log" 2>&1 || status=$?
+    rm -rf "$corpus"
+    if [ "$status" -ne 0 ]; then
+      tail -n 60 "$log"
+      echo "test.sh: fuzz target $target failed (log and input in build/fuzz/artifacts/$target/)" >&2
+      exit 1
+    fi
+    grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" || true
+  done
+}
+
 for step in "${steps[@]}"; do
   case "$step" in
     release|asan) run_preset "$step" ;;
+    fuzz) run_fuzz ;;
+    tsan) require_clang; run_preset tsan ;;
     install)
       echo "=== install the SDK and build the sample plugin out of tree"
       [ -d build/release ] || { cmake --preset release >/dev/null; cmake --build --preset release -j "$jobs"; }
@@ -39,6 +85,6 @@ for step in "${steps[@]}"; do
       cmake --build build/plugin -j "$jobs"
       LD_LIBRARY_PATH="$PWD/build/sdk/lib" ctest --test-dir build/plugin --output-on-failure
       ;;
-    *) echo "test.sh: unknown step '$step' (release, asan, install)" >&2; exit 2 ;;
+    *) echo "test.sh: unknown step '$step' (release, asan, fuzz, tsan, install)" >&2; exit 2 ;;
   esac
 done

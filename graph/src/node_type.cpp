@@ -127,8 +127,14 @@ Json NodeType::describe() const {
   }
   Json time = Json::array();
   for (int out : timeDependent_) time.push_back(plugs_[out].name);
-  return {{"name", name_}, {"version", version_}, {"doc", doc_}, {"plugs", plugs},
-          {"timeDependent", time}};
+  Json described = {{"name", name_}, {"version", version_}, {"doc", doc_}, {"plugs", plugs},
+                    {"timeDependent", time}};
+  if (!constant_.empty()) {
+    Json constant = Json::array();
+    for (int out : constant_) constant.push_back(plugs_[out].name);
+    described["constant"] = constant;
+  }
+  return described;
 }
 
 NodeTypeBuilder::NodeTypeBuilder(std::string name, int version) {
@@ -239,10 +245,39 @@ void NodeTypeBuilder::timeDependent(const std::vector<std::string>& outputs) {
   for (const auto& out : outputs) type_.timeDependent_.push_back(requirePlug(out, Direction::Out));
 }
 
+void NodeTypeBuilder::constant(const std::vector<std::string>& outputs) {
+  for (const auto& out : outputs) type_.constant_.push_back(requirePlug(out, Direction::Out));
+}
+
 void NodeTypeBuilder::migration(Migration migrate) { type_.migration_ = std::move(migrate); }
 
 void NodeTypeBuilder::factory(std::function<std::unique_ptr<Node>()> make) {
   type_.factory_ = std::move(make);
+}
+
+// Every output is affected by an input, time-dependent, or declared constant (and a constant one
+// is neither of the others): a forgotten affects() would otherwise leave a cache never dirtied.
+void NodeTypeBuilder::checkOutputDependencies() const {
+  const auto contains = [](const std::vector<int>& sorted, int index) {
+    return std::binary_search(sorted.begin(), sorted.end(), index);
+  };
+  for (size_t o = 0; o < type_.plugs_.size(); ++o) {
+    if (type_.plugs_[o].direction != Direction::Out) continue;
+    const int out = static_cast<int>(o);
+    bool affected = false;
+    for (const auto& list : type_.affects_) affected = affected || contains(list, out);
+    const bool timed = contains(type_.timeDependent_, out);
+    const std::string& name = type_.plugs_[o].name;
+    if (contains(type_.constant_, out)) {
+      if (affected || timed) {
+        throw GraphError("node type '" + type_.name_ + "' output '" + name + "' is declared constant but " +
+                         (affected ? "an input affects it" : "is also time-dependent"));
+      }
+    } else if (!affected && !timed) {
+      throw GraphError("node type '" + type_.name_ + "' output '" + name +
+                       "': no input affects it; declare it in affects(), timeDependent() or constant()");
+    }
+  }
 }
 
 std::shared_ptr<const NodeType> NodeTypeBuilder::build() {
@@ -262,6 +297,8 @@ std::shared_ptr<const NodeType> NodeTypeBuilder::build() {
   }
   for (auto& list : type_.affects_) std::sort(list.begin(), list.end());
   std::sort(type_.timeDependent_.begin(), type_.timeDependent_.end());
+  std::sort(type_.constant_.begin(), type_.constant_.end());
+  checkOutputDependencies();
   return std::make_shared<const NodeType>(std::move(type_));
 }
 

@@ -6,7 +6,10 @@
 // optional range or choice list, and documentation. The type also declares which inputs affect
 // which outputs (Maya's attributeAffects, Gaffer's affects()): the graph dirties exactly those
 // outputs when an input changes, and nothing else. Outputs may also depend on the evaluation
-// time. Types are immutable once registered and may be read by any number of threads.
+// time. Every output must be affected by an input, or be declared time-dependent or constant:
+// an output nothing affects would be computed once and never dirtied (a silently stale cache),
+// so build() refuses it. Types are immutable once registered and may be read by any number of
+// threads.
 #include "furrow/graph/value.h"
 
 #include <functional>
@@ -51,6 +54,8 @@ class NodeType {
   const std::vector<int>& affectedOutputs(int inputIndex) const { return affects_[inputIndex]; }
   // Outputs that change with the evaluation context's time.
   const std::vector<int>& timeDependentOutputs() const { return timeDependent_; }
+  // Outputs declared constant: computed once per node, affected by no input and not by time.
+  const std::vector<int>& constantOutputs() const { return constant_; }
   const Migration& migration() const { return migration_; }
   std::unique_ptr<Node> create() const;
   // Introspection for hosts: name, version, doc, plugs with types, defaults, ranges and docs.
@@ -64,6 +69,7 @@ class NodeType {
   std::vector<PlugSpec> plugs_;
   std::vector<std::vector<int>> affects_;  // per plug; empty for outputs
   std::vector<int> timeDependent_;
+  std::vector<int> constant_;
   Migration migration_;
   std::function<std::unique_ptr<Node>()> factory_;
 };
@@ -79,7 +85,8 @@ class NodeType {
 //     }
 //
 // Mistakes in a declaration (duplicate plug, default out of range, affects naming an unknown
-// plug) throw GraphError at registration, naming the type and plug.
+// plug, an output that no input affects and that is declared neither timeDependent nor
+// constant) throw GraphError at registration, naming the type and plug.
 class NodeTypeBuilder {
  public:
   class PlugBuilder {
@@ -116,6 +123,9 @@ class NodeTypeBuilder {
   PlugBuilder objectOutput(std::string name, std::string objectType);
   void affects(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs);
   void timeDependent(const std::vector<std::string>& outputs);
+  // Outputs that depend on nothing (e.g. a version string or a fixed table): no input and not
+  // the time. An output declared constant must not also be affected or time-dependent.
+  void constant(const std::vector<std::string>& outputs);
   void migration(Migration migrate);
   void factory(std::function<std::unique_ptr<Node>()> make);
 
@@ -125,6 +135,7 @@ class NodeTypeBuilder {
  private:
   PlugBuilder add(PlugSpec spec);
   int requirePlug(const std::string& name, Direction direction) const;
+  void checkOutputDependencies() const;
   std::string where(const std::string& plug) const;
   NodeType type_;
 };

@@ -1,0 +1,77 @@
+// Fuzz target: the wrinkle-lines reader and the region stage (nodes/region): JSON text ->
+// parseLinesJson -> validateLines -> buildRegion and remeshRegion of every group.
+// Contract checked: malformed JSON is refused by the parser; everything after it either succeeds
+// or throws std::invalid_argument (LineError, bad options) or std::runtime_error (the region's
+// "boundary does not close" and the remesh's vertex guard, both documented); nothing else escapes,
+// and a mesh that comes out has finite coordinates and in-range triangle indices.
+//
+// Bounds (the fuzzer's, to keep one execution well under a second under ASan; the library's own
+// limits are issue 16's business): at most 8 lines of at most 32 points, reach <= 100 a0, a line
+// at most 400 a0 long, and the remesh stops at 50,000 vertices.
+#include "fuzz_support.h"
+
+#include <furrow/region/read_lines.h>
+#include <furrow/region/remesh_region.h>
+#include <furrow/region/voronoi_region.h>
+#include <furrow/region/wrinkle_lines.h>
+
+#include <cmath>
+
+using namespace furrow;
+
+namespace {
+
+constexpr size_t kMaxLines = 8;
+constexpr size_t kMaxPoints = 32;
+constexpr double kMaxReachOverA0 = 100.0;
+constexpr double kMaxLengthOverA0 = 400.0;
+
+double uvLength(const region::WrinkleLine& line) {
+  double length = 0.0;
+  for (size_t i = 1; i < line.points.size(); ++i) length += (line.points[i] - line.points[i - 1]).norm();
+  return length;
+}
+
+// Inputs beyond the fuzzer's bounds (the comparisons are false for NaN: then the reader decides).
+bool outsideBounds(const std::vector<region::WrinkleLine>& lines) {
+  if (lines.size() > kMaxLines) return true;
+  for (const auto& line : lines) {
+    if (line.points.size() > kMaxPoints) return true;
+    if (line.reach && *line.reach > kMaxReachOverA0 * line.a0) return true;
+    if (uvLength(line) * line.sigma > kMaxLengthOverA0 * line.a0) return true;
+  }
+  return false;
+}
+
+void checkMesh(const region::RegionMesh& mesh) {
+  if (!mesh.uv.allFinite()) fuzz::contractViolated("remeshRegion gave a non-finite vertex");
+  const long n = mesh.uv.rows();
+  for (Eigen::Index i = 0; i < mesh.triangles.size(); ++i) {
+    if (mesh.triangles.data()[i] < 0 || mesh.triangles.data()[i] >= n) {
+      fuzz::contractViolated("remeshRegion gave a triangle index out of range");
+    }
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const nlohmann::json doc = nlohmann::json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) return 0;
+  try {
+    region::LinesDocument parsed = region::parseLinesJson(doc, "fuzz.json");
+    if (outsideBounds(parsed.lines)) return 0;
+    region::LineValidationOptions validation;
+    validation.chart = parsed.chart;
+    const region::LineSet set = region::validateLines(std::move(parsed.lines), validation);
+    region::RemeshOptions remesh;
+    remesh.max_vertices = 50'000;
+    for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
+      const region::Region built = region::buildRegion(set, g);
+      checkMesh(region::remeshRegion(built, remesh));
+    }
+  } catch (const std::invalid_argument&) {
+  } catch (const std::runtime_error&) {
+  }
+  return 0;
+}
