@@ -22,7 +22,7 @@ namespace {
 constexpr int kGraphThreads = 8;
 constexpr int kFirstFrame = 0;
 constexpr int kLastFrame = 48;  // the fist's last key
-constexpr int kFrameStride = 4;  // frames 0, 4, ..., 48: 13 evaluations per graph
+constexpr int kFrameStride = 1;  // every frame, 0..48: 49 evaluations per graph
 constexpr int kReaderThreads = 6;
 constexpr double kFps = 24.0;
 

@@ -281,7 +281,7 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
     for (auto& [lev, xs] : by_level) {
       const double d = region.levels[lev].distance;
       const bool is_boundary = d == reach[line];
-      auto emit = [&](std::vector<Vector2d> poly) {
+      auto emit = [&, lev = lev](std::vector<Vector2d> poly) {  // clang 14 cannot capture a structured binding
         pieces.push_back({lev, poly});
         if (is_boundary) boundary_pieces.push_back({-1, std::move(poly)});
       };
