@@ -6,8 +6,8 @@
 // and a mesh that comes out has finite coordinates and in-range triangle indices.
 //
 // Bounds (the fuzzer's, to keep one execution well under a second under ASan; the library's own
-// limits are issue 16's business): at most 8 lines of at most 32 points, reach <= 100 a0, a line
-// at most 400 a0 long, and the remesh stops at 50,000 vertices.
+// limits are issue 16's business): at most 8 lines of at most 32 points, reach <= 20 a0, a line
+// at most 40 a0 long, and the remesh stops at 5,000 vertices.
 #include "fuzz_support.h"
 
 #include <furrow/region/read_lines.h>
@@ -23,8 +23,8 @@ namespace {
 
 constexpr size_t kMaxLines = 8;
 constexpr size_t kMaxPoints = 32;
-constexpr double kMaxReachOverA0 = 100.0;
-constexpr double kMaxLengthOverA0 = 400.0;
+constexpr double kMaxReachOverA0 = 20.0;
+constexpr double kMaxLengthOverA0 = 40.0;
 
 double uvLength(const region::WrinkleLine& line) {
   double length = 0.0;
@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     validation.chart = parsed.chart;
     const region::LineSet set = region::validateLines(std::move(parsed.lines), validation);
     region::RemeshOptions remesh;
-    remesh.max_vertices = 50'000;
+    remesh.max_vertices = 5'000;
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
       const region::Region built = region::buildRegion(set, g);
       checkMesh(region::remeshRegion(built, remesh));

@@ -266,7 +266,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
       }
       for (const Edge& e : w.boundary) band.constraints.push_back({region_point.at(e[0]), region_point.at(e[1])});
     }
-    const auto inBand = [&](const Eigen::Vector2d& c) {
+    const auto inBand = [&, chart = chart](const Eigen::Vector2d& c) {  // clang 14 cannot capture a structured binding
       if (!removed_locator.locate(c, chart)) return false;
       for (int g : chart_groups)
         if (work[static_cast<size_t>(g)].inside->locate(c)) return false;
