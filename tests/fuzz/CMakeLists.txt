@@ -3,8 +3,10 @@
 # reproducers in regressions/<target>/.
 #
 # With FURROW_FUZZ (the `fuzz` preset, clang-14) each target links libFuzzer; tools/test.sh fuzz
-# runs them. In every other build each target links replay_main.cpp instead and the test suite
-# replays its seeds and regressions once (so the ASan step checks them with GCC too).
+# runs them (regressions first, under libFuzzer's memory and time limits). In every other build
+# each target links replay_main.cpp instead and the test suite replays its seeds once (so the
+# ASan step checks them with GCC too); regressions stay with libFuzzer, since some of them
+# allocate without bound until fixed.
 set(furrow_fuzz_targets rig_loader lines_reader pose_reader gltf_reader obj_reader)
 set(furrow_fuzz_source_rig_loader rig_loader_fuzzer.cpp)
 set(furrow_fuzz_deps_rig_loader Furrow::nodes)
@@ -25,11 +27,7 @@ foreach(target ${furrow_fuzz_targets})
   else()
     add_executable(${exe} ${furrow_fuzz_source_${target}} replay_main.cpp)
     if(FURROW_BUILD_TESTS)
-      set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-      if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-        list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-      endif()
-      add_test(NAME fuzz_replay.${target} COMMAND ${exe} ${inputs})
+      add_test(NAME fuzz_replay.${target} COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
     endif()
   endif()
   target_compile_options(${exe} PRIVATE -Wall -Wextra)
