@@ -38,21 +38,28 @@ require_clang() {
 }
 
 # Runs every fuzz target on a scratch copy of its committed corpus (libFuzzer adds to it), after
-# replaying its saved regressions; any crash, sanitizer report, leak or timeout fails the step.
-# Crash inputs are saved in build/fuzz/artifacts/<target>/.
+# replaying its saved regressions; any crash, sanitizer report, leak or timeout fails the step
+# (after all targets have run, so one report lists every broken target). Crash inputs and logs
+# are saved in build/fuzz/artifacts/<target>/.
 run_fuzz() {
   require_clang
   echo "=== configure + build (fuzz)"
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j "$jobs"
-  local seconds=${FURROW_FUZZ_SECONDS:-60} target corpus exe
+  local seconds=${FURROW_FUZZ_SECONDS:-60} target corpus exe failed=()
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   for target in rig_loader lines_reader pose_reader gltf_reader obj_reader; do
     exe="build/fuzz/tests/fuzz/furrow_fuzz_$target"
     mkdir -p "build/fuzz/artifacts/$target"
     if compgen -G "tests/fuzz/regressions/$target/*" >/dev/null; then
       echo "=== fuzz $target: replay regressions"
-      "$exe" -artifact_prefix="build/fuzz/artifacts/$target/" tests/fuzz/regressions/"$target"/*
+      if ! "$exe" -timeout=30 -rss_limit_mb=2048 -artifact_prefix="build/fuzz/artifacts/$target/" \
+          tests/fuzz/regressions/"$target"/* >"build/fuzz/artifacts/$target/regressions.log" 2>&1; then
+        grep -E '^(Running:|==[0-9]+==|SUMMARY|fuzz:|terminate|  what)' "build/fuzz/artifacts/$target/regressions.log" | tail -n 12
+        echo "test.sh: fuzz target $target fails on a saved regression (log in build/fuzz/artifacts/$target/)" >&2
+        failed+=("$target")
+        continue
+      fi
     fi
     corpus=$(mktemp -d)
     cp tests/fuzz/corpus/"$target"/* "$corpus"/
@@ -63,12 +70,14 @@ run_fuzz() {
       -artifact_prefix="build/fuzz/artifacts/$target/" "$corpus" >"$log" 2>&1 || status=$?
     rm -rf "$corpus"
     if [ "$status" -ne 0 ]; then
-      tail -n 60 "$log"
+      grep -E '^(==[0-9]+==|SUMMARY|fuzz:|terminate|  what|    #[0-9] )' "$log" | tail -n 30
       echo "test.sh: fuzz target $target failed (log and input in build/fuzz/artifacts/$target/)" >&2
-      exit 1
+      failed+=("$target")
+      continue
     fi
     grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log" || true
   done
+  [ "${#failed[@]}" -eq 0 ] || { echo "test.sh: fuzz failed: ${failed[*]}" >&2; exit 1; }
 }
 
 for step in "${steps[@]}"; do
