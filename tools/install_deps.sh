@@ -6,7 +6,8 @@ packages=(
   cmake g++ make ccache pkg-config git
   libeigen3-dev libcgal-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtinygltf-dev libtinyobjloader-dev libcli11-dev
+  libtinygltf-dev libtinyobjloader-dev libcli11-dev libpolyclipping-dev
+  clang-14 libclang-rt-14-dev
   python3-dev python3-numpy python3-pybind11
   nodejs npm
   blender

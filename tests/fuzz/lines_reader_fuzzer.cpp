@@ -1,9 +1,10 @@
 // Fuzz target: the wrinkle-lines reader and the region stage (nodes/region): JSON text ->
 // parseLinesJson -> validateLines -> buildRegion and remeshRegion of every group.
-// Contract checked: malformed JSON is refused by the parser; everything after it either succeeds
-// or throws std::invalid_argument (LineError, bad options) or std::runtime_error (the region's
-// "boundary does not close" and the remesh's vertex guard, both documented); nothing else escapes,
-// and a mesh that comes out has finite coordinates and in-range triangle indices.
+// Contract checked: malformed JSON is refused by the parser; the reader and validateLines either
+// succeed or throw LineError; buildRegion never fails on a set validateLines accepted (issue 11);
+// remeshRegion succeeds or refuses the vertex budget (std::invalid_argument up front,
+// std::runtime_error from its guard); nothing else escapes, and a mesh that comes out has finite
+// coordinates and in-range triangle indices.
 //
 // Bounds (the fuzzer's, to keep one execution well under a second under ASan; the library's own
 // limits are issue 16's business): at most 8 lines of at most 32 points, reach <= 20 a0, a line
@@ -67,11 +68,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     region::RemeshOptions remesh;
     remesh.max_vertices = 5'000;
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
-      const region::Region built = region::buildRegion(set, g);
-      checkMesh(region::remeshRegion(built, remesh));
+      region::Region built;
+      try {
+        built = region::buildRegion(set, g);
+      } catch (const std::exception& e) {
+        fuzz::contractViolated((std::string("buildRegion failed on validated lines: ") + e.what()).c_str());
+      }
+      try {
+        checkMesh(region::remeshRegion(built, remesh));
+      } catch (const std::invalid_argument&) {  // over the vertex budget, refused up front
+      } catch (const std::runtime_error&) {     // the refinement guard
+      }
     }
-  } catch (const std::invalid_argument&) {
-  } catch (const std::runtime_error&) {
+  } catch (const region::LineError&) {
   }
   return 0;
 }

@@ -40,7 +40,7 @@ endif()
 # 3. Invalid values: exit 2 and a message naming the parameter.
 foreach(case "--a0;-1;--h0;0.1;--s;0.9|a0" "--a0;1;--h0;0.1;--s;0|shrink ratio S"
              "--a0;1;--h0;0.1;--s;0.9;--reach;1.5|reach A0" "--a0;1;--h0;0.1;--s;0.9;--method;fast|--method"
-             "--a0;1;--h0;0.1;--s;1:0.5:0|N must be" "--a0;abc;--h0;0.1;--s;0.9|a0")
+             "--a0;1;--h0;0.1;--s;1:0.5:0|--s: N" "--a0;abc;--h0;0.1;--s;0.9|a0")
   string(REPLACE "|" ";" parts "${case}")
   list(POP_BACK parts expected)
   execute_process(COMMAND ${FURROW} profile ${parts}

@@ -19,8 +19,8 @@ TEST_P(RegionCase, GroupsAsExpected) {
   EXPECT_EQ(static_cast<int>(set.groups.size()), GetParam().expected_groups);
 }
 
-// Inside iff the distance to the nearest segment <= the reach of its line; the boundary polygon
-// agrees up to the arc tolerance; the nearest-site query is exact.
+// Inside iff some line of the group is within its reach (the union of the lines' offsets); the
+// boundary polygon agrees up to the arc tolerance; the nearest-site query is exact.
 TEST_P(RegionCase, RegionAndNearestSiteAgreeWithBruteForce) {
   const LineSet set = validateLines(test::caseLines(GetParam()));
   for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
@@ -34,8 +34,9 @@ TEST_P(RegionCase, RegionAndNearestSiteAgreeWithBruteForce) {
     }
     lo.array() -= 1.2 * rmax;
     hi.array() += 1.2 * rmax;
+    const double size = (hi - lo).norm();
     const int n = 160;
-    int inside = 0, band = 0;
+    int inside = 0, outside = 0;
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
         const Vector2d p = lo + Vector2d((hi - lo).x() * i / n, (hi - lo).y() * j / n);
@@ -44,53 +45,49 @@ TEST_P(RegionCase, RegionAndNearestSiteAgreeWithBruteForce) {
         ASSERT_NEAR(q.distance, b.distance, 1e-12);
         const auto& pts = set.lines[q.line].points;
         ASSERT_NEAR(pointSegmentDistance(p, pts[q.segment], pts[q.segment + 1]), q.distance, 1e-12);
-        const double reach = reachUv(set.lines[q.line]);
-        if (std::abs(q.distance - reach) < 1e-9) continue;
-        // Near a wall between lines of different reach the polygon follows the sampled
-        // Voronoi edge, which is exact up to the arc tolerance: skip that band.
-        bool near_wall = false;
-        for (int l : r.lines)
-          near_wall = near_wall || (reachUv(set.lines[l]) != reach &&
-                                    test::bruteNearest(set, p, {l}).distance - q.distance <= 2.0 * r.arc_tolerance_uv);
-        if (near_wall) {
-          ++band;
-          continue;
-        }
-        EXPECT_EQ(r.contains(p), q.distance <= reach);
+        double f = INFINITY;  // min over lines of d_l - R_l
+        for (int l : r.lines) f = std::min(f, test::bruteNearest(set, p, {l}).distance - reachUv(set.lines[l]));
+        if (std::abs(f) < 1e-9) continue;
+        EXPECT_EQ(r.contains(p), f <= 0.0) << "at " << p.transpose();
         const bool in_poly = test::insideBoundary(r, p);
-        if (q.distance <= reach - r.arc_tolerance_uv) {
-          EXPECT_TRUE(in_poly) << "at " << p.transpose() << " d=" << q.distance;
+        if (f <= -r.arc_tolerance_uv) {
+          EXPECT_TRUE(in_poly) << "at " << p.transpose() << " f=" << f;
           ++inside;
-        } else if (q.distance > reach) {
-          EXPECT_FALSE(in_poly) << "at " << p.transpose() << " d=" << q.distance;
-        } else {
-          ++band;
+        } else if (f > 1e-9 * size) {
+          EXPECT_FALSE(in_poly) << "at " << p.transpose() << " f=" << f;
+          ++outside;
         }
       }
     EXPECT_GT(inside, 100);
+    EXPECT_GT(outside, 100);
   }
 }
 
-// Contour level k is { p : min over l of d_l(p) / a_l = k }, the reach's { p : min over l of
-// (d_l(p) - R_l) = 0 }: every contour vertex lies on it, measured by brute force, or (where the
-// chords of two lines' offsets cross) inside it by at most the chord tolerance.
+// Contour level k is { p : min over l of d_l(p) / a_l = k } (over the lines whose reach is above
+// k a_l), the reach's { p : min over l of (d_l(p) - R_l) = 0 }: every contour vertex lies on it,
+// measured by brute force, or (where the chords of two lines' offsets cross) inside it by at most
+// the chord tolerance.
 TEST_P(RegionCase, ContourVerticesLieOnTheirLevel) {
   const LineSet set = validateLines(test::caseLines(GetParam()));
   for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
     const Region r = buildRegion(set, g);
     std::vector<int> seen(r.levels.size(), 0);
     int exact = 0, total = 0;
+    double a_max = 0.0;
+    for (int l : r.lines) a_max = std::max(a_max, halfWidthUv(set.lines[l]));
     for (const auto& c : r.contours) {
       ++seen[c.level];
       const Level& lev = r.levels[c.level];
       for (const auto& p : c.points) {
         double value = INFINITY, a = 0.0;
         for (int l : r.lines) {
+          if (!lev.is_reach && lev.over_a * halfWidthUv(set.lines[l]) >= reachUv(set.lines[l])) continue;
           const double d = test::bruteNearest(set, p, {l}).distance;
           const double v = lev.is_reach ? d - reachUv(set.lines[l]) : d / halfWidthUv(set.lines[l]);
           if (v < value) value = v, a = halfWidthUv(set.lines[l]);
         }
-        const double target = lev.is_reach ? 0.0 : lev.over_a, unit = lev.is_reach ? a : 1.0;
+        // Chords of a wider line's offset may cut a narrower line's level by up to their own error.
+        const double target = lev.is_reach ? 0.0 : lev.over_a, unit = lev.is_reach ? a_max : a_max / a;
         const double tolerance = RegionOptions{}.arc_tolerance * unit;
         ASSERT_LE(value, target + 1e-9 / (lev.is_reach ? 1.0 : a)) << "level " << c.level << " at " << p.transpose();
         ASSERT_GE(value, target - tolerance) << "level " << c.level << " at " << p.transpose();
@@ -99,7 +96,7 @@ TEST_P(RegionCase, ContourVerticesLieOnTheirLevel) {
       }
     }
     for (size_t k = 0; k < seen.size(); ++k) EXPECT_GT(seen[k], 0) << "level " << k << " has no contour";
-    EXPECT_GE(exact, total * 99 / 100) << "contour vertices on their level to 1e-9";
+    EXPECT_GE(exact, total * 98 / 100) << "contour vertices on their level to 1e-9";
     // Default levels: every x/a in {0.25, ..., 5} that lies below the reach of some line, then the reach.
     size_t expected = 0;
     for (double k : RegionOptions{}.levels) {

@@ -49,6 +49,9 @@ RestTransform nodeTransform(const GltfContext& ctx, const tinygltf::Node& node, 
     t.rotation = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
     if (!t.rotation.coeffs().allFinite() || std::abs(t.rotation.norm() - 1.0) > 1e-3)
       ctx.fail(who + ": rotation is not a unit quaternion");
+    // Exporters round quaternions to float; within the 1e-3 accepted here, make it unit so the
+    // skeleton's own check (1e-6) holds for every file this reader accepts.
+    if (std::abs(t.rotation.norm() - 1.0) > 1e-6) t.rotation.normalize();
   }
   if (!node.scale.empty()) {
     if (node.scale.size() != 3) ctx.fail(who + ": scale must have 3 numbers");

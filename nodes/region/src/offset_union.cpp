@@ -45,7 +45,9 @@ Paths offsetOne(const OffsetPath& path, const Grid& grid) {
     if (in.empty() || in.back().X != q.X || in.back().Y != q.Y) in.push_back(q);
   }
   ClipperLib::ClipperOffset offset;
-  offset.ArcTolerance = grid.toUnits(path.chord_tolerance);
+  // Clipper rounds the number of chords of a join to the nearest integer, so a chord can span up
+  // to 1.5 of its nominal angle and err by up to 1.5^2 = 2.25 times ArcTolerance.
+  offset.ArcTolerance = grid.toUnits(path.chord_tolerance / 2.25);
   offset.AddPath(in, ClipperLib::jtRound, path.closed ? ClipperLib::etClosedLine : ClipperLib::etOpenRound);
   Paths out;
   offset.Execute(out, grid.toUnits(path.radius));

@@ -195,7 +195,7 @@ int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, do
   for (const auto& line : splitLines(region, field)) insert(line, true);
   for (const Contour& c : region.contours) {
     std::vector<Vector2d> ring = c.points;
-    ring.push_back(c.points.front());
+    if (c.closed) ring.push_back(c.points.front());
     insert(ring, false);
   }
   return count;
@@ -339,10 +339,15 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
   // 3. Refinement, step by step, so a pathological input fails loudly instead of refining forever.
   CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
   mesher.init();
+  // A mesh far above its estimate means an input feature (constraints meeting at a tiny angle or
+  // distance) forces triangles far below the spacing: stop with an error instead of refining on.
+  const double runaway = std::min(static_cast<double>(o.max_vertices), 4.0 * estimate + 20000.0);
   while (mesher.step_by_step_refine_mesh())
-    if (static_cast<long>(cdt.number_of_vertices()) > o.max_vertices)
-      throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + " exceeded " +
-                               std::to_string(o.max_vertices) + " vertices (RemeshOptions::max_vertices)");
+    if (static_cast<double>(cdt.number_of_vertices()) > runaway)
+      throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + ": refinement passed " +
+                               std::to_string(static_cast<long long>(runaway)) + " vertices (estimate " +
+                               std::to_string(static_cast<long long>(estimate)) +
+                               "): constraints meet at a tiny angle or distance somewhere in the group");
   // 4. The faces inside the boundary, with their vertices' sites.
   RegionMesh mesh = extractMesh(cdt, region, insideFaces(cdt, region, region_size));
   mesh.constraint_count = constraints;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -125,10 +126,42 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
   return rings;
 }
 
-void appendContours(std::vector<Contour>& out, int level, const std::vector<BoundaryPolygon>& rings) {
+// Adds a level's rings as contours. A line whose reach is below the level takes no part in it, so
+// the level's rings may run across that line's own region and the line itself: those stretches
+// are left out (a ring becomes open pieces ending short of that region), so no contour crosses a
+// line or runs along another constraint.
+void appendContours(std::vector<Contour>& out, int level, const std::vector<BoundaryPolygon>& rings,
+                    const SiteIndex* dropped, const LineSet& lines) {
+  auto inDroppedRegion = [&](const Vector2d& p) {
+    if (!dropped) return false;
+    const NearestSite s = dropped->nearest(p);
+    return s.line >= 0 && s.distance < reachUv(lines.lines[static_cast<size_t>(s.line)]);
+  };
+  auto add = [&](const std::vector<Vector2d>& ring) {
+    const size_t n = ring.size();
+    std::vector<bool> off(n);
+    size_t start = n;
+    for (size_t k = 0; k < n; ++k) {
+      off[k] = inDroppedRegion(ring[k]);
+      if (off[k] && start == n) start = k;
+    }
+    if (start == n) {
+      out.push_back({level, true, ring});
+      return;
+    }
+    std::vector<Vector2d> piece;  // runs of kept vertices, starting after a left-out one
+    for (size_t step = 1; step <= n; ++step) {
+      const size_t k = (start + step) % n;
+      if (!off[k]) piece.push_back(ring[k]);
+      if ((off[k] || step == n) && !piece.empty()) {
+        if (piece.size() >= 2) out.push_back({level, false, piece});
+        piece.clear();
+      }
+    }
+  };
   for (const BoundaryPolygon& poly : rings) {
-    out.push_back({level, true, poly.outer});
-    for (const auto& h : poly.holes) out.push_back({level, true, h});
+    add(poly.outer);
+    for (const auto& h : poly.holes) add(h);
   }
 }
 
@@ -255,7 +288,12 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
     const int id = static_cast<int>(region.levels.size());
     region.levels.push_back(p.level);
     std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, *region.sites, 0.01 * min_tolerance);
-    appendContours(region.contours, id, rings);
+    std::vector<int> dropped;
+    for (int l : region.lines)
+      if (std::find(p.lines.begin(), p.lines.end(), l) == p.lines.end()) dropped.push_back(l);
+    const std::unique_ptr<SiteIndex> dropped_sites =
+        dropped.empty() ? nullptr : std::make_unique<SiteIndex>(lines, dropped);
+    appendContours(region.contours, id, rings, dropped_sites.get(), lines);
     if (p.level.is_reach) region.boundary = std::move(rings);
   }
   // 4. The Voronoi diagram of the lines, clipped to the region (pictures, statistics).
