@@ -131,13 +131,26 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
 // are left out (a ring becomes open pieces ending short of that region), so no contour crosses a
 // line or runs along another constraint.
 void appendContours(std::vector<Contour>& out, int level, const std::vector<BoundaryPolygon>& rings,
-                    const SiteIndex* dropped, const LineSet& lines) {
+                    const SiteIndex* dropped, double dropped_reach, double step) {
+  // Edges no longer than `step`, and vertices kept only at least step / 2 beyond every dropped
+  // line's reach: since a distance is 1-Lipschitz, every point of a kept edge is then beyond it,
+  // so a kept piece never crosses the lower levels of a dropped line (nor the line).
   auto inDroppedRegion = [&](const Vector2d& p) {
     if (!dropped) return false;
     const NearestSite s = dropped->nearest(p);
-    return s.line >= 0 && s.distance < reachUv(lines.lines[static_cast<size_t>(s.line)]);
+    return s.line >= 0 && s.distance < dropped_reach + 0.5 * step;
   };
-  auto add = [&](const std::vector<Vector2d>& ring) {
+  auto add = [&](const std::vector<Vector2d>& coarse) {
+    if (!dropped) {
+      out.push_back({level, true, coarse});
+      return;
+    }
+    std::vector<Vector2d> ring;
+    for (size_t k = 0; k < coarse.size(); ++k) {
+      const Vector2d a = coarse[k], b = coarse[(k + 1) % coarse.size()];
+      const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+      for (int j = 0; j < pieces; ++j) ring.push_back(a + (b - a) * (static_cast<double>(j) / pieces));
+    }
     const size_t n = ring.size();
     std::vector<bool> off(n);
     size_t start = n;
@@ -146,14 +159,14 @@ void appendContours(std::vector<Contour>& out, int level, const std::vector<Boun
       if (off[k] && start == n) start = k;
     }
     if (start == n) {
-      out.push_back({level, true, ring});
+      out.push_back({level, true, coarse});
       return;
     }
     std::vector<Vector2d> piece;  // runs of kept vertices, starting after a left-out one
-    for (size_t step = 1; step <= n; ++step) {
-      const size_t k = (start + step) % n;
+    for (size_t step_k = 1; step_k <= n; ++step_k) {
+      const size_t k = (start + step_k) % n;
       if (!off[k]) piece.push_back(ring[k]);
-      if ((off[k] || step == n) && !piece.empty()) {
+      if ((off[k] || step_k == n) && !piece.empty()) {
         if (piece.size() >= 2) out.push_back({level, false, piece});
         piece.clear();
       }
@@ -289,11 +302,16 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
     region.levels.push_back(p.level);
     std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, *region.sites, 0.01 * min_tolerance);
     std::vector<int> dropped;
-    for (int l : region.lines)
-      if (std::find(p.lines.begin(), p.lines.end(), l) == p.lines.end()) dropped.push_back(l);
+    double dropped_reach = 0.0, min_half_width = std::numeric_limits<double>::infinity();
+    for (int l : region.lines) {
+      min_half_width = std::min(min_half_width, geometry.half_width[l]);
+      if (std::find(p.lines.begin(), p.lines.end(), l) != p.lines.end()) continue;
+      dropped.push_back(l);
+      dropped_reach = std::max(dropped_reach, geometry.reach[l]);
+    }
     const std::unique_ptr<SiteIndex> dropped_sites =
         dropped.empty() ? nullptr : std::make_unique<SiteIndex>(lines, dropped);
-    appendContours(region.contours, id, rings, dropped_sites.get(), lines);
+    appendContours(region.contours, id, rings, dropped_sites.get(), dropped_reach, 0.25 * min_half_width);
     if (p.level.is_reach) region.boundary = std::move(rings);
   }
   // 4. The Voronoi diagram of the lines, clipped to the region (pictures, statistics).
