@@ -129,7 +129,8 @@ TEST(MergeFinger, AreaChangeOfTheCutShrinksWithTheEdgeLength) {
 }
 
 // PN triangles from the radial normals put the new vertices much nearer the true cylinder than
-// the flat 16-gon does.
+// the flat 16-gon does, where the lift is fully smooth (within 0.25 A of the line: LiftFade); the
+// faded vertices lie between the facet and the PN patch.
 TEST(MergeFinger, PnLiftFollowsTheCylinder) {
   const mesh::TriangleMesh base = finger();
   const auto p = buildPipeline(base, fingerCrease());
@@ -141,8 +142,11 @@ TEST(MergeFinger, PnLiftFollowsTheCylinder) {
   for (int v = 0; v < pn.mesh.vertexCount(); ++v) {
     if (pn.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region) continue;
     const auto r = [&](const mesh::TriangleMesh& m) { return std::hypot(m.positions(v, 0), m.positions(v, 2)); };
-    err_pn = std::max(err_pn, std::abs(r(pn.mesh) - radius));
+    const bool smooth = pn.wrinkle.distance(v) <= 0.25 * region::reachModel(p->lines.lines[0]);
+    if (smooth) err_pn = std::max(err_pn, std::abs(r(pn.mesh) - radius));
     err_flat = std::max(err_flat, std::abs(r(fl.mesh) - radius));
+    EXPECT_LE(r(fl.mesh), r(pn.mesh) + 1e-15) << "vertex " << v;  // PN bulges out from the chord
+    EXPECT_LE(r(pn.mesh), radius + 1e-6) << "vertex " << v;
     // Both lift to the same height along the finger (the side chart's v is linear in y).
     EXPECT_NEAR(pn.mesh.positions(v, 1), fl.mesh.positions(v, 1), 1e-12);
   }

@@ -1,3 +1,3 @@
 furrow_add_test(NAME furrow_nodes_tests
-  SOURCES profile_nodes_test.cpp region_nodes_test.cpp merge_node_test.cpp hand_rig_test.cpp
+  SOURCES profile_nodes_test.cpp region_nodes_test.cpp merge_node_test.cpp hand_rig_test.cpp rest_crease_test.cpp
   DEPS Furrow::nodes TinyGLTF::TinyGLTF)

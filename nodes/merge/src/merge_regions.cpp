@@ -175,8 +175,13 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
         nn[static_cast<size_t>(k)] = base.normals.row(base.triangles(loc.triangle, k)).transpose();
       }
       const Eigen::Vector3d& b = loc.barycentric;
-      m.positions.row(o) = (options.lift == LiftMode::PnTriangles ? pnTrianglePoint(p, nn, b)
-                                                                   : Eigen::Vector3d(b(0) * p[0] + b(1) * p[1] + b(2) * p[2])).transpose();
+      const region::WrinkleLine& lifted_line = lines.lines[static_cast<size_t>(rm.site[i].line)];
+      const double reach = region::reachModel(lifted_line);
+      // Distance to the region boundary: to the reach of the nearest line, or to a clip edge.
+      const double to_clip = fade_grid.pointDistance(rm.uv.row(static_cast<long>(i)).transpose(), reach / lifted_line.sigma);
+      const double to_boundary = std::min(reach - rm.distance_model(static_cast<long>(i)), to_clip * lifted_line.sigma);
+      const double pn_weight = options.lift == LiftMode::PnTriangles ? pnLiftWeight(to_boundary, reach) : 0.0;
+      m.positions.row(o) = fadedPnPoint(p, nn, b, pn_weight).transpose();
       const Eigen::Vector3d normal = blendNormal(p, nn, b);
       m.normals.row(o) = normal.transpose(), wa.rest_normal.row(o) = normal.transpose();
       m.uvs.row(o) = rm.uv.row(static_cast<long>(i));

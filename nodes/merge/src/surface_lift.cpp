@@ -30,6 +30,30 @@ Vector3d pnTrianglePoint(const std::array<Vector3d, 3>& p, const std::array<Vect
          b012 * (3 * t * r * r) + b111 * (6 * s * t * r);
 }
 
+double pnLiftWeight(double distance_to_boundary, double reach, const LiftFade& fade) {
+  if (std::isnan(distance_to_boundary)) throw std::invalid_argument("pnLiftWeight: the distance to the region boundary is NaN");
+  if (!(reach > 0) || !std::isfinite(reach))
+    throw std::invalid_argument("pnLiftWeight: reach must be finite and > 0 (got " + std::to_string(reach) + ")");
+  if (!(fade.flat_fraction >= 0) || !std::isfinite(fade.flat_fraction))
+    throw std::invalid_argument("LiftFade::flat_fraction must be finite and >= 0 (got " + std::to_string(fade.flat_fraction) + ")");
+  if (!(fade.ramp_fraction > 0) || !std::isfinite(fade.ramp_fraction))
+    throw std::invalid_argument("LiftFade::ramp_fraction must be finite and > 0 (got " + std::to_string(fade.ramp_fraction) + ")");
+  const double s = (distance_to_boundary - fade.flat_fraction * reach) / (fade.ramp_fraction * reach);
+  if (!(s > 0)) return 0.0;
+  if (s >= 1) return 1.0;
+  return s * s * (3.0 - 2.0 * s);
+}
+
+Vector3d fadedPnPoint(const std::array<Vector3d, 3>& p, const std::array<Vector3d, 3>& n, const Vector3d& b, double weight) {
+  if (!(weight >= 0 && weight <= 1))
+    throw std::invalid_argument("fadedPnPoint: weight must lie in [0, 1] (got " + std::to_string(weight) + ")");
+  const Vector3d flat = b(0) * p[0] + b(1) * p[1] + b(2) * p[2];
+  if (weight == 0) return flat;
+  const Vector3d pn = pnTrianglePoint(p, n, b);
+  if (weight == 1) return pn;
+  return flat + weight * (pn - flat);
+}
+
 Vector3d blendNormal(const std::array<Vector3d, 3>& p, const std::array<Vector3d, 3>& n, const Vector3d& b) {
   const Vector3d sum = b(0) * n[0] + b(1) * n[1] + b(2) * n[2];
   const double len = sum.norm();

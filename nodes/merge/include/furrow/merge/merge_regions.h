@@ -18,8 +18,9 @@
 //     profile is flat (f(reach) = f'(reach) = 0), so it is never displaced.
 //  5. Join: the region mesh's triangles are added; its boundary vertices are the band's.
 //  6. Lift: each new vertex is placed on the ORIGINAL base triangle that contains its UV (PN
-//     triangles from the corner normals, or flat barycentric); normal and skin interpolated from
-//     the corners (surface_lift.h).
+//     triangles from the corner normals, faded to the flat facet over the outer part of the
+//     reach so the region meets the band and base with continuous position and normal; or flat
+//     barycentric); normal and skin interpolated from the corners (surface_lift.h, LiftFade).
 //
 // Everything is deterministic: the same input gives a bit-identical MergedMesh.
 #include "furrow/merge/merged_mesh.h"
@@ -40,7 +41,7 @@ struct MergeError : std::invalid_argument {
 };
 
 enum class LiftMode {
-  PnTriangles,  // cubic PN patch of the base triangle (Vlachos et al. 2001): smooth, no facets
+  PnTriangles,  // cubic PN patch of the base triangle (Vlachos et al. 2001), faded to the facet at the boundary
   Flat,         // barycentric on the flat base triangle
 };
 

@@ -1,0 +1,103 @@
+// The sample rig's creases at rest as the output mesh shows them (issue 12, items 2 and 4):
+// samples/hand_rig.json on the WebXR hand (skipped without it), evaluated through the graph at
+// frame 0. Plane sections through the evaluated mesh follow h phi(x/a0) within 1 % of h between
+// vertices; across every region-boundary edge the dihedral is the base mesh's own plus <= 1 deg.
+#include <furrow/graph/furrow_graph.h>
+#include <furrow/nodes/builtin.h>
+#include <furrow/nodes/objects.h>
+
+#include "crease_measures.h"
+#include "furrow_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace furrow::nodes {
+namespace {
+
+std::filesystem::path rigFile() {
+  const char* src = std::getenv("FURROW_SOURCE_DIR");
+  return std::filesystem::path(src ? src : ".") / "samples" / "hand_rig.json";
+}
+
+class RestCrease : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (test_support::sampleHand().empty()) return;
+    graph_ = graph::loadRig(rigFile(), builtinRegistry()).release();
+    graph_->addNode("skin", "bare");  // the same skinning without the wrinkle
+    graph_->connect("merge.merged", "bare.restMesh");
+    graph_->connect("hand.skeleton", "bare.skeleton");
+    graph_->connect("pose.pose", "bare.pose");
+    graph_->setContext(graph::EvaluationContext::atFrame(0));
+    graph_->setValue("deformer.mode", std::string("restSpace"));
+  }
+  static void TearDownTestSuite() {
+    delete graph_;
+    graph_ = nullptr;
+  }
+  void SetUp() override { FURROW_REQUIRE_SAMPLE_HAND(hand); }
+  static graph::Graph& g() { return *graph_; }
+  static std::shared_ptr<const PosedMeshObject> posed(const std::string& plug) {
+    return std::dynamic_pointer_cast<const PosedMeshObject>(g().get<graph::ObjectPtr>(plug));
+  }
+  static graph::Graph* graph_;
+};
+graph::Graph* RestCrease::graph_ = nullptr;
+
+TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePercentOfH) {
+  const auto merged = g().getObject<MergedMeshObject>("merge.merged");
+  const auto binding = g().getObject<WrinkleBindingObject>("deformer.binding");
+  const auto regions = g().getObject<RegionsObject>("region.regions");
+  const auto lines = g().getObject<LineSetObject>("lines.lineSet");
+  const auto wrinkled = posed("skin.mesh"), bare = posed("bare.mesh");
+  test_support::CreaseSurface c;
+  c.merged = &merged->merged, c.flat = &bare->positions, c.displaced = &wrinkled->positions, c.normals = &bare->normals;
+  c.weight = &binding->binding.weight, c.lines = &lines->set;
+  for (const auto& group : regions->groups) c.group_region.push_back(group.region.get());
+  c.depth = g().get<std::vector<double>>("solver.depth");
+  const test_support::SectionDeviation dev = test_support::crossSectionDeviation(c, 0.5);
+  std::printf("sample rig at rest: %d sections, %ld samples, worst deviation %.3f %% of h (line %s, x = %.3f a0)\n",
+              dev.sections, dev.samples, 100 * dev.worst,
+              dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
+  EXPECT_GE(dev.sections, 10 * static_cast<int>(lines->set.lines.size()));
+  EXPECT_LE(dev.worst, 0.01);
+}
+
+TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBaseMesh) {
+  const auto merged = g().getObject<MergedMeshObject>("merge.merged");
+  const auto base = g().getObject<MeshObject>("hand.mesh");
+  const auto wrinkled = posed("skin.mesh");
+  // The same topology on the base surface: the merge with the flat lift (the lift changes no index).
+  g().setValue("merge.lift", std::string("flat"));
+  const mesh::Positions on_base = g().getObject<MergedMeshObject>("merge.merged")->merged.mesh.positions;
+  g().setValue("merge.lift", std::string("pn"));
+  ASSERT_EQ(on_base.rows(), wrinkled->positions.rows());
+  const test_support::BoundaryDihedrals b =
+      test_support::regionBoundaryDihedrals(base->mesh, merged->merged, wrinkled->positions, on_base);
+  std::printf("sample rig at rest: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
+              "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
+              b.edges, b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
+              b.cut_worst_excess_deg);
+  EXPECT_GT(b.edges, 1000);
+  EXPECT_LE(b.worst_excess_deg, 1.0);
+  EXPECT_LE(b.cut_worst_excess_deg, 1.0);
+  // No flipped or degenerate triangle: each faces the way its written vertex normals do.
+  int flipped = 0, degenerate = 0;
+  const mesh::Triangles& t = merged->merged.mesh.triangles;
+  for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
+    const Eigen::Vector3d p = wrinkled->positions.row(t(f, 0)), q = wrinkled->positions.row(t(f, 1)),
+                          r = wrinkled->positions.row(t(f, 2));
+    const Eigen::Vector3d face = (q - p).cross(r - p);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) n += wrinkled->normals.row(t(f, k)).transpose();
+    degenerate += !(face.norm() > 0);
+    flipped += face.dot(n) <= 0;
+  }
+  EXPECT_EQ(degenerate, 0);
+  EXPECT_EQ(flipped, 0);
+}
+
+}  // namespace
+}  // namespace furrow::nodes
