@@ -24,7 +24,7 @@ Eigen::Vector3d pnTrianglePoint(const std::array<Eigen::Vector3d, 3>& p,
 // the fade, the region's outer ring lies on the facets (position and normal continuous across the
 // boundary) and the crease itself, near the line, still sits on the smooth patch.
 // With the defaults every vertex with x0 > 0.75 A (5 a for A = 20 a / 3) lies on the facet, so the
-// outermost contour of the default RegionOptions::levels (5.304 a) and every triangle between it
+// outermost contour of the default RegionOptions::levels (5.12 a) and every triangle between it
 // and the boundary are flat; the PN weight rises to 1 between x0 = 5 a and x0 = 1.67 a, where the
 // profile is its shallow foot (|phi| <= 1/8), and the crease near the line is fully smooth.
 struct LiftFade {
