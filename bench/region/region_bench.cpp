@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -129,8 +130,13 @@ void BM_DrawnStrokeRegionStage(benchmark::State& state) {
   double drawn_s = 0.0, clean_s = 0.0;
   long drawn_v = 0, clean_v = 0;
   for (auto _ : state) {
-    drawn_s += regionStageSeconds(drawn, &drawn_v);
-    clean_s += regionStageSeconds(clean, &clean_v);
+    try {
+      drawn_s += regionStageSeconds(drawn, &drawn_v);
+      clean_s += regionStageSeconds(clean, &clean_v);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["drawn_s"] = drawn_s / n;

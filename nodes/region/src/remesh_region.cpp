@@ -339,9 +339,10 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
   // 3. Refinement, step by step, so a pathological input fails loudly instead of refining forever.
   CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
   mesher.init();
-  // A mesh far above its estimate means an input feature (constraints meeting at a tiny angle or
+  // The estimate is within about 4x on the generator and the sample (denser levels push it up);
+  // a mesh far above it means an input feature (constraints meeting at a tiny angle or
   // distance) forces triangles far below the spacing: stop with an error instead of refining on.
-  const double runaway = std::min(static_cast<double>(o.max_vertices), 4.0 * estimate + 20000.0);
+  const double runaway = std::min(static_cast<double>(o.max_vertices), 16.0 * estimate + 50000.0);
   while (mesher.step_by_step_refine_mesh())
     if (static_cast<double>(cdt.number_of_vertices()) > runaway)
       throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + ": refinement passed " +
