@@ -6,7 +6,9 @@
 // boundary among them (CGAL Constrained_triangulation_plus_2 over a constrained Delaunay
 // triangulation with exact predicates), refined by Delaunay_mesher_2 to the angle bound and to a
 // size that follows the profile: size(x) = spacing * (1 + growth * x / a), x the distance to the
-// nearest site. Contour points closer than 1 % of the spacing merge, so grid-rounding debris never
+// nearest site. Constraint points closer than 1e-6 of the spacing (or 4e-9 of the region) merge onto
+// the first one inserted (line points are kept exactly); ring debris closer than 1 % of the chord
+// tolerance is merged earlier, by the region stage, so grid-rounding debris never
 // drives refinement. Faces are kept when they lie inside the region boundary polygon (flood fill
 // that switches sides only across constrained edges on a boundary ring).
 // Before anything is allocated, the vertex count is estimated and a mesh over the budget is refused.
@@ -51,7 +53,8 @@ struct RegionMesh {
 // Complexity: O(m log m) for m output vertices (Delaunay refinement), m ~ area / local size^2.
 RegionMesh remeshRegion(const Region& region, const RemeshOptions& options = {});
 
-// Vertices the mesh of `region` would have (within a factor of about 2): the integral of the
+// Vertices the mesh of `region` would have (measured: the real count is up to about 4x this on the
+// generator's sets and the sample rig with the default levels): the integral of the
 // vertex density 2 / (sqrt(3) size^2) over the region, size the size field bounded by twice the
 // gap between contour levels. O(lines * levels); allocates nothing proportional to the estimate.
 double estimateRemeshVertices(const Region& region, const RemeshOptions& options = {});
