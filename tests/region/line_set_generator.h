@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -36,7 +37,22 @@ class LineSetGenerator {
  public:
   explicit LineSetGenerator(std::uint64_t seed) : rng_(seed), seed_(seed) {}
 
+  // Sets whose lines leave a shared point (or cross) within kMinArmAngleDeg of each other are
+  // drawn again: they are one crease drawn twice, which validateLines refuses as an overlap by
+  // design (tested in lines_test.cpp), not a set of distinct creases.
+  static constexpr double kMinArmAngleDeg = 3.0;
+
   GeneratedSet next() {
+    for (;;) {
+      GeneratedSet set = draw();
+      if (distinctArms(set)) return set;
+    }
+  }
+
+ private:
+  using V = Eigen::Vector2d;
+
+  GeneratedSet draw() {
     GeneratedSet set{static_cast<SetKind>(rng_() % kSetKinds), seed_, {}};
     sigma_ = uniform(0.3, 2.0);
     centre_ = {uniform(0.3, 0.7), uniform(0.3, 0.7)};
@@ -56,8 +72,34 @@ class LineSetGenerator {
     return set;
   }
 
- private:
-  using V = Eigen::Vector2d;
+  // Directions of the lines' segments leaving each point within 1e-3 of another line's point
+  // (shared ends, stars), and of crossing lines, pairwise at least kMinArmAngleDeg apart.
+  static bool distinctArms(const GeneratedSet& set) {
+    const double min_angle = kMinArmAngleDeg * std::numbers::pi / 180.0;
+    auto apart = [&](const V& u, const V& v, bool undirected) {
+      double angle = std::acos(std::clamp(u.normalized().dot(v.normalized()), -1.0, 1.0));
+      if (undirected) angle = std::min(angle, std::numbers::pi - angle);
+      return angle >= min_angle;
+    };
+    const auto& ls = set.lines;
+    for (size_t i = 0; i < ls.size(); ++i)
+      for (size_t j = i + 1; j < ls.size(); ++j) {
+        if (set.kind == SetKind::Crossing && !apart(ls[i].points.back() - ls[i].points.front(),
+                                                    ls[j].points.back() - ls[j].points.front(), true))
+          return false;
+        for (const bool fi : {true, false})
+          for (const bool fj : {true, false}) {
+            const auto& pi = ls[i].points;
+            const auto& pj = ls[j].points;
+            const V& a = fi ? pi.front() : pi.back();
+            const V& b = fj ? pj.front() : pj.back();
+            if ((a - b).norm() > 1e-3) continue;
+            const V da = (fi ? pi[1] : pi[pi.size() - 2]) - a, db = (fj ? pj[1] : pj[pj.size() - 2]) - b;
+            if (!apart(da, db, false)) return false;
+          }
+      }
+    return true;
+  }
 
   double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(rng_() >> 11) * 0x1.0p-53); }
   V direction() {

@@ -242,6 +242,14 @@ TEST(WrinkleLines, NearParallelOverlapNamesBothLines) {
                                             {0.4 + 0.1 * std::cos(M_PI / 6), 0.5 + 0.1 * std::sin(M_PI / 6)}})}));
   EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
                                  line("b", {{0.6, 0.5}, {0.6 - 0.2 * std::cos(M_PI / 6), 0.5 + 0.2 * std::sin(M_PI / 6)}})}));
+  // Shallow angles are creases too (a palm's branches): a crossing at 3 degrees, a branch at 2.
+  const double c3 = std::cos(3.0 * M_PI / 180.0), s3 = std::sin(3.0 * M_PI / 180.0);
+  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
+                                 line("b", {{0.4 - 0.2 * c3, 0.5 - 0.2 * s3}, {0.4 + 0.2 * c3, 0.5 + 0.2 * s3}})}));
+  const double c2 = std::cos(2.0 * M_PI / 180.0), s2 = std::sin(2.0 * M_PI / 180.0);
+  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.6, 0.5}, {0.6 - 0.3 * c2, 0.5 + 0.3 * s2}})}));
+  // ... but not the same stroke drawn twice at a twentieth of a apart.
+  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.2, 0.5004}, {0.6, 0.5004}})}, {"\"a\"", "\"b\"", "overlap"});
 }
 
 TEST(WrinkleLines, CollinearOverlapIsAnError) {

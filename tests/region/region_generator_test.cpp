@@ -17,11 +17,8 @@ int setCount() {
   return s ? std::max(1, std::atoi(s)) : 1000;
 }
 
-// Disabled in the suite until it passes: on the first 180 sets 3 fail a check (two vertices beyond
-// every reach by < 1e-7 UV at flat concave corners, one 7.5 degree angle away from any input
-// angle) and set 181 (a crossing of lines of different reach) does not finish in CGAL's
-// constrained triangulation. Run it with --gtest_also_run_disabled_tests, or furrow_region_stress.
-TEST(RegionGenerator, DISABLED_EveryGeneratedSetGivesAValidRegionMesh) {
+// The long run (100,000 sets and more, other seeds) is furrow_region_stress.
+TEST(RegionGenerator, EveryGeneratedSetGivesAValidRegionMesh) {
   test::LineSetGenerator generator(20261216);
   const int count = setCount();
   int failed = 0, per_kind[test::kSetKinds] = {}, failed_kind[test::kSetKinds] = {};
@@ -68,6 +65,52 @@ TEST(RegionGenerator, CollinearPointsAndSharedEndsOfDifferentReach) {
   b.a0 = 0.006;
   b.reach = 0.09;
   const test::SetResult r = test::checkLineSet({a, b}, 4000);
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+}
+
+// Found by the generator: two branches of different widths from one point, whose level ring
+// Clipper's grid left with a hook at a flat concave corner; snapping folded it into a spike and
+// the constrained triangulation crashed (SIGSEGV in star_hole).
+TEST(RegionGenerator, BranchesOfDifferentWidthsDoNotFoldAContour) {
+  WrinkleLine a;
+  a.name = "l0";
+  a.points = {{0.375088684211958, 0.6454485331976416}, {0.37742072889026224, 0.6590935531333333},
+              {0.39009216672348945, 0.670547437114428}, {0.4015229606530239, 0.6778543931294458}};
+  a.sigma = 1.6769976831831654;
+  a.a0 = 0.027649448284756253;
+  a.h0 = 0.01026976940277936;
+  a.taper = 0.04993913510671774;
+  WrinkleLine b = a;
+  b.name = "l1";
+  b.points = {{0.375088684211958, 0.6454485331976416}, {0.40772877001487523, 0.6470370084046899},
+              {0.43686856, 0.664647801}, {0.457286649, 0.675647471}};
+  b.a0 = 0.010427154247202723;
+  b.h0 = 0.003593597135259206;
+  b.taper = 0.0;
+  const test::SetResult r = test::checkLineSet({a, b}, 2000);
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+}
+
+// Found by the generator: two strokes continuing each other whose ends overlap by 1.9e-4 UV
+// (more than the snap tolerance apart, each within it of the other's segment) attached to each
+// other and were refused as a collinear overlap. Now they share an end.
+TEST(RegionGenerator, StrokesWhoseEndsOverlapShareAnEnd) {
+  auto make = [](const char* name, std::vector<Eigen::Vector2d> pts, double a0) {
+    WrinkleLine l;
+    l.name = name;
+    l.points = std::move(pts);
+    l.sigma = 0.87936806231869102;
+    l.a0 = a0;
+    l.h0 = 0.3 * a0;
+    return l;
+  };
+  const std::vector<WrinkleLine> lines{
+      make("l0", {{0.502451118, 0.582852633}, {0.486045762, 0.603684604}}, 0.011568516603817299),
+      make("l2", {{0.502321594, 0.582988928}, {0.532849827, 0.545338286}, {0.545794086, 0.514683074}}, 0.0092787950142183828)};
+  const LineSet set = validateLines(lines);
+  ASSERT_EQ(set.lines.size(), 2u);
+  EXPECT_EQ(set.lines[0].points.front(), set.lines[1].points.front()) << "the two strokes share their end";
+  const test::SetResult r = test::checkLineSet(lines, 2000);
   EXPECT_TRUE(r.failures.empty()) << r.failures.front();
 }
 

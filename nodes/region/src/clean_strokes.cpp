@@ -37,6 +37,40 @@ std::vector<int> withoutDuplicates(const std::vector<Vector2d>& p, const std::ve
   return out;
 }
 
+// Step 1b: jitter removal. Each free point moves to the mean of the drawn points within
+// kSmoothingArc tolerances of it along the drawn stroke (a moving average over arc length: the
+// windows slide monotonically, so the smoothed points keep their order), by at most half the
+// tolerance: hand jitter averages out, while a drawn corner or a sparse polyline (no neighbour
+// that close along it) stays where it is. The later steps then work on the smoothed points with
+// the tolerance the smoothing left, so every drawn point stays within the tolerance.
+constexpr double kSmoothingArc = 4.0;
+
+std::vector<Vector2d> smoothJitter(const std::vector<Vector2d>& p, const std::vector<int>& idx,
+                                   const std::vector<char>& fixed, double tolerance) {
+  std::vector<Vector2d> out(p);
+  const size_t m = idx.size();
+  auto at = [&](size_t k) -> const Vector2d& { return p[static_cast<size_t>(idx[k])]; };
+  std::vector<double> arc(m, 0.0);
+  std::vector<Vector2d> prefix(m + 1, Vector2d::Zero());  // prefix[k] = sum of the first k points
+  for (size_t k = 0; k < m; ++k) {
+    if (k > 0) arc[k] = arc[k - 1] + (at(k) - at(k - 1)).norm();
+    prefix[k + 1] = prefix[k] + at(k);
+  }
+  const double window = kSmoothingArc * tolerance, max_move = 0.5 * tolerance;
+  size_t lo = 0, hi = 0;  // the window of point k is [lo, hi)
+  for (size_t k = 0; k < m; ++k) {
+    while (arc[lo] < arc[k] - window) ++lo;
+    if (hi < k + 1) hi = k + 1;
+    while (hi < m && arc[hi] <= arc[k] + window) ++hi;
+    const int i = idx[k];
+    if (k == 0 || k + 1 == m || fixed[static_cast<size_t>(i)]) continue;
+    Vector2d move = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo) - at(k);
+    if (move.norm() > max_move) move *= max_move / move.norm();
+    out[static_cast<size_t>(i)] = at(k) + move;
+  }
+  return out;
+}
+
 // Step 2: Douglas-Peucker over idx[from..to] (positions into idx), marking kept positions.
 void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx, int from, int to,
                     double tolerance, std::vector<char>& keep) {
@@ -60,12 +94,15 @@ void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx,
   }
 }
 
-// Step 4 on a doubly linked list of kept drawn indices: drop free ends of tiny segments.
+// Step 4 on a doubly linked list of kept drawn indices: drop free ends of tiny segments. Vertex
+// k sits at positions[kept[k]]; a drop must keep the points `checked` it covers within the
+// tolerance (the smoothed points at the tolerance the smoothing left, then the drawn points at
+// the full tolerance).
 class TinyMerger {
  public:
-  TinyMerger(const std::vector<Vector2d>& drawn, std::vector<int> kept, const std::vector<char>& fixed,
-             double tolerance)
-      : p_(drawn), kept_(std::move(kept)), tol_(tolerance) {
+  TinyMerger(const std::vector<Vector2d>& checked, const std::vector<Vector2d>& positions, std::vector<int> kept,
+             const std::vector<char>& fixed, double tolerance)
+      : p_(checked), pos_(positions), kept_(std::move(kept)), tol_(tolerance) {
     const int m = static_cast<int>(kept_.size());
     next_.resize(static_cast<size_t>(m));
     prev_.resize(static_cast<size_t>(m));
@@ -109,7 +146,7 @@ class TinyMerger {
 
  private:
   double length(int a, int b) const { return (pt(b) - pt(a)).norm(); }
-  const Vector2d& pt(int k) const { return p_[static_cast<size_t>(kept_[static_cast<size_t>(k)])]; }
+  const Vector2d& pt(int k) const { return pos_[static_cast<size_t>(kept_[static_cast<size_t>(k)])]; }
   double deviation(int a, int b) const {
     return rangeDeviation(p_, kept_[static_cast<size_t>(a)], kept_[static_cast<size_t>(b)], pt(a), pt(b));
   }
@@ -120,6 +157,7 @@ class TinyMerger {
   }
 
   const std::vector<Vector2d>& p_;
+  const std::vector<Vector2d>& pos_;
   std::vector<int> kept_;
   double tol_;
   std::vector<int> next_, prev_;
@@ -193,22 +231,28 @@ CleanedStroke cleanStroke(const std::vector<Vector2d>& points, double tolerance,
   const std::vector<char>& is_fixed = fixed.empty() ? none : fixed;
   const std::vector<int> idx = withoutDuplicates(points, is_fixed);
   const int m = static_cast<int>(idx.size());
+  // Steps 2-4 run on the smoothed points with the tolerance the smoothing left.
+  const std::vector<Vector2d> smooth = smoothJitter(points, idx, is_fixed, tolerance);
+  double moved = 0.0;
+  for (int i : idx) moved = std::max(moved, (smooth[static_cast<size_t>(i)] - points[static_cast<size_t>(i)]).norm());
+  const double half = tolerance - moved;  // what the smoothing left (at least half the tolerance)
   std::vector<char> keep(static_cast<size_t>(m), 0);
   keep.front() = keep.back() = 1;
   for (int k = 0; k < m; ++k) keep[static_cast<size_t>(k)] |= is_fixed[static_cast<size_t>(idx[static_cast<size_t>(k)])];
   for (int from = 0; from + 1 < m;) {
     int to = from + 1;
     while (!keep[static_cast<size_t>(to)]) ++to;
-    douglasPeucker(points, idx, from, to, 0.5 * tolerance, keep);
+    douglasPeucker(smooth, idx, from, to, 0.5 * half, keep);
     from = to;
   }
   std::vector<int> kept;
   for (int k = 0; k < m; ++k)
     if (keep[static_cast<size_t>(k)]) kept.push_back(idx[static_cast<size_t>(k)]);
-  cutSmallLoops(points, kept, is_fixed, tolerance);
-  out.kept = TinyMerger(points, std::move(kept), is_fixed, tolerance).run();
+  cutSmallLoops(smooth, kept, is_fixed, half);
+  kept = TinyMerger(smooth, smooth, std::move(kept), is_fixed, half).run();
+  out.kept = TinyMerger(points, smooth, std::move(kept), is_fixed, tolerance).run();
   for (size_t k = 0; k < out.kept.size(); ++k) {
-    out.points.push_back(points[static_cast<size_t>(out.kept[k])]);
+    out.points.push_back(smooth[static_cast<size_t>(out.kept[k])]);
     if (k > 0)
       out.max_deviation = std::max(out.max_deviation, rangeDeviation(points, out.kept[k - 1], out.kept[k],
                                                                      out.points[k - 1], out.points[k]));

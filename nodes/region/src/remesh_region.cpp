@@ -1,6 +1,8 @@
 // The only translation unit with CGAL's constrained triangulation and mesher (about 25 s).
 #include "furrow/region/remesh_region.h"
 
+#include "furrow/region/separate_constraints.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -176,27 +178,37 @@ std::vector<std::vector<Vector2d>> splitLines(const Region& region, const SizeFi
   return out;
 }
 
-// Lines first (their points kept exactly), then every contour ring (the boundary's among them).
+// Lines first (their points kept exactly), then every contour ring (the boundary's among them),
+// cleaned into a planar straight-line graph (separate_constraints.h) before the triangulation
+// sees them.
 int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, double region_size) {
   double min_spacing = std::numeric_limits<double>::infinity();
   for (int l : region.lines) min_spacing = std::min(min_spacing, field.spacing[l]);
   PointSnapper snap(std::max(1e-6 * min_spacing, 4e-9 * region_size));
+  std::vector<ConstraintPolyline> polylines;
+  // Fixed polylines (lines, then the boundary) keep their points exactly; contour points merge
+  // onto any point seen before them.
+  auto add = [&](const std::vector<Vector2d>& poly, bool closed, bool fixed) {
+    ConstraintPolyline c{{}, closed, fixed};
+    for (const Vector2d& p : poly) c.points.push_back(snap(p, fixed));
+    polylines.push_back(std::move(c));
+  };
+  auto isBoundary = [&](const Contour& c) { return region.levels[static_cast<size_t>(c.level)].is_reach; };
+  for (const auto& line : splitLines(region, field)) add(line, false, true);
+  for (const Contour& c : region.contours)
+    if (isBoundary(c)) add(c.points, c.closed, true);
+  for (const Contour& c : region.contours)
+    if (!isBoundary(c)) add(c.points, c.closed, false);
+  // Contours kept a twentieth of the finest spacing from every other constraint.
+  const SeparatedConstraints clean = separateConstraints(polylines, 0.05 * min_spacing);
   int count = 0;
-  auto insert = [&](const std::vector<Vector2d>& poly, bool keep) {
+  for (const ConstraintPolyline& c : clean.polylines) {
     std::vector<K::Point_2> pts;
-    for (const Vector2d& p : poly) {
-      const Vector2d q = snap(p, keep);
-      if (pts.empty() || pts.back() != K::Point_2(q.x(), q.y())) pts.emplace_back(q.x(), q.y());
-    }
-    if (pts.size() < 2) return;
+    for (const Vector2d& p : c.points) pts.emplace_back(p.x(), p.y());
+    if (c.closed) pts.push_back(pts.front());
+    if (pts.size() < 2) continue;
     cdt.insert_constraint(pts.begin(), pts.end());
     ++count;
-  };
-  for (const auto& line : splitLines(region, field)) insert(line, true);
-  for (const Contour& c : region.contours) {
-    std::vector<Vector2d> ring = c.points;
-    if (c.closed) ring.push_back(c.points.front());
-    insert(ring, false);
   }
   return count;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -89,25 +90,69 @@ double levelRadius(const LevelPlan& p, const GroupGeometry& g, int line) {
   return p.level.is_reach ? g.reach[line] : p.level.over_a * g.half_width[line];
 }
 
-// Moves ring points onto the exact level of their nearest line: points Clipper built on that
-// level (off by the grid's rounding) and points outside it (a concave corner where two nearly
-// parallel offsets meet is ill-conditioned on the grid: moving it inwards onto the level keeps
-// both edges inside). Points inside by more than the rounding stay where they are: they are where
-// two offsets' chords cross, and pushing such a corner out along one line's normal would make its
-// edges cut outside the other line's offset. So do points nearer to a line without this level.
-void snapOntoLevel(std::vector<Vector2d>& ring, const LevelPlan& p, const GroupGeometry& g, const SiteIndex& sites) {
+// One nearest-site index per line of the group (a level set's point lies on the offset of the
+// line that minimises d_l - radius_l, which need not be its nearest line: lines of different
+// reach, and ties at shared ends).
+struct PerLineSites {
+  std::vector<int> ids;
+  std::vector<SiteIndex> index;
+  PerLineSites(const LineSet& lines, const std::vector<int>& group_ids) : ids(group_ids) {
+    for (int l : ids) index.emplace_back(lines, std::vector<int>{l});
+  }
+};
+
+// Moves ring points onto the exact level of the lines whose offsets they lie on: points Clipper
+// built on a level (off by the grid's rounding) and points outside it (a concave corner where
+// two nearly parallel offsets meet is ill-conditioned on the grid: moving it inwards onto the
+// level keeps both edges inside). The line is the one whose level is nearest from outside among
+// those within the window [-8 grid units, +chord tolerance]: at a corner where two offsets meet,
+// the point is deep inside one and on the other, and its edge along the other must not run
+// outside. A second move fixes a point left just outside another line's level by the first.
+// Points inside every level by more than the rounding stay where they are: they are where two
+// offsets' chords cross, and pushing such a corner out along one line's normal would make its
+// edges cut outside the other line's offset.
+void snapOntoLevel(std::vector<Vector2d>& ring, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites) {
+  const double below = 8.0 * g.grid_resolution;
   for (Vector2d& q : ring) {
-    const NearestSite s = sites.nearest(q);
-    if (s.line < 0 || !(s.distance > 0.0)) continue;
-    if (std::find(p.lines.begin(), p.lines.end(), s.line) == p.lines.end()) continue;
-    const double target = levelRadius(p, g, s.line);
-    const double below = 8.0 * g.grid_resolution, above = g.chord_tolerance[s.line];
-    if (s.distance >= target - below && s.distance <= target + above) q = s.foot + (q - s.foot) * (target / s.distance);
+    for (int pass = 0; pass < 2; ++pass) {
+      NearestSite best;
+      double best_excess = -std::numeric_limits<double>::infinity(), target = 0.0;
+      for (size_t k = 0; k < sites.ids.size(); ++k) {
+        const int l = sites.ids[k];
+        if (std::find(p.lines.begin(), p.lines.end(), l) == p.lines.end()) continue;
+        const NearestSite s = sites.index[k].nearest(q);
+        const double radius = levelRadius(p, g, l), excess = s.distance - radius;
+        if (excess >= -below && excess <= g.chord_tolerance[l] && excess > best_excess && s.distance > 0.0)
+          best_excess = excess, best = s, target = radius;
+      }
+      if (best.line < 0 || (pass > 0 && !(best_excess > 0.0))) break;
+      q = best.foot + (q - best.foot) * (target / best.distance);
+    }
+  }
+}
+
+// Removes vertices where a ring turns back on itself (more than 179 degrees): snapping two
+// vertices of a hook Clipper's grid left at a flat concave corner onto the same level line can
+// fold them onto each other. The exact level set has no such vertex, and removing one moves the
+// ring by no more than the hook's length (a few grid units to a chord tolerance).
+void removeSpikes(std::vector<Vector2d>& ring) {
+  const double cos_limit = std::cos(179.0 * std::numbers::pi / 180.0);
+  bool removed = true;
+  while (removed && ring.size() > 3) {
+    removed = false;
+    for (size_t k = 0; k < ring.size() && ring.size() > 3; ++k) {
+      const size_t n = ring.size();
+      const Vector2d u = ring[k] - ring[(k + n - 1) % n], v = ring[(k + 1) % n] - ring[k];
+      const double nu = u.norm(), nv = v.norm();
+      if (nu > 0.0 && nv > 0.0 && u.dot(v) > cos_limit * nu * nv) continue;
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
+      removed = true;
+    }
   }
 }
 
 std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g,
-                                      const SiteIndex& sites, double merge_distance) {
+                                      const PerLineSites& sites, double merge_distance) {
   std::vector<detail::OffsetPath> paths;
   for (int l : p.lines) {
     const auto& pts = lines.lines[static_cast<size_t>(l)].points;
@@ -121,7 +166,11 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
   std::vector<BoundaryPolygon> rings = detail::unionOfOffsets(paths, g.frame, merge_distance);
   for (BoundaryPolygon& poly : rings) {
     snapOntoLevel(poly.outer, p, g, sites);
-    for (auto& h : poly.holes) snapOntoLevel(h, p, g, sites);
+    removeSpikes(poly.outer);
+    for (auto& h : poly.holes) {
+      snapOntoLevel(h, p, g, sites);
+      removeSpikes(h);
+    }
   }
   return rings;
 }
@@ -297,10 +346,11 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
   //    closer than a hundredth of the smallest chord tolerance are merged (grid-rounding debris).
   double min_tolerance = std::numeric_limits<double>::infinity();
   for (int l : region.lines) min_tolerance = std::min(min_tolerance, geometry.chord_tolerance[l]);
+  const PerLineSites line_sites(lines, region.lines);
   for (const LevelPlan& p : plan) {
     const int id = static_cast<int>(region.levels.size());
     region.levels.push_back(p.level);
-    std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, *region.sites, 0.01 * min_tolerance);
+    std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, line_sites, 0.01 * min_tolerance);
     std::vector<int> dropped;
     double dropped_reach = 0.0, min_half_width = std::numeric_limits<double>::infinity();
     for (int l : region.lines) {

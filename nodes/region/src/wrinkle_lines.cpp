@@ -231,6 +231,38 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
   return splits;
 }
 
+// Step 2c: two strokes whose ends overlap (one stroke continued by another, drawn back over its
+// end by less than the snap tolerance across) attach each end to the other's segment, so both
+// lines then run along the same short segment. The end segment that duplicates the other line's
+// segment is dropped: the line ends at the other vertex, which the other line shares (a shared end).
+// Only short duplicates (up to 4 max(a), the overlap check's stretch) are trimmed; a longer one,
+// or a two-point line whose only segment lies on another line, is left to the overlap checks.
+void trimDuplicatedEndSegments(std::vector<WrinkleLine>& lines, std::vector<std::vector<int>>& source,
+                               std::vector<Junction>& junctions) {
+  std::map<std::pair<std::pair<double, double>, std::pair<double, double>>, int> segment_owner;
+  auto key = [](const Vector2d& a, const Vector2d& b) {
+    std::pair<double, double> p{a.x(), a.y()}, q{b.x(), b.y()};
+    return p < q ? std::make_pair(p, q) : std::make_pair(q, p);
+  };
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i)
+    for (size_t k = 0; k + 1 < lines[i].points.size(); ++k) segment_owner.emplace(key(lines[i].points[k], lines[i].points[k + 1]), i);
+  for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+    auto& pts = lines[i].points;
+    for (const bool front : {true, false}) {
+      if (pts.size() <= 2) break;
+      const size_t end = front ? 0 : pts.size() - 1, next = front ? 1 : pts.size() - 2;
+      const auto it = segment_owner.find(key(pts[end], pts[next]));
+      if (it == segment_owner.end() || it->second == i) continue;
+      const double limit = 4.0 * std::max(halfWidthUv(lines[i]), halfWidthUv(lines[it->second]));
+      if ((pts[end] - pts[next]).norm() > limit) continue;  // a real overlap: refused in splitCrossings
+      junctions.push_back({Junction::Kind::SharedEnd, i, it->second, pts[next]});
+      segment_owner.erase(it);  // the other line keeps it
+      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(end));
+      source[i].erase(source[i].begin() + static_cast<std::ptrdiff_t>(end));
+    }
+  }
+}
+
 // Step 4: proper crossings: the intersection point becomes a vertex of both segments. Collinear
 // segments that overlap are refused here (both lines named).
 Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junction>& junctions) {
@@ -356,8 +388,12 @@ std::optional<std::pair<double, double>> nearInterval(const Vector2d& a, const V
   return std::make_pair(edge(tmin, 0.0), edge(tmin, 1.0));
 }
 
-// Step 5a: two lines closer than delta = 0.5 min(a_i, a_j) over a stretch longer than
-// 4 max(a_i, a_j) (UV, along either line) are the same crease drawn twice: refused.
+// Step 5a: two lines closer than delta = min(a_i, a_j) / 20 over a stretch longer than
+// 4 max(a_i, a_j) (UV, along either line) are the same crease drawn twice: refused. A twentieth
+// of a0 is the stroke-cleaning scale (closer than that, two strokes are one stroke drawn
+// twice); lines that merely run close, cross or branch at a shallow angle are valid creases
+// (a crossing is refused only below about 1.4 degrees, a branch below about 0.7 degrees).
+constexpr double kOverlapDistance = 1.0 / 20.0;  // of the smaller half-width
 void checkOverlaps(const std::vector<WrinkleLine>& lines) {
   const detail::SegmentGrid grid = buildGrid(lines);
   const auto& segs = grid.segments();
@@ -369,12 +405,12 @@ void checkOverlaps(const std::vector<WrinkleLine>& lines) {
   }
   std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> near;  // (along, other) -> intervals
   for (const auto& s : segs) {
-    const double r = 0.5 * halfWidthUv(lines[s.line]);
+    const double r = kOverlapDistance * halfWidthUv(lines[s.line]);
     std::set<int> seen;
     grid.visitBox(s.a.cwiseMin(s.b).array() - r, s.a.cwiseMax(s.b).array() + r, [&](int m) {
       const auto& u = segs[m];
       if (u.line == s.line || !seen.insert(m).second) return;
-      const double delta = 0.5 * std::min(halfWidthUv(lines[s.line]), halfWidthUv(lines[u.line]));
+      const double delta = kOverlapDistance * std::min(halfWidthUv(lines[s.line]), halfWidthUv(lines[u.line]));
       const auto iv = nearInterval(s.a, s.b, u.a, u.b, delta);
       if (!iv) return;
       const double len = (s.b - s.a).norm(), at = start[s.line][s.segment];
@@ -393,7 +429,7 @@ void checkOverlaps(const std::vector<WrinkleLine>& lines) {
       }
       if (to - from > limit)
         throw LineError(lineLabel(lines[i], i) + " and " + lineLabel(lines[j], j) + " overlap: closer than " +
-                        fmt(0.5 * std::min(halfWidthUv(lines[i]), halfWidthUv(lines[j]))) + " UV (half the smaller a0 / sigma) along " +
+                        fmt(kOverlapDistance * std::min(halfWidthUv(lines[i]), halfWidthUv(lines[j]))) + " UV (1/20 of the smaller a0 / sigma) along " +
                         fmt(to - from) + " UV of \"" + lines[i].name + "\" from arc length " + fmt(from) +
                         " (limit 4 a0 / sigma = " + fmt(limit) + "); draw one line, or keep them apart");
       if (k < intervals.size()) from = intervals[k].first, to = intervals[k].second;
@@ -470,6 +506,7 @@ LineSet validateLines(std::vector<WrinkleLine> lines, const LineValidationOption
   snapEnds(lines, tol, out.junctions);
   Splits t_splits = attachToSegments(lines, tol, out.junctions);
   applySplits(lines, t_splits, out.source_index, tol, false);
+  trimDuplicatedEndSegments(lines, out.source_index, out.junctions);
   cleanLines(lines, out.source_index, drawn_count, options.simplify_tolerance, out);
   Splits crossings = splitCrossings(lines, out.junctions);
   applySplits(lines, crossings, out.source_index, tol, true);

@@ -102,7 +102,7 @@ struct LineSet {
 // taper < 0; sigma <= 0; gain < 0 or > 100; depthLimit < 0; magnitudes out of scale with the
 // chart (diagonal D, UV): a0 / sigma < 1e-6 D or > D / 2, reach / sigma > D, taper / sigma > D, h0 > reach,
 // depthLimit > reach; empty or duplicate names; two lines that overlap (collinear segments, or
-// closer than half the smaller half-width over a stretch longer than 4 times the larger
+// closer than 1/20 of the smaller half-width over a stretch longer than 4 times the larger
 // half-width: both lines named); a segment that collapses after snapping. Consecutive duplicate
 // points, collinear runs and tiny segments are NOT errors: cleaning removes them.
 // Complexity: O(n log n) expected for n points spread evenly (uniform grid), O(n^2) worst case.
