@@ -164,6 +164,13 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
     V lo = m.uv.colwise().minCoeff().transpose(), hi = m.uv.colwise().maxCoeff().transpose();
     size = (hi - lo).norm();
     for (int l : region.lines) max_reach = std::max(max_reach, reachUv(set.lines[static_cast<size_t>(l)]));
+    // The boundary is built on Clipper's integer grid (2^29 units for half the lines' extent plus
+    // 1.25 reach, voronoi_region.cpp): where a ring vertex is a corner of two offsets it may lie
+    // a grid unit or so outside the exact level set. Beyond by more than 4 units is a failure.
+    V lines_lo = V::Constant(INFINITY), lines_hi = V::Constant(-INFINITY);
+    for (int l : region.lines)
+      for (const V& q : set.lines[static_cast<size_t>(l)].points) lines_lo = lines_lo.cwiseMin(q), lines_hi = lines_hi.cwiseMax(q);
+    const double beyond_tolerance = 4.0 * (0.5 * (lines_hi - lines_lo).maxCoeff() + 1.25 * max_reach) / 536870912.0;
     for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
       const V p = m.uv.row(i).transpose();
       double best = std::numeric_limits<double>::infinity();
@@ -172,7 +179,7 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
         fail(where.str() + "vertex " + std::to_string(i) + " distance differs from brute force");
         break;
       }
-      if (const double beyond = regionFunction(set, region.lines, p); beyond > 1e-9 * size) {
+      if (const double beyond = regionFunction(set, region.lines, p); beyond > beyond_tolerance) {
         std::ostringstream msg;
         msg << where.str() << "vertex " << i << " at (" << p.x() << ", " << p.y() << ") lies beyond every reach by "
             << beyond << " (" << beyond / region.arc_tolerance_uv << " chord tolerances)";
@@ -244,7 +251,7 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
         fail(msg.str());
         break;
       }
-      if (f > 1e-9 * size && meshed(p)) {
+      if (f > beyond_tolerance && meshed(p)) {
         std::ostringstream msg;
         msg << where.str() << "point (" << p.x() << ", " << p.y() << ") beyond every reach (by " << f << ") is meshed";
         fail(msg.str());
