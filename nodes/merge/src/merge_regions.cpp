@@ -84,7 +84,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
     w.h = medianLength(rm.uv, full);
     if (!chart_boundary.count(w.chart))
       chart_boundary.emplace(w.chart, SegmentGrid(chartBoundarySegments(base.uvs, charts.charts[static_cast<size_t>(w.chart)]), w.h));
-    clipToChart(rm, locator, chart_boundary.at(w.chart), options.clip_margin * w.h, w);
+    clipToChart(rm, full, locator, chart_boundary.at(w.chart), options.clip_margin * w.h, w);
     if (w.clipped_triangles == rm.triangles.rows())
       throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " + std::to_string(w.chart) +
                        " away from its boundary (the whole region was clipped)");

@@ -53,7 +53,7 @@ std::vector<int> pinchedVertices(const std::vector<Edge>& boundary, int vertex_c
 
 }  // namespace
 
-void clipToChart(const region::RegionMesh& rm, const mesh::UvLocator& base_locator,
+void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_boundary, const mesh::UvLocator& base_locator,
                  const SegmentGrid& chart_boundary, double margin, GroupWork& work) {
   const int nv = static_cast<int>(rm.uv.rows()), nf = static_cast<int>(rm.triangles.rows());
   const mesh::Triangles tris = rm.triangles;
@@ -69,7 +69,8 @@ void clipToChart(const region::RegionMesh& rm, const mesh::UvLocator& base_locat
     work.keep_triangle[static_cast<size_t>(f)] = keep ? 1 : 0;
   }
   // The kept part must be edge-connected around each vertex, or the band would pinch there.
-  work.boundary = boundaryEdges(tris, work.keep_triangle);
+  const bool all_kept = std::count(work.keep_triangle.begin(), work.keep_triangle.end(), 0) == 0;
+  work.boundary = all_kept ? full_boundary : boundaryEdges(tris, work.keep_triangle);
   for (std::vector<int> pinched = pinchedVertices(work.boundary, nv); !pinched.empty();
        pinched = pinchedVertices(work.boundary, nv)) {
     std::vector<char> drop(static_cast<size_t>(nv), 0);
@@ -93,9 +94,8 @@ void clipToChart(const region::RegionMesh& rm, const mesh::UvLocator& base_locat
     }
     kept.row(row++) = tris.row(f);
   }
-  const std::vector<Edge> original = boundaryEdges(tris, std::vector<char>(static_cast<size_t>(nf), 1));
   work.exposed.clear();
-  std::set_difference(work.boundary.begin(), work.boundary.end(), original.begin(), original.end(),
+  std::set_difference(work.boundary.begin(), work.boundary.end(), full_boundary.begin(), full_boundary.end(),
                       std::back_inserter(work.exposed));
   mesh::Uvs uvs = rm.uv;
   work.inside = std::make_unique<mesh::UvLocator>(uvs, kept);

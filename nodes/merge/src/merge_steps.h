@@ -38,8 +38,9 @@ struct GroupWork {
 
 // Clip: drops region triangles that leave chart `work.chart` or come closer than `margin` (UV)
 // to its boundary, then triangles at vertices where the kept part would touch itself only at
-// that vertex. Fills every field of `work` but chart (input) and h (input).
-void clipToChart(const region::RegionMesh& rm, const mesh::UvLocator& base_locator,
+// that vertex. full_boundary: boundaryEdges of all of rm's triangles. Fills every field of
+// `work` but chart (input) and h (input).
+void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_boundary, const mesh::UvLocator& base_locator,
                  const SegmentGrid& chart_boundary, double margin, GroupWork& work);
 
 // Cut: per group, the base triangles of its chart that overlap its kept region or come closer

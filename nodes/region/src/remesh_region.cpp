@@ -4,7 +4,6 @@
 #include "furrow/region/separate_constraints.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
@@ -33,8 +32,10 @@ using Vb = detail::TimeStamped<CGAL::Delaunay_mesh_vertex_base_2<K>>;
 using Fb = detail::TimeStamped<CGAL::Delaunay_mesh_face_base_2<K>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 static_assert(CGAL::internal::Has_timestamp<Tds::Vertex>::value && CGAL::internal::Has_timestamp<Tds::Face>::value);
-using CDT = CGAL::Constrained_triangulation_plus_2<
-    CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>>;
+// No intersection handling: separateConstraints hands the triangulation a planar straight-line
+// graph, so an intersection needing a constructed point is a bug, reported instead of built in
+// floating point (the tag throws Intersection_of_constraints_exception).
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
 
 // Edge-length bound at a point: spacing of its nearest line, growing with distance.
 struct SizeField {
@@ -207,7 +208,12 @@ int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, do
     for (const Vector2d& p : c.points) pts.emplace_back(p.x(), p.y());
     if (c.closed) pts.push_back(pts.front());
     if (pts.size() < 2) continue;
-    cdt.insert_constraint(pts.begin(), pts.end());
+    try {
+      cdt.insert_constraint(pts.begin(), pts.end());
+    } catch (const CDT::Intersection_of_constraints_exception&) {
+      throw std::logic_error("remeshRegion: group " + std::to_string(region.group) +
+                             ": constraints intersect after separateConstraints (a bug: please report the lines)");
+    }
     ++count;
   }
   return count;
@@ -262,7 +268,7 @@ std::unordered_map<const void*, int> insideFaces(const CDT& cdt, const Region& r
 RegionMesh extractMesh(const CDT& cdt, const Region& region, const std::unordered_map<const void*, int>& side) {
   const LineSet& ls = *region.line_set;
   RegionMesh mesh;
-  std::map<CDT::Vertex_handle, int> index;
+  std::unordered_map<const void*, int> index;  // vertex -> mesh index, in face order
   std::vector<Eigen::Vector3i> tris;
   std::vector<Vector2d> uv;
   mesh.min_angle_deg = 180.0;
@@ -272,7 +278,7 @@ RegionMesh extractMesh(const CDT& cdt, const Region& region, const std::unordere
     for (int k = 0; k < 3; ++k) p[k] = {f->vertex(k)->point().x(), f->vertex(k)->point().y()};
     Eigen::Vector3i t;
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = index.try_emplace(f->vertex(k), static_cast<int>(uv.size()));
+      auto [it, inserted] = index.try_emplace(&*f->vertex(k), static_cast<int>(uv.size()));
       if (inserted) uv.push_back(p[k]);
       t[k] = it->second;
     }
