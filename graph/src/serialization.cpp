@@ -1,5 +1,7 @@
 #include "furrow/graph/serialization.h"
 
+#include "furrow/graph/atomic_file.h"
+
 #include <functional>
 #include <optional>
 
@@ -292,10 +294,11 @@ std::string saveRigText(const Graph& graph) { return rigToJson(graph).dump(2) + 
 
 void saveRig(const Graph& graph, const std::filesystem::path& file) {
   const std::string text = saveRigText(graph);
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw GraphError(file.string() + ": cannot write the rig file");
-  out << text;
-  if (!out) throw GraphError(file.string() + ": write failed");
+  try {
+    writeFileAtomically(file, text);
+  } catch (const FileError& e) {
+    throw GraphError(std::string(e.what()) + " (the rig file)");
+  }
 }
 
 }  // namespace furrow::graph

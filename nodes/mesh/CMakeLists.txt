@@ -4,5 +4,5 @@
 # tinyobjloader: the double-precision build, so OBJ files written with 17 digits read back to a few ulps.
 file(GLOB furrow_mesh_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 furrow_add_library(NAME mesh SOURCES ${furrow_mesh_sources}
-  PUBLIC_DEPS Eigen3::Eigen
+  PUBLIC_DEPS Eigen3::Eigen Furrow::graph
   PRIVATE_DEPS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader_double CGAL::CGAL)

@@ -57,6 +57,36 @@ TEST(Serialization, FileRoundTripResolvesPathsNextToTheRig) {
   std::filesystem::remove_all(dir);
 }
 
+// saveRig is all-or-nothing: a failed save names the file and leaves the old rig and no
+// temporary file behind; a successful one replaces the whole file.
+TEST(Serialization, SaveRigIsAtomic) {
+  const auto dir = std::filesystem::temp_directory_path() / "furrow_serialization_atomic_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Graph g(testRegistry());
+  g.addNode("makeSamples", "s");
+  const auto rig = dir / "rig.json";
+  {
+    std::ofstream old(rig);
+    old << std::string(100000, 'x');  // a longer old file: nothing of it may survive
+  }
+  saveRig(g, rig);
+  std::ifstream in(rig);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, saveRigText(g));
+  try {
+    saveRig(g, dir / "missing" / "rig.json");
+    ADD_FAILURE() << "saving into a missing folder must fail";
+  } catch (const GraphError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(saveRig(g, dir), GraphError);  // a folder is not a rig file
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "only rig.json: no temporary file left";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Serialization, OlderTypeVersionIsMigrated) {
   const auto g = loadRigText(
       R"({"format": 1, "nodes": [{"type": "scale", "typeVersion": 1, "name": "s", "values": {"x": 2, "gain": 4}}],

@@ -1,6 +1,7 @@
 // Graph lifetime, rig files, editing, introspection, context and evaluation.
 #include "c_api_internal.h"
 
+#include <furrow/graph/atomic_file.h>
 #include <furrow/graph/serialization.h>
 #include <furrow/nodes/builtin.h>
 
@@ -73,10 +74,11 @@ FurrowStatus furrow_graph_save_rig(FurrowGraph* graph, const char* path) {
     graph::Graph& g = graphOf(graph);
     requireArgument(path, "path");
     const std::string text = graph::saveRigText(g);
-    std::ofstream out(path, std::ios::binary);
-    if (!out) fail(FURROW_ERROR_FILE, std::string(path) + ": cannot write the rig file");
-    out << text;
-    if (!out.flush()) fail(FURROW_ERROR_FILE, std::string(path) + ": write failed");
+    try {
+      graph::writeFileAtomically(path, text);  // never a half-written rig
+    } catch (const graph::FileError& e) {
+      fail(FURROW_ERROR_FILE, e.what());
+    }
   });
 }
 

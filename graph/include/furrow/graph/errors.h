@@ -28,6 +28,18 @@ struct RigLoadError : std::runtime_error {
   std::vector<std::string> problems;
 };
 
+// A file could not be read or written, or its content is invalid. what() names the file and the
+// field at fault; path() gives the file alone. (furrow::mesh::MeshFileError is this type.)
+class FileError : public std::runtime_error {
+ public:
+  FileError(std::string path, const std::string& message)
+      : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // A plugin that could not be loaded (missing file, no entry point, incompatible SDK version).
 struct PluginError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -41,6 +41,8 @@ std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& s
 // input holds an object set by a host, which has no JSON form.
 Json rigToJson(const Graph& graph);
 std::string saveRigText(const Graph& graph);
+// Writes the rig text atomically (atomic_file.h: a temporary beside the file, renamed onto it),
+// so a failure never leaves a half-written rig. GraphError naming the file and the reason.
 void saveRig(const Graph& graph, const std::filesystem::path& file);
 
 }  // namespace furrow::graph

@@ -1,4 +1,5 @@
 #pragma once
+#include <furrow/graph/errors.h>
 // Mesh data types shared by the mesh kernels. Plain values: the graph passes them as
 // std::shared_ptr<const T>, so nothing here holds hidden state or caches.
 
@@ -55,15 +56,8 @@ inline std::string lowercaseExtension(const std::filesystem::path& path) {
 using Warnings = std::vector<std::string>;
 
 /// A file could not be read or written, or its content is invalid. what() names the file and the
-/// field at fault; path() gives the file alone.
-class MeshFileError : public std::runtime_error {
- public:
-  MeshFileError(std::string path, const std::string& message)
-      : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+/// field at fault; path() gives the file alone. The SDK's one file error type (graph/errors.h),
+/// so the atomic writers of the graph library and the mesh readers report the same way.
+using MeshFileError = graph::FileError;
 
 }  // namespace furrow::mesh

@@ -1,6 +1,6 @@
-#include "furrow/mesh/atomic_file.h"
+#include "furrow/graph/atomic_file.h"
 
-#include "furrow/mesh/types.h"
+#include "furrow/graph/errors.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,11 +12,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace furrow::mesh {
+namespace furrow::graph {
 namespace fs = std::filesystem;
 namespace {
 
-[[noreturn]] void fail(const fs::path& target, const std::string& why) { throw MeshFileError(target.string(), why); }
+[[noreturn]] void fail(const fs::path& target, const std::string& why) { throw FileError(target.string(), why); }
 
 std::string systemError() { return std::strerror(errno); }
 
@@ -77,7 +77,7 @@ void AtomicFileSet::write(const fs::path& target, const std::function<void(const
   const fs::path temporary = stage(target);
   try {
     writer(temporary);
-  } catch (const MeshFileError& e) {
+  } catch (const FileError& e) {
     if (e.path() != temporary.string()) throw;
     const std::string what = e.what();
     fail(target, what.substr(std::min(what.size(), e.path().size() + 2)));  // "<temporary>: " dropped
@@ -126,4 +126,4 @@ void writeFileAtomically(const fs::path& path, std::string_view bytes) {
   files.commit();
 }
 
-}  // namespace furrow::mesh
+}  // namespace furrow::graph
