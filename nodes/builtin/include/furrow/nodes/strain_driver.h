@@ -1,0 +1,36 @@
+#pragma once
+// StrainDriver ("strainDriver", version 1): each line's skin shrink ratio S measured on a
+// deformed copy of the base mesh (docs/method.md#strain-driver; kernel furrow/mesh/strain_shrink.h)
+// instead of from a joint's bend. Same shrink / angle / side outputs as wrinkleDriver, so a rig
+// swaps one for the other by reconnecting `solver.shrink`.
+//
+// Reads:    lineSet (LineSet built with a base mesh: wrinkleLines.mesh connected), restMesh (that
+//           base mesh, a Mesh), deformedMesh (the same mesh deformed: a PosedMesh of it - a skin
+//           node whose restMesh is the base mesh -, or a Mesh with its topology from a corrective
+//           shape or a simulation), neighbourhood / sampleSpacing / smoothing (multiples of each
+//           line's reach A = region::reachModel; StrainShrinkOptions).
+// Computes: per line: shrink (S, the arc-length mean over the line's samples of the stretch of
+//           the skin across the line), angle (pi |1 - S| radians: the bend the joint driver's
+//           ratio mode would need for that S, so the two drivers' angle plugs compare), side (1
+//           where S < 1 - 1e-9: compressed, the inner side of a bend; -1 where S > 1 + 1e-9:
+//           stretched; 0 otherwise, 1e-9 being the measurement's round-off at rest); binding (the
+//           samples and neighbourhoods, reused by the next compute while lineSet, restMesh and the
+//           three options are the same objects / values, so a pose change costs one pass over the
+//           neighbourhoods).
+// Affects:  every input affects every output.
+// Errors:   no restMesh / deformedMesh connected, a deformedMesh that is not a mesh or whose vertex
+//           count or triangles differ from restMesh's, a line set built without a base mesh (no
+//           UV chart per line), the kernel's errors (naming the line).
+// Threading: compute is const; the binding is immutable once published (one compute per graph at
+//           a time, graph.h).
+#include <furrow/graph/node.h>
+
+namespace furrow::nodes {
+
+class StrainDriver final : public graph::Node {
+ public:
+  static void declare(graph::NodeTypeBuilder& type);
+  void compute(graph::ComputeContext& context) const override;
+};
+
+}  // namespace furrow::nodes

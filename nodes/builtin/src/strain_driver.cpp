@@ -1,0 +1,134 @@
+#include "furrow/nodes/strain_driver.h"
+
+#include "furrow/nodes/objects.h"
+#include "registration.h"
+
+#include <furrow/mesh/strain_shrink.h>
+#include <furrow/mesh/uv_charts.h>
+#include <furrow/region/wrinkle_lines.h>
+
+#include <cmath>
+
+namespace furrow::nodes {
+
+using graph::Int;
+using graph::ValueType;
+
+namespace {
+
+// The kernel's binding and what it was made from (identity of the inputs, by object and value).
+struct StrainBindingObject final : graph::Object {
+  mesh::StrainShrinkBinding binding;
+  graph::ObjectPtr rest;
+  std::shared_ptr<const LineSetObject> lines;
+  mesh::StrainShrinkOptions options;
+  static constexpr std::string_view kTypeName = "StrainShrinkBinding";
+  std::string_view typeName() const override { return kTypeName; }
+  std::string summary() const override {
+    size_t samples = 0;
+    for (const auto& l : binding.lines) samples += l.samples.size();
+    return std::to_string(binding.lines.size()) + " lines, " + std::to_string(samples) + " strain samples";
+  }
+  bool matches(const graph::ObjectPtr& r, const std::shared_ptr<const LineSetObject>& l, const mesh::StrainShrinkOptions& o) const {
+    return rest == r && lines == l && options.neighbourhood == o.neighbourhood &&
+           options.sample_spacing == o.sample_spacing && options.smoothing == o.smoothing;
+  }
+};
+
+std::shared_ptr<const StrainBindingObject> bindLines(const graph::ObjectPtr& rest, const std::shared_ptr<const LineSetObject>& lines,
+                                                     const mesh::StrainShrinkOptions& options) {
+  const mesh::TriangleMesh& base = static_cast<const MeshObject&>(*rest).mesh;
+  std::vector<mesh::StrainLine> strainLines;
+  for (size_t l = 0; l < lines->set.lines.size(); ++l) {
+    const region::WrinkleLine& line = lines->set.lines[l];
+    if (lines->chart.size() != lines->set.lines.size() || lines->chart[l] < 0)
+      throw std::invalid_argument("line '" + line.name + "': the line set was built without a base mesh (connect it to wrinkleLines.mesh)");
+    strainLines.push_back({line.points, region::reachModel(line), lines->chart[l], line.name});
+  }
+  auto object = std::make_shared<StrainBindingObject>();
+  object->rest = rest;
+  object->lines = lines;
+  object->options = options;
+  object->binding = mesh::bindStrainShrink(base, strainLines, mesh::computeUvCharts(base).triangle_chart, options);
+  return object;
+}
+
+// The deformed positions, after checking that they lie over the rest mesh's topology.
+const mesh::Positions& deformedPositions(const graph::Object& deformed, const graph::ObjectPtr& rest) {
+  const mesh::TriangleMesh* topology = restMeshOf(deformed);
+  if (!topology) throw std::invalid_argument("input 'deformedMesh': expects a mesh, got " + std::string(deformed.typeName()));
+  const mesh::TriangleMesh& base = static_cast<const MeshObject&>(*rest).mesh;
+  const auto* posed = dynamic_cast<const PosedMeshObject*>(&deformed);
+  const mesh::Positions& positions = posed ? posed->positions : topology->positions;
+  const bool sameMesh = posed && posed->rest == rest;
+  if (!sameMesh && (positions.rows() != base.vertexCount() || topology->triangles.rows() != base.triangles.rows() ||
+                    topology->triangles != base.triangles))
+    throw std::invalid_argument("input 'deformedMesh' (" + std::to_string(positions.rows()) + " vertices, " +
+                                std::to_string(topology->triangleCount()) + " triangles) does not have the topology of input 'restMesh' (" +
+                                std::to_string(base.vertexCount()) + " vertices, " + std::to_string(base.triangleCount()) +
+                                " triangles): deform the base mesh, not the merged one");
+  return positions;
+}
+
+}  // namespace
+
+void StrainDriver::declare(graph::NodeTypeBuilder& t) {
+  t.doc("Skin shrink ratio S of every wrinkle line measured on the deformed base mesh: the stretch of the "
+        "skin across the line, area-weighted around it and smoothed along it (same outputs as wrinkleDriver).");
+  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("Lines built on the base mesh (wrinkleLines.lineSet).");
+  t.objectInput("restMesh", std::string(MeshObject::kTypeName)).doc("The base mesh the lines were drawn on (meshSource.mesh).");
+  t.objectInput("deformedMesh", "").doc("The base mesh deformed (skin.mesh of a skin node on the base mesh, or a Mesh of its topology).");
+  const mesh::StrainShrinkOptions defaults;
+  t.input("neighbourhood", defaults.neighbourhood).minimum(1e-6).doc("Radius of the area average around a sample, in units of the line's reach.");
+  t.input("sampleSpacing", defaults.sample_spacing).minimum(1e-6).doc("Largest gap between samples along a line, in units of its reach.");
+  t.input("smoothing", defaults.smoothing).minimum(0.0).doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
+  t.output("shrink", ValueType::DoubleArray).doc("S per line (arc-length mean over its samples).");
+  t.output("angle", ValueType::DoubleArray).doc("Per line pi |1 - S| (radians): the joint driver's ratio-mode bend for that S.");
+  t.output("side", ValueType::IntArray).doc("Per line: 1 compressed (inner side), -1 stretched, 0 unchanged.");
+  t.objectOutput("binding", std::string(StrainBindingObject::kTypeName)).doc("Samples and neighbourhoods (reused while the rest data is the same).");
+  t.affects({"lineSet", "restMesh", "deformedMesh", "neighbourhood", "sampleSpacing", "smoothing"},
+            {"shrink", "angle", "side", "binding"});
+}
+
+void StrainDriver::compute(graph::ComputeContext& c) const {
+  auto lines = c.getObject<LineSetObject>("lineSet");
+  const graph::ObjectPtr& rest = c.get<graph::ObjectPtr>("restMesh");
+  const graph::ObjectPtr& deformed = c.get<graph::ObjectPtr>("deformedMesh");
+  if (!rest) throw std::invalid_argument("input 'restMesh': no mesh connected");
+  if (!deformed) throw std::invalid_argument("input 'deformedMesh': no mesh connected");
+  mesh::StrainShrinkOptions options;
+  options.neighbourhood = c.get<double>("neighbourhood");
+  options.sample_spacing = c.get<double>("sampleSpacing");
+  options.smoothing = c.get<double>("smoothing");
+
+  std::shared_ptr<const StrainBindingObject> binding;
+  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("binding")); previous && *previous) {
+    auto old = std::static_pointer_cast<const StrainBindingObject>(*previous);
+    if (old->matches(rest, lines, options)) binding = std::move(old);
+  }
+  if (!binding) binding = bindLines(rest, lines, options);
+
+  std::vector<mesh::LineStrainShrink> measured;
+  try {
+    measured = mesh::measureStrainShrink(binding->binding, deformedPositions(*deformed, rest));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("input 'deformedMesh': ") + e.what());
+  }
+  const size_t n = measured.size();
+  std::vector<double> shrink(n), angle(n);
+  std::vector<Int> side(n);
+  for (size_t l = 0; l < n; ++l) {
+    const double s = measured[l].shrink;
+    shrink[l] = s;
+    angle[l] = M_PI * std::abs(1.0 - s);
+    side[l] = s < 1.0 - 1e-9 ? 1 : s > 1.0 + 1e-9 ? -1 : 0;
+  }
+  c.set("shrink", std::move(shrink));
+  c.set("angle", std::move(angle));
+  c.set("side", std::move(side));
+  c.set("binding", graph::ObjectPtr(std::move(binding)));
+}
+
+FURROW_BUILTIN_NODE(StrainDriver, "strainDriver", 1)
+
+}  // namespace furrow::nodes
