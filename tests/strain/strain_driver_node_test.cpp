@@ -55,14 +55,26 @@ class StrainDriverOnHand : public ::testing::Test {
 };
 
 TEST_F(StrainDriverOnHand, IdentityPoseGivesOneOnEveryLine) {
-  const auto shrink = g_->get<std::vector<double>>("restStrain.shrink");
-  ASSERT_EQ(shrink.size(), g_->get<std::vector<std::string>>("lines.lineNames").size());
-  for (double s : shrink) EXPECT_NEAR(s, 1.0, 1e-9);
-  for (auto side : g_->get<std::vector<graph::Int>>("restStrain.side")) EXPECT_EQ(side, 0);
   // The base mesh itself as the deformed mesh (a Mesh, not a PosedMesh): the rest, to round-off.
   g_->disconnect("restStrain.deformedMesh");
   g_->connect("hand.mesh", "restStrain.deformedMesh");
-  for (double s : g_->get<std::vector<double>>("restStrain.shrink")) EXPECT_NEAR(s, 1.0, 1e-12);
+  const auto exact = g_->get<std::vector<double>>("restStrain.shrink");
+  ASSERT_EQ(exact.size(), g_->get<std::vector<std::string>>("lines.lineNames").size());
+  for (double s : exact) EXPECT_NEAR(s, 1.0, 1e-9);
+  for (auto side : g_->get<std::vector<graph::Int>>("restStrain.side")) EXPECT_EQ(side, 0);
+  // Skinned at the identity pose: the glTF's float32 inverse bind matrices leave the skinned rest
+  // ~1e-8 model units off the rest mesh, which is all the strain there is to measure.
+  g_->disconnect("restStrain.deformedMesh");
+  g_->connect("restSkin.mesh", "restStrain.deformedMesh");
+  const auto posed = g_->getObject<PosedMeshObject>("restSkin.mesh");
+  const auto& rest = g_->getObject<MeshObject>("hand.mesh")->mesh;
+  const double moved = (posed->positions - rest.positions).cwiseAbs().maxCoeff();
+  double worst = 0;
+  for (double s : g_->get<std::vector<double>>("restStrain.shrink")) worst = std::max(worst, std::abs(s - 1));
+  std::printf("identity pose through LBS: vertices moved by up to %.2e model units, |S - 1| <= %.2e\n", moved, worst);
+  EXPECT_LT(moved, 1e-7);
+  EXPECT_LT(worst, 1e-5);  // strainDriver reports side 0 below 1e-5
+  for (auto side : g_->get<std::vector<graph::Int>>("restStrain.side")) EXPECT_EQ(side, 0);
 }
 
 TEST_F(StrainDriverOnHand, BothDriversThroughTheFist) {

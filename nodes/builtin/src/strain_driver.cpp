@@ -16,6 +16,11 @@ using graph::ValueType;
 
 namespace {
 
+// |S - 1| at or below this is "unchanged" (side 0): a glTF skin's float32 inverse bind matrices
+// leave the skinned identity pose ~1e-8 model units off the rest mesh (per vertex, at random),
+// which moves S by up to ~1e-6 on the sample hand.
+constexpr double kUnchanged = 1e-5;
+
 // The kernel's binding and what it was made from (identity of the inputs, by object and value).
 struct StrainBindingObject final : graph::Object {
   mesh::StrainShrinkBinding binding;
@@ -121,7 +126,7 @@ void StrainDriver::compute(graph::ComputeContext& c) const {
     const double s = measured[l].shrink;
     shrink[l] = s;
     angle[l] = M_PI * std::abs(1.0 - s);
-    side[l] = s < 1.0 - 1e-9 ? 1 : s > 1.0 + 1e-9 ? -1 : 0;
+    side[l] = s < 1.0 - kUnchanged ? 1 : s > 1.0 + kUnchanged ? -1 : 0;
   }
   c.set("shrink", std::move(shrink));
   c.set("angle", std::move(angle));

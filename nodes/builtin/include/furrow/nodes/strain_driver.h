@@ -12,8 +12,9 @@
 // Computes: per line: shrink (S, the arc-length mean over the line's samples of the stretch of
 //           the skin across the line), angle (pi |1 - S| radians: the bend the joint driver's
 //           ratio mode would need for that S, so the two drivers' angle plugs compare), side (1
-//           where S < 1 - 1e-9: compressed, the inner side of a bend; -1 where S > 1 + 1e-9:
-//           stretched; 0 otherwise, 1e-9 being the measurement's round-off at rest); binding (the
+//           where S < 1 - 1e-5: compressed, the inner side of a bend; -1 where S > 1 + 1e-5:
+//           stretched; 0 otherwise: a glTF skin's float32 inverse bind matrices alone move S by
+//           up to ~1e-6 at the identity pose); binding (the
 //           samples and neighbourhoods, reused by the next compute while lineSet, restMesh and the
 //           three options are the same objects / values, so a pose change costs one pass over the
 //           neighbourhoods).
