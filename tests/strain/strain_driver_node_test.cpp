@@ -163,5 +163,17 @@ TEST_F(StrainDriverOnHand, ALineSetWithoutABaseMeshIsRefused) {
                     "without a base mesh");
 }
 
+// samples/hand_rig_strain.json: the sample rig with strainDriver in place of wrinkleDriver (what
+// README shows) gives the depths the swap above gives.
+TEST_F(StrainDriverOnHand, TheSampleStrainRigIsTheSwap) {
+  auto rig = graph::loadRig(rigFile().parent_path() / "hand_rig_strain.json", builtinRegistry());
+  setFrame(*rig, 36);
+  setFrame(*g_, 36);
+  g_->disconnect("solver.shrink");
+  g_->connect("strain.shrink", "solver.shrink");
+  EXPECT_EQ(rig->get<std::vector<double>>("driver.shrink"), g_->get<std::vector<double>>("strain.shrink"));
+  EXPECT_EQ(rig->get<std::vector<double>>("solver.depth"), g_->get<std::vector<double>>("solver.depth"));
+}
+
 }  // namespace
 }  // namespace furrow::nodes
