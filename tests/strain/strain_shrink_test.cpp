@@ -288,5 +288,24 @@ TEST(StrainShrink, BentFingerOuterSideIsStretched) {
   EXPECT_GT(r[1].shrink, 1.1);
 }
 
+TEST(StrainShrink, ANeighbourhoodCrossesTheUvSeam) {
+  // The finger's seam runs along a = 0 (+x; u = 0 and u = 1). Bending about +x is symmetric under
+  // x -> -x, which maps angle a to pi - a (u to 0.5 - u), a line beside the seam onto one in the
+  // middle of the chart. A 2 mm reach (0.25 rad) reaches across the seam from the first line: if
+  // the neighbourhood stopped there, its average would be one-sided and S would differ.
+  const BentFinger b = makeFineFinger();
+  const double v = 0.5 * (1 - b.centre.y() / b.options.length);
+  StrainLine seam, mirror, shifted;
+  seam.points = {Vector2d(0.005, v), Vector2d(0.03, v)};
+  mirror.points = {Vector2d(0.495, v), Vector2d(0.47, v)};
+  shifted.points = {Vector2d(0.025, v), Vector2d(0.05, v)};  // 0.13 rad further: what a one-sided average sees
+  seam.reach = mirror.reach = shifted.reach = 0.002;
+  const auto r = strainShrinkRatios(b.finger.mesh, bend(b, M_PI / 4), {seam, mirror, shifted});
+  std::printf("beside the seam S = %.6f, its mirror image S = %.6f, 0.13 rad away S = %.6f\n", r[0].shrink, r[1].shrink,
+              r[2].shrink);
+  EXPECT_NEAR(r[0].shrink, r[1].shrink, 1e-3);
+  EXPECT_GT(std::abs(r[2].shrink - r[0].shrink), 1e-2);  // S varies here: a one-sided average would show
+}
+
 }  // namespace
 }  // namespace furrow::mesh
