@@ -99,7 +99,7 @@ Vector3d tangentOnRest(const RestGeometry& g, int f, const Vector2d& uv_tangent)
   return e * u.inverse() * uv_tangent;  // the locator never returns a zero-UV-area triangle
 }
 
-// d_i in the rest edges of triangle f (the across-the-line direction in its plane), or nullopt
+// d_i in the rest edges of triangle f (the across-the-line direction in its plane); false
 // when t3 is perpendicular to the triangle's plane.
 bool acrossInTriangle(const RestGeometry& g, int f, const Vector3d& t3, StrainStencilEntry& entry, Vector3d* across) {
   const Vector3d& n = g.normal[f];
