@@ -2,7 +2,7 @@
 # itself with FURROW_CLI_COMMAND, so adding a command touches no shared file.
 file(GLOB furrow_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
 list(SORT furrow_cli_commands)
-add_executable(furrow main.cpp cli_registry.cpp cli_common.cpp cli_inputs.cpp frame_loop.cpp ${furrow_cli_commands})
+add_executable(furrow main.cpp cli_registry.cpp cli_common.cpp cli_inputs.cpp frame_loop.cpp stroke_files.cpp ${furrow_cli_commands})
 target_include_directories(furrow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(furrow PRIVATE FURROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(furrow PRIVATE -Wall -Wextra)
