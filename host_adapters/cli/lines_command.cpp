@@ -4,7 +4,8 @@
 //                    [--a0 A] [--h0 H] [--joint J] [--parent-joint PJ] [--name-prefix P] [--max-distance D] [--out OUT.json]
 //   furrow lines list RIG.json
 //   furrow lines remove RIG.json NAME [--out OUT.json]
-//   furrow lines mirror RIG.json --plane x|y|z --to OTHER_MESH.glb --out OUT.json [--rename FROM=TO ...]
+//   furrow lines mirror RIG.json --plane x|y|z [--align-centers] --to OTHER_MESH.glb --out OUT.json
+//                       [--rename FROM=TO ...]
 //
 // The rig's only wrinkleLines node holds the lines; its base mesh (what feeds its `mesh` input,
 // the rig's meshSource) is the surface strokes are mapped onto (furrow/mesh/surface_strokes.h).
@@ -322,6 +323,7 @@ struct MirrorArgs {
   std::string rig, plane, to, out;
   std::vector<std::string> renames;
   std::optional<double> max_distance;
+  bool align_centers = false;
 };
 
 struct Rename {
@@ -365,6 +367,10 @@ std::vector<std::vector<Eigen::Vector3d>> liftedLines(RigFile& rig, const nodes:
   return out;
 }
 
+Eigen::Vector3d boxCentre(const furrow::mesh::TriangleMesh& m) {
+  return 0.5 * (m.positions.colwise().minCoeff() + m.positions.colwise().maxCoeff()).transpose();
+}
+
 int planeAxis(const std::string& plane) {
   if (plane == "x") return 0;
   if (plane == "y") return 1;
@@ -390,12 +396,19 @@ void runMirror(const MirrorArgs& a) {
   const furrow::mesh::SurfaceProjector projector(other.mesh);
   furrow::mesh::SurfaceStrokeOptions options;
   if (a.max_distance) options.max_distance = *a.max_distance;
+  auto reflect = [axis](Eigen::Vector3d p) {
+    p[axis] = -p[axis];
+    return p;
+  };
+  // --align-centers: the reflected base mesh's bounding-box centre moved onto the other mesh's.
+  const Eigen::Vector3d shift =
+      a.align_centers ? Eigen::Vector3d(boxCentre(other.mesh) - reflect(boxCentre(base.mesh->mesh))) : Eigen::Vector3d::Zero();
 
   Json& records = rig.lineRecords();
   std::vector<double> distances;
   for (size_t i = 0; i < records.size(); ++i) {
     furrow::mesh::SurfaceStroke stroke{records[i].value("name", ""), lifted[i]};
-    for (auto& p : stroke.points) p[axis] = -p[axis];
+    for (auto& p : stroke.points) p = reflect(p) + shift;
     furrow::mesh::StrokeOnSurface mapped;
     try {
       mapped = projector.map(stroke, static_cast<int>(i), options);
@@ -413,12 +426,18 @@ void runMirror(const MirrorArgs& a) {
   for (auto& node : source_node)
     if (node.value("name", "") == base.source_node) {
       std::error_code ec;
-      const fs::path relative = fs::relative(fs::absolute(a.to), folderOf(a.out), ec);
-      node["values"]["file"] = ec || relative.empty() ? fs::absolute(a.to).string() : relative.string();
+      // Lexically, so a folder reached through a symbolic link stays as the user named it.
+      const fs::path to = fs::absolute(a.to).lexically_normal();
+      const fs::path relative = to.lexically_relative(folderOf(a.out).lexically_normal());
+      node["values"]["file"] = relative.empty() ? to.string() : relative.string();
     }
   const EvaluatedLines check = evaluateLines(rigText(rig.doc), a.out, rig.lines_name);
   writeRig(rig.doc, a.out);
-  std::cout << "mirrored " << records.size() << " line(s) across " << a.plane << " = 0 onto " << a.to << ", wrote " << a.out
+  std::cout << "mirrored " << records.size() << " line(s) across " << a.plane << " = 0"
+            << (a.align_centers ? " (moved by (" + formatLength(shift.x()) + ", " + formatLength(shift.y()) + ", " +
+                                      formatLength(shift.z()) + ") to align the meshes' centres)"
+                                : std::string())
+            << " onto " << a.to << ", wrote " << a.out
             << ":\n";
   for (size_t i = 0; i < records.size(); ++i)
     std::cout << "  " << records[i].value("name", "") << ": " << records[i]["points"].size()
@@ -485,6 +504,9 @@ void addMirror(CLI::App& lines) {
   cmd->add_option("--plane", a->plane, "Mirror plane through the origin of model space: x, y or z (x = 0, ...)")->required();
   cmd->add_option("--to", a->to, "The other mesh (.glb, .gltf, .obj), in the mirrored model space")->required();
   cmd->add_option("--out", a->out, "The mirrored rig: RIG.json with the other mesh and the mirrored lines")->required();
+  cmd->add_flag("--align-centers", a->align_centers,
+                "After reflecting, move the lines by the offset between the reflected base mesh's bounding-box centre and the other "
+                "mesh's (the WebXR hands are mirror images up to such an offset, 2 mm)");
   cmd->add_option("--rename", a->renames, "FROM=TO, applied to line and joint names (repeatable; e.g. l_=r_)");
   cmd->add_option("--max-distance", a->max_distance,
                   "Largest distance of a reflected point from the other surface, model units (default: 1/100 of its bounding-box diagonal)")
