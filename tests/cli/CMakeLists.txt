@@ -11,3 +11,8 @@ add_test(NAME furrow_cli_bad_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_out)
 set_tests_properties(furrow_cli_bad_inputs PROPERTIES TIMEOUT 600)
+# `furrow lines` (issue 14): strokes on the sample hand added, listed, removed, mirrored; bad inputs.
+add_test(NAME furrow_cli_lines
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lines_cli_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/lines_out)
+set_tests_properties(furrow_cli_lines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
