@@ -221,6 +221,7 @@ struct AddedLine {
   size_t points = 0;
   double a0 = 0, h0 = 0, max_distance = 0;
   std::string joint, parent_joint;
+  double stroke_scale = 0;  // the stroke's 3-D length over its UV length, beside the node's sigma
 };
 
 std::vector<AddedLine> appendStrokes(RigFile& rig, const AddArgs& a, const std::vector<furrow::cli::StrokeRecord>& strokes,
@@ -250,6 +251,7 @@ std::vector<AddedLine> appendStrokes(RigFile& rig, const AddArgs& a, const std::
       throw UsageError(s.origin + ": " + e.what());
     }
     line.max_distance = mapped.max_distance;
+    line.stroke_scale = mapped.scale();
     Json record = {{"name", line.name}, {"points", uvPoints(mapped)}, {"a0", line.a0}, {"h0", line.h0}};
     if (!line.joint.empty()) record["joint"] = line.joint;
     if (!line.parent_joint.empty()) record["parentJoint"] = line.parent_joint;
@@ -278,7 +280,8 @@ void runAdd(const AddArgs& a) {
     std::cout << "  " << added[i].name << ": " << added[i].points << " points, a0 " << formatLength(added[i].a0) << ", h0 "
               << formatLength(added[i].h0) << ", joint " << (added[i].joint.empty() ? "(none)" : "'" + added[i].joint + "'")
               << ", max distance to the surface " << formatLength(added[i].max_distance) << ", sigma "
-              << formatLength(check.sigma[first + i]) << "\n";
+              << formatLength(check.sigma[first + i]) << " (the stroke's 3-D / UV length " << formatLength(added[i].stroke_scale)
+              << ")\n";
 }
 
 // ---- list / remove --------------------------------------------------------------------------

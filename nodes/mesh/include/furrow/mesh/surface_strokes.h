@@ -7,8 +7,11 @@
 // once), its UV by barycentric interpolation of that triangle's corner UVs, and its distance to
 // the surface. Widths are not touched: a line's a0 / h0 / reach are model units already, and the
 // wrinkleLines node measures each line's UV-to-model scale sigma on the mesh itself
-// (rig/line_scale.h). The stroke's own scale (3-D length of its closest-point polyline over its
-// UV length) is reported here as a cross-check of that measurement, not used.
+// (rig/line_scale.h: sqrt(area_3d / area_uv) of the triangles under the line, isotropic). The
+// stroke's own scale (3-D length of its closest-point polyline over its UV length, the scale
+// ALONG the line) is reported here as a cross-check, not used: widths are measured across the
+// line. Measured on the sample hand (tests/cli/lines_cli_test.sh's strokes): wrist 0.304 along
+// vs 0.348 isotropic, back of the hand 0.290 vs 0.276 (5-13 %, the UV layout's anisotropy).
 //
 // Not handled (issue 14 item 2): strokes across a UV seam. A stroke whose consecutive points fall
 // in different UV charts, or jump across a seam of one chart (the procedural finger's side chart
