@@ -46,6 +46,9 @@ if "$furrow" lines add rig.json --from-obj drawn.obj $drive > add.out 2>&1; then
 else
   fail "add from OBJ: $(cat add.out)"
 fi
+cp "$source/samples/hand_rig.json" again.json
+"$furrow" lines add again.json --from-obj drawn.obj $drive > /dev/null 2>&1 && cmp -s again.json rig.json \
+  && ok "same strokes, byte-identical rig" || fail "a second add of the same strokes differs"
 "$furrow" lines list rig.json > list.out 2>&1 && grep -q "back-crease: 17 points" list.out && grep -q "24 line(s)" list.out \
   && ok "list" || fail "list: $(cat list.out)"
 "$furrow" lines remove rig.json back-crease > remove.out 2>&1 && [ "$(line_count rig.json)" = 23 ] \
