@@ -83,6 +83,9 @@ if [ -f "$source/samples/assets/right.glb" ]; then
     below "$worst" 0.0005 && ok "mirrored points within $worst of the right hand" || fail "mirror distance $worst"
     grep -q '"file": "assets/right.glb"' right_rig.json && ok "mirrored rig reads the right hand" || fail "mirrored rig's mesh"
     validates right_rig.json && ok "validate mirrored rig" || fail "validate mirrored rig: $(cat validate.out)"
+    "$furrow" lines mirror rig.json --plane x --align-centers --to assets/right.glb --out renamed.json --rename palm-=r-palm- \
+      > rename.out 2>&1 && grep -q '"name": "r-palm-distal"' renamed.json && ! grep -q '"name": "palm-distal"' renamed.json \
+      && ok "mirror --rename" || fail "mirror --rename: $(cat rename.out)"
   else
     fail "mirror: $(cat mirror.out)"
   fi
@@ -124,6 +127,7 @@ bad "unknown joint" "joint 'no-such-joint' is not a joint" "$furrow" lines add r
 bad "unknown key" "badkey.json: stroke 0 'x': unknown key 'depth'" "$furrow" lines add rig.json --from-json badkey.json
 bad "would not validate (the driver)" "joint 'wrist' has no parent joint" "$furrow" lines add fresh.json --from-obj drawn.obj --joint wrist
 bad "bad mirror plane" "--plane 'w' is not x, y or z" "$furrow" lines mirror rig.json --plane w --to assets/right.glb --out m.json
+bad "bad rename rule" "--rename 'l_' is not FROM=TO" "$furrow" lines mirror rig.json --plane x --to assets/right.glb --out m.json --rename l_
 bad "no source" "exactly one of --from-obj or --from-json" "$furrow" lines add rig.json
 
 [ "$failed" -eq 0 ] && echo "all passed" || { echo "$failed failed"; exit 1; }
