@@ -42,12 +42,21 @@ class LineSetGenerator {
   // design (tested in lines_test.cpp), not a set of distinct creases.
   static constexpr double kMinArmAngleDeg = 3.0;
 
+  // Arms that leave a shared point at distinct angles can still wander into each other later
+  // (a star's walks); a set that validateLines refuses as an overlap is drawn again too, and
+  // counted (overlapRedraws), so a test can bound how often that happens.
   GeneratedSet next() {
     for (;;) {
       GeneratedSet set = draw();
-      if (distinctArms(set)) return set;
+      if (!distinctArms(set)) continue;
+      if (refusedAsOverlap(set)) {
+        ++overlap_redraws_;
+        continue;
+      }
+      return set;
     }
   }
+  long overlapRedraws() const { return overlap_redraws_; }
 
  private:
   using V = Eigen::Vector2d;
@@ -70,6 +79,15 @@ class LineSetGenerator {
     fitIntoChart(set);
     for (size_t i = 0; i < set.lines.size(); ++i) set.lines[i].name = "l" + std::to_string(i);
     return set;
+  }
+
+  static bool refusedAsOverlap(const GeneratedSet& set) {
+    try {
+      validateLines(set.lines);
+    } catch (const LineError& e) {
+      return std::string(e.what()).find("overlap") != std::string::npos;
+    }
+    return false;
   }
 
   // Directions of the lines' segments leaving each point within 1e-3 of another line's point
@@ -216,6 +234,7 @@ class LineSetGenerator {
 
   std::mt19937_64 rng_;
   std::uint64_t seed_;
+  long overlap_redraws_ = 0;
   double sigma_ = 1.0;
   V centre_{0.5, 0.5};
 };

@@ -35,8 +35,9 @@ TEST(RegionGenerator, EveryGeneratedSetGivesAValidRegionMesh) {
   }
   for (int k = 0; k < test::kSetKinds; ++k)
     std::printf("  %-22s %4d sets, %d failed\n", test::kindName(static_cast<test::SetKind>(k)), per_kind[k], failed_kind[k]);
-  std::printf("  slowest set: %.3f s\n", slowest);
+  std::printf("  slowest set: %.3f s; sets drawn again as overlaps: %ld\n", slowest, generator.overlapRedraws());
   EXPECT_EQ(failed, 0) << "of " << count;
+  EXPECT_LE(generator.overlapRedraws(), count / 100) << "the generator draws distinct creases";
 }
 
 // The smallest failing input of issue 11: one nearly straight three-point line.

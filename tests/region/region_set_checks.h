@@ -165,12 +165,15 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
     size = (hi - lo).norm();
     for (int l : region.lines) max_reach = std::max(max_reach, reachUv(set.lines[static_cast<size_t>(l)]));
     // The boundary is built on Clipper's integer grid (2^29 units for half the lines' extent plus
-    // 1.25 reach, voronoi_region.cpp): where a ring vertex is a corner of two offsets it may lie
-    // a grid unit or so outside the exact level set. Beyond by more than 4 units is a failure.
+    // 1.25 reach, voronoi_region.cpp) and approximates arcs by chords within the chord tolerance:
+    // where a ring vertex is a corner of two offsets, or where two nearly parallel offsets join,
+    // it may lie a grid unit or a hundredth of the chord tolerance outside the exact level set.
+    // Beyond by more than 4 grid units and 1 % of the chord tolerance is a failure.
     V lines_lo = V::Constant(INFINITY), lines_hi = V::Constant(-INFINITY);
     for (int l : region.lines)
       for (const V& q : set.lines[static_cast<size_t>(l)].points) lines_lo = lines_lo.cwiseMin(q), lines_hi = lines_hi.cwiseMax(q);
-    const double beyond_tolerance = 4.0 * (0.5 * (lines_hi - lines_lo).maxCoeff() + 1.25 * max_reach) / 536870912.0;
+    const double beyond_tolerance = std::max(4.0 * (0.5 * (lines_hi - lines_lo).maxCoeff() + 1.25 * max_reach) / 536870912.0,
+                                            0.01 * max_tol);
     for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
       const V p = m.uv.row(i).transpose();
       double best = std::numeric_limits<double>::infinity();

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
               "mean %.4f s, mean vertices %.0f\n",
               checked, seed, from, failed, slow, slowest, slowest_set, total / static_cast<double>(std::max(checked, 1L)),
               static_cast<double>(vertices) / static_cast<double>(std::max(checked, 1L)));
+  std::printf("sets drawn again because validateLines refused them as overlaps: %ld\n", generator.overlapRedraws());
   std::printf("triangles below 20 degrees (all near input angles below %g degrees): %ld in all, %.2f per set; "
               "smallest angle of a passing set %.2f degrees\n",
               test::kSmallInputAngleDeg, small_angle_triangles,

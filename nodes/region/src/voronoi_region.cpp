@@ -131,12 +131,79 @@ void snapOntoLevel(std::vector<Vector2d>& ring, const LevelPlan& p, const GroupG
   }
 }
 
-// Removes vertices where a ring turns back on itself (more than 179 degrees): snapping two
-// vertices of a hook Clipper's grid left at a flat concave corner onto the same level line can
-// fold them onto each other. The exact level set has no such vertex, and removing one moves the
-// ring by no more than the hook's length (a few grid units to a chord tolerance).
-void removeSpikes(std::vector<Vector2d>& ring) {
+// min over the level's lines of d_l(q) - radius_l: <= 0 inside the level set.
+double levelExcess(const Vector2d& q, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < sites.ids.size(); ++k) {
+    const int l = sites.ids[k];
+    if (std::find(p.lines.begin(), p.lines.end(), l) == p.lines.end()) continue;
+    best = std::min(best, sites.index[k].nearest(q).distance - levelRadius(p, g, l));
+  }
+  return best;
+}
+
+// Undoes the snap of both ends of every ring edge that the snap pushed outside the level set (its
+// quarter points beyond it by more than `slack`): at a corner where two offsets meet, moving the
+// corner onto one line's level along that line's normal can swing its edge along the other
+// offset outwards. Clipper's own corner, where two inscribed chords cross, is inside both.
+void restoreEdgesOutside(std::vector<Vector2d>& ring, const std::vector<Vector2d>& unsnapped, const LevelPlan& p,
+                         const GroupGeometry& g, const PerLineSites& sites, double slack) {
+  const size_t n = ring.size();
+  std::vector<char> restore(n, 0);
+  for (size_t k = 0; k < n; ++k) {
+    const size_t j = (k + 1) % n;
+    if (ring[k] == unsnapped[k] && ring[j] == unsnapped[j]) continue;
+    for (const double t : {0.25, 0.5, 0.75})
+      if (levelExcess(ring[k] + t * (ring[j] - ring[k]), p, g, sites) > slack) {
+        restore[k] = restore[j] = 1;
+        break;
+      }
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (restore[k]) ring[k] = unsnapped[k];
+}
+
+// Cuts small loops out of a ring: where edge k crosses or touches edge j at most kLoopWindow
+// edges later, the vertices between them go. Snapping and restoring vertices a few grid units
+// apart at a corner can swap two of them (a bow-tie of area ~1e-13); the triangulation must
+// never see a self-crossing boundary.
+void cutSmallLoops(std::vector<Vector2d>& ring) {
+  constexpr size_t kLoopWindow = 16;
+  auto orient = [](const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  auto meet = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+    const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    return o1 * o2 <= 0.0 && o3 * o4 <= 0.0 && (o1 != 0.0 || o2 != 0.0);  // collinear disjoint: no
+  };
+  for (size_t k = 0; ring.size() > 3 && k < ring.size(); ++k) {
+    const size_t n = ring.size();
+    for (size_t step = 2; step <= std::min(kLoopWindow, n - 2); ++step) {
+      const size_t j = (k + step) % n;
+      if (!meet(ring[k], ring[(k + 1) % n], ring[j], ring[(j + 1) % n])) continue;
+      // Drop the vertices k+1 .. j (cyclically), keeping at least three.
+      if (n - step < 3) break;
+      std::vector<Vector2d> kept;
+      for (size_t i = 0; i < n; ++i) {
+        const size_t offset = (i + n - (k + 1)) % n;  // position after k
+        if (offset >= step) kept.push_back(ring[i]);
+      }
+      ring = std::move(kept);
+      k = static_cast<size_t>(-1);  // look again from the start
+      break;
+    }
+  }
+}
+
+// Removes vertices where a ring folds back onto itself: it turns by more than 179 degrees and
+// the shorter of its two edges ends within `fold_offset` of the longer one's line, so the two
+// edges overlap (snapping two vertices of a hook Clipper's grid left at a flat concave corner onto
+// the same level line does that, and an overlapping constraint crashes the triangulation). The
+// exact level set has no such vertex; removing it moves the ring by no more than `fold_offset`.
+// A narrow notch where two offsets meet at a sharp angle is a real corner and stays.
+void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   const double cos_limit = std::cos(179.0 * std::numbers::pi / 180.0);
+  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   bool removed = true;
   while (removed && ring.size() > 3) {
     removed = false;
@@ -144,7 +211,10 @@ void removeSpikes(std::vector<Vector2d>& ring) {
       const size_t n = ring.size();
       const Vector2d u = ring[k] - ring[(k + n - 1) % n], v = ring[(k + 1) % n] - ring[k];
       const double nu = u.norm(), nv = v.norm();
-      if (nu > 0.0 && nv > 0.0 && u.dot(v) > cos_limit * nu * nv) continue;
+      if (nu > 0.0 && nv > 0.0) {
+        if (u.dot(v) > cos_limit * nu * nv) continue;                      // not turning back
+        if (std::abs(cross(u, v)) / std::max(nu, nv) > fold_offset) continue;  // a narrow notch
+      }
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
       removed = true;
     }
@@ -165,12 +235,16 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
   }
   std::vector<BoundaryPolygon> rings = detail::unionOfOffsets(paths, g.frame, merge_distance);
   for (BoundaryPolygon& poly : rings) {
-    snapOntoLevel(poly.outer, p, g, sites);
-    removeSpikes(poly.outer);
-    for (auto& h : poly.holes) {
-      snapOntoLevel(h, p, g, sites);
-      removeSpikes(h);
-    }
+    const double slack = 8.0 * g.grid_resolution;
+    auto settle = [&](std::vector<Vector2d>& ring) {
+      const std::vector<Vector2d> unsnapped = ring;
+      snapOntoLevel(ring, p, g, sites);
+      restoreEdgesOutside(ring, unsnapped, p, g, sites, slack);
+      cutSmallLoops(ring);
+      removeFolds(ring, slack);
+    };
+    settle(poly.outer);
+    for (auto& h : poly.holes) settle(h);
   }
   return rings;
 }
