@@ -48,7 +48,7 @@ run_fuzz() {
   cmake --build --preset fuzz -j "$jobs"
   local seconds=${FURROW_FUZZ_SECONDS:-60} target corpus exe failed=()
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  for target in rig_loader lines_reader pose_reader gltf_reader obj_reader; do
+  for target in rig_loader lines_reader region_pipeline pose_reader gltf_reader obj_reader; do
     exe="build/fuzz/tests/fuzz/furrow_fuzz_$target"
     mkdir -p "build/fuzz/artifacts/$target"
     if compgen -G "tests/fuzz/regressions/$target/*" >/dev/null; then

@@ -1,14 +1,16 @@
-// Fuzz target: the wrinkle-lines reader and the region stage (nodes/region): JSON text ->
-// parseLinesJson -> validateLines -> buildRegion and remeshRegion of every group.
+// Fuzz targets: the wrinkle-lines reader (lines_reader), and the reader with the region stage
+// (region_pipeline, built with FURROW_FUZZ_REGION). JSON text -> parseLinesJson -> validateLines
+// [-> buildRegion and remeshRegion of every group].
 // Contract checked: malformed JSON is refused by the parser; the reader and validateLines either
 // succeed or throw LineError; buildRegion never fails on a set validateLines accepted (issue 11);
 // remeshRegion succeeds or refuses the vertex budget (std::invalid_argument up front,
-// std::runtime_error from its guard); nothing else escapes, and a mesh that comes out has finite
-// coordinates and in-range triangle indices.
+// std::runtime_error from its guard); nothing else escapes (a std::logic_error is a bug), and a
+// mesh that comes out has finite coordinates and in-range triangle indices.
 //
-// Bounds (the fuzzer's, to keep one execution well under a second under ASan; the library's own
-// limits are issue 16's business): at most 8 lines of at most 32 points, reach <= 20 a0, a line
-// at most 40 a0 long, and the remesh stops at 5,000 vertices.
+// Bounds of region_pipeline (the fuzzer's, to keep one execution well under a second under ASan;
+// the library's own limits are issue 16's business): at most 8 lines of at most 32 points, reach
+// <= 20 a0, a line at most 40 a0 long, and the remesh stops at 5,000 vertices. lines_reader has
+// no bounds but the input size: it runs at the reader's speed, so long runs reach tens of millions.
 #include "fuzz_support.h"
 
 #include <furrow/region/read_lines.h>
@@ -20,6 +22,7 @@
 
 using namespace furrow;
 
+#ifdef FURROW_FUZZ_REGION
 namespace {
 
 constexpr size_t kMaxLines = 8;
@@ -55,16 +58,20 @@ void checkMesh(const region::RegionMesh& mesh) {
 }
 
 }  // namespace
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const nlohmann::json doc = nlohmann::json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) return 0;
   try {
     region::LinesDocument parsed = region::parseLinesJson(doc, "fuzz.json");
+#ifdef FURROW_FUZZ_REGION
     if (outsideBounds(parsed.lines)) return 0;
+#endif
     region::LineValidationOptions validation;
     validation.chart = parsed.chart;
     const region::LineSet set = region::validateLines(std::move(parsed.lines), validation);
+#ifdef FURROW_FUZZ_REGION
     region::RemeshOptions remesh;
     remesh.max_vertices = 5'000;
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
@@ -80,6 +87,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       } catch (const std::runtime_error&) {     // the refinement guard
       }
     }
+#else
+    (void)set;
+#endif
   } catch (const region::LineError&) {
   }
   return 0;

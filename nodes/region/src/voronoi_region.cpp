@@ -164,28 +164,37 @@ void restoreEdgesOutside(std::vector<Vector2d>& ring, const std::vector<Vector2d
 }
 
 // Cuts small loops out of a ring: where edge k crosses or touches edge j at most kLoopWindow
-// edges later, the vertices between them go. Snapping and restoring vertices a few grid units
-// apart at a corner can swap two of them (a bow-tie of area ~1e-13); the triangulation must
-// never see a self-crossing boundary.
+// edges later, the vertices between them are replaced by the point where the edges meet (so the
+// ring keeps its shape: a fold's tip or a bow-tie's crossing goes, a notch beside it stays).
+// Snapping and restoring vertices a few grid units apart at a corner can swap two of them or
+// fold one back along its edge; the triangulation must never see a self-crossing boundary.
 void cutSmallLoops(std::vector<Vector2d>& ring) {
   constexpr size_t kLoopWindow = 16;
-  auto orient = [](const Vector2d& a, const Vector2d& b, const Vector2d& c) {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-  };
+  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  auto orient = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c) { return cross(b - a, c - a); };
   auto meet = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
     const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
     return o1 * o2 <= 0.0 && o3 * o4 <= 0.0 && (o1 != 0.0 || o2 != 0.0);  // collinear disjoint: no
+  };
+  auto meetingPoint = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+    const double den = cross(b - a, d - c);
+    if (den == 0.0) return c;  // parallel edges touching: at c (o1 or o2 is 0 there)
+    const double t = std::clamp(cross(c - a, d - c) / den, 0.0, 1.0);
+    return Vector2d(a + t * (b - a));
   };
   for (size_t k = 0; ring.size() > 3 && k < ring.size(); ++k) {
     const size_t n = ring.size();
     for (size_t step = 2; step <= std::min(kLoopWindow, n - 2); ++step) {
       const size_t j = (k + step) % n;
-      if (!meet(ring[k], ring[(k + 1) % n], ring[j], ring[(j + 1) % n])) continue;
-      // Drop the vertices k+1 .. j (cyclically), keeping at least three.
-      if (n - step < 3) break;
+      const Vector2d &a = ring[k], &b = ring[(k + 1) % n], &c = ring[j], &d = ring[(j + 1) % n];
+      if (!meet(a, b, c, d)) continue;
+      if (n - step + 1 < 3) break;
+      const Vector2d x = meetingPoint(a, b, c, d);
+      // The vertices k+1 .. j (cyclically) give way to x.
       std::vector<Vector2d> kept;
       for (size_t i = 0; i < n; ++i) {
         const size_t offset = (i + n - (k + 1)) % n;  // position after k
+        if (offset == 0 && x != ring[k] && x != ring[(j + 1) % n]) kept.push_back(x);
         if (offset >= step) kept.push_back(ring[i]);
       }
       ring = std::move(kept);
