@@ -115,5 +115,25 @@ TEST(RegionGenerator, StrokesWhoseEndsOverlapShareAnEnd) {
   EXPECT_TRUE(r.failures.empty()) << r.failures.front();
 }
 
+// Found by the long run (seed 1, set 27951): two crossing lines of different widths, whose reach
+// rings meet in a notch; snapping folded a vertex of the notch back along its edge and cutting
+// that loop took the notch's corner with it, so the boundary cut 24 chord tolerances outside the
+// reach. The loop is now replaced by the point where its edges meet.
+TEST(RegionGenerator, AFoldBesideANotchKeepsTheNotch) {
+  WrinkleLine a;
+  a.name = "l0";
+  a.points = {{0.6408152396643418, 0.32893158545411755}, {0.6375789988271388, 0.5067702464220547}};
+  a.sigma = 0.6284398653482695;
+  a.a0 = 0.00514539429803433;
+  a.h0 = 0.0023162435974922136;
+  WrinkleLine b = a;
+  b.name = "l1";
+  b.points = {{0.6917756654291849, 0.41110924788254094}, {0.5846248932758465, 0.42459258399363137}};
+  b.a0 = 0.005932074468083636;
+  b.h0 = 0.0017172222058825274;
+  const test::SetResult r = test::checkLineSet({a, b}, 4000);
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+}
+
 }  // namespace
 }  // namespace furrow::region
