@@ -20,5 +20,5 @@ if(TARGET furrow)
 endif()
 
 # The wrinkleLines node in a graph on a base mesh: what it accepts merges, what merge would refuse
-# it refuses itself.
-furrow_add_test(NAME furrow_lines_node_tests SOURCES lines_node_test.cpp DEPS Furrow::nodes)
+# it refuses itself. A region built from an older line set is kept while the fields it reads agree.
+furrow_add_test(NAME furrow_lines_node_tests SOURCES lines_node_test.cpp region_reuse_test.cpp DEPS Furrow::nodes)

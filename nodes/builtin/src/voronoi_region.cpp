@@ -6,18 +6,14 @@
 namespace furrow::nodes {
 namespace {
 
-bool sameLine(const region::WrinkleLine& a, const region::WrinkleLine& b) {
-  return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.h0 == b.h0 && a.reach == b.reach &&
-         a.taper == b.taper && a.joint == b.joint && a.sigma == b.sigma;
-}
-
-// The group's lines are the same lines, with the same ids, as in the set a region was built from.
+// The group's lines are the same lines (in what a region reads of them), with the same ids, as in
+// the set a region was built from.
 bool sameGroup(const region::LineSet& now, int group, const region::LineSet& before,
                const region::Region& built) {
   const auto& ids = now.groups[group];
   if (built.group != group || built.lines != ids) return false;
   for (int id : ids) {
-    if (id >= static_cast<int>(before.lines.size()) || !sameLine(now.lines[id], before.lines[id])) return false;
+    if (id >= static_cast<int>(before.lines.size()) || !region::sameRegionInputs(now.lines[id], before.lines[id])) return false;
   }
   return true;
 }

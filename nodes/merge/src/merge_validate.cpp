@@ -48,16 +48,6 @@ void validateBase(const mesh::TriangleMesh& base) {
                          " outside [0, " + std::to_string(n) + ")");
 }
 
-namespace {
-
-// What the merge reads of a line: the same in both sets means the region is still valid.
-bool sameLine(const region::WrinkleLine& a, const region::WrinkleLine& b) {
-  return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.h0 == b.h0 && a.reach == b.reach &&
-         a.taper == b.taper && a.sigma == b.sigma;
-}
-
-}  // namespace
-
 const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, const region::LineSet* current) {
   const region::LineSet* lines = current;
   for (size_t g = 0; g < groups.size(); ++g) {
@@ -70,7 +60,7 @@ const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, con
       for (int l : group.region->lines) {
         const auto& built = group.region->line_set->lines;
         if (l < 0 || static_cast<size_t>(l) >= built.size() || static_cast<size_t>(l) >= current->lines.size() ||
-            !sameLine(built[static_cast<size_t>(l)], current->lines[static_cast<size_t>(l)]))
+            !region::sameRegionInputs(built[static_cast<size_t>(l)], current->lines[static_cast<size_t>(l)]))
           throw MergeError(at + ": its region was built from other lines than the current line set's (line " +
                            std::to_string(l) + "); rebuild the region");
       }

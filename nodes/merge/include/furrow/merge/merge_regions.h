@@ -61,7 +61,8 @@ struct MergeOptions {
   mesh::UvChartOptions charts;  // how charts are found (weld and UV tolerance)
   // The line set the output's line ids refer to; null = the groups' common one. Given, a group
   // whose region was built from another LineSet (an unchanged group kept by an incremental
-  // rebuild) is accepted if its lines are the same in both sets, else MergeError.
+  // rebuild) is accepted if its lines are the same in both sets (region::sameRegionInputs: the
+  // fields a region reads), else MergeError.
   const region::LineSet* line_set = nullptr;
 };
 

@@ -32,6 +32,17 @@ double reachModel(const WrinkleLine& line);                        // A, model u
 inline double reachUv(const WrinkleLine& l) { return reachModel(l) / l.sigma; }
 inline double halfWidthUv(const WrinkleLine& l) { return l.a0 / l.sigma; }
 
+// True when `a` and `b` agree in every field a region (buildRegion), its mesh (remeshRegion) and
+// the merge (mergeRegions: chart and error messages) read from the line set a region was built
+// from: name, points (exactly), a0, reach (as authored: unset differs from an explicit value) and
+// sigma. A region built from `b` is then valid for `a` (VoronoiRegion reuses it; mergeRegions
+// accepts it beside the current set). The fields read only from the current set downstream (h0,
+// taper, joint, parentJoint, gain, depthLimit: solver, driver, deformer) are not compared, so
+// editing them rebuilds no region. Exact comparison: NaN never compares equal. Pure.
+inline bool sameRegionInputs(const WrinkleLine& a, const WrinkleLine& b) {
+  return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.reach == b.reach && a.sigma == b.sigma;
+}
+
 // Bad input. The message names the line (by name and index) and the point or field at fault.
 struct LineError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
