@@ -181,11 +181,7 @@ void writeJson(const std::filesystem::path& path, const nlohmann::ordered_json& 
   std::ostringstream out;
   prettyPrint(out, doc, 0);
   out << "\n";
-  try {
-    mesh::writeFileAtomically(path, out.str());  // complete or not at all
-  } catch (const mesh::MeshFileError& e) {
-    throw PoseFileError(path.string(), e.what() + e.path().size() + 2);
-  }
+  mesh::writeFileAtomically(path, out.str());  // complete or not at all; PoseFileError naming `path`
 }
 
 }  // namespace

@@ -6,8 +6,9 @@
 // (joint name and index, vertex index, parameter and value). Nothing is clamped silently.
 // PoseFileError: a pose file that cannot be read or written, or whose content is invalid; what()
 // starts with the file name and names the key and joint at fault; path() gives the file alone.
+#include <furrow/graph/errors.h>
+
 #include <stdexcept>
-#include <string>
 
 namespace furrow::animation {
 
@@ -15,14 +16,8 @@ struct InvalidPoseInput : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-class PoseFileError : public std::runtime_error {
- public:
-  PoseFileError(std::string path, const std::string& message)
-      : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+// The SDK's one file error type (graph/errors.h), as mesh::MeshFileError: a catch of either
+// catches both.
+using PoseFileError = graph::FileError;
 
 }  // namespace furrow::animation
