@@ -1,5 +1,7 @@
 #pragma once
 // Small 2-D predicates and distances for the merge (UV space). Private to furrow_merge.
+#include "furrow/region/segment_grid.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -77,23 +79,13 @@ struct Segment2 {
   }
 };
 
-// Uniform grid over segments for "distance to the nearest segment below r" queries.
-class SegmentGrid {
- public:
-  SegmentGrid(std::vector<Segment2> segments, double cell);
-  // Smallest distance from triangle/point to a segment, or +inf when none is within `radius`.
-  double triangleDistance(const std::array<Vec2, 3>& t, double radius) const;
-  double pointDistance(const Vec2& p, double radius) const;
-  bool empty() const { return segments_.empty(); }
-
- private:
-  template <class F>
-  void visit(const Box& box, F&& f) const;
-  std::vector<Segment2> segments_;
-  Vec2 origin_{0, 0};
-  double cell_ = 1;
-  int nx_ = 1, ny_ = 1;
-  std::vector<int> start_, items_;  // CSR: cell -> segment ids (a segment may sit in many cells)
-};
+// Distances to the nearest of a set of segments, on region's uniform grid (one grid in the SDK).
+using region::detail::SegmentGrid;
+SegmentGrid segmentGrid(const std::vector<Segment2>& segments);
+// Smallest distance from the closed triangle / the point to a segment whose bounding box meets
+// the query's box inflated by `radius`, or +inf when none is within `radius`. Exact: the result
+// does not depend on the grid's cells.
+double triangleDistance(const SegmentGrid& grid, const std::array<Vec2, 3>& t, double radius);
+double pointDistance(const SegmentGrid& grid, const Vec2& p, double radius);
 
 }  // namespace furrow::merge::detail

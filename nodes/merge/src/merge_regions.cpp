@@ -83,7 +83,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
     if (full.empty()) throw MergeError("merge: group " + std::to_string(g) + ": the region mesh has no boundary");
     w.h = medianLength(rm.uv, full);
     if (!chart_boundary.count(w.chart))
-      chart_boundary.emplace(w.chart, SegmentGrid(chartBoundarySegments(base.uvs, charts.charts[static_cast<size_t>(w.chart)]), w.h));
+      chart_boundary.emplace(w.chart, segmentGrid(chartBoundarySegments(base.uvs, charts.charts[static_cast<size_t>(w.chart)])));
     clipToChart(rm, full, locator, chart_boundary.at(w.chart), options.clip_margin * w.h, w);
     if (w.clipped_triangles == rm.triangles.rows())
       throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " + std::to_string(w.chart) +
@@ -164,7 +164,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
     const region::RegionMesh& rm = *groups[static_cast<size_t>(g)].mesh;
     std::vector<Segment2> exposed;
     for (const Edge& e : w.exposed) exposed.push_back({rm.uv.row(e[0]).transpose(), rm.uv.row(e[1]).transpose()});
-    const SegmentGrid fade_grid(std::move(exposed), w.h);
+    const SegmentGrid fade_grid = segmentGrid(exposed);
     for (size_t i = 0; i < w.keep_vertex.size(); ++i) {
       const int o = region_out[static_cast<size_t>(g)][i];
       if (o < 0) continue;
@@ -178,7 +178,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
       const region::WrinkleLine& lifted_line = lines.lines[static_cast<size_t>(rm.site[i].line)];
       const double reach = region::reachModel(lifted_line);
       // Distance to the region boundary: to the reach of the nearest line, or to a clip edge.
-      const double to_clip = fade_grid.pointDistance(rm.uv.row(static_cast<long>(i)).transpose(), reach / lifted_line.sigma);
+      const double to_clip = pointDistance(fade_grid, rm.uv.row(static_cast<long>(i)).transpose(), reach / lifted_line.sigma);
       const double to_boundary = std::min(reach - rm.distance_model(static_cast<long>(i)), to_clip * lifted_line.sigma);
       const double pn_weight = options.lift == LiftMode::PnTriangles ? pnLiftWeight(to_boundary, reach) : 0.0;
       m.positions.row(o) = fadedPnPoint(p, nn, b, pn_weight).transpose();
@@ -201,7 +201,7 @@ MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeG
         wa.arc_length(o) = (cum[s] + site.t * (cum[s + 1] - cum[s])) * line.sigma;
       }
       const double fade_uv = (options.clip_fade_length > 0 ? options.clip_fade_length : region::reachModel(line)) / line.sigma;
-      const double d = fade_grid.pointDistance(rm.uv.row(static_cast<long>(i)).transpose(), fade_uv);
+      const double d = pointDistance(fade_grid, rm.uv.row(static_cast<long>(i)).transpose(), fade_uv);
       const double s = std::isfinite(d) ? std::min(d / fade_uv, 1.0) : 1.0;
       wa.clip_fade(o) = s * s * (3.0 - 2.0 * s);
     }

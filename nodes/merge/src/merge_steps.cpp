@@ -65,7 +65,7 @@ void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_bou
     for (int k = 0; k < 3 && keep; ++k) keep = work.location[static_cast<size_t>(tris(f, k))].has_value();
     const std::array<Vec2, 3> t = corners(rm, tris, f);
     if (keep) keep = base_locator.locate((t[0] + t[1] + t[2]) / 3.0, work.chart).has_value();
-    if (keep) keep = !(chart_boundary.triangleDistance(t, margin) < margin);
+    if (keep) keep = !(triangleDistance(chart_boundary, t, margin) < margin);
     work.keep_triangle[static_cast<size_t>(f)] = keep ? 1 : 0;
   }
   // The kept part must be edge-connected around each vertex, or the band would pinch there.
@@ -112,7 +112,7 @@ std::vector<char> cutBaseTriangles(const mesh::TriangleMesh& base, const std::ve
     const double margin = cut_margin * w.h;
     std::vector<Segment2> segs;
     for (const Edge& e : w.boundary) segs.push_back({rm.uv.row(e[0]).transpose(), rm.uv.row(e[1]).transpose()});
-    const SegmentGrid grid(std::move(segs), w.h);
+    const SegmentGrid grid = segmentGrid(segs);
     const Box reach = w.box.inflated(margin);
     for (int f = 0; f < nf; ++f) {
       if (removed[static_cast<size_t>(f)] || triangle_chart[static_cast<size_t>(f)] != w.chart) continue;
@@ -123,7 +123,7 @@ std::vector<char> cutBaseTriangles(const mesh::TriangleMesh& base, const std::ve
       if (!box.overlaps(reach)) continue;
       // Overlap or near: an edge within the margin (also a region boundary inside the triangle),
       // or the triangle inside the region.
-      bool hit = grid.triangleDistance(t, margin) < margin;
+      bool hit = triangleDistance(grid, t, margin) < margin;
       for (int k = 0; k < 3 && !hit; ++k) hit = w.inside->locate(t[static_cast<size_t>(k)]).has_value();
       removed[static_cast<size_t>(f)] = hit ? 1 : 0;
     }
