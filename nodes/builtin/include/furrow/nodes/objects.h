@@ -51,7 +51,8 @@ struct LineSetObject final : graph::Object {
 
 // The deformation region of every line group ("Regions"). Each region refers to the line set it
 // was built from, which the object keeps alive; a region is shared (not copied) between
-// successive evaluations while its group's lines do not change.
+// successive evaluations while its group's lines do not change in what a region reads of
+// them (region::sameRegionInputs); every other line field is read from `lines`.
 struct RegionsObject final : graph::Object {
   struct Group {
     std::shared_ptr<const region::Region> region;

@@ -7,9 +7,12 @@
 //           boundary polygons with holes, the offset contours, the nearest-site index;
 //           furrow::region::buildRegion), groupCount, rebuiltGroups (the groups computed anew by
 //           this evaluation).
-// Incremental: a group whose lines (ids and content) and options are unchanged since the
+// Incremental: a group whose line ids, options and the line fields a region reads
+//           (region::sameRegionInputs: name, points, a0, reach, sigma) are unchanged since the
 //           previous evaluation reuses its previous region: moving one line rebuilds its group
-//           only. The result is identical either way (buildRegion is deterministic).
+//           only, editing h0, taper, a joint, gain or depthLimit rebuilds none. The result is
+//           identical either way (buildRegion is deterministic; downstream nodes read those
+//           other fields from the current line set, Regions::lines).
 // Affects:  every input affects every output.
 // Errors:   bad levels or tolerance; a region boundary that cannot be closed.
 // Threading: compute is const and stateless; one compute per graph at a time (graph.h).
