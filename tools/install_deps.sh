@@ -10,6 +10,7 @@ packages=(
   clang-14 libclang-rt-14-dev
   python3-dev python3-numpy python3-pybind11
   nodejs npm
+  assimp-testmodels assimp-utils
   blender
 )
 missing=()

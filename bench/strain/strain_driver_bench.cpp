@@ -1,10 +1,13 @@
-// One frame of the sample rig (samples/hand_rig.json, the fist of samples/poses/fist.json) three
-// ways, interleaved in one loop and timed in thread CPU time: with the rig's wrinkleDriver (joint),
-// with strainDriver swapped in (a second skin node skins the base mesh, strainDriver measures S on
-// it, wrinkleSolver reads that), and bare skinning of the merged mesh (a skin node without
-// deformation). Each way is its own graph, so no way reuses another's pose or skinning.
-// Counters: *_us per frame, strain_over_joint, joint_over_bare, strain_over_bare, and
-// strain_driver_us: the strain way's pose + base-mesh skinning + strainDriver alone.
+// One frame of the sample rig (the fist of samples/poses/fist.json) four ways, interleaved in one
+// loop and timed in thread CPU time: samples/hand_rig.json with its wrinkleDriver (joint: one S
+// per line, depth per station after the junction blend), samples/hand_rig_strain.json (strain: a
+// second skin node skins the base mesh, strainDriver measures S along the lines, wrinkleSolver
+// solves every depth station), the joint rig with the skin node's fold guard off, and bare
+// skinning of the merged mesh (a skin node without deformation). Each way is its own graph, so no
+// way reuses another's pose or skinning.
+// Counters: *_us per frame, strain_over_joint, joint_over_bare, strain_over_bare,
+// guard_over_unguarded (joint with / without the fold guard), and strain_driver_us: the strain
+// way's pose + base-mesh skinning + strainDriver alone.
 // Skips without the sample hand.
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/nodes/builtin.h>
@@ -29,17 +32,12 @@ void setFrame(graph::Graph& g, int frame) { g.setContext(graph::EvaluationContex
 std::unique_ptr<graph::Graph> jointRig() { return graph::loadRig(FURROW_SOURCE_DIR "/samples/hand_rig.json", nodes::builtinRegistry()); }
 
 std::unique_ptr<graph::Graph> strainRig() {
+  return graph::loadRig(FURROW_SOURCE_DIR "/samples/hand_rig_strain.json", nodes::builtinRegistry());
+}
+
+std::unique_ptr<graph::Graph> unguardedRig() {
   auto g = jointRig();
-  g->removeNode("driver");
-  g->addNode("skin", "baseSkin");
-  g->connect("hand.mesh", "baseSkin.restMesh");
-  g->connect("hand.skeleton", "baseSkin.skeleton");
-  g->connect("pose.pose", "baseSkin.pose");
-  g->addNode("strainDriver", "driver");
-  g->connect("lines.lineSet", "driver.lineSet");
-  g->connect("hand.mesh", "driver.restMesh");
-  g->connect("baseSkin.mesh", "driver.deformedMesh");
-  g->connect("driver.shrink", "solver.shrink");
+  g->setValue("skin.foldGuard", false);
   return g;
 }
 
@@ -64,19 +62,20 @@ void BM_StrainDriverFrameVersusJointDriverVersusBareSkinning(benchmark::State& s
     state.SkipWithError("samples/assets/left.glb missing: run samples/fetch_sample.sh");
     return;
   }
-  auto joint = jointRig(), strain = strainRig(), bare = bareRig();
-  for (auto* g : {joint.get(), strain.get(), bare.get()}) pullMesh(*g);  // build regions, merge, bindings
-  double jointTime = 0, strainTime = 0, bareTime = 0, driverTime = 0;
+  auto joint = jointRig(), strain = strainRig(), bare = bareRig(), unguarded = unguardedRig();
+  for (auto* g : {joint.get(), strain.get(), bare.get(), unguarded.get()}) pullMesh(*g);  // regions, merge, bindings
+  double jointTime = 0, strainTime = 0, bareTime = 0, driverTime = 0, unguardedTime = 0;
   int f = 0;
   for (auto _ : state) {
     jointTime += timed(*joint, f, pullMesh);
     strainTime += timed(*strain, f, [&](graph::Graph& g) {
       const double t0 = threadNanoseconds();
-      benchmark::DoNotOptimize(g.get<std::vector<double>>("driver.shrink").data());
+      benchmark::DoNotOptimize(g.get<std::vector<double>>("driver.stationShrink").data());
       driverTime += threadNanoseconds() - t0;
       pullMesh(g);
     });
     bareTime += timed(*bare, f, pullMesh);
+    unguardedTime += timed(*unguarded, f, pullMesh);
     f = (f + 1) % 49;
   }
   const double frames = static_cast<double>(state.iterations());
@@ -87,6 +86,7 @@ void BM_StrainDriverFrameVersusJointDriverVersusBareSkinning(benchmark::State& s
   state.counters["strain_over_joint"] = strainTime / jointTime;
   state.counters["joint_over_bare"] = jointTime / bareTime;
   state.counters["strain_over_bare"] = strainTime / bareTime;
+  state.counters["guard_over_unguarded"] = jointTime / unguardedTime;
 }
 
 }  // namespace

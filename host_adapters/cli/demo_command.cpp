@@ -98,23 +98,36 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   std::cout << "  " << frames.size() << " frames in " << std::setprecision(3) << poseSeconds << " s ("
             << std::setprecision(2) << 1000 * poseSeconds / static_cast<double>(frames.size()) << " ms per frame)\n";
   const auto& names = frames.front()->deformation->binding->lineNames;
-  graph::Json depths = {{"fps", graph->context().fps}, {"lines", names}, {"frames", graph::Json::array()}};
+  const auto& binding = frames.front()->deformation->binding->binding;
+  // Per line, its depth stations' arc lengths, then per frame per line the depth at each.
+  const region::LineStations& stations = meshes->regions->lines->stations;
+  graph::Json depths = {{"fps", graph->context().fps}, {"lines", names}, {"stationArc", stations.arc},
+                        {"frames", graph::Json::array()}};
   for (const auto& f : frames) {
     graph::Json row = graph::Json::array();
-    for (Eigen::Index l = 0; l < f->deformation->depths.size(); ++l) row.push_back(f->deformation->depths[l]);
+    for (size_t l = 0; l < names.size(); ++l) {
+      graph::Json along = graph::Json::array();
+      for (int e = 0; e < binding.depthCount(); ++e)
+        if (binding.depth_line[static_cast<size_t>(e)] == static_cast<int>(l)) along.push_back(f->shownDepths()[e]);
+      row.push_back(std::move(along));
+    }
     depths["frames"].push_back({{"frame", f->pose->frame}, {"depth", row}});
   }
   writeText(files, outDir / "depths.json", depths.dump(1) + "\n");
   files.write(outDir / "hand_fist.glb",
               [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {graph->context().fps}); });
   files.commit();
-  std::cout << "  line depth h (mm) at frames";
+  // The deepest point of each line (its depth varies along it with a strain driver and near junctions).
+  auto deepest = [&](const PosedMeshPtr& f, size_t l) {
+    return animation::deepestPerLine(binding, f->shownDepths())[static_cast<Eigen::Index>(l)];
+  };
+  std::cout << "  line depth h (mm, deepest along the line, as the mesh shows it) at frames";
   const std::vector<size_t> shown{0, frames.size() / 4, frames.size() / 2, 3 * frames.size() / 4, frames.size() - 1};
   for (size_t k : shown) std::cout << std::setw(8) << static_cast<int>(frames[k]->pose->frame);
   std::cout << std::fixed << "\n";
   for (size_t l = 0; l < names.size(); ++l) {
     std::cout << "    " << std::left << std::setw(22) << names[l] << std::right;
-    for (size_t k : shown) std::cout << std::setw(8) << std::setprecision(3) << 1000 * frames[k]->deformation->depths[static_cast<Eigen::Index>(l)];
+    for (size_t k : shown) std::cout << std::setw(8) << std::setprecision(3) << 1000 * deepest(frames[k], l);
     std::cout << "\n";
   }
   std::cout << "  wrote:\n";

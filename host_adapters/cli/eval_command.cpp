@@ -68,6 +68,7 @@ PosedMeshPtr slimFrame(const PosedMeshPtr& frame) {
   slim->restMesh = frame->restMesh;
   slim->pose = frame->pose;
   slim->deformation = frame->deformation;
+  slim->appliedDepths = frame->appliedDepths;
   return slim;
 }
 
@@ -135,14 +136,14 @@ void runEval(const EvalOptions& o) {
   mesh::AtomicFileSet files;
   FrameLoopOptions loop{first, last, o.fps.value_or(graph->context().fps), !o.quiet};
   std::vector<PosedMeshPtr> frames;     // an animated file needs them all (slim: no positions)
-  std::vector<Eigen::VectorXd> depths;  // --stats needs only the line depths (a frame would pin its arrays)
+  std::vector<Eigen::VectorXd> depths;  // --stats needs only each line's deepest point (a frame would pin its arrays)
   std::vector<std::string> lineNames;
   std::map<std::string, double> seconds;
   const auto start = Clock::now();
   forEachFrame(*graph, plug, loop, [&](int f, const PosedMeshPtr& frame) {
     if (o.stats && frame->deformation) {
       if (lineNames.empty()) lineNames = frame->deformation->binding->lineNames;
-      depths.push_back(frame->deformation->depths);
+      depths.push_back(animation::deepestPerLine(frame->deformation->binding->binding, frame->shownDepths()));
     }
     if (animated) {
       frames.push_back(slimFrame(frame));
@@ -157,11 +158,12 @@ void runEval(const EvalOptions& o) {
     const auto& d = frames.front()->deformation;
     if (d && d->mode == animation::WrinkleMode::SkinnedNormal)
       std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates skinnedNormal\n";
-    writeStaged(files, o.out, [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {loop.fps}); });
+    size_t targets = 0;
+    writeStaged(files, o.out, [&](const fs::path& staged) { targets = nodes::writeAnimatedGltf(staged, frames, {loop.fps}); });
     files.commit();
     if (!o.quiet)
       std::cout << "wrote " << o.out << " (" << frames.front()->restMesh->vertexCount() << " vertices, " << count
-                << " frames at " << loop.fps << " fps, " << (d ? d->depths.size() : 0) << " morph targets)\n";
+                << " frames at " << loop.fps << " fps, " << targets << " morph targets)\n";
   } else {
     files.commit();
     if (count > 1 && !o.quiet) std::cout << "wrote " << count << " files " << o.out << "\n";
@@ -169,7 +171,8 @@ void runEval(const EvalOptions& o) {
   for (const auto& node : graph->nodeNames())
     for (const auto& w : graph->nodeWarnings(node)) std::cerr << "warning: node '" << node << "': " << w << "\n";
   if (!depths.empty()) {
-    std::cout << "line depth h (mm): frame " << first << " -> frame " << last << " (min .. max over the frames)\n";
+    std::cout << "line depth h (mm, deepest along the line): frame " << first << " -> frame " << last
+              << " (min .. max over the frames)\n";
     for (size_t l = 0; l < lineNames.size(); ++l) {
       const auto at = static_cast<Eigen::Index>(l);
       double lo = depths.front()[at], hi = lo;

@@ -5,7 +5,7 @@
 //                  [--depth-limit L] [--depth-limit-knee C] [--samples N]
 //
 // --s takes a number or START:STOP:N (N >= 1 values, evenly spaced, ends included); a range
-// prints a JSON array, solved in order with each exact solve warm-started from the previous one.
+// prints a JSON array (each exact solve starts from the precomputed inverse of the arc length).
 #include "cli_inputs.h"
 #include "cli_registry.h"
 
@@ -103,16 +103,13 @@ void runProfile(const ProfileArguments& args) {
   bool is_range = false;
   const std::vector<double> shrinks = parseShrinkValues(args.shrink, is_range);
   nlohmann::json results = nlohmann::json::array();
-  std::optional<double> warm_start;
   for (const double shrink : shrinks) {
-    options.warm_start_depth_ratio = warm_start;
     profile::ProfileSolution solution;
     try {
       solution = profile::solveProfile(args.a0, args.h0, shrink, options);
     } catch (const profile::InvalidProfileInput& e) {
       throw UsageError(e.what());
     }
-    warm_start = solution.stretched ? std::nullopt : std::optional<double>(solution.depth_ratio);
     results.push_back(toJson(shrink, solution, args.samples));
   }
   std::cout << (is_range ? results : results.front()).dump(2) << "\n";

@@ -6,6 +6,8 @@ furrow_add_library(NAME profile
     src/shape_function.cpp
     src/arc_length.cpp
     src/depth_ratio_solve.cpp
+    src/depth_ratio_table.cpp
+    src/depth_ratio_tables.cpp
     src/approximate_depth.cpp
     src/depth_controls.cpp
     src/solve_profile.cpp

@@ -65,7 +65,7 @@ TEST(WrinkleDisplacement, RestSpaceModeIsSkinningOfTheMorphedRestExactly) {
   evaluator.evaluate(pose, depths, p, n);
 
   // What a glTF viewer does with the exported targets and weights h(t).
-  const std::vector<mesh::MorphTarget> targets = wrinkleMorphTargets(b, {"crease_a", "crease_b"});
+  const std::vector<mesh::MorphTarget> targets = wrinkleMorphTargets(b, wrinkleChannels(b, {depths}, {"crease_a", "crease_b"}));
   ASSERT_EQ(targets.size(), 2u);
   EXPECT_EQ(targets[1].name, "crease_b");
   mesh::Positions morphed = w.finger.mesh.positions;
@@ -269,13 +269,14 @@ TEST(WrinkleDisplacement, BadAttributesNameTheVertexOrLine) {
   depths[1] = NAN;
   EXPECT_THROW_WITH(displaceRestSpace(b, depths, p), InvalidPoseInput, "line 1");
   EXPECT_THROW_WITH(displaceRestSpace(b, Eigen::VectorXd::Zero(3), p), InvalidPoseInput, "3 values for 2 lines");
-  EXPECT_THROW_WITH(wrinkleMorphTargets(b, {"only one"}), InvalidPoseInput, "1 names for 2 lines");
+  EXPECT_THROW_WITH(wrinkleChannels(b, {}, {"only one"}), InvalidPoseInput, "1 names for 2 lines");
 }
 
 TEST(WrinkleMorphTargets, OneTargetPerLineAndWeightsAreTheDepths) {
   const auto w = test::makeWrinkledFinger();
   const WrinkleBinding b = bindWrinkles(w.attributes, w.lines);
-  const auto targets = wrinkleMorphTargets(b);
+  const auto channels = wrinkleChannels(b, {});
+  const auto targets = wrinkleMorphTargets(b, channels);
   ASSERT_EQ(targets.size(), 2u);
   EXPECT_EQ(targets[0].name, "wrinkle_0");
   EXPECT_EQ(targets[0].normals.rows(), 0);  // no normal deltas computed
@@ -288,10 +289,10 @@ TEST(WrinkleMorphTargets, OneTargetPerLineAndWeightsAreTheDepths) {
   Eigen::VectorXd d0(2), d1(2);
   d0 << 0.001, 0.0;
   d1 << 0.002, 0.0005;
-  const mesh::MorphWeightTrack track = wrinkleWeightTrack(b, {0.0, 0.5}, {d0, d1});
+  const mesh::MorphWeightTrack track = wrinkleWeightTrack(b, channels, {0.0, 0.5}, {d0, d1});
   EXPECT_EQ(sampleMorphWeights(track, 0.0), d0);
   EXPECT_EQ(sampleMorphWeights(track, 0.5), d1);
   EXPECT_LT((sampleMorphWeights(track, 0.25) - 0.5 * (d0 + d1)).norm(), 1e-18);
   EXPECT_EQ(sampleMorphWeights(track, 9.0), d1);  // clamped
-  EXPECT_THROW_WITH(wrinkleWeightTrack(b, {0.0, 0.0}, {d0, d1}), InvalidPoseInput, "increasing");
+  EXPECT_THROW_WITH(wrinkleWeightTrack(b, channels, {0.0, 0.0}, {d0, d1}), InvalidPoseInput, "increasing");
 }

@@ -6,7 +6,9 @@
 #include "furrow/animation/wrinkle_displacement.h"
 #include "furrow/mesh/procedural_finger.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace furrow::animation::test {
 
@@ -42,6 +44,27 @@ inline WrinkledFinger makeWrinkledFinger() {
     }
   }
   return w;
+}
+
+// Depth along each ring crease: three depth entries per line (3 l, 3 l + 1, 3 l + 2) at the
+// angles -pi, 0 and pi around the finger's axis (y), a vertex interpolating the two around its
+// angle. Returns the depth_line for bindWrinkles.
+inline std::vector<int> addDepthAlongRings(WrinkledFinger& w) {
+  const mesh::TriangleMesh& m = w.finger.mesh;
+  const int n = m.vertexCount();
+  w.attributes.depth_first = Eigen::VectorXi::Constant(n, -1);
+  w.attributes.depth_second = Eigen::VectorXi::Constant(n, -1);
+  w.attributes.depth_fraction = Eigen::VectorXd::Zero(n);
+  for (int v = 0; v < n; ++v) {
+    const int l = w.attributes.line[v];
+    if (l < 0) continue;
+    const double turn = (std::atan2(m.positions(v, 2), m.positions(v, 0)) + M_PI) / M_PI;  // [0, 2]
+    const int k = turn < 1.0 ? 0 : 1;
+    w.attributes.depth_first[v] = 3 * l + k;
+    w.attributes.depth_second[v] = 3 * l + k + 1;
+    w.attributes.depth_fraction[v] = std::min(1.0, turn - k);
+  }
+  return {0, 0, 0, 1, 1, 1};
 }
 
 }  // namespace furrow::animation::test

@@ -10,6 +10,12 @@ Checked, with tolerances relative to the mesh size (its largest extent):
      parsed here), equals every vertex Blender holds (1e-5): checks the wrinkles too.
   C. A pose edit without a frame change updates the mesh (depsgraph handler); editing a line's a0
      in the panel's properties rebuilds the mesh with the rig's new topology.
+  D. Drawing lines: an annotation stroke made here on the palm (points lifted onto the shown mesh
+     by this script from UV points it chose) becomes a line whose UV path is within 1e-4 of those
+     points; a0 / h0 / redraw edits re-evaluate only the edited line's group (region, remesh and
+     merge rebuiltGroups; none for h0, which keeps the topology) and the edit -> updated Blender
+     mesh time is printed; Delete line; Mirror lines onto right.glb equals `furrow lines mirror`;
+     the overlay lies on the shown mesh.
 """
 import argparse
 import json
@@ -151,6 +157,175 @@ def read_obj_positions(path):
         return np.array([[float(v) for v in line.split()[1:4]] for line in f if line.startswith("v ")])
 
 
+def rebuilt(graph):
+    return {node: list(graph.get(f"{node}.rebuiltGroups")) for node in ("region", "remesh", "merge")}
+
+
+def only_its_group(graph, line, what):
+    """Checks that region, remesh and merge rebuilt the group of line index `line` only."""
+    expected = [graph.get("lines.lineSet").line_groups[line]]
+    groups = rebuilt(graph)
+    check(all(g == expected for g in groups.values()), f"{what}: region, remesh and merge rebuilt only group {expected} ({groups})")
+
+
+def timing(graph):
+    seconds = {n: graph.statistics(n)["seconds"] for n in graph.node_names()}
+    return ", ".join(f"{n} {1e3 * t:.1f}" for n, t in seconds.items() if t > 0) + " ms"
+
+
+# ----- D. drawing lines
+def lift_on_blender_mesh(obj, uv_points):
+    """World points of UV points (glTF convention) on the object's Blender mesh: the UV triangle
+    containing each point (brute force over every triangle) and the same barycentric weights on
+    the triangle's world positions. This script's own location, independent of the add-on."""
+    mesh = obj.data
+    loops = np.empty(len(mesh.loops), dtype=np.int32)
+    mesh.loops.foreach_get("vertex_index", loops)
+    uv = np.empty(2 * len(mesh.loops), dtype=np.float32)
+    mesh.uv_layers[0].data.foreach_get("uv", uv)
+    uv = uv.reshape(-1, 3, 2).astype(float)
+    uv[:, :, 1] = 1.0 - uv[:, :, 1]  # Blender's v up -> glTF's v down
+    corners = world_coordinates(obj)[loops.reshape(-1, 3)]
+    out = []
+    for p in uv_points:
+        a, b, c = uv[:, 0], uv[:, 1], uv[:, 2]
+        d = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+        w1 = ((p[0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (p[1] - a[:, 1]) * (c[:, 0] - a[:, 0])) / d
+        w2 = ((b[:, 0] - a[:, 0]) * (p[1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (p[0] - a[:, 0])) / d
+        w = np.stack([1 - w1 - w2, w1, w2], axis=1)
+        inside = np.flatnonzero((w >= -1e-12).all(axis=1) & (np.abs(d) > 0))
+        f = inside[0]
+        out.append(w[f] @ corners[f])
+    return np.array(out)
+
+
+def annotate(points):
+    """An annotation stroke with these world points, as the Annotate tool (placement Surface) makes."""
+    scene = bpy.context.scene
+    if scene.grease_pencil is None:
+        scene.grease_pencil = bpy.data.grease_pencils.new("Annotations")
+    notes = scene.grease_pencil
+    layer = notes.layers.active or notes.layers.new("Note", set_active=True)
+    frame = next((f for f in layer.frames if f.frame_number == scene.frame_current), None)
+    frame = frame or layer.frames.new(scene.frame_current)
+    stroke = frame.strokes.new()
+    stroke.points.add(len(points))
+    stroke.points.foreach_set("co", np.asarray(points, dtype=np.float32).ravel())
+    return frame
+
+
+def drawing_lines(args, obj, ui, furrow, size):
+    binding = ui._bindings[obj.name]
+    graph = binding.graph
+    bpy.context.view_layer.objects.active = obj
+    # D1. A stroke across the palm, below the distal palmar crease (UV points chosen here).
+    palm = np.array(graph.get("lines.lines")[0]["points"]) + np.array([0.0, 0.03])
+    expected = np.concatenate([np.linspace(a, b, 4, endpoint=False) for a, b in zip(palm[:-1], palm[1:])] + [palm[-1:]])
+    frame = annotate(lift_on_blender_mesh(obj, expected))
+    count = len(graph.get("lines.lines"))
+    obj.furrow.new_name = "drawn"
+    result = bpy.ops.furrow.add_line_from_annotation()
+    check(result == {"FINISHED"} and obj.furrow.error == "", f"add line from annotation finished ({result}, {obj.furrow.error})")
+    records = graph.get("lines.lines")
+    check(len(records) == count + 1 and records[-1]["name"] == "drawn", f"one line added ({len(records)} lines)")
+    error = np.abs(np.array(records[-1]["points"]) - expected).max()
+    check(error < 1e-4, f"D1. the annotation stroke's UV path is within 1e-4 of the expected (max error {error:.2e})")
+    check(len(frame.strokes) == 0, "the used annotation stroke is removed")
+    check(len(obj.furrow.lines) == count + 1 and obj.furrow.lines[obj.furrow.active_line].name == "drawn",
+          "the panel lists the new line, active")
+    print(f"info add line -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms; joint "
+          f"{records[-1].get('joint')} / {records[-1].get('parentJoint')}; rebuilt {rebuilt(graph)}")
+    expect_mesh_is_the_rigs(obj, graph, size, "after adding")
+
+    # D2. a0 of the new line, h0, and a redrawn stroke: only its group; h0 keeps the topology.
+    line = len(records) - 1
+    item = obj.furrow.lines[line]
+    graph.reset_statistics()
+    item.a0 = item.a0 * 1.1
+    only_its_group(graph, line, "a0 of the drawn line")
+    check(obj.furrow.last_update_topology, "an a0 edit rewrites the topology")
+    print(f"info a0 slider edit -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms ({timing(graph)})")
+    before = len(obj.data.vertices)
+    graph.reset_statistics()
+    item.h0 = item.h0 * 1.5
+    groups = rebuilt(graph)
+    check(all(g == [] for g in groups.values()), f"an h0 edit rebuilds no region, mesh or merge group ({groups})")
+    check(not obj.furrow.last_update_topology and len(obj.data.vertices) == before, "an h0 edit keeps the topology")
+    print(f"info h0 slider edit -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms ({timing(graph)})")
+    expect_mesh_is_the_rigs(obj, graph, size, "after the h0 edit")
+    moved = expected + np.array([0.0, 0.004])
+    annotate(lift_on_blender_mesh(obj, moved))
+    graph.reset_statistics()
+    result = bpy.ops.furrow.add_line_from_annotation(redraw=True)
+    records = graph.get("lines.lines")
+    error = np.abs(np.array(records[line]["points"]) - moved).max()
+    check(result == {"FINISHED"} and error < 1e-4, f"a redrawn stroke replaces the line's points (max error {error:.2e})")
+    only_its_group(graph, line, "redrawing the line")
+    print(f"info redrawn stroke -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms ({timing(graph)})")
+
+    # D3. The overlay lies on the shown mesh.
+    segments = ui.overlay_world_segments(obj)
+    surface = world_coordinates(obj)
+    loops = np.empty(len(obj.data.loops), dtype=np.int32)
+    obj.data.loops.foreach_get("vertex_index", loops)
+    uv = np.array(graph.mesh("merge.merged").uvs)
+    projector = furrow.SurfaceProjector(surface, uv, loops.reshape(-1, 3))
+    distance = max(projector.closest(p)["distance"] for p in segments[::7])
+    check(len(segments) > 0 and distance < 1e-5 * size, f"D3. the overlay's {len(segments) // 2} segments lie on the mesh "
+          f"(max distance {distance:.2e})")
+
+    # D4. Delete line.
+    obj.furrow.active_line = line
+    result = bpy.ops.furrow.delete_line()
+    names = graph.get("lines.lineNames")
+    check(result == {"FINISHED"} and "drawn" not in names and len(names) == count, f"Delete line removed it ({len(names)} lines)")
+    expect_mesh_is_the_rigs(obj, graph, size, "after deleting")
+
+    # D5. Mirror lines onto the right hand equals `furrow lines mirror` on the same lines.
+    right = os.path.join(args.source_dir, "samples", "assets", "right.glb")
+    out = os.path.join(args.work_dir, "mirrored_in_blender.json")
+    result = bpy.ops.furrow.mirror_lines(plane="x", align_centers=True, target=right, output=out, rename="-pip=-PIP")
+    check(result == {"FINISHED"} and os.path.exists(out), f"Mirror lines wrote {out} ({result})")
+    ours = lines_of(out)
+    cli = cli_mirror(args, graph.get("lines.lines"), right)
+    check(ours is not None and ours == cli and any(r["name"] == "index-PIP" for r in ours),
+          f"D5. Mirror lines in Blender equals furrow lines mirror ({len(ours or [])} lines)")
+    mirrored = furrow.load_rig(out)
+    check(len(mirrored.mesh("merge.merged").positions) > 0, "the mirrored rig loads and merges on the right hand")
+
+
+def lines_of(rig):
+    with open(rig) as f:
+        return next(n for n in json.load(f)["nodes"] if n["type"] == "wrinkleLines")["values"]["lines"]
+
+
+def cli_mirror(args, records, right):
+    """`furrow lines mirror` of the sample rig with these lines (a copy beside links to its folders)."""
+    folder = os.path.join(args.work_dir, "cli_mirror")
+    os.makedirs(folder, exist_ok=True)
+    for item in ("assets", "poses"):
+        if not os.path.exists(os.path.join(folder, item)):
+            os.symlink(os.path.join(args.source_dir, "samples", item), os.path.join(folder, item))
+    with open(os.path.join(args.source_dir, "samples", "hand_rig.json")) as f:
+        rig = json.load(f)
+    next(n for n in rig["nodes"] if n["type"] == "wrinkleLines")["values"]["lines"] = records
+    with open(os.path.join(folder, "rig.json"), "w") as f:
+        json.dump(rig, f)
+    out = os.path.join(folder, "right.json")
+    run = subprocess.run([args.cli, "lines", "mirror", os.path.join(folder, "rig.json"), "--plane", "x", "--align-centers",
+                          "--to", right, "--out", out, "--rename", "-pip=-PIP"], capture_output=True, text=True)
+    check(run.returncode == 0, f"furrow lines mirror ran ({run.stderr.strip()[:300]})")
+    return lines_of(out) if run.returncode == 0 else None
+
+
+def expect_mesh_is_the_rigs(obj, graph, size, what):
+    shown = graph.mesh("skin.mesh")
+    held = world_coordinates(obj)
+    ok = len(held) == shown.vertex_count and len(obj.data.polygons) == shown.triangle_count
+    error = np.abs(held - shown.positions @ GLTF_TO_BLENDER.T).max() if ok else float("inf")
+    check(ok and error < 1e-5 * size, f"{what}: the Blender mesh is the rig's ({len(held)} vertices, max error {error:.2e})")
+
+
 def main():
     parser = argparse.ArgumentParser()
     for name in ("--zip", "--cli", "--source-dir", "--work-dir"):
@@ -262,9 +437,13 @@ def main():
     # C2. Editing a line in the panel's properties rebuilds the mesh with the new topology.
     item = obj.furrow.lines[0]
     old_a0, old_count = item.a0, len(obj.data.vertices)
-    item.a0 = old_a0 * 1.5
+    graph.reset_statistics()
+    item.a0 = old_a0 * 1.1
     check(obj.furrow.error == "", f"line edit evaluated without error ({obj.furrow.error})")
-    check(abs(graph.get("lines.lines")[0]["a0"] - old_a0 * 1.5) < 1e-9, "the edit reached the lines node's Json")
+    check(abs(graph.get("lines.lines")[0]["a0"] - old_a0 * 1.1) < 1e-9, "the edit reached the lines node's Json")
+    only_its_group(graph, 0, "a0 of line 0")
+    print(f"info a0 edit -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms (new topology: "
+          f"{obj.furrow.last_update_topology}; {timing(graph)})")
     rebuilt = graph.mesh("skin.mesh")
     check(len(obj.data.vertices) == rebuilt.vertex_count == graph.get("merge.vertexCount"),
           f"rebuilt mesh: {old_count} -> {len(obj.data.vertices)} vertices, as the rig's merge")
@@ -274,6 +453,8 @@ def main():
     kept = (merged.base_vertex >= 0) & (merged.wrinkle_line < 0)
     error = np.abs(world_coordinates(obj)[kept] - deformed_source(source)[merged.base_vertex[kept]]).max()
     check(error < tolerance, f"rebuilt mesh: A. Blender's deformation at unwrinkled vertices, max error {error:.2e}")
+
+    drawing_lines(args, obj, ui, binding_module.furrow, size)
 
     addon_utils.disable("furrow_blender", default_set=True)
     check(not any(h.__module__.startswith("furrow_blender") for h in bpy.app.handlers.frame_change_post),

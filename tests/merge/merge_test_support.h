@@ -51,11 +51,10 @@ struct Pipeline {
   Pipeline& operator=(const Pipeline&) = delete;
 };
 
-// sigma of every line from the mesh (furrow/rig/line_scale.h), then validate, regions, remesh. Lines that
-// share a point get the mean of their sigmas: buildRegion (region helper) cannot yet close a
-// boundary where two lines with different reaches meet at a shared end point.
-inline std::unique_ptr<Pipeline> buildPipeline(const mesh::TriangleMesh& base, std::vector<region::WrinkleLine> lines,
-                                               const region::RemeshOptions& remesh = {}) {
+// sigma of every line from the mesh (furrow/rig/line_scale.h). Lines that share a point get the
+// mean of their sigmas: buildRegion (region helper) cannot yet close a boundary where two lines
+// with different reaches meet at a shared end point.
+inline std::vector<region::WrinkleLine> withMeshScale(const mesh::TriangleMesh& base, std::vector<region::WrinkleLine> lines) {
   const mesh::UvLocator locator(base.uvs, base.triangles);
   for (region::WrinkleLine& l : lines) l.sigma = rig::estimateLineScale(base, locator, {}, l.name, l.points).sigma;
   std::vector<size_t> root(lines.size());
@@ -72,8 +71,14 @@ inline std::unique_ptr<Pipeline> buildPipeline(const mesh::TriangleMesh& base, s
   std::vector<double> sum(lines.size(), 0.0), count(lines.size(), 0.0);
   for (size_t i = 0; i < lines.size(); ++i) sum[find(i)] += lines[i].sigma, count[find(i)] += 1;
   for (size_t i = 0; i < lines.size(); ++i) lines[i].sigma = sum[find(i)] / count[find(i)];
+  return lines;
+}
+
+// withMeshScale, then validate, regions, remesh.
+inline std::unique_ptr<Pipeline> buildPipeline(const mesh::TriangleMesh& base, std::vector<region::WrinkleLine> lines,
+                                               const region::RemeshOptions& remesh = {}) {
   auto p = std::make_unique<Pipeline>();
-  p->lines = region::validateLines(std::move(lines));
+  p->lines = region::validateLines(withMeshScale(base, std::move(lines)));
   for (int g = 0; g < static_cast<int>(p->lines.groups.size()); ++g) p->regions.push_back(region::buildRegion(p->lines, g));
   for (const region::Region& r : p->regions) p->meshes.push_back(region::remeshRegion(r, remesh));
   return p;

@@ -246,8 +246,10 @@ TEST(MeshReadGltf, UnskinnedMeshGetsItsNodeTransform) {
   const LoadedMesh moved = readGltf(file.gltf);
   EXPECT_FALSE(moved.skeleton.has_value());
   EXPECT_FALSE(moved.mesh.hasSkin());
-  ASSERT_EQ(moved.warnings.size(), 1u);
-  EXPECT_NE(moved.warnings[0].find("transform"), std::string::npos);
+  // The skin attributes without a skin are named, then the transform that was applied.
+  ASSERT_EQ(moved.warnings.size(), 2u);
+  EXPECT_NE(moved.warnings[0].find("has JOINTS_0/WEIGHTS_0 but node"), std::string::npos) << moved.warnings[0];
+  EXPECT_NE(moved.warnings[1].find("transform"), std::string::npos);
   EXPECT_LT((moved.mesh.positions.rowwise() - Eigen::RowVector3d(1, 2, 3) - skinned.mesh.positions).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -423,4 +425,92 @@ TEST(AtomicOutput, ExternalBuffersAreWrittenBesideTheFileUnderItsName) {
   EXPECT_EQ(json::parse(test::readText(dir / "f.gltf"))["buffers"][0]["uri"], "f.bin");
   const LoadedMesh back = readGltf(dir / "f.gltf");
   EXPECT_EQ(back.mesh.vertexCount(), finger.mesh.vertexCount());
+}
+
+TEST(MeshReadGltf, MeshesSharingTheSkinAreConcatenatedOthersIgnored) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const LoadedMesh single = readGltf(file.gltf);
+  const int n = single.mesh.vertexCount(), f = single.mesh.triangleCount();
+  const int mesh_node = single.skeleton->mesh_node;
+  // A second mesh (a copy under another name) on a new root node with the same skin and a
+  // transform that glTF ignores for skinned meshes; a third node reuses the first mesh with the
+  // skin (read once); a fourth has the mesh but no skin (ignored).
+  json second = file.doc["meshes"][0];
+  second["name"] = "Second";
+  file.doc["meshes"].push_back(second);
+  const int nodes = static_cast<int>(file.doc["nodes"].size());
+  file.doc["nodes"].push_back({{"name", "second"}, {"mesh", 1}, {"skin", 0}, {"translation", {5.0, 0.0, 0.0}}});
+  file.doc["nodes"].push_back({{"name", "again"}, {"mesh", 0}, {"skin", 0}});
+  file.doc["nodes"].push_back({{"name", "static"}, {"mesh", 0}});
+  for (int k = 0; k < 3; ++k) file.doc["scenes"][0]["nodes"].push_back(nodes + k);
+  file.save();
+  const LoadedMesh both = readGltf(file.gltf);
+  ASSERT_EQ(both.mesh.vertexCount(), 2 * n);
+  ASSERT_EQ(both.mesh.triangleCount(), 2 * f);
+  EXPECT_EQ(both.mesh.positions.bottomRows(n), single.mesh.positions);  // not moved by its node
+  EXPECT_EQ(both.mesh.weights.bottomRows(n), single.mesh.weights);
+  EXPECT_EQ(both.mesh.triangles.bottomRows(f), (single.mesh.triangles.array() + n).matrix());
+  EXPECT_EQ(both.mesh_name, "Mesh+Second");
+  EXPECT_EQ(both.skeleton->mesh_node, mesh_node);
+  const auto has = [&](const std::string& a, const std::string& b) {
+    return std::any_of(both.warnings.begin(), both.warnings.end(), [&](const std::string& w) {
+      return w.find(a) != std::string::npos && w.find(b) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(has("2 meshes sharing skin 0 concatenated", "mesh 1 ('Second') of node " + std::to_string(nodes) + ": vertices " +
+                                                             std::to_string(n) + ".." + std::to_string(2 * n - 1)));
+  EXPECT_TRUE(has("node " + std::to_string(nodes + 1) + " ('again') instantiates mesh 0", "read once"));
+  EXPECT_TRUE(has("ignored (not bound to skin 0)", "of node " + std::to_string(nodes + 2) + " ('static')"));
+  // The copy lies on the same UV layout: UV points name two places, which the reader says.
+  EXPECT_TRUE(has("the 2 meshes' UV layouts together: 100% covered more than once", "ambiguous"));
+  EXPECT_EQ(both.warnings.size(), 4u);
+}
+
+TEST(MeshReadGltf, WeightSumsOffBeyondFloatAreRenormalisedAndNamed) {
+  TempDir dir;
+  EditableGltf file(dir);
+  const LoadedMesh clean = readGltf(file.gltf);
+  EXPECT_TRUE(clean.warnings.empty());
+  // Vertex 3: sum 1 + 4e-4 (an exporter's rounding); vertex 5: one joint in two slots.
+  const int v3 = 3, v5 = 5;
+  file.setFloat("WEIGHTS_0", v3, 0, static_cast<float>(clean.mesh.weights(v3, 0) + 4e-4));
+  file.save();
+  const LoadedMesh read = readGltf(file.gltf);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings[0].find("mesh 0 ('Mesh'): the skin weights of 1 of " + std::to_string(clean.mesh.vertexCount()) +
+                                  " vertices summed to 1 only within 0.0004"),
+            std::string::npos)
+      << read.warnings[0];
+  EXPECT_NEAR(read.mesh.weights.row(v3).sum(), 1.0, 1e-15);
+  for (int v = 0; v < clean.mesh.vertexCount(); ++v)
+    if (v != v3) {
+      EXPECT_EQ(read.mesh.weights.row(v), clean.mesh.weights.row(v)) << "vertex " << v;  // untouched
+    }
+  // A duplicate joint: both slots' weight go to the first.
+  EditableGltf dup(dir, "dup");
+  const json& acc = dup.doc["accessors"][dup.primitive()["attributes"]["JOINTS_0"].get<int>()];
+  ASSERT_EQ(acc["componentType"], 5121);  // unsigned byte
+  const size_t joints_at = dup.offset("JOINTS_0", v5, 0, 1);
+  dup.setFloat("WEIGHTS_0", v5, 0, 0.5f);
+  dup.setFloat("WEIGHTS_0", v5, 1, 0.5f);
+  dup.setFloat("WEIGHTS_0", v5, 2, 0.0f);
+  dup.setFloat("WEIGHTS_0", v5, 3, 0.0f);
+  dup.bytes[joints_at + 1] = dup.bytes[joints_at];
+  dup.save();
+  const LoadedMesh merged = readGltf(dup.gltf);
+  ASSERT_EQ(merged.warnings.size(), 1u);
+  EXPECT_NE(merged.warnings[0].find("1 of " + std::to_string(clean.mesh.vertexCount()) + " vertices named one joint in two influence slots"),
+            std::string::npos)
+      << merged.warnings[0];
+  EXPECT_EQ(merged.mesh.weights(v5, 0), 1.0);
+  EXPECT_EQ(merged.mesh.weights(v5, 1), 0.0);
+  // Beyond the tolerance the file is refused naming mesh, primitive and vertex.
+  EditableGltf bad(dir, "bad");
+  bad.setFloat("WEIGHTS_0", 7, 0, 0.1f);
+  bad.save();
+  EXPECT_THROW_WITH(readGltf(bad.gltf), MeshFileError, "mesh 0 ('Mesh') primitive 0", "vertex 7", "sum to");
+  bad.setFloat("WEIGHTS_0", 7, 0, -0.5f);
+  bad.save();
+  EXPECT_THROW_WITH(readGltf(bad.gltf), MeshFileError, "vertex 7", "negative");
 }

@@ -2,6 +2,7 @@
 #include "furrow/mesh/procedural_finger.h"
 #include "furrow/mesh/uv_charts.h"
 #include "furrow/mesh/uv_locator.h"
+#include "furrow/mesh/uv_overlap.h"
 #include "test_support.h"
 
 #include <limits>
@@ -138,4 +139,37 @@ TEST(MeshUvLocator, DegenerateTrianglesAndBadInput) {
   Triangles bad(1, 3);
   bad << 0, 1, 9;
   EXPECT_THROW_WITH(UvLocator(uv, bad), std::invalid_argument, "triangle 0");
+}
+
+TEST(MeshUvOverlap, SharedAreaOfCopiesMatchesTheGeometry) {
+  // A unit square (two triangles), then a copy shifted by s in u: the union is 1 + s, the area
+  // covered twice 1 - s, so the fraction is (1 - s) / (1 + s) up to the grid's resolution.
+  Uvs uvs(8, 2);
+  Triangles square(2, 3);
+  square << 0, 1, 2, 0, 2, 3;
+  for (double s : {0.0, 0.25, 0.5, 1.0}) {
+    uvs << 0, 0, 1, 0, 1, 1, 0, 1, s, 0, 1 + s, 0, 1 + s, 1, s, 1;
+    Triangles both(4, 3);
+    both << square, (square.array() + 4).matrix();
+    EXPECT_EQ(measureUvOverlap(uvs, square).overlapped_cells, 0);  // a shared edge is not an overlap
+    EXPECT_NEAR(measureUvOverlap(uvs, both).fraction(), (1 - s) / (1 + s), 2.0 / 256) << "shift " << s;
+  }
+  // Mirrored (reversed winding) copies overlap just the same.
+  uvs << 0, 0, 1, 0, 1, 1, 0, 1, 0, 0, 1, 0, 1, 1, 0, 1;
+  Triangles mirrored(4, 3);
+  mirrored << square, 4, 6, 5, 4, 7, 6;
+  EXPECT_DOUBLE_EQ(measureUvOverlap(uvs, mirrored).fraction(), 1.0);
+  EXPECT_THROW(measureUvOverlap(uvs, mirrored, {0}), std::invalid_argument);
+  // Extreme and non-finite UVs (found by furrow_fuzz_gltf_reader: a float-to-int overflow in the
+  // grid index): no grid, nothing reported, no undefined behaviour.
+  for (const double extreme : {1e300, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    Uvs wild = uvs;
+    wild(2, 0) = extreme;
+    wild(5, 1) = -1e300;
+    EXPECT_NO_THROW(measureUvOverlap(wild, mirrored)) << extreme;
+  }
+  // One far vertex with a finite span: the grid stretches, the indices stay inside it.
+  Uvs far = uvs;
+  far(2, 0) = 1e200;
+  EXPECT_LE(measureUvOverlap(far, mirrored).fraction(), 1.0);
 }

@@ -56,6 +56,18 @@ TEST(MeshGltfValidator, WrittenFilesHaveNoErrors) {
   external.embed_buffers = false;
   writeGltf(dir / "finger_external.gltf", finger.mesh, &finger.skeleton, sampleExtras(finger), external);
   std::vector<std::filesystem::path> files = {dir / "finger.glb", dir / "finger_rig.gltf", dir / "finger_external.gltf"};
+  // Weights that sum to 1 only within validateMesh's tolerance (as interpolation or an exporter
+  // leaves them) are normalised on the way out, so the file stays valid.
+  ProceduralFinger loose = makeProceduralFinger();
+  for (int v = 0; v < loose.mesh.vertexCount(); v += 3) loose.mesh.weights.row(v) *= 1 + 4e-4 * ((v % 7) - 3) / 3.0;
+  writeGltf(dir / "finger_loose_weights.glb", loose.mesh, &loose.skeleton);
+  files.push_back(dir / "finger_loose_weights.glb");
+  const LoadedMesh loose_back = readMesh(dir / "finger_loose_weights.glb");
+  EXPECT_TRUE(loose_back.warnings.empty());
+  for (int v = 0; v < loose.mesh.vertexCount(); ++v) {
+    const Eigen::RowVector4d w = loose_back.mesh.weights.row(v);
+    EXPECT_TRUE(floatWeightSumIsOne(w.data(), 4)) << "vertex " << v;
+  }
   if (const auto hand = test::sampleHand(); !hand.empty()) {
     const LoadedMesh loaded = readMesh(hand);
     writeGltf(dir / "hand.glb", loaded.mesh, &*loaded.skeleton);

@@ -2,6 +2,7 @@
 // hand's own skeleton closes it to a fist (samples/poses/fist.json) through pose -> wrinkleDriver
 // -> wrinkleSolver -> wrinkleDeformer -> skin, and the glTF export replays what the graph computed.
 #include <furrow/animation/forward_kinematics.h>
+#include <furrow/animation/wrinkle_morph_targets.h>
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/mesh/edge_topology.h>
 #include <furrow/mesh/weld.h>
@@ -149,17 +150,20 @@ TEST_F(HandRig, PosedOffsetIsTheSkinnedRestSpaceOffsetOrTheDepthAlongTheSkinnedN
   const auto skeleton = g().getObject<SkeletonObject>("hand.skeleton");
   const auto pose = g().getObject<PoseObject>("pose.pose");
   const auto binding = g().getObject<WrinkleBindingObject>("deformer.binding");
-  const auto depth = g().get<std::vector<double>>("solver.depth");
   const auto& b = binding->binding;
   const auto rest = g().getObject<MergedMeshObject>("merge.merged");
   const auto K = animation::skinningMatrices(skeleton->skeleton, pose->pose);
   const auto wrinkled = posed(), bare = posed("bare.mesh");
+  // The depth of each vertex: its line's station depths as the skin node applied them (after the
+  // fold guard), interpolated at its foot point.
+  Eigen::VectorXd depths = wrinkled->appliedDepths;
+  const auto depthAt = [&](int v) { return animation::vertexDepth(b, depths.data(), v); };
   double worstRest = 0, worstNormal = 0, shortest = 1;
   for (int v : b.vertices) {
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for (int i = 0; i < 4; ++i)
       M += rest->merged.mesh.weights(v, i) * K[static_cast<size_t>(rest->merged.mesh.joints(v, i))].topLeftCorner<3, 3>();
-    const Eigen::Vector3d restOffset = depth[static_cast<size_t>(b.line[v])] * b.unit_displacement.row(v).transpose();
+    const Eigen::Vector3d restOffset = depthAt(v) * b.unit_displacement.row(v).transpose();
     const Eigen::Vector3d offset = (wrinkled->positions.row(v) - bare->positions.row(v)).transpose();
     worstRest = std::max(worstRest, (offset - M * restOffset).norm());
     if (restOffset.norm() > 1e-5) shortest = std::min(shortest, offset.norm() / restOffset.norm());
@@ -168,8 +172,9 @@ TEST_F(HandRig, PosedOffsetIsTheSkinnedRestSpaceOffsetOrTheDepthAlongTheSkinnedN
   EXPECT_LT(shortest, 0.999) << "LBS shortens some blended offsets (the reason for the second mode)";
   g().setValue("deformer.mode", std::string("skinnedNormal"));
   const auto alongNormal = posed();
+  depths = alongNormal->appliedDepths;
   for (int v : b.vertices) {
-    const double hw = depth[static_cast<size_t>(b.line[v])] * b.weight[v];
+    const double hw = depthAt(v) * b.weight[v];
     const Eigen::Vector3d ns = bare->normals.row(v).transpose().normalized();
     const Eigen::Vector3d offset = (alongNormal->positions.row(v) - bare->positions.row(v)).transpose();
     worstNormal = std::max(worstNormal, (offset - hw * ns).norm());
@@ -206,7 +211,15 @@ TEST_F(HandRig, ExportedGltfReplaysTheEvaluationAtEveryFrame) {
   };
   EXPECT_EQ(bytes(dir / "fist.glb"), bytes(dir / "again.glb"));
   const test_support::GltfPlayback viewer(dir / "fist.glb");
-  EXPECT_EQ(viewer.targetCount(), frames.front()->deformation->depths.size());
+  // One target per line whose depth is uniform along it at every frame, one per depth station of
+  // the others (here the two lines of the bifurcation, blended at their meeting point).
+  std::vector<Eigen::VectorXd> depths;
+  for (const auto& f : frames) depths.push_back(f->appliedDepths);
+  const auto& binding = frames.front()->deformation->binding->binding;
+  const size_t channels = animation::wrinkleChannels(binding, depths).size();
+  EXPECT_EQ(viewer.targetCount(), channels);
+  EXPECT_GT(channels, static_cast<size_t>(binding.line_count));
+  EXPECT_LT(channels, static_cast<size_t>(binding.depthCount()));
   const double size = meshSize(*frames.front()->restMesh);
   double worst = 0, withoutTargets = 0;
   for (int f = 0; f <= 48; ++f) {

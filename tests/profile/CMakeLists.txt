@@ -3,6 +3,7 @@ furrow_add_test(NAME furrow_profile_tests
     shape_function_test.cpp
     arc_length_test.cpp
     depth_solve_test.cpp
+    depth_ratio_table_test.cpp
     depth_controls_test.cpp
     joint_driver_test.cpp
   DEPS Furrow::profile)

@@ -2,6 +2,7 @@
 #include "furrow/profile/arc_length.h"
 #include "furrow/profile/errors.h"
 #include "reference.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,21 @@ TEST(ArcLength, MatchesHighPrecisionReference) {
     }
   }
   RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+// Between the grid points above: a 1%-spaced scan, where the error peaks just before a panel is
+// split (the nearest singularity is then on its ellipse): 8.6e-14 at r = 0.43 for k = 2.5.
+TEST(ArcLength, MatchesReferenceOnADenseScan) {
+  double worst = 0.0;
+  for (double k : {2.5, kDefaultReachRatio, 50.0}) {
+    for (double r = 1e-3; r < 1e5; r *= 1.01) {
+      const long double reference = test::referenceGamma(r, k);
+      const double error = static_cast<double>(std::fabs((normalizedArcLength(r, k) - reference) / reference));
+      worst = std::max(worst, error);
+      EXPECT_LE(error, 1e-13) << "r = " << r << ", k = " << k;
+    }
+  }
+  RecordProperty("worst_relative_error", test::threeFigures(worst));
 }
 
 TEST(ArcLength, DerivativeMatchesReferenceDifference) {

@@ -7,6 +7,7 @@
 #include "furrow/profile/errors.h"
 #include "furrow/profile/solve_profile.h"
 #include "reference.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,9 @@
 
 namespace furrow::profile {
 namespace {
+
+using test::expectMessage;
+using test::threeFigures;
 
 const double kRestRatios[] = {0.02, 0.1, 0.3, 0.6, 1.5};
 const double kShrinks[] = {0.999, 0.99, 0.9, 0.7, 0.5, 0.2, 0.05};
@@ -53,8 +57,7 @@ TEST(ExactSolve, SolutionMeetsToleranceAndKeepsLength) {
       EXPECT_DOUBLE_EQ(s.half_width, S * 0.8);
       EXPECT_DOUBLE_EQ(s.reach, kDefaultReachRatio * S * 0.8);
       EXPECT_EQ(s.net_area, 0.0);
-      EXPECT_GE(s.iterations, 1);
-      EXPECT_LE(s.iterations, 10);
+      EXPECT_EQ(s.iterations, 0);  // the depth-ratio table's start already meets the tolerance
     }
   }
 }
@@ -157,12 +160,6 @@ TEST(ApproximateSolve, Eq9Limits) {
   EXPECT_LT(s.arc_length, s.rest_arc_length);  // Eq. 9 loses skin length (it is shallower)
 }
 
-std::string threeFigures(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
-
 // docs/method.md#gain-and-depth-limit, measured independently with a high-precision reference: h/h0, exact / Eq. 9.
 TEST(ExactSolve, ReproducesSensitivityTable) {
   const double shrinks[] = {0.99, 0.95, 0.9, 0.8, 0.5};
@@ -202,15 +199,6 @@ TEST(ExactSolve, UserReachReportsNetArea) {
 TEST(ExactSolve, InvalidInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  auto expectMessage = [](auto&& call, const std::string& name, const std::string& value) {
-    try {
-      call();
-      ADD_FAILURE() << "no exception for " << name;
-    } catch (const InvalidProfileInput& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
-    }
-  };
   expectMessage([&] { solveProfile(0.0, 0.1, 0.9); }, "a0", "0");
   expectMessage([&] { solveProfile(-2.0, 0.1, 0.9); }, "a0", "-2");
   expectMessage([&] { solveProfile(nan, 0.1, 0.9); }, "a0", "nan");

@@ -80,6 +80,17 @@ inline Real referenceGamma(Real r, Real k) {
          integrateGradedLD(2, k, integrand);
 }
 
+/// Gamma(r; k) - k to ~1e-17 relative, without the cancellation of subtracting k: integrates
+/// sqrt(1 + z) - 1 = z / (1 + sqrt(1 + z)), z = r^2 phi'^2.
+inline Real referenceExcess(Real r, Real k) {
+  auto integrand = [&](Real t) {
+    const Real z = r * r * slopeLD(t, k) * slopeLD(t, k);
+    return z / (1 + std::sqrt(1 + z));
+  };
+  return integrateGradedLD(0, 28.0L / 15, integrand) + integrateGradedLD(28.0L / 15, 2, integrand) +
+         integrateGradedLD(2, k, integrand);
+}
+
 /// Root of referenceGamma(r; k) = T by plain bisection on [lo, hi]. Returns NaN unless the bracket
 /// holds the root (Gamma(lo) < T <= Gamma(hi)), so a bad bracket fails the comparison loudly.
 inline Real referenceBisection(Real T, Real k, Real lo, Real hi, int steps = 45) {

@@ -170,9 +170,11 @@ TEST_F(StrainDriverOnHand, TheSampleStrainRigIsTheSwap) {
   setFrame(*rig, 36);
   setFrame(*g_, 36);
   g_->disconnect("solver.shrink");
-  g_->connect("strain.shrink", "solver.shrink");
+  g_->connect("strain.stationShrink", "solver.shrink");  // S along the lines
   EXPECT_EQ(rig->get<std::vector<double>>("driver.shrink"), g_->get<std::vector<double>>("strain.shrink"));
+  EXPECT_EQ(rig->get<std::vector<double>>("driver.stationShrink"), g_->get<std::vector<double>>("strain.stationShrink"));
   EXPECT_EQ(rig->get<std::vector<double>>("solver.depth"), g_->get<std::vector<double>>("solver.depth"));
+  EXPECT_EQ(rig->get<std::vector<double>>("solver.stationDepth"), g_->get<std::vector<double>>("solver.stationDepth"));
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ axes are not joint axes. Two things are therefore measured, not assumed:
 The wrinkled mesh's vertices are written in armature space (the object is parented to the
 armature), positions A @ p for the rig's p, with one foreach_set: no per-vertex Python loop.
 """
+import os
+
 import numpy as np
 
 try:  # inside the add-on zip the module ships as a subpackage
@@ -114,6 +116,8 @@ class Binding:
         rest = np.array([np.array(pose_bones[i].bone.matrix_local) for i in self.bone_rows]).reshape(-1, 4, 4)
         self.rest_inverse = np.linalg.inv(rest)
         self.last_signature = None
+        self.written_triangles = None  # the topology last written to the Blender mesh
+        self._overlay_key, self._overlay = None, None
 
     def _fit_axes(self, armature):
         bones = armature.data.bones
@@ -172,10 +176,16 @@ class Binding:
 
     def build_mesh_data(self, bpy, name):
         """A new bpy mesh with the rig's topology and UVs (TEXCOORD_0, v flipped to Blender's)."""
+        data = bpy.data.meshes.new(name)
+        self.fill_mesh_data(data)
+        return data
+
+    def fill_mesh_data(self, data):
+        """Writes the rig's current mesh into `data` (cleared first): vertices, triangles, UVs."""
         m = self.mesh()
         triangles = np.ascontiguousarray(m.triangles, dtype=np.int32)
         n, f = m.vertex_count, m.triangle_count
-        data = bpy.data.meshes.new(name)
+        data.clear_geometry()
         data.vertices.add(n)
         data.loops.add(3 * f)
         data.polygons.add(f)
@@ -187,9 +197,57 @@ class Binding:
         if m.uvs is not None:
             uv = m.uvs[triangles.ravel()].astype(np.float32)
             uv[:, 1] = 1.0 - uv[:, 1]
-            data.uv_layers.new(name="UVMap").data.foreach_set("uv", uv.ravel())
+            layer = data.uv_layers[0] if len(data.uv_layers) else data.uv_layers.new(name="UVMap")
+            layer.data.foreach_set("uv", uv.ravel())
         data.update(calc_edges=True)
-        return data
+        self.written_triangles = triangles
+
+    def update_mesh_data(self, data):
+        """Brings `data` to the rig's current mesh: only the vertex positions when the topology is
+        the one written last (an h0, taper or joint edit, a pose), else everything, in place (the
+        object keeps its mesh datablock, materials and modifiers). Returns True if the topology
+        was rewritten."""
+        m = self.mesh()
+        same = (self.written_triangles is not None and len(data.vertices) == m.vertex_count
+                and np.array_equal(self.written_triangles, m.triangles))
+        if same:
+            self.write_positions(data)
+            return False
+        self.fill_mesh_data(data)
+        return True
+
+    # ----- overlay
+    def overlay_segments(self, samples_per_segment=8):
+        """The rig's lines on the mesh as it is now, for drawing: (2k, 3) float32 armature-space
+        end points of k segments (GPU 'LINES'). Each line's UV polyline, subdivided, is located
+        once per topology on the merged mesh's UV layout (triangle + barycentric,
+        SurfaceProjector.locate) and interpolated on the current (posed, wrinkled) positions."""
+        m = self.mesh()
+        key = (m.vertex_count, m.triangle_count, len(self.lines()), repr(self.lines()))
+        if self._overlay_key != key:
+            self._overlay_key, self._overlay = key, self._locate_lines(m, samples_per_segment)
+        triangles, barycentric, pairs = self._overlay
+        if len(pairs) == 0:
+            return np.zeros((0, 3), dtype=np.float32)
+        corners = np.asarray(m.positions)[np.asarray(m.triangles)[triangles]]  # (n, 3, 3)
+        points = np.einsum("nk,nkd->nd", barycentric, corners)
+        return self.armature_positions(points[pairs.ravel()]).reshape(-1, 3)
+
+    def _locate_lines(self, m, samples_per_segment):
+        projector = furrow.SurfaceProjector(m.positions, m.uvs, m.triangles)
+        triangles, barycentric, pairs, start = [], [], [], 0
+        for record in self.lines():
+            uv = np.asarray(record["points"], dtype=float)
+            t = np.linspace(0.0, 1.0, samples_per_segment, endpoint=False)
+            dense = np.concatenate([a + t[:, None] * (b - a) for a, b in zip(uv[:-1], uv[1:])] + [uv[-1:]])
+            located = projector.locate(dense)
+            triangles.append(located["triangle"])
+            barycentric.append(located["barycentric"])
+            pairs.extend((start + i, start + i + 1) for i in range(len(dense) - 1))
+            start += len(dense)
+        if not triangles:
+            return np.zeros(0, dtype=int), np.zeros((0, 3)), np.zeros((0, 2), dtype=int)
+        return np.concatenate(triangles), np.concatenate(barycentric), np.array(pairs, dtype=int)
 
     # ----- lines
     def lines(self):
@@ -198,3 +256,59 @@ class Binding:
 
     def set_lines(self, records):
         self.graph.set(f"{self.lines_node}.lines", records)
+
+    def gltf_points(self, armature_points):
+        """(n, 3) armature-space points -> the rig's model (glTF) space."""
+        a = self.gltf_from_armature
+        return np.asarray(armature_points, dtype=float) @ a[:3, :3].T + a[:3, 3]
+
+    def add_strokes(self, strokes, **defaults):
+        """Lines from strokes in armature space [(name, (n, 3))], mapped onto the mesh as shown
+        (posed and wrinkled: where they were drawn), each joint chosen among the joints as posed
+        now unless given (furrow.lines.add_strokes). Checked by evaluating the shown mesh."""
+        surface = self.mesh()
+        origins = None
+        if self.pose_node:
+            origins = self.graph.get(f"{self.pose_node}.pose").joint_transforms[:, :3, 3]
+        strokes = [(name, self.gltf_points(points)) for name, points in strokes]
+        return furrow.lines.add_strokes(self.graph, strokes, surface=surface, joint_origins=origins,
+                                        node=self.lines_node, check=(self.mesh_plug,), **defaults)
+
+    def redraw_line(self, name, armature_points, max_distance=0.0):
+        """Replaces the points of line `name` by a stroke mapped onto the shown mesh."""
+        m = self.mesh()
+        projector = furrow.SurfaceProjector(m.positions, m.uvs, m.triangles)
+        mapped = projector.map(self.gltf_points(armature_points), name=name, max_distance=max_distance)
+        return furrow.lines.update_line(self.graph, name, {"points": mapped["uv"].tolist()},
+                                        node=self.lines_node, check=(self.mesh_plug,))
+
+
+def save_rig_as(graph, path):
+    """Writes `graph` as a rig file at `path`, its relative path plugs (meshSource.file,
+    pose.file, ...) rewritten relative to the new file's folder so that they still resolve."""
+    base, folder = graph.base_directory, os.path.dirname(os.path.abspath(path))
+    for node in graph.nodes:
+        for plug in node.plugs:
+            if plug.direction != "in" or not plug.is_path:
+                continue
+            value = graph.authored(plug.path)
+            if isinstance(value, str) and value and not os.path.isabs(value):
+                graph.set(plug.path, os.path.relpath(os.path.join(base, value), folder))
+    graph.save_rig(path)
+
+
+def mirrored_rig(rig_path, records, plane, target, output, align_centers=False, renames=()):
+    """The rig at rig_path with `records` as its lines, mirrored onto the mesh file `target`
+    (furrow.lines.mirror_lines, as `furrow lines mirror`), written to `output` reading `target`.
+    Returns the mirrored records."""
+    graph = furrow.load_rig(rig_path)
+    node = furrow.lines.lines_node(graph)
+    graph.set(f"{node}.lines", records)
+    mirrored = furrow.lines.mirror_lines(graph, plane, furrow.lines.read_mesh(target), align_centers=align_centers,
+                                         renames=renames, node=node)
+    graph.set(f"{node}.lines", mirrored)
+    source = graph.source_of(f"{node}.mesh").split(".")[0]
+    graph.set(f"{source}.file", os.path.abspath(target))
+    graph.get(f"{node}.lineSet")  # refuses a mirrored set that does not validate before writing
+    save_rig_as(graph, output)
+    return mirrored

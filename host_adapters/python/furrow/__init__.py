@@ -33,8 +33,10 @@ _preload_bundled_libraries()
 
 from ._furrow import (  # noqa: E402
     ComputeError, Error, Graph, GraphError, Mesh, Node, Object, Plug, PluginError, RigLoadError,
-    describe_node_type, load_rig, load_rig_text, node_types, sdk_version, _bench_eval_frames)
+    StrokeError, SurfaceProjector, describe_node_type, load_rig, load_rig_text, node_types,
+    sdk_version, _bench_eval_frames)
+from . import lines  # noqa: E402
 
 __all__ = ["ComputeError", "Error", "Graph", "GraphError", "Mesh", "Node", "Object", "Plug",
-           "PluginError", "RigLoadError", "describe_node_type", "load_rig", "load_rig_text",
-           "node_types", "sdk_version"]
+           "PluginError", "RigLoadError", "StrokeError", "SurfaceProjector", "describe_node_type",
+           "lines", "load_rig", "load_rig_text", "node_types", "sdk_version"]

@@ -5,6 +5,7 @@
 #include <furrow/graph/errors.h>
 
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>  // std::vector<std::string> (string-array plugs) to a list
 
 #include <cmath>
 #include <optional>

@@ -117,6 +117,20 @@ void bindObjects(py::module_& m) {
             return p ? py::object(py::float_(p->frame)) : py::object(py::none());
           },
           "For a Pose object: the context frame it was sampled at; else None.")
+      .def_property_readonly(
+          "line_charts",
+          [](const ObjectHandle& h) -> py::object {
+            auto* set = dynamic_cast<const nodes::LineSetObject*>(h.object.get());
+            return set ? py::cast(set->chart) : py::object(py::none());
+          },
+          "For a LineSet object: per line, the base mesh's UV chart it lies in (-1 without a base mesh); else None.")
+      .def_property_readonly(
+          "line_groups",
+          [](const ObjectHandle& h) -> py::object {
+            auto* set = dynamic_cast<const nodes::LineSetObject*>(h.object.get());
+            return set ? py::cast(set->set.group_of_line) : py::object(py::none());
+          },
+          "For a LineSet object: per line, its group (one region per group); else None.")
       .def("same_as", [](const ObjectHandle& a, const ObjectHandle& b) { return a.object == b.object; },
            "True if both wrap the very same object (identity, not equality).")
       .def("__repr__", [](const ObjectHandle& h) { return "<furrow.Object " + h.object->summary() + ">"; });
@@ -134,6 +148,22 @@ void bindObjects(py::module_& m) {
         return viewOf(h.object, h.view.uvs, {h.view.vertex_count, 2}); }, "(N, 2) float64 (glTF v down) or None")
       .def_property_readonly("triangles", [](const MeshHandle& h) {
         return viewOf(h.object, h.view.triangles, {h.view.triangle_count, 3}); }, "(F, 3) int32, counter-clockwise")
+      .def_property_readonly(
+          "joints",
+          [](const MeshHandle& h) -> py::object {
+            const mesh::TriangleMesh* rest = nodes::restMeshOf(*h.object);
+            if (!rest || !rest->hasSkin()) return py::none();
+            return viewOf(h.object, rest->joints.data(), {rest->joints.rows(), 4});
+          },
+          "(N, 4) int32 skin joint indices (Skeleton order), or None for an unskinned mesh")
+      .def_property_readonly(
+          "weights",
+          [](const MeshHandle& h) -> py::object {
+            const mesh::TriangleMesh* rest = nodes::restMeshOf(*h.object);
+            if (!rest || !rest->hasSkin()) return py::none();
+            return viewOf(h.object, rest->weights.data(), {rest->weights.rows(), 4});
+          },
+          "(N, 4) float64 skin weights (rows sum to 1), or None for an unskinned mesh")
       .def_property_readonly(
           "base_vertex",
           [](const MeshHandle& h) -> py::object {

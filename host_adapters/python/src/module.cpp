@@ -2,6 +2,7 @@
 #include "conversions.h"
 #include "graph_bindings.h"
 #include "mesh_bindings.h"
+#include "stroke_bindings.h"
 
 #include <furrow/graph/errors.h>
 #include <furrow/graph/version.h>
@@ -45,6 +46,7 @@ PYBIND11_MODULE(_furrow, m) {
   python::bindExceptions(m);
   python::bindObjects(m);
   python::bindGraph(m);
+  python::bindStrokes(m);
   const auto version = graph::sdkVersion();
   m.attr("sdk_version") = py::make_tuple(version.major, version.minor);
   m.def("_bench_eval_frames", &benchEvalFrames, py::arg("graph"), py::arg("poses"),

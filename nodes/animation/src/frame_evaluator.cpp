@@ -13,12 +13,16 @@ struct FrameInputs {
   const WrinkleBinding& binding;
   const JointTransforms& skinning;
   const double* dual_quaternions;
-  const double* depths;  // one per line
+  const double* depths;  // one per depth entry (binding.depth_line)
   // Per wrinkle vertex, in vertex order (a cursor walks them): u, delta (or null) and w. Compact,
   // so a frame reads 7 doubles per wrinkle vertex and nothing for the others.
   const double* u;
   const double* delta;
   const double* weight;
+  // Per wrinkle vertex, in vertex order: its two depth entries and the fraction between them.
+  const int* depth_first;
+  const int* depth_second;
+  const double* depth_fraction;
 };
 
 template <bool kDqs, bool kRestSpace>
@@ -33,6 +37,9 @@ void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::N
   const double* u = in.u;
   const double* delta = in.delta;
   const double* weight = in.weight;
+  const int* depth_first = in.depth_first;
+  const int* depth_second = in.depth_second;
+  const double* depth_fraction = in.depth_fraction;
   const double* const depths = in.depths;
   double* const out_positions = positions.data();
   double* const out_normals = normals.data();
@@ -44,7 +51,7 @@ void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::N
     const int line = lines[v];
     double h = 0.0, hw = 0.0;
     if (line >= 0) {
-      h = depths[line];
+      h = interpolateDepth(depths[*depth_first++], depths[*depth_second++], *depth_fraction++);
       hw = h * *weight++;
       // The same operations as displaceRestSpace, so the fused pass matches it bit for bit.
       if (kRestSpace) p += h * Eigen::Map<const Eigen::Vector3d>(u);
@@ -95,7 +102,9 @@ FrameEvaluator::FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton,
   global_.reserve(skeleton_.joints.size());
   skinning_.reserve(skeleton_.joints.size());
   dual_quaternions_.resize(8 * skeleton_.joints.size());
-  depth_table_.resize(static_cast<size_t>(binding_.line_count) + 1);
+  if (binding_.depth_line.empty())  // WrinkleBinding{}: no wrinkle vertices, one entry per line
+    for (int l = 0; l < binding_.line_count; ++l) binding_.depth_line.push_back(l);
+  depth_table_.resize(static_cast<size_t>(binding_.depthCount()));
   const bool with_deltas = binding_.normal_delta.rows() == n;
   for (int v = 0; v < n; ++v) {
     const int line = binding_.line[v];
@@ -104,9 +113,47 @@ FrameEvaluator::FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton,
                              " outside [-1, " + std::to_string(binding_.line_count) + ")");
     if (line == -1) continue;
     compact_weight_.push_back(binding_.weight[v]);
+    compact_depth_first_.push_back(binding_.depth_first[v]);
+    compact_depth_second_.push_back(binding_.depth_second[v]);
+    compact_depth_fraction_.push_back(binding_.depth_fraction[v]);
     for (int c = 0; c < 3; ++c) {
       compact_u_.push_back(binding_.unit_displacement(v, c));
       if (with_deltas) compact_delta_.push_back(binding_.normal_delta(v, c));
+    }
+  }
+  if (options_.fold_guard && !binding_.vertices.empty()) {
+    guard_.emplace(binding_, rest_.triangles, options_.fold_guard_options);
+    const size_t count = 3 * guard_->vertices().size();
+    guard_bare_.resize(count);
+    guard_unit_.resize(count);
+    guard_normals_.resize(count);
+  }
+}
+
+// Bare skinned position, displacement per unit depth and skinned normal of every vertex the fold
+// guard reads, with the matrices (or dual quaternions) of this frame.
+void FrameEvaluator::skinGuardVertices() {
+  const bool dqs = options_.skinning == SkinningMethod::DualQuaternion;
+  const bool rest_space = options_.wrinkle_mode == WrinkleMode::RestSpace;
+  const std::vector<int>& vertices = guard_->vertices();
+  Eigen::Matrix4d m;
+  for (size_t k = 0; k < vertices.size(); ++k) {
+    const int v = vertices[k];
+    const Eigen::Vector3d p0 = rest_.positions.row(v).transpose(), n0 = rest_.normals.row(v).transpose();
+    const Eigen::Vector3d u = binding_.unit_displacement.row(v).transpose();
+    Eigen::Map<Eigen::Vector3d> bare(guard_bare_.data() + 3 * k), unit(guard_unit_.data() + 3 * k),
+        normal(guard_normals_.data() + 3 * k);
+    if (dqs) {
+      const detail::RigidBlend b =
+          detail::blendDualQuaternions(dual_quaternions_.data(), rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v);
+      bare = b.rotation * p0 + b.translation;
+      normal = (b.rotation * n0).normalized();
+      unit = rest_space ? Eigen::Vector3d(b.rotation * u) : Eigen::Vector3d(binding_.weight[v] * normal);
+    } else {
+      detail::blendMatrices(skinning_, rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v, m);
+      bare = detail::transformPoint(m, p0);
+      normal = detail::transformNormal(m, n0, n0);
+      unit = rest_space ? Eigen::Vector3d(m.topLeftCorner<3, 3>() * u) : Eigen::Vector3d(binding_.weight[v] * normal);
     }
   }
 }
@@ -116,14 +163,19 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   validatePose(pose, skeleton_);  // 25 norms: cheap next to the vertex loop, and NaN never reaches it
   const bool no_depths = depths.size() == 0;
   if (!no_depths) validateWrinkleDepths(binding_, depths);
-  depth_table_[0] = 0.0;  // slot for line -1
-  for (int l = 0; l < binding_.line_count; ++l) depth_table_[static_cast<size_t>(l) + 1] = no_depths ? 0.0 : depths[l];
   globalJointTransforms(skeleton_, pose, global_);
   animation::skinningMatrices(skeleton_, global_, skinning_);
   const bool dqs = options_.skinning == SkinningMethod::DualQuaternion;
   if (dqs)
     for (size_t k = 0; k < skinning_.size(); ++k)
       detail::toDualQuaternion(skinning_[k], static_cast<int>(k), options_.rigidity_tolerance, dual_quaternions_.data() + 8 * k);
+  applied_depths_ = no_depths ? Eigen::VectorXd::Zero(binding_.depthCount()) : depths;
+  last_guard_ = {};
+  if (guard_ && !no_depths) {
+    skinGuardVertices();
+    last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_);
+  }
+  for (size_t e = 0; e < depth_table_.size(); ++e) depth_table_[e] = applied_depths_[static_cast<Eigen::Index>(e)];
 
   const int n = rest_.vertexCount();
   positions.resize(n, 3);
@@ -131,8 +183,9 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   const bool perturb = options_.wrinkle_normals && binding_.normal_delta.rows() == n;
   const bool rest_space = options_.wrinkle_mode == WrinkleMode::RestSpace;
   const detail::FrameInputs in{rest_,        binding_,     skinning_,
-                               dual_quaternions_.data(), depth_table_.data() + 1,
-                               compact_u_.data(), perturb ? compact_delta_.data() : nullptr, compact_weight_.data()};
+                               dual_quaternions_.data(), depth_table_.data(),
+                               compact_u_.data(), perturb ? compact_delta_.data() : nullptr, compact_weight_.data(),
+                               compact_depth_first_.data(), compact_depth_second_.data(), compact_depth_fraction_.data()};
   // The loop is instantiated per (method, mode), so the per-vertex work has no invariant branches.
   if (dqs)
     rest_space ? detail::evaluateVertices<true, true>(in, positions, normals)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace furrow::animation {
@@ -40,6 +41,7 @@ struct Reader {
   const mesh::Skeleton& skeleton;
   const PoseFileOptions& options;
   double max_translation = translationLimit(skeleton);
+  std::vector<Eigen::Matrix4d> rest_global = mesh::jointGlobalRestTransforms(skeleton);
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw PoseFileError(file, where.empty() ? what : where + ": " + what);
@@ -69,37 +71,94 @@ struct Reader {
     return v;
   }
 
-  Pose joints(const json& value, const std::string& where) const {
+  Eigen::Quaterniond rotation(const json& value, const std::string& at) const {
+    const Eigen::Vector4d xyzw = vector<4>(value, at + ": rotation");
+    const double len = xyzw.norm();
+    if (!(std::abs(len - 1.0) <= options.unit_tolerance)) {
+      std::ostringstream m;
+      m.precision(17);
+      m << "rotation is not a unit quaternion (|q| = " << len << ", tolerance " << options.unit_tolerance << ")";
+      fail(at, m.str());
+    }
+    Eigen::Quaterniond q(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+    if (std::abs(len - 1.0) > kKeepVerbatim) q.normalize();
+    return q;
+  }
+
+  Eigen::Vector3d translation(const json& value, const std::string& at) const {
+    const Eigen::Vector3d t = vector<3>(value, at + ": translation");
+    if (!(t.stableNorm() <= max_translation)) {  // stableNorm: 1e308 does not overflow to inf
+      std::ostringstream m;
+      m.precision(6);
+      m << "translation of length " << t.stableNorm() << " exceeds the limit " << max_translation << " ("
+        << kTranslationPerSkeletonSize << " times the skeleton's size)";
+      fail(at, m.str());
+    }
+    return t;
+  }
+
+  /// "rotate": {"axis": [x, y, z], "degrees": d}: a bend from rest, as rotateJoint applies it,
+  /// with the axis in the joint's parent frame (local) or in model space at the rest pose (model,
+  /// mapped into the parent frame at rest), so the joint follows its parents either way.
+  Eigen::Quaterniond rotate(const json& value, int joint, bool model, const std::string& at) const {
+    if (!value.is_object()) fail(at + ": rotate", "must be an object {\"axis\": [x, y, z], \"degrees\": d}");
+    onlyFields(value, {"axis", "degrees"}, at + ": rotate");
+    if (!value.contains("axis") || !value.contains("degrees")) fail(at + ": rotate", "needs \"axis\" and \"degrees\"");
+    Eigen::Vector3d axis = vector<3>(value["axis"], at + ": rotate: axis");
+    if (!(axis.norm() > 0)) fail(at + ": rotate: axis", "must not be zero");
+    const double degrees = number(value["degrees"], at + ": rotate: degrees");
+    const mesh::Joint& jt = skeleton.joints[static_cast<size_t>(joint)];
+    if (model) {
+      const Eigen::Matrix4d base = (jt.parent >= 0 ? rest_global[static_cast<size_t>(jt.parent)] : Eigen::Matrix4d::Identity()) *
+                                   jt.parent_offset;
+      axis = base.topLeftCorner<3, 3>().inverse() * axis;  // the parent frame may carry a scale
+    }
+    const Eigen::AngleAxisd bend(degrees * EIGEN_PI / 180.0, axis.normalized());
+    return (Eigen::Quaterniond(bend) * jt.rest_local.rotation).normalized();
+  }
+
+  /// One joint's entry; a model-space rotation / translation is queued in `model` (converted
+  /// once the key's local entries are known, so the parents' pose is the key's).
+  void joint(const std::string& name, const json& entry, const std::string& where, bool file_fields, Pose& pose,
+             std::vector<ModelSpaceJointPose>& model) const {
+    const std::string at = where + ": joint '" + name + "'";
+    const int j = skeleton.findJoint(name);
+    if (j < 0) fail(where, "unknown joint '" + name + "' (not in skeleton '" + skeleton.skin_name + "')");
+    if (!entry.is_object()) fail(at, "must be an object with \"rotation\" and/or \"translation\"");
+    if (file_fields) onlyFields(entry, {"space", "rotation", "rotate", "translation"}, at);
+    else onlyFields(entry, {"rotation", "translation"}, at);
+    bool in_model = false;
+    if (entry.contains("space")) {
+      const json& space = entry["space"];
+      if (!space.is_string() || (space != "local" && space != "model"))
+        fail(at + ": space", "must be \"local\" or \"model\" (got " + space.dump() + ")");
+      in_model = space == "model";
+    }
+    if (entry.contains("rotation") && entry.contains("rotate")) fail(at, "give \"rotation\" or \"rotate\", not both");
+    std::optional<Eigen::Quaterniond> q;
+    std::optional<Eigen::Vector3d> t;
+    if (entry.contains("rotation")) q = rotation(entry["rotation"], at);
+    if (entry.contains("translation")) t = translation(entry["translation"], at);
+    JointPose& jp = pose.joints[static_cast<size_t>(j)];
+    if (entry.contains("rotate")) jp.rotation = rotate(entry["rotate"], j, in_model, at);
+    if (!in_model) {
+      if (q) jp.rotation = q;
+      if (t) jp.translation = t;
+    } else if (q || t) {
+      model.push_back({j, q, t});
+    }
+  }
+
+  Pose joints(const json& value, const std::string& where, bool file_fields = true) const {
     if (!value.is_object()) fail(where, "must be an object mapping joint names to {rotation, translation}");
     Pose pose = restPose(skeleton);
-    for (auto it = value.begin(); it != value.end(); ++it) {
-      const std::string at = where + ": joint '" + it.key() + "'";
-      const int j = skeleton.findJoint(it.key());
-      if (j < 0) fail(where, "unknown joint '" + it.key() + "' (not in skeleton '" + skeleton.skin_name + "')");
-      if (!it->is_object()) fail(at, "must be an object with \"rotation\" and/or \"translation\"");
-      onlyFields(*it, {"rotation", "translation"}, at);
-      JointPose& jp = pose.joints[static_cast<size_t>(j)];
-      if (it->contains("rotation")) {
-        const Eigen::Vector4d xyzw = vector<4>(it->at("rotation"), at + ": rotation");
-        const double len = xyzw.norm();
-        if (!(std::abs(len - 1.0) <= options.unit_tolerance)) {
-          std::ostringstream m;
-          m.precision(17);
-          m << "rotation is not a unit quaternion (|q| = " << len << ", tolerance " << options.unit_tolerance << ")";
-          fail(at, m.str());
-        }
-        jp.rotation = Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
-        if (std::abs(len - 1.0) > kKeepVerbatim) jp.rotation->normalize();
-      }
-      if (it->contains("translation")) {
-        jp.translation = vector<3>(it->at("translation"), at + ": translation");
-        if (!(jp.translation->stableNorm() <= max_translation)) {  // stableNorm: 1e308 does not overflow to inf
-          std::ostringstream m;
-          m.precision(6);
-          m << "translation of length " << jp.translation->stableNorm() << " exceeds the limit " << max_translation
-            << " (" << kTranslationPerSkeletonSize << " times the skeleton's size)";
-          fail(at, m.str());
-        }
+    std::vector<ModelSpaceJointPose> model;
+    for (auto it = value.begin(); it != value.end(); ++it) joint(it.key(), *it, where, file_fields, pose, model);
+    if (!model.empty()) {
+      try {
+        setModelSpaceJoints(pose, skeleton, model);
+      } catch (const InvalidPoseInput& e) {
+        fail(where, e.what());
       }
     }
     return pose;
@@ -229,7 +288,7 @@ PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::S
 
 Pose parsePoseJoints(const json& joints, const mesh::Skeleton& skeleton, const std::string& source,
                      const PoseFileOptions& options) {
-  return Reader{source, skeleton, options}.joints(joints, "joints");
+  return Reader{source, skeleton, options}.joints(joints, "joints", false);
 }
 
 Pose readPose(const std::filesystem::path& path, const mesh::Skeleton& skeleton, const PoseFileOptions& options) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -32,7 +33,52 @@ double wrinkleTaper(double distance_to_free_end, double taper_length, double cli
   return u * u * (3.0 - 2.0 * u) * clip_fade;
 }
 
-WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<WrinkleLineShape>& lines) {
+namespace {
+
+// Step of bindWrinkles: each depth entry's line, and per wrinkle vertex its two entries and the
+// fraction between them (the attributes' or, without them, its line's single entry).
+void bindDepthEntries(const WrinkleVertexAttributes& a, const std::vector<int>& depth_line, WrinkleBinding& b) {
+  const Eigen::Index n = a.line.size();
+  const bool along = a.depth_first.size() > 0 || a.depth_second.size() > 0 || a.depth_fraction.size() > 0;
+  if (along && (a.depth_first.size() != n || a.depth_second.size() != n || a.depth_fraction.size() != n))
+    throw InvalidPoseInput("wrinkle: depth_first, depth_second and depth_fraction need one entry per vertex (" +
+                           std::to_string(n) + ")");
+  if (along && depth_line.empty())
+    throw InvalidPoseInput("wrinkle: depth along the lines needs depth_line (the line of every depth entry)");
+  b.depth_line = depth_line;
+  if (b.depth_line.empty())
+    for (int l = 0; l < b.line_count; ++l) b.depth_line.push_back(l);
+  for (size_t e = 0; e < b.depth_line.size(); ++e)
+    if (b.depth_line[e] < 0 || b.depth_line[e] >= b.line_count)
+      fail("depth entry " + std::to_string(e) + ": line outside [0, " + std::to_string(b.line_count) + ")", b.depth_line[e]);
+  const int entries = b.depthCount();
+  b.depth_first = Eigen::VectorXi::Constant(n, -1);
+  b.depth_second = Eigen::VectorXi::Constant(n, -1);
+  b.depth_fraction = Eigen::VectorXd::Zero(n);
+  for (int v = 0; v < static_cast<int>(n); ++v) {
+    const int l = a.line[v];
+    if (l < 0) continue;
+    if (!along) {
+      b.depth_first[v] = b.depth_second[v] = l;
+      continue;
+    }
+    const int first = a.depth_first[v], second = a.depth_second[v];
+    const double f = a.depth_fraction[v];
+    for (int e : {first, second})
+      if (e < 0 || e >= entries || b.depth_line[static_cast<size_t>(e)] != l)
+        fail(vertexLabel(v) + ": depth entry outside [0, " + std::to_string(entries) + ") or not of its line " +
+                 std::to_string(l), e);
+    if (!(f >= 0 && f <= 1)) fail(vertexLabel(v) + ": depth fraction must be in [0, 1]", f);
+    b.depth_first[v] = first;
+    b.depth_second[v] = second;
+    b.depth_fraction[v] = f;
+  }
+}
+
+}  // namespace
+
+WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<WrinkleLineShape>& lines,
+                            const std::vector<int>& depth_line) {
   const Eigen::Index n = a.line.size();
   if (a.rest_distance.size() != n || a.rest_normal.rows() != n || a.taper.size() != n) {
     std::ostringstream m;
@@ -73,6 +119,7 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<
     b.rest_normal.row(v) = a.rest_normal.row(v);
     b.vertices.push_back(v);
   }
+  bindDepthEntries(a, depth_line, b);
   return b;
 }
 
@@ -115,15 +162,29 @@ void computeWrinkleNormalDeltas(WrinkleBinding& b, const mesh::Positions& p, con
 }
 
 void validateWrinkleDepths(const WrinkleBinding& b, const Eigen::VectorXd& depths, const std::vector<std::string>& line_names) {
-  if (depths.size() != b.line_count)
-    throw InvalidPoseInput("wrinkle depths: " + std::to_string(depths.size()) + " values for " +
-                           std::to_string(b.line_count) + " lines");
+  const int entries = b.depthCount();
+  const bool perLine = entries == b.line_count;
+  if (depths.size() != entries)
+    throw InvalidPoseInput("wrinkle depths: " + std::to_string(depths.size()) + " values for " + std::to_string(entries) +
+                           (perLine ? " lines" : " depth stations of " + std::to_string(b.line_count) + " lines"));
   const bool named = line_names.size() == static_cast<size_t>(b.line_count);
-  for (int l = 0; l < b.line_count; ++l)
-    if (!(std::isfinite(depths[l]) && depths[l] >= 0))
-      fail((named ? "line '" + line_names[static_cast<size_t>(l)] + "' (" + std::to_string(l) + ")" : "line " + std::to_string(l)) +
-               ": depth h must be finite and >= 0",
-           depths[l]);
+  for (int e = 0; e < entries; ++e) {
+    if (std::isfinite(depths[e]) && depths[e] >= 0) continue;
+    const int l = b.depth_line[static_cast<size_t>(e)];
+    const std::string line =
+        named ? "line '" + line_names[static_cast<size_t>(l)] + "' (" + std::to_string(l) + ")" : "line " + std::to_string(l);
+    fail(line + (perLine ? "" : " station entry " + std::to_string(e)) + ": depth h must be finite and >= 0", depths[e]);
+  }
+}
+
+Eigen::VectorXd deepestPerLine(const WrinkleBinding& b, const Eigen::VectorXd& depths) {
+  validateWrinkleDepths(b, depths);
+  Eigen::VectorXd deepest = Eigen::VectorXd::Zero(b.line_count);
+  for (int e = 0; e < b.depthCount(); ++e) {
+    double& d = deepest[b.depth_line[static_cast<size_t>(e)]];
+    d = std::max(d, depths[e]);
+  }
+  return deepest;
 }
 
 void displaceRestSpace(const WrinkleBinding& b, const Eigen::VectorXd& depths, mesh::Positions& positions,
@@ -133,7 +194,7 @@ void displaceRestSpace(const WrinkleBinding& b, const Eigen::VectorXd& depths, m
     throw InvalidPoseInput("displaceRestSpace: row counts differ from the binding's " + std::to_string(b.line.size()));
   const bool with_normals = normals && b.normal_delta.rows() == b.line.size();
   for (int v : b.vertices) {
-    const double h = depths[b.line[v]];
+    const double h = vertexDepth(b, depths.data(), v);
     positions.row(v) += h * b.unit_displacement.row(v);
     if (with_normals) normals->row(v) = (normals->row(v) + h * b.normal_delta.row(v)).normalized();
   }
@@ -146,7 +207,7 @@ void displaceAlongSkinnedNormals(const WrinkleBinding& b, const Eigen::VectorXd&
     throw InvalidPoseInput("displaceAlongSkinnedNormals: row counts differ from the binding's " +
                            std::to_string(b.line.size()));
   for (int v : b.vertices) {
-    const double h = depths[b.line[v]];
+    const double h = vertexDepth(b, depths.data(), v);
     skinned_positions.row(v) += (h * b.weight[v]) * skinned_normals.row(v).normalized();
   }
 }

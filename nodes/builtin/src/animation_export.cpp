@@ -7,7 +7,7 @@
 namespace furrow::nodes {
 
 
-void writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
+size_t writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
                        const AnimationExportOptions& options) {
   if (frames.empty()) throw std::invalid_argument("writeAnimatedGltf: no frames");
   const PosedMeshObject& first = *frames.front();
@@ -56,13 +56,15 @@ void writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std:
   }
   mesh::GltfExtras extras;
   if (binding && binding->binding.line_count > 0) {
-    extras.morph_targets = animation::wrinkleMorphTargets(binding->binding, binding->lineNames);
     std::vector<Eigen::VectorXd> depths;
-    for (const auto& f : frames) depths.push_back(f->deformation->depths);
-    animation.morph_weights = animation::wrinkleWeightTrack(binding->binding, times, depths);
+    for (const auto& f : frames) depths.push_back(f->shownDepths());
+    const auto channels = animation::wrinkleChannels(binding->binding, depths, binding->lineNames);
+    extras.morph_targets = animation::wrinkleMorphTargets(binding->binding, channels);
+    animation.morph_weights = animation::wrinkleWeightTrack(binding->binding, channels, times, depths);
   }
   if (!animation.joint_tracks.empty() || animation.morph_weights) extras.animations.push_back(std::move(animation));
   mesh::writeGltf(path, *first.restMesh, &skeleton, extras);
+  return extras.morph_targets.size();
 }
 
 void writePosedMesh(const std::filesystem::path& path, const PosedMeshObject& frame) {

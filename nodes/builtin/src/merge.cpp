@@ -21,8 +21,9 @@ void Merge::declare(graph::NodeTypeBuilder& t) {
   t.output("addedVertices", graph::ValueType::Int).doc("Region vertices added.");
   t.output("removedVertices", graph::ValueType::Int).doc("Base vertices removed under the regions.");
   t.output("clippedGroups", graph::ValueType::IntArray).doc("Groups clipped at their chart boundary.");
+  t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups merged anew by the last evaluation (the others reused).");
   t.affects({"mesh", "regionMeshes", "lift", "cutMargin", "clipMargin", "clipFadeLength"},
-            {"merged", "vertexCount", "addedVertices", "removedVertices", "clippedGroups"});
+            {"merged", "vertexCount", "addedVertices", "removedVertices", "clippedGroups", "rebuiltGroups"});
 }
 
 void Merge::compute(graph::ComputeContext& c) const {
@@ -38,9 +39,15 @@ void Merge::compute(graph::ComputeContext& c) const {
   options.clip_margin = c.get<double>("clipMargin");
   options.clip_fade_length = c.get<double>("clipFadeLength");
   options.line_set = &meshes->regions->lines->set;  // unchanged groups keep regions of an older set
+  const MergedMeshObject* previous = nullptr;
+  if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("merged")); p && *p)
+    previous = static_cast<const MergedMeshObject*>(p->get());
+  auto merged = merge::mergeRegionsReusing(base->mesh, groups, options, previous ? &previous->reuse : nullptr);
   auto result = std::make_shared<MergedMeshObject>();
-  result->merged = merge::mergeRegions(base->mesh, groups, options);
+  result->merged = std::move(merged.merged);
+  result->reuse = std::move(merged.reuse);
   result->regionMeshes = meshes;
+  result->base = base;
   const auto& stats = result->merged.stats;
   std::vector<graph::Int> clipped;
   for (size_t g = 0; g < stats.group_clipped.size(); ++g) {
@@ -50,6 +57,7 @@ void Merge::compute(graph::ComputeContext& c) const {
   c.set("addedVertices", graph::Int(stats.added_vertices));
   c.set("removedVertices", graph::Int(stats.removed_base_vertices));
   c.set("clippedGroups", std::move(clipped));
+  c.set("rebuiltGroups", std::vector<graph::Int>(merged.merged_groups.begin(), merged.merged_groups.end()));
   c.set("merged", graph::ObjectPtr(std::move(result)));
 }
 

@@ -21,7 +21,8 @@ struct SkinEvaluatorCache {
   bool matches(const graph::ObjectPtr& r, const std::shared_ptr<const SkeletonObject>& s,
                const std::shared_ptr<const WrinkleBindingObject>& b, const animation::FrameEvaluatorOptions& o) const {
     return rest == r && skeleton == s && binding == b && options.skinning == o.skinning &&
-           options.wrinkle_mode == o.wrinkle_mode && options.wrinkle_normals == o.wrinkle_normals;
+           options.wrinkle_mode == o.wrinkle_mode && options.wrinkle_normals == o.wrinkle_normals &&
+           options.fold_guard == o.fold_guard;
   }
 };
 
@@ -34,8 +35,12 @@ void Skin::declare(graph::NodeTypeBuilder& t) {
       .doc("The frame's wrinkle displacement (wrinkleDeformer.deformation); unconnected = none.");
   t.input("method", "lbs").choices({"lbs", "dqs"}).doc("lbs: linear blend skinning (glTF's); dqs: dual quaternions.");
   t.input("wrinkleNormals", true).doc("Tilt the normals with the wrinkle's slope (shading).");
+  t.input("foldGuard", true)
+      .doc("Lower the depth where the wrinkle would turn over a triangle that bare skinning leaves the right way up.");
   t.objectOutput("mesh", std::string(PosedMeshObject::kTypeName)).doc("The posed, wrinkled mesh.");
-  t.affects({"restMesh", "skeleton", "pose", "deformation", "method", "wrinkleNormals"}, {"mesh"});
+  t.output("foldGuardCapped", graph::ValueType::Int).doc("Depth stations the fold guard lowered this frame.");
+  t.affects({"restMesh", "skeleton", "pose", "deformation", "method", "wrinkleNormals", "foldGuard"},
+            {"mesh", "foldGuardCapped"});
 }
 
 void Skin::compute(graph::ComputeContext& c) const {
@@ -56,6 +61,7 @@ void Skin::compute(graph::ComputeContext& c) const {
   options.skinning = c.get<std::string>("method") == "dqs" ? animation::SkinningMethod::DualQuaternion
                                                            : animation::SkinningMethod::LinearBlend;
   options.wrinkle_mode = deformation ? deformation->mode : animation::WrinkleMode::RestSpace;
+  options.fold_guard = c.get<bool>("foldGuard");
   options.wrinkle_normals = c.get<bool>("wrinkleNormals");
   const auto binding = deformation ? deformation->binding : nullptr;
 
@@ -94,6 +100,8 @@ void Skin::compute(graph::ComputeContext& c) const {
     std::lock_guard<std::mutex> lock(cache->mutex);
     cache->evaluator->evaluate(pose->pose, deformation ? deformation->depths : Eigen::VectorXd(), result->positions,
                                result->normals);
+    if (deformation) result->appliedDepths = cache->evaluator->appliedDepths();
+    c.set("foldGuardCapped", graph::Int(cache->evaluator->lastFoldGuard().capped_entries));
   }
   result->evaluatorCache = std::move(cache);
   c.set("mesh", graph::ObjectPtr(std::move(result)));

@@ -5,8 +5,10 @@
 
 #include <furrow/mesh/strain_shrink.h>
 #include <furrow/mesh/uv_charts.h>
+#include <furrow/region/line_stations.h>
 #include <furrow/region/wrinkle_lines.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace furrow::nodes {
@@ -75,6 +77,22 @@ const mesh::Positions& deformedPositions(const graph::Object& deformed, const gr
   return positions;
 }
 
+// S at each depth station of line l: the smoothed samples interpolated linearly in arc length.
+// Stations are placed in the merge's arc length (UV arc times sigma), so the samples' positions
+// are measured the same way here (their own 3-D arc differs by the UV layout's stretch).
+void appendStationShrink(const mesh::StrainLineBinding& samples, const mesh::LineStrainShrink& measured,
+                         const region::WrinkleLine& line, const std::vector<double>& stations, std::vector<double>& out) {
+  std::vector<double> arc(samples.samples.size(), 0.0);
+  for (size_t k = 1; k < arc.size(); ++k)
+    arc[k] = arc[k - 1] + (samples.samples[k].uv - samples.samples[k - 1].uv).norm() * line.sigma;
+  for (double s : stations) {
+    const region::StationBracket at = region::bracketArc(arc, s);
+    const size_t k = static_cast<size_t>(at.station);
+    out.push_back(at.fraction > 0.0 ? (1.0 - at.fraction) * measured.sample_shrink[k] + at.fraction * measured.sample_shrink[k + 1]
+                                    : measured.sample_shrink[k]);
+  }
+}
+
 }  // namespace
 
 void StrainDriver::declare(graph::NodeTypeBuilder& t) {
@@ -88,11 +106,13 @@ void StrainDriver::declare(graph::NodeTypeBuilder& t) {
   t.input("sampleSpacing", defaults.sample_spacing).minimum(1e-6).doc("Largest gap between samples along a line, in units of its reach.");
   t.input("smoothing", defaults.smoothing).minimum(0.0).doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
   t.output("shrink", ValueType::DoubleArray).doc("S per line (arc-length mean over its samples).");
+  t.output("stationShrink", ValueType::DoubleArray)
+      .doc("S per depth station (the lineSet's stations, wrinkleLines.stationArc): S along the lines, for wrinkleSolver.shrink.");
   t.output("angle", ValueType::DoubleArray).doc("Per line pi |1 - S| (radians): the joint driver's ratio-mode bend for that S.");
   t.output("side", ValueType::IntArray).doc("Per line: 1 compressed (inner side), -1 stretched, 0 unchanged.");
   t.objectOutput("binding", std::string(StrainBindingObject::kTypeName)).doc("Samples and neighbourhoods (reused while the rest data is the same).");
   t.affects({"lineSet", "restMesh", "deformedMesh", "neighbourhood", "sampleSpacing", "smoothing"},
-            {"shrink", "angle", "side", "binding"});
+            {"shrink", "stationShrink", "angle", "side", "binding"});
 }
 
 void StrainDriver::compute(graph::ComputeContext& c) const {
@@ -128,7 +148,11 @@ void StrainDriver::compute(graph::ComputeContext& c) const {
     angle[l] = M_PI * std::abs(1.0 - s);
     side[l] = s < 1.0 - kUnchanged ? 1 : s > 1.0 + kUnchanged ? -1 : 0;
   }
+  std::vector<double> stationShrink;
+  for (size_t l = 0; l < n; ++l)
+    appendStationShrink(binding->binding.lines[l], measured[l], lines->set.lines[l], lines->stations.arc.at(l), stationShrink);
   c.set("shrink", std::move(shrink));
+  c.set("stationShrink", std::move(stationShrink));
   c.set("angle", std::move(angle));
   c.set("side", std::move(side));
   c.set("binding", graph::ObjectPtr(std::move(binding)));

@@ -3,6 +3,7 @@
 #include "furrow/nodes/objects.h"
 #include "registration.h"
 
+#include <furrow/region/line_stations.h>
 #include <furrow/region/wrinkle_lines.h>
 
 #include <cmath>
@@ -32,15 +33,27 @@ std::vector<std::array<bool, 2>> freeEnds(const region::LineSet& set) {
   return free;
 }
 
-double lengthModel(const region::WrinkleLine& line) {
-  double uv = 0;
-  for (size_t k = 0; k + 1 < line.points.size(); ++k) uv += (line.points[k + 1] - line.points[k]).norm();
-  return uv * line.sigma;  // the merge's arc lengths use the same scale
+// Per wrinkle vertex, the two depth stations of its line around its foot point's arc length.
+void bindDepthStations(const merge::MergedMesh& m, const region::LineStations& stations,
+                       animation::WrinkleVertexAttributes& attributes) {
+  const int n = m.mesh.vertexCount();
+  attributes.depth_first = Eigen::VectorXi::Constant(n, -1);
+  attributes.depth_second = Eigen::VectorXi::Constant(n, -1);
+  attributes.depth_fraction = Eigen::VectorXd::Zero(n);
+  for (int v = 0; v < n; ++v) {
+    const int l = m.wrinkle.line[static_cast<size_t>(v)];
+    if (l < 0) continue;
+    const region::StationBracket at = region::bracketStation(stations, l, m.wrinkle.arc_length[v]);
+    attributes.depth_first[v] = at.station;
+    attributes.depth_second[v] = at.fraction > 0.0 ? at.station + 1 : at.station;
+    attributes.depth_fraction[v] = at.fraction;
+  }
 }
 
 std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const MergedMeshObject>& merged) {
   const merge::MergedMesh& m = merged->merged;
   const region::LineSet& set = merged->regionMeshes->regions->lines->set;
+  const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
   const int n = m.mesh.vertexCount();
   const auto free = freeEnds(set);
   std::vector<double> total(set.lines.size());
@@ -48,7 +61,7 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
   auto result = std::make_shared<WrinkleBindingObject>();
   for (size_t l = 0; l < set.lines.size(); ++l) {
     const region::WrinkleLine& line = set.lines[l];
-    total[l] = lengthModel(line);
+    total[l] = stations.arc[l].back();  // the line's length, as the merge's arc lengths measure it
     shapes.push_back({line.a0, region::reachModel(line) / line.a0});
     result->lineNames.push_back(line.name);
   }
@@ -57,6 +70,7 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
   attributes.rest_distance = m.wrinkle.distance;
   attributes.rest_normal = m.wrinkle.rest_normal;
   attributes.taper = Eigen::VectorXd::Zero(n);
+  bindDepthStations(m, stations, attributes);
   const double inf = std::numeric_limits<double>::infinity();
   for (int v = 0; v < n; ++v) {
     const int l = m.wrinkle.line[static_cast<size_t>(v)];
@@ -69,7 +83,7 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
     const double fade = m.wrinkle.clip_fade[v];
     attributes.taper[v] = line.taper > 0 ? animation::wrinkleTaper(toFreeEnd, line.taper, fade) : fade;
   }
-  result->binding = animation::bindWrinkles(attributes, shapes);
+  result->binding = animation::bindWrinkles(attributes, shapes, stations.line);
   animation::computeWrinkleNormalDeltas(result->binding, m.mesh.positions, m.mesh.triangles);
   result->merged = merged;
   return result;
@@ -81,7 +95,8 @@ void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
   t.doc("The wrinkle displacement of the frame: each wrinkle vertex moves by h(t) phi(x0/a0) taper "
         "along its rest normal, in rest space before skinning or along the skinned normal after it.");
   t.objectInput("merged", std::string(MergedMeshObject::kTypeName)).doc("The merged mesh (merge.merged).");
-  t.input("depth", std::vector<double>{}).doc("h per line (wrinkleSolver.depth); empty = all 0.");
+  t.input("depth", std::vector<double>{})
+      .doc("h per depth station (wrinkleSolver.stationDepth) or per line (wrinkleSolver.depth); empty = all 0.");
   t.input("mode", "restSpace").choices({"restSpace", "skinnedNormal"})
       .doc("restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal.");
   t.objectOutput("binding", std::string(WrinkleBindingObject::kTypeName)).doc("Per-vertex weights and directions (bind time).");
@@ -106,8 +121,16 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   deformation->binding = binding;
   deformation->mode = c.get<std::string>("mode") == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
                                                                     : animation::WrinkleMode::RestSpace;
-  deformation->depths = depth.empty() ? Eigen::VectorXd::Zero(lineCount)
-                                      : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(depth.data(), static_cast<Eigen::Index>(depth.size())));
+  const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
+  const std::vector<double> perStation =
+      depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
+      : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count() ? region::stationsFromLines(stations, depth)
+                                                                                      : depth;
+  if (static_cast<int>(perStation.size()) != stations.count())
+    throw std::invalid_argument("input 'depth' has " + std::to_string(depth.size()) + " entries; the lines have " +
+                                std::to_string(lineCount) + " lines and " + std::to_string(stations.count()) +
+                                " depth stations (connect wrinkleSolver.stationDepth or .depth)");
+  deformation->depths = Eigen::Map<const Eigen::VectorXd>(perStation.data(), static_cast<Eigen::Index>(perStation.size()));
   try {
     animation::validateWrinkleDepths(binding->binding, deformation->depths, binding->lineNames);
   } catch (const std::exception& e) {

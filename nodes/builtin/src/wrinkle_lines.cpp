@@ -5,6 +5,7 @@
 
 #include <furrow/mesh/uv_charts.h>
 #include <furrow/mesh/uv_locator.h>
+#include <furrow/region/line_stations.h>
 #include <furrow/region/read_lines.h>
 #include <furrow/rig/line_scale.h>
 
@@ -29,6 +30,10 @@ void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.input("simplifyTolerance", region::LineValidationOptions{}.simplify_tolerance)
       .range(0.0, 0.5)
       .doc("Stroke cleaning tolerance as a fraction of each line's a0 (model units): drawn points closer than it to the cleaned line are dropped.");
+  t.input("stationSpacing", region::LineStationOptions{}.spacing).minimum(1e-3)
+      .doc("Largest gap between depth stations along a line, in multiples of its reach.");
+  t.input("junctionBlend", region::LineStationOptions{}.blend).minimum(1e-3)
+      .doc("Length over which lines that meet blend to one depth, either side of the meeting point, in multiples of a0.");
   t.objectOutput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated, noded, grouped lines.");
   t.output("groupCount", graph::ValueType::Int).doc("Number of line groups (one region each).");
   t.output("lineNames", graph::ValueType::StringArray).doc("Line names, in line order.");
@@ -37,8 +42,12 @@ void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.output("lineDeviation", graph::ValueType::DoubleArray)
       .doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
   t.output("droppedPoints", graph::ValueType::IntArray).doc("Per line: drawn points removed by stroke cleaning.");
-  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance", "simplifyTolerance"},
-            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy", "lineDeviation", "droppedPoints"});
+  t.output("stationLine", graph::ValueType::IntArray).doc("Per depth station: its line.");
+  t.output("stationArc", graph::ValueType::DoubleArray).doc("Per depth station: its arc length along its line (model units).");
+  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance", "simplifyTolerance", "stationSpacing",
+             "junctionBlend"},
+            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy", "lineDeviation", "droppedPoints",
+             "stationLine", "stationArc"});
 }
 
 namespace {
@@ -184,6 +193,7 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   // validateLines keeps line order, so the per-line data stays aligned.
   object->chart = std::move(chart);
   object->anisotropy = anisotropy;
+  object->stations = region::lineStations(object->set, {c.get<double>("stationSpacing"), c.get<double>("junctionBlend")});
 
   std::vector<std::string> names;
   std::vector<double> sigma;
@@ -197,6 +207,10 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   c.set("anisotropy", std::move(anisotropy));
   c.set("lineDeviation", object->set.max_deviation);
   c.set("droppedPoints", std::vector<graph::Int>(object->set.dropped_points.begin(), object->set.dropped_points.end()));
+  std::vector<double> stationArc;
+  for (const auto& arcs : object->stations.arc) stationArc.insert(stationArc.end(), arcs.begin(), arcs.end());
+  c.set("stationLine", std::vector<graph::Int>(object->stations.line.begin(), object->stations.line.end()));
+  c.set("stationArc", std::move(stationArc));
   c.set("lineSet", graph::ObjectPtr(std::move(object)));
 }
 

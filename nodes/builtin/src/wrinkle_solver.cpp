@@ -5,6 +5,9 @@
 #include "solved_entries.h"
 
 #include <furrow/profile/solve_profile.h>
+#include <furrow/region/line_stations.h>
+
+#include <optional>
 
 namespace furrow::nodes {
 
@@ -12,55 +15,92 @@ using graph::ValueType;
 
 void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Depth of every wrinkle line at the current pose from its rest profile and its skin shrink "
-        "ratio (paper section 4.1), with each line's a0, h0, reach, gain and depth limit.");
+        "ratio (paper section 4.1), with each line's a0, h0, reach, gain and depth limit; per line or "
+        "along the lines (per depth station), lines that meet sharing one depth at the meeting point.");
   t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("The lines (wrinkleLines.lineSet).");
-  t.input("shrink", std::vector<double>{}).doc("S per line (wrinkleDriver.shrink).");
+  t.input("shrink", std::vector<double>{})
+      .doc("S per line (wrinkleDriver.shrink, strainDriver.shrink) or per depth station (strainDriver.stationShrink).");
   t.input("method", "exact").choices({"exact", "approx"})
       .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
   t.input("depthLimitKnee", 0.5).range(0.0, 0.999)
       .doc("For lines with a depthLimit L: depths up to knee * L pass unchanged, above they saturate towards L.");
   t.input("warmStart", false)
-      .doc("Seed Newton with the previous frame's result: fewer steps, but results then depend on the frame order "
-           "(equal only to the solver tolerance, not bit for bit).");
-  t.output("depth", ValueType::DoubleArray).doc("h per line (model units).");
-  t.output("halfWidth", ValueType::DoubleArray).doc("a per line (model units).");
-  declareDiagnostics(t, "line");
+      .doc("No effect (kept for older rig files): the exact solve starts from a precomputed inverse of the arc "
+           "length and takes 0 Newton steps.");
+  t.output("depth", ValueType::DoubleArray)
+      .doc("h per line (model units); with S per station, the arc-length mean of the line's station depths.");
+  t.output("stationDepth", ValueType::DoubleArray)
+      .doc("h per depth station (model units), equal at the stations where lines meet (their mean): wrinkleDeformer.depth.");
+  t.output("halfWidth", ValueType::DoubleArray).doc("a per entry of shrink (model units).");
+  declareDiagnostics(t, "entry of shrink");
   t.affects({"lineSet", "shrink", "method", "depthLimitKnee", "warmStart"},
-            {"depth", "halfWidth", "stretched", "iterations", "depthLimited", "depthRatio"});
+            {"depth", "stationDepth", "halfWidth", "stretched", "iterations", "depthLimited", "depthRatio"});
 }
+
+namespace {
+
+// The arc-length (trapezoid) mean of one line's station values.
+double lineMean(const std::vector<double>& arcs, const double* values) {
+  double sum = 0.0;
+  for (size_t k = 0; k + 1 < arcs.size(); ++k) sum += 0.5 * (values[k] + values[k + 1]) * (arcs[k + 1] - arcs[k]);
+  const double length = arcs.back() - arcs.front();
+  return length > 0.0 ? sum / length : values[0];
+}
+
+}  // namespace
 
 void WrinkleSolver::compute(graph::ComputeContext& c) const {
   auto lines = c.getObject<LineSetObject>("lineSet");
   const auto& shrink = c.get<std::vector<double>>("shrink");
+  const region::LineStations& stations = lines->stations;
   const size_t n = lines->set.lines.size();
-  if (shrink.size() != n)
-    throw std::invalid_argument("input 'shrink' has " + std::to_string(shrink.size()) + " entries, the line set " +
-                                std::to_string(n) + " lines");
+  const size_t stationCount = static_cast<size_t>(stations.count());
+  const bool perStation = shrink.size() == stationCount && shrink.size() != n;
+  if (shrink.size() != n && !perStation)
+    throw std::invalid_argument("input 'shrink' has " + std::to_string(shrink.size()) + " entries; the line set has " +
+                                std::to_string(n) + " lines and " + std::to_string(stationCount) + " depth stations");
   const auto method = c.get<std::string>("method") == "approx" ? profile::SolveMethod::approximate
                                                                : profile::SolveMethod::exact;
   const double knee = c.get<double>("depthLimitKnee");
   const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
-  const bool useWarm = c.get<bool>("warmStart") && warm && warm->size() == n;
+  const bool useWarm = c.get<bool>("warmStart") && warm && warm->size() == shrink.size();
 
-  SolvedEntries solved(n);
-  std::string limitedNames;
-  for (size_t l = 0; l < n; ++l) {
+  SolvedEntries solved(shrink.size());
+  std::vector<char> limitedLine(n, 0);
+  // One rest profile per line (k, C and the depth-ratio table): shared by its stations' solves.
+  std::vector<std::optional<profile::RestProfile>> restProfile(n);
+  for (size_t e = 0; e < shrink.size(); ++e) {
+    const size_t l = perStation ? static_cast<size_t>(stations.line[e]) : e;
     const region::WrinkleLine& line = lines->set.lines[l];
     profile::ProfileSolveOptions options;
     options.method = method;
-    options.rest_reach = line.reach;
     options.gain = line.gain;
     if (line.depthLimit > 0) options.depth_limit = profile::DepthLimit{line.depthLimit, knee};
-    if (useWarm) options.warm_start_depth_ratio = (*warm)[l];
+    if (useWarm) options.warm_start_depth_ratio = (*warm)[e];
     try {
-      solved.store(l, profile::solveProfile(line.a0, line.h0, shrink[l], options));
-    } catch (const std::exception& e) {
-      throw std::invalid_argument("line '" + line.name + "': " + e.what());
+      if (!restProfile[l]) restProfile[l].emplace(line.a0, line.h0, line.reach);
+      solved.store(e, profile::solveProfile(*restProfile[l], shrink[e], options));
+    } catch (const std::exception& ex) {
+      throw std::invalid_argument("line '" + line.name + "'" +
+                                  (perStation ? " at station " + std::to_string(e - static_cast<size_t>(stations.offset[l])) : "") +
+                                  ": " + ex.what());
     }
-    if (solved.depthLimited[l]) limitedNames += (limitedNames.empty() ? "" : ", ") + line.name;
+    limitedLine[l] |= solved.depthLimited[e] ? 1 : 0;
   }
+  std::string limitedNames;
+  for (size_t l = 0; l < n; ++l)
+    if (limitedLine[l]) limitedNames += (limitedNames.empty() ? "" : ", ") + lines->set.lines[l].name;
   if (!limitedNames.empty()) c.warn("depth limit active on lines " + limitedNames);
-  c.set("depth", std::move(solved.depth));
+  std::vector<double> lineDepth = solved.depth, stationDepth = solved.depth;
+  if (perStation) {
+    for (size_t l = 0; l < n; ++l) lineDepth[l] = lineMean(stations.arc[l], solved.depth.data() + stations.offset[l]);
+    lineDepth.resize(n);
+  } else {
+    stationDepth = region::stationsFromLines(stations, solved.depth);
+  }
+  region::blendAtMeetings(stations, stationDepth);
+  c.set("depth", std::move(lineDepth));
+  c.set("stationDepth", std::move(stationDepth));
   c.set("halfWidth", std::move(solved.halfWidth));
   solved.publishDiagnostics(c);
 }

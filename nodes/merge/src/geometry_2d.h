@@ -16,6 +16,9 @@ using Vec2 = Eigen::Vector2d;
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline double orient(const Vec2& a, const Vec2& b, const Vec2& c) { return cross2(b - a, c - a); }
+// True if the UV triangle (a, b, c) turns like a chart of orientation `ccw` (counter-clockwise
+// in (u, v)); the merge swaps the last two corners of a triangle that does not.
+inline bool turnsLike(const Vec2& a, const Vec2& b, const Vec2& c, bool ccw) { return (0.5 * orient(a, b, c) > 0) == ccw; }
 
 inline double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;

@@ -101,34 +101,28 @@ void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_bou
   work.inside = std::make_unique<mesh::UvLocator>(uvs, kept);
 }
 
-std::vector<char> cutBaseTriangles(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,
-                                   const std::vector<const region::RegionMesh*>& meshes,
-                                   const std::vector<GroupWork>& work, double cut_margin) {
-  const int nf = base.triangleCount();
-  std::vector<char> removed(static_cast<size_t>(nf), 0);
-  for (size_t g = 0; g < work.size(); ++g) {
-    const GroupWork& w = work[g];
-    const region::RegionMesh& rm = *meshes[g];
-    const double margin = cut_margin * w.h;
-    std::vector<Segment2> segs;
-    for (const Edge& e : w.boundary) segs.push_back({rm.uv.row(e[0]).transpose(), rm.uv.row(e[1]).transpose()});
-    const SegmentGrid grid = segmentGrid(segs);
-    const Box reach = w.box.inflated(margin);
-    for (int f = 0; f < nf; ++f) {
-      if (removed[static_cast<size_t>(f)] || triangle_chart[static_cast<size_t>(f)] != w.chart) continue;
-      const std::array<Vec2, 3> t{base.uvs.row(base.triangles(f, 0)).transpose(), base.uvs.row(base.triangles(f, 1)).transpose(),
-                                  base.uvs.row(base.triangles(f, 2)).transpose()};
-      Box box;
-      for (const Vec2& p : t) box.add(p);
-      if (!box.overlaps(reach)) continue;
-      // Overlap or near: an edge within the margin (also a region boundary inside the triangle),
-      // or the triangle inside the region.
-      bool hit = triangleDistance(grid, t, margin) < margin;
-      for (int k = 0; k < 3 && !hit; ++k) hit = w.inside->locate(t[static_cast<size_t>(k)]).has_value();
-      removed[static_cast<size_t>(f)] = hit ? 1 : 0;
-    }
+std::vector<int> cutTrianglesOfGroup(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,
+                                     const region::RegionMesh& rm, const GroupWork& w, double cut_margin) {
+  const double margin = cut_margin * w.h;
+  std::vector<Segment2> segs;
+  for (const Edge& e : w.boundary) segs.push_back({rm.uv.row(e[0]).transpose(), rm.uv.row(e[1]).transpose()});
+  const SegmentGrid grid = segmentGrid(segs);
+  const Box reach = w.box.inflated(margin);
+  std::vector<int> cut;
+  for (int f = 0; f < base.triangleCount(); ++f) {
+    if (triangle_chart[static_cast<size_t>(f)] != w.chart) continue;
+    const std::array<Vec2, 3> t{base.uvs.row(base.triangles(f, 0)).transpose(), base.uvs.row(base.triangles(f, 1)).transpose(),
+                                base.uvs.row(base.triangles(f, 2)).transpose()};
+    Box box;
+    for (const Vec2& p : t) box.add(p);
+    if (!box.overlaps(reach)) continue;
+    // Overlap or near: an edge within the margin (also a region boundary inside the triangle),
+    // or the triangle inside the region.
+    bool hit = triangleDistance(grid, t, margin) < margin;
+    for (int k = 0; k < 3 && !hit; ++k) hit = w.inside->locate(t[static_cast<size_t>(k)]).has_value();
+    if (hit) cut.push_back(f);
   }
-  return removed;
+  return cut;
 }
 
 }  // namespace furrow::merge::detail

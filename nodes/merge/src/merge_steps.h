@@ -43,10 +43,9 @@ struct GroupWork {
 void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_boundary, const mesh::UvLocator& base_locator,
                  const SegmentGrid& chart_boundary, double margin, GroupWork& work);
 
-// Cut: per group, the base triangles of its chart that overlap its kept region or come closer
-// than cut_margin * h to it (per base triangle: 1 = removed).
-std::vector<char> cutBaseTriangles(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,
-                                   const std::vector<const region::RegionMesh*>& meshes,
-                                   const std::vector<GroupWork>& work, double cut_margin);
+// Cut: the base triangles of the group's chart that overlap its kept region or come closer than
+// cut_margin * h to it, ascending. Depends on this group alone: the merge removes the union.
+std::vector<int> cutTrianglesOfGroup(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,
+                                     const region::RegionMesh& rm, const GroupWork& work, double cut_margin);
 
 }  // namespace furrow::merge::detail

@@ -19,6 +19,17 @@ std::string formatRow(const Row& row) {
 
 }  // namespace
 
+bool floatWeightSumIsOne(const double* weights, int count) {
+  float sum = 0;
+  double threshold = 0;
+  for (int k = 0; k < count; ++k)
+    if (weights[k] > 0) {
+      sum += static_cast<float>(weights[k]);
+      threshold += 2e-7;
+    }
+  return std::abs(static_cast<double>(sum) - 1.0) <= threshold;
+}
+
 void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::string& context,
                   const MeshCheckOptions& options) {
   auto fail = [&](const std::string& what) {

@@ -2,10 +2,12 @@
 // libtinygltf.so with its default options (stb_image, nlohmann json, file system callbacks),
 // so this file only includes the header: no TINYGLTF_IMPLEMENTATION here.
 #include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/uv_overlap.h"
 #include "furrow/mesh/vertex_normals.h"
 
 #include "gltf_context.h"
 #include "read_gltf_animations.h"
+#include "read_gltf_meshes.h"
 
 #include <tiny_gltf.h>
 
@@ -141,101 +143,6 @@ Skeleton readSkeleton(const GltfContext& ctx, int skin_index, int mesh_node) {
   return s;
 }
 
-/// Triangle list of one primitive, in primitive-local vertex indices.
-std::vector<std::array<int, 3>> primitiveTriangles(const GltfContext& ctx, const tinygltf::Primitive& p,
-                                                   const std::string& who, int vertex_count) {
-  std::vector<int> idx;
-  if (p.indices >= 0) {
-    const RowMatrixXd raw = ctx.read(p.indices, who + " indices", TINYGLTF_TYPE_SCALAR,
-                                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
-    idx.resize(static_cast<size_t>(raw.rows()));
-    for (Eigen::Index i = 0; i < raw.rows(); ++i) {
-      if (raw(i, 0) >= vertex_count)
-        ctx.fail(who + ": index " + std::to_string(i) + " is " + std::to_string(static_cast<long long>(raw(i, 0))) +
-                 ", but the primitive has " + std::to_string(vertex_count) + " vertices");
-      idx[static_cast<size_t>(i)] = static_cast<int>(raw(i, 0));
-    }
-  } else {
-    idx.resize(static_cast<size_t>(vertex_count));
-    std::iota(idx.begin(), idx.end(), 0);
-  }
-  std::vector<std::array<int, 3>> tris;
-  const int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
-  const size_t m = idx.size();
-  if (mode == TINYGLTF_MODE_TRIANGLES) {
-    if (m % 3 != 0) ctx.fail(who + ": TRIANGLES primitive has " + std::to_string(m) + " indices, not a multiple of 3");
-    for (size_t i = 0; i + 2 < m; i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
-  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-    for (size_t i = 0; i + 2 < m; ++i) {
-      std::array<int, 3> t = (i % 2 == 0) ? std::array<int, 3>{idx[i], idx[i + 1], idx[i + 2]}
-                                          : std::array<int, 3>{idx[i + 1], idx[i], idx[i + 2]};
-      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) tris.push_back(t);  // drop strip-joining degenerates
-    }
-  } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-    for (size_t i = 1; i + 1 < m; ++i) tris.push_back({idx[i], idx[i + 1], idx[0]});
-  } else {
-    static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
-    ctx.fail(who + " has mode " + (mode >= 0 && mode < 4 ? names[mode] : std::to_string(mode).c_str()) +
-             ", which cannot be triangulated");
-  }
-  return tris;
-}
-
-int attribute(const tinygltf::Primitive& p, const char* name) {
-  const auto it = p.attributes.find(name);
-  return it == p.attributes.end() ? -1 : it->second;
-}
-
-constexpr std::initializer_list<int> kUvTypes = {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
-constexpr std::initializer_list<int> kJointTypes = {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
-
-/// Reads JOINTS_0/WEIGHTS_0 (+ JOINTS_1/WEIGHTS_1) of one primitive into rows [offset, offset+count).
-int readSkin(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who, Eigen::Index offset,
-             Eigen::Index count, double tol, TriangleMesh& mesh) {
-  int truncated = 0;
-  std::vector<RowMatrixXd> joints, weights;
-  bool quantized = false;
-  for (int set = 0; set < 2; ++set) {
-    const std::string js = "JOINTS_" + std::to_string(set), ws = "WEIGHTS_" + std::to_string(set);
-    const int ja = attribute(p, js.c_str()), wa = attribute(p, ws.c_str());
-    if ((ja < 0) != (wa < 0)) ctx.fail(who + " has " + (ja >= 0 ? js : ws) + " without " + (ja >= 0 ? ws : js));
-    if (ja < 0) break;
-    joints.push_back(ctx.read(ja, who + " " + js, TINYGLTF_TYPE_VEC4, kJointTypes));
-    weights.push_back(ctx.read(wa, who + " " + ws, TINYGLTF_TYPE_VEC4, kUvTypes, true));
-    quantized = quantized || ctx.model().accessors[wa].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
-    if (joints.back().rows() != count || weights.back().rows() != count)
-      ctx.fail(who + ": " + js + "/" + ws + " count differs from POSITION count " + std::to_string(count));
-  }
-  for (Eigen::Index v = 0; v < count; ++v) {
-    std::vector<std::pair<double, int>> influences;  // (weight, joint), slot order
-    for (size_t s = 0; s < joints.size(); ++s)
-      for (int k = 0; k < 4; ++k) influences.emplace_back(weights[s](v, k), static_cast<int>(joints[s](v, k)));
-    const auto all_influences = influences;
-    bool dropped = false;
-    if (influences.size() > 4) {
-      std::stable_sort(influences.begin(), influences.end(), [](auto& a, auto& b) { return a.first > b.first; });
-      dropped = influences[4].first > 0;
-      truncated += dropped ? 1 : 0;
-      influences.resize(4);
-    }
-    double kept = 0, all = 0;
-    for (const auto& [w, j] : all_influences) all += w;
-    for (const auto& [w, j] : influences) kept += w;
-    // Renormalise only what quantisation or dropping influences explains; anything else is left
-    // for validateMesh to report.
-    const double tolerance = quantized ? std::max(tol, 4.0 / 255.0) : tol;
-    const bool renormalise = kept > 0 && std::abs(all - 1) <= tolerance && (quantized || dropped);
-    for (int k = 0; k < 4; ++k) {
-      mesh.joints(offset + v, k) = influences[k].second;
-      mesh.weights(offset + v, k) = renormalise ? influences[k].first / kept : influences[k].first;
-    }
-  }
-  return truncated;
-}
-
 uint32_t littleEndian32(const unsigned char* p) {
   return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
 }
@@ -269,6 +176,73 @@ void checkGlbContainer(const std::filesystem::path& path, std::uintmax_t size) {
   if (bin_start + 8 + bin_length > size)
     throw MeshFileError(file, "GLB: the BIN chunk declares " + std::to_string(bin_length) + " bytes, " +
                                   std::to_string(size - bin_start - 8) + " are in the file (truncated)");
+}
+
+// An unskinned mesh is placed by its node (a skinned one is not: glTF ignores a skinned mesh
+// node's transform, the joints place it).
+void transformUnskinned(const GltfContext& ctx, const detail::MeshInstance& instance, const Eigen::Matrix4d& g,
+                        std::vector<detail::PrimitiveData>& prims, Warnings& warnings) {
+  if (g.isIdentity(0)) return;
+  const Eigen::Matrix3d linear = g.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d normal_matrix = linear.inverse().transpose();
+  for (detail::PrimitiveData& p : prims)
+    for (Eigen::Index v = 0; v < p.positions.rows(); ++v) {
+      p.positions.row(v) = (linear * p.positions.row(v).transpose() + g.topRightCorner<3, 1>()).transpose();
+      const Eigen::Vector3d nv = normal_matrix * p.normals.row(v).transpose();
+      if (nv.norm() > 0) p.normals.row(v) = nv.normalized().transpose();
+    }
+  warnings.push_back(ctx.path() + ": unskinned mesh node " + std::to_string(instance.node) +
+                     " has a transform; it was applied to positions and normals");
+}
+
+// UV points covered twice name two places on the surface, and wrinkle lines are drawn in UV: say
+// so, per glTF mesh (mirrored charts) and across the meshes read (layouts sharing the unit square).
+void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
+                   const TriangleMesh& mesh, Warnings& warnings) {
+  constexpr double kReported = 0.01;  // below 1 % of the layout: slivers, not a second surface
+  const auto percent = [](double f) { return std::to_string(static_cast<int>(std::lround(100 * f))) + "%"; };
+  Eigen::Index face = 0;
+  size_t part = 0;
+  for (const detail::MeshInstance& instance : pick.instances) {
+    Eigen::Index faces = 0;
+    const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
+    for (size_t k = 0; k < prims; ++k) faces += static_cast<Eigen::Index>(parts[part++].triangles.size());
+    const Triangles own = mesh.triangles.middleRows(face, faces);
+    face += faces;
+    const double f = measureUvOverlap(mesh.uvs, own).fraction();
+    if (f >= kReported)
+      warnings.push_back(ctx.path() + ": mesh " + std::to_string(instance.mesh) + " ('" +
+                         ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "'): " + percent(f) +
+                         " of its UV layout is covered more than once (overlapping or mirrored charts); a wrinkle line "
+                         "drawn there in UV is ambiguous");
+  }
+  if (pick.instances.size() < 2) return;
+  const double all = measureUvOverlap(mesh.uvs, mesh.triangles).fraction();
+  if (all >= kReported)
+    warnings.push_back(ctx.path() + ": the " + std::to_string(pick.instances.size()) + " meshes' UV layouts together: " +
+                       percent(all) + " covered more than once; a wrinkle line drawn there in UV is ambiguous");
+}
+
+// Which vertex range of the one TriangleMesh came from which glTF mesh: what a user needs to find
+// a vertex of the file again.
+void noteConcatenation(const GltfContext& ctx, const detail::MeshSelection& pick,
+                       const std::vector<detail::PrimitiveData>& parts, Warnings& warnings) {
+  std::string ranges;
+  size_t part = 0;
+  Eigen::Index first = 0;
+  for (const detail::MeshInstance& instance : pick.instances) {
+    Eigen::Index count = 0;
+    const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
+    for (size_t k = 0; k < prims; ++k) count += parts[part++].positions.rows();
+    ranges += (ranges.empty() ? "" : ", ") + std::string("mesh ") + std::to_string(instance.mesh) + " ('" +
+              ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "') of node " +
+              std::to_string(instance.node) + ": vertices " + std::to_string(first) + ".." +
+              std::to_string(first + count - 1);
+    first += count;
+  }
+  warnings.push_back(ctx.path() + ": " + std::to_string(pick.instances.size()) + " meshes" +
+                     (pick.skin >= 0 ? " sharing skin " + std::to_string(pick.skin) : std::string()) +
+                     " concatenated into one (" + ranges + ")");
 }
 
 }  // namespace
@@ -309,117 +283,36 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   GltfContext ctx(model, file);
   LoadedMesh result;
   if (!warn.empty()) result.warnings.push_back(file + ": tinygltf: " + warn);
-
-  int chosen = -1;
-  for (size_t i = 0; i < model.nodes.size() && chosen < 0; ++i)
-    if (model.nodes[i].mesh >= 0 && model.nodes[i].skin >= 0) chosen = static_cast<int>(i);
-  for (size_t i = 0; i < model.nodes.size() && chosen < 0; ++i)
-    if (model.nodes[i].mesh >= 0) chosen = static_cast<int>(i);
-  if (chosen < 0) ctx.fail("no node instantiates a mesh");
-  const tinygltf::Node& node = model.nodes[chosen];
-  if (node.mesh >= static_cast<int>(model.meshes.size())) ctx.fail("node " + std::to_string(chosen) + " refers to a missing mesh");
-  if (node.skin >= static_cast<int>(model.skins.size())) ctx.fail("node " + std::to_string(chosen) + " refers to a missing skin");
-  const tinygltf::Mesh& gmesh = model.meshes[node.mesh];
-  result.mesh_name = gmesh.name;
-  if (model.meshes.size() > 1)
-    result.warnings.push_back(file + ": " + std::to_string(model.meshes.size() - 1) + " other mesh(es) ignored; using mesh " +
-                              std::to_string(node.mesh) + " ('" + gmesh.name + "') of node " + std::to_string(chosen));
-  if (gmesh.primitives.empty()) ctx.fail("mesh " + std::to_string(node.mesh) + " has no primitives");
-
-  std::vector<Positions> positions;
-  std::vector<Normals> normals;
-  std::vector<Uvs> uvs;
-  std::vector<std::vector<std::array<int, 3>>> tris;
-  Eigen::Index total = 0;
-  const bool skinned = attribute(gmesh.primitives[0], "JOINTS_0") >= 0 && node.skin >= 0;
-  bool warned_targets = false;
-  for (size_t pi = 0; pi < gmesh.primitives.size(); ++pi) {
-    const tinygltf::Primitive& p = gmesh.primitives[pi];
-    const std::string who = "mesh " + std::to_string(node.mesh) + " ('" + gmesh.name + "') primitive " + std::to_string(pi);
-    const int pos = attribute(p, "POSITION");
-    if (pos < 0) ctx.fail(who + " has no POSITION");
-    positions.push_back(ctx.read(pos, who + " POSITION", TINYGLTF_TYPE_VEC3, kFloat));
-    const Eigen::Index count = positions.back().rows();
-    const int uv = attribute(p, "TEXCOORD_0");
-    if (uv < 0) ctx.fail(who + " has no UVs (TEXCOORD_0)");
-    uvs.push_back(ctx.read(uv, who + " TEXCOORD_0", TINYGLTF_TYPE_VEC2, kUvTypes, true));
-    if (uvs.back().rows() != count) ctx.fail(who + ": TEXCOORD_0 count differs from POSITION count");
-    tris.push_back(primitiveTriangles(ctx, p, who, static_cast<int>(count)));
-    const int nor = attribute(p, "NORMAL");
-    if (nor >= 0) {
-      normals.push_back(ctx.read(nor, who + " NORMAL", TINYGLTF_TYPE_VEC3, kFloat));
-      if (normals.back().rows() != count) ctx.fail(who + ": NORMAL count differs from POSITION count");
-    } else {
-      Triangles local(static_cast<Eigen::Index>(tris.back().size()), 3);
-      for (size_t f = 0; f < tris.back().size(); ++f)
-        for (int k = 0; k < 3; ++k) local(static_cast<Eigen::Index>(f), k) = tris.back()[f][k];
-      normals.push_back(computeAreaWeightedNormals(positions.back(), local).normals);
-      result.warnings.push_back(file + ": " + who + " has no NORMAL; computed area-weighted normals");
-    }
-    if ((attribute(p, "JOINTS_0") >= 0 && node.skin >= 0) != skinned)
-      ctx.fail(who + " differs from primitive 0 in having JOINTS_0/WEIGHTS_0");
-    if (!p.targets.empty() && !warned_targets) {
-      result.warnings.push_back(file + ": morph targets ignored");
-      warned_targets = true;
-    }
-    total += count;
-  }
-
-  TriangleMesh& mesh = result.mesh;
-  mesh.positions.resize(total, 3);
-  mesh.normals.resize(total, 3);
-  mesh.uvs.resize(total, 2);
-  Eigen::Index face_total = 0;
-  for (auto& t : tris) face_total += static_cast<Eigen::Index>(t.size());
-  mesh.triangles.resize(face_total, 3);
-  if (skinned) {
-    mesh.joints = JointIndices::Zero(total, 4);
-    mesh.weights = JointWeights::Zero(total, 4);
-  }
-  Eigen::Index offset = 0, face = 0;
-  int truncated = 0;
-  for (size_t pi = 0; pi < positions.size(); ++pi) {
-    const Eigen::Index count = positions[pi].rows();
-    mesh.positions.middleRows(offset, count) = positions[pi];
-    mesh.normals.middleRows(offset, count) = normals[pi];
-    mesh.uvs.middleRows(offset, count) = uvs[pi];
-    for (const auto& t : tris[pi]) {
-      for (int k = 0; k < 3; ++k) mesh.triangles(face, k) = static_cast<int>(offset) + t[k];
-      ++face;
-    }
-    if (skinned) {
-      const std::string who = "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(pi);
-      truncated += readSkin(ctx, gmesh.primitives[pi], who, offset, count, options.checks.weight_sum_tolerance, mesh);
-    }
-    offset += count;
-  }
-  if (truncated > 0)
-    result.warnings.push_back(file + ": " + std::to_string(truncated) +
-                              " vertices had more than 4 influences; kept the 4 largest, renormalised");
-
-  if (skinned) {
-    result.skeleton = readSkeleton(ctx, node.skin, chosen);
-    result.animations = readGltfAnimations(ctx, *result.skeleton, chosen, static_cast<int>(gmesh.primitives[0].targets.size()),
-                                           result.warnings);
-  } else {
-    if (!model.animations.empty()) result.warnings.push_back(file + ": animations of an unskinned mesh ignored");
+  const detail::MeshSelection pick = detail::selectMeshes(ctx, result.warnings);
+  const bool skinned = pick.skin >= 0;
+  std::vector<detail::PrimitiveData> parts;
+  std::string names;
+  std::vector<Eigen::Matrix4d> globals;  // unskinned only: each mesh node's transform is applied
+  if (!skinned) {
     Skeleton scene;
     scene.nodes = readNodes(ctx);
-    const Eigen::Matrix4d g = nodeGlobalTransforms(scene)[static_cast<size_t>(chosen)];
-    if (!g.isIdentity(0)) {
-      const Eigen::Matrix3d linear = g.topLeftCorner<3, 3>();
-      const Eigen::Matrix3d normal_matrix = linear.inverse().transpose();
-      for (Eigen::Index v = 0; v < total; ++v) {
-        mesh.positions.row(v) = (linear * mesh.positions.row(v).transpose() + g.topRightCorner<3, 1>()).transpose();
-        const Eigen::Vector3d nv = normal_matrix * mesh.normals.row(v).transpose();
-        if (nv.norm() > 0) mesh.normals.row(v) = nv.normalized().transpose();
-      }
-      result.warnings.push_back(file + ": unskinned mesh node " + std::to_string(chosen) +
-                                " has a transform; it was applied to positions and normals");
-    }
+    globals = nodeGlobalTransforms(scene);
+  }
+  for (const detail::MeshInstance& instance : pick.instances) {
+    auto prims = detail::readMeshPrimitives(ctx, instance, skinned, options.checks, result.warnings);
+    if (!skinned) transformUnskinned(ctx, instance, globals[static_cast<size_t>(instance.node)], prims, result.warnings);
+    for (auto& p : prims) parts.push_back(std::move(p));
+    names += (names.empty() ? "" : "+") + model.meshes[static_cast<size_t>(instance.mesh)].name;
+  }
+  result.mesh = detail::concatenatePrimitives(parts, skinned);
+  result.mesh_name = names;
+  if (pick.instances.size() > 1) noteConcatenation(ctx, pick, parts, result.warnings);
+  warnUvOverlap(ctx, pick, parts, result.mesh, result.warnings);
+  if (skinned) {
+    const int mesh_node = pick.instances.front().node;
+    result.skeleton = readSkeleton(ctx, pick.skin, mesh_node);
+    const int targets = static_cast<int>(model.meshes[static_cast<size_t>(pick.instances.front().mesh)].primitives[0].targets.size());
+    result.animations = readGltfAnimations(ctx, *result.skeleton, mesh_node, targets, result.warnings);
+  } else if (!model.animations.empty()) {
+    result.warnings.push_back(file + ": animations of an unskinned mesh ignored");
   }
   try {
-    validateMesh(mesh, result.skeleton ? &*result.skeleton : nullptr, "", options.checks);
+    validateMesh(result.mesh, result.skeleton ? &*result.skeleton : nullptr, "", options.checks);
   } catch (const std::invalid_argument& e) {
     throw MeshFileError(file, e.what());
   }

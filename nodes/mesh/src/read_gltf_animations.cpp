@@ -1,5 +1,6 @@
 #include "read_gltf_animations.h"
 
+#include <set>
 #include <string>
 
 namespace furrow::mesh::detail {
@@ -23,6 +24,8 @@ std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton
     const std::string who = "animation " + std::to_string(a) + " ('" + ga.name + "')";
     Animation anim;
     anim.name = ga.name;
+    int skipped_channels = 0;
+    std::set<int> skipped_nodes;  // channels on nodes that are not joints: one warning per animation
     for (size_t c = 0; c < ga.channels.size(); ++c) {
       const tinygltf::AnimationChannel& ch = ga.channels[c];
       const std::string at = who + " channel " + std::to_string(c);
@@ -54,8 +57,8 @@ std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton
       const int joint = ch.target_node >= 0 && ch.target_node < static_cast<int>(joint_of_node.size())
                             ? joint_of_node[static_cast<size_t>(ch.target_node)] : -1;
       if (joint < 0) {
-        warnings.push_back(ctx.path() + ": " + at + ": targets node " + std::to_string(ch.target_node) +
-                           ", not a joint of the skin; skipped");
+        ++skipped_channels;
+        skipped_nodes.insert(ch.target_node);
         continue;
       }
       JointTrack track;
@@ -74,6 +77,14 @@ std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton
       if (track.values.rows() != static_cast<Eigen::Index>(times.size()))
         ctx.fail(at + ": " + std::to_string(times.size()) + " key times but " + std::to_string(track.values.rows()) + " values");
       anim.joint_tracks.push_back(std::move(track));
+    }
+    if (skipped_channels > 0) {
+      std::string nodes;
+      for (int n : skipped_nodes)
+        nodes += (nodes.empty() ? "" : ", ") + std::to_string(n) +
+                 (n >= 0 && n < static_cast<int>(model.nodes.size()) ? " ('" + model.nodes[static_cast<size_t>(n)].name + "')" : "");
+      warnings.push_back(ctx.path() + ": " + who + ": " + std::to_string(skipped_channels) +
+                         " channel(s) target nodes that are not joints of the skin (" + nodes + "); skipped");
     }
     if (anim.joint_tracks.empty() && !anim.morph_weights) {
       warnings.push_back(ctx.path() + ": " + who + " animates nothing Furrow reads; skipped");

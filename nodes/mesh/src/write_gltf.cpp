@@ -117,6 +117,18 @@ class BufferBuilder {
   tinygltf::Model& model_;
 };
 
+/// Skin weights as the file will hold them: a row whose float32 sum the validator would call
+/// non-normalised (floatWeightSumIsOne) is divided by its sum (validateMesh accepted the sum as 1
+/// within its tolerance); every other row is written as it is, so a read-write round trip is exact.
+RowMatrixXd storedWeights(const JointWeights& weights) {
+  RowMatrixXd out = weights;
+  for (Eigen::Index v = 0; v < weights.rows(); ++v) {
+    const Eigen::RowVector4d row = weights.row(v);
+    if (!floatWeightSumIsOne(row.data(), 4)) out.row(v) = row / row.sum();
+  }
+  return out;
+}
+
 std::vector<double> vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 tinygltf::Node toNode(const SceneNode& n) {
@@ -230,7 +242,7 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
     prim.attributes["JOINTS_0"] =
         small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
               : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
-    prim.attributes["WEIGHTS_0"] = buffers.addFloat(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    prim.attributes["WEIGHTS_0"] = buffers.addFloat(storedWeights(mesh.weights), TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   }
   const Eigen::Index f = mesh.triangles.rows();
   if (n <= 65535) {

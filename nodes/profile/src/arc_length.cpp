@@ -1,5 +1,6 @@
 #include "furrow/profile/arc_length.h"
 
+#include "arc_length_detail.h"
 #include "validate.h"
 
 #include <array>
@@ -11,8 +12,15 @@ namespace {
 constexpr int kNodes = 10;
 // Bisect while a singularity lies inside the Bernstein ellipse rho = 3.6: the ellipse with foci
 // at the panel ends and focal-distance sum (in units of the half-length) rho + 1/rho.
-constexpr double kEllipseRho = 3.6;
-constexpr double kFocalSum = kEllipseRho + 1.0 / kEllipseRho;
+// (A type, not a double template argument: clang 14, which builds the fuzz and TSan targets, has
+// no floating-point non-type template parameters.)
+struct EllipseRho {
+  static constexpr double value = 3.6;
+};
+// detail::fineExcessLength: rho = 8 bounds the error by about 8^-20 ~ 1e-18 of a panel's share.
+struct FineEllipseRho {
+  static constexpr double value = 8.0;
+};
 constexpr int kMaxDepth = 60;
 // Below this r the singularities are > 1e3 panel lengths away: no analysis needed.
 constexpr double kSmallRatio = 1e-6;
@@ -65,6 +73,9 @@ struct Accumulator {
   int panels = 0;
 };
 
+// Excess = true integrates sqrt(1 + z) - 1 = z / (1 + sqrt(1 + z)), z = r^2 phi'^2, instead of
+// sqrt(1 + z): Gamma - k without the cancellation of subtracting k (one more division per node).
+template <bool Excess>
 void integratePanel(double lo, double hi, const Quadratic& slope, double r, Accumulator& sum) {
   const GaussLegendre& rule = gaussLegendre();
   const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
@@ -74,7 +85,11 @@ void integratePanel(double lo, double hi, const Quadratic& slope, double r, Accu
     const double p2 = p * p;
     const double length = std::sqrt(1.0 + r * r * p2);
     const double inverse = 1.0 / length;
-    value += rule.weight[i] * length;
+    if constexpr (Excess) {
+      value += rule.weight[i] * (r * r * p2 / (1.0 + length));
+    } else {
+      value += rule.weight[i] * length;
+    }
     derivative += rule.weight[i] * r * p2 * inverse;
     second_derivative += rule.weight[i] * p2 * inverse * inverse * inverse;
   }
@@ -107,10 +122,12 @@ Singularities sectionSingularities(const Quadratic& slope, double r) {
 }
 
 // True if a singularity lies inside the rho-ellipse of [lo, hi] (NaN never splits).
+template <class Rho>
 bool needsSplit(const Singularities& z, double lo, double hi) {
   const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  constexpr double kFocalSum = Rho::value + 1.0 / Rho::value;
   constexpr double semi_major = 0.5 * kFocalSum;                      // in half-lengths
-  constexpr double semi_minor = 0.5 * (kEllipseRho - 1.0 / kEllipseRho);
+  constexpr double semi_minor = 0.5 * (Rho::value - 1.0 / Rho::value);
   for (int j = 0; j < z.count; ++j) {
     const double u = (z.re[j] - centre) / half, v = z.im[j] / half;
     if (std::fabs(u) >= semi_major || v >= semi_minor) continue;  // outside the bounding box
@@ -121,6 +138,7 @@ bool needsSplit(const Singularities& z, double lo, double hi) {
 }
 
 // Integrates one section [lo, hi], bisecting panels that hold a singularity in their ellipse.
+template <bool Excess, class Rho>
 void integrateSection(double lo, double hi, const Quadratic& slope, double r, Accumulator& sum) {
   const Singularities singularities = sectionSingularities(slope, r);
   struct Panel {
@@ -132,8 +150,8 @@ void integrateSection(double lo, double hi, const Quadratic& slope, double r, Ac
   stack[top++] = {lo, hi, 0};
   while (top > 0) {
     const Panel panel = stack[--top];
-    if (panel.depth >= kMaxDepth || !needsSplit(singularities, panel.lo, panel.hi)) {
-      integratePanel(panel.lo, panel.hi, slope, r, sum);
+    if (panel.depth >= kMaxDepth || !needsSplit<Rho>(singularities, panel.lo, panel.hi)) {
+      integratePanel<Excess>(panel.lo, panel.hi, slope, r, sum);
       continue;
     }
     const double mid = 0.5 * (panel.lo + panel.hi);
@@ -148,6 +166,27 @@ void validateRatios(double r, double k) {
   if (!(std::isfinite(k) && k > 2.0)) detail::fail("reach ratio k = A/a must be finite and > 2", k);
 }
 
+// Gamma (Excess = false) or Gamma - k (Excess = true), with Gamma' and Gamma'', on the panels of
+// ellipse parameter Rho.
+template <bool Excess, class Rho>
+NormalizedArcLength integrateArcLength(double depth_ratio, double reach_ratio) {
+  validateRatios(depth_ratio, reach_ratio);
+  const double r = depth_ratio, k = reach_ratio;
+  const Quadratic section1{15.0 / 32.0, 28.0 / 15.0, 2.0};
+  const Quadratic section2{0.75 / ((k - 2.0) * (k - 2.0) * (k - 2.0)), 2.0, k};
+  if (r == 0.0) {
+    // Gamma''(0) = integral phi'^2: one panel per section is exact (degree 4 <= 19).
+    Accumulator flat;
+    integratePanel<Excess>(0.0, 2.0, section1, 0.0, flat);
+    integratePanel<Excess>(2.0, k, section2, 0.0, flat);
+    return {Excess ? 0.0 : k, 0.0, flat.second_derivative, 0};
+  }
+  Accumulator sum;
+  integrateSection<Excess, Rho>(0.0, 2.0, section1, r, sum);
+  integrateSection<Excess, Rho>(2.0, k, section2, r, sum);
+  return {sum.value, sum.derivative, sum.second_derivative, sum.panels};
+}
+
 }  // namespace
 
 double shapeTotalVariation() {
@@ -156,21 +195,11 @@ double shapeTotalVariation() {
 }
 
 NormalizedArcLength normalizedArcLengthWithDerivative(double depth_ratio, double reach_ratio) {
-  validateRatios(depth_ratio, reach_ratio);
-  const double r = depth_ratio, k = reach_ratio;
-  if (r == 0.0) {
-    // Gamma''(0) = integral phi'^2: one panel per section is exact (degree 4 <= 19).
-    Accumulator flat;
-    integratePanel(0.0, 2.0, {15.0 / 32.0, 28.0 / 15.0, 2.0}, 0.0, flat);
-    integratePanel(2.0, k, {0.75 / ((k - 2.0) * (k - 2.0) * (k - 2.0)), 2.0, k}, 0.0, flat);
-    return {k, 0.0, flat.second_derivative, 0};
-  }
-  Accumulator sum;
-  const Quadratic section1{15.0 / 32.0, 28.0 / 15.0, 2.0};
-  const Quadratic section2{0.75 / ((k - 2.0) * (k - 2.0) * (k - 2.0)), 2.0, k};
-  integrateSection(0.0, 2.0, section1, r, sum);
-  integrateSection(2.0, k, section2, r, sum);
-  return {sum.value, sum.derivative, sum.second_derivative, sum.panels};
+  return integrateArcLength<false, EllipseRho>(depth_ratio, reach_ratio);
+}
+
+NormalizedArcLength detail::fineExcessLength(double depth_ratio, double reach_ratio) {
+  return integrateArcLength<true, FineEllipseRho>(depth_ratio, reach_ratio);
 }
 
 double normalizedArcLength(double depth_ratio, double reach_ratio) {

@@ -12,8 +12,7 @@ namespace furrow::profile {
 DepthRatioSolution solveDepthRatio(double target_length, double reach_ratio,
                                    const DepthRatioSolveOptions& options) {
   const double T = target_length, k = reach_ratio;
-  detail::requirePositive(T, "normalised target length T = C/a");
-  if (T > 1e150) detail::fail("normalised target length T = C/a must be <= 1e150 (shrink ratio too small)", T);
+  detail::requireTargetLength(T);
   if (!(std::isfinite(k) && k > 2.0)) detail::fail("reach ratio k = A/a must be finite and > 2", k);
   if (!(options.relative_tolerance > 0.0 && options.relative_tolerance <= 1e-3))
     detail::fail("relative tolerance must be in (0, 1e-3]", options.relative_tolerance);
@@ -23,7 +22,7 @@ DepthRatioSolution solveDepthRatio(double target_length, double reach_ratio,
 
   if (T <= k) return {0.0, k, 0, true};
 
-  const double M = shapeTotalVariation();
+  static const double M = shapeTotalVariation();
   double lo = (T - k) / M;
   double hi = T * std::sqrt((1.0 - k / T) * (1.0 + k / T)) / M;
   if (hi < lo) hi = lo;  // rounding only: the exact bounds are ordered

@@ -3,6 +3,8 @@
 #include "furrow/profile/approximate_depth.h"
 #include "furrow/profile/arc_length.h"
 #include "furrow/profile/depth_ratio_solve.h"
+#include "furrow/profile/depth_ratio_table.h"
+#include "furrow/profile/depth_ratio_tables.h"
 #include "validate.h"
 
 #include <cmath>
@@ -23,17 +25,36 @@ double restReachRatio(double a0, double h0, const std::optional<double>& rest_re
   return k;
 }
 
-}  // namespace
+// The validated rest profile: a0, h0, k and C / a0 = Gamma(h0 / a0; k).
+struct Rest {
+  double a0, h0, k, gamma;
+};
 
-double restArcLength(double rest_half_width, double rest_depth, std::optional<double> rest_reach) {
-  const double k = restReachRatio(rest_half_width, rest_depth, rest_reach);
-  return rest_half_width * normalizedArcLength(rest_depth / rest_half_width, k);
+Rest makeRest(double a0, double h0, const std::optional<double>& rest_reach) {
+  const double k = restReachRatio(a0, h0, rest_reach);
+  return {a0, h0, k, normalizedArcLength(h0 / a0, k)};
 }
 
-ProfileSolution solveProfile(double rest_half_width, double rest_depth, double shrink_ratio,
-                             const ProfileSolveOptions& options) {
-  const double a0 = rest_half_width, h0 = rest_depth;
-  const double k = restReachRatio(a0, h0, options.rest_reach);
+// h_unlimited by the exact solve, started from the table: fills depth_ratio, iterations,
+// stretched and unlimited_depth; returns Gamma at the solution.
+double solveExact(const Rest& rest, const DepthRatioTable& table, double S, const ProfileSolveOptions& options,
+                  ProfileSolution& solution) {
+  const double T = rest.gamma / S;
+  DepthRatioSolveOptions solve;
+  solve.relative_tolerance = options.relative_tolerance;
+  solve.max_iterations = options.max_iterations;
+  solve.warm_start = table.depthRatio(T);  // within ~1e-14 of the root: the first check passes
+  const DepthRatioSolution ratio = solveDepthRatio(T, rest.k, solve);
+  solution.depth_ratio = ratio.depth_ratio;
+  solution.iterations = ratio.iterations;
+  solution.stretched = ratio.stretched;
+  solution.unlimited_depth = ratio.depth_ratio * solution.half_width;
+  return ratio.arc_length;
+}
+
+ProfileSolution solveFromRest(const Rest& rest, const DepthRatioTable& table, double shrink_ratio,
+                              const ProfileSolveOptions& options) {
+  const double a0 = rest.a0, h0 = rest.h0, k = rest.k;
   detail::requirePositive(shrink_ratio, "shrink ratio S");
   if (options.depth_limit) limitDepth(0.0, *options.depth_limit);  // validates the limit up front
 
@@ -44,8 +65,7 @@ ProfileSolution solveProfile(double rest_half_width, double rest_depth, double s
   const double a = S * a0;
   solution.half_width = a;
   solution.reach = k * a;
-  const double rest_gamma = normalizedArcLength(h0 / a0, k);
-  solution.rest_arc_length = a0 * rest_gamma;
+  solution.rest_arc_length = a0 * rest.gamma;
 
   double gamma_unlimited = 0.0;  // Gamma at the unlimited depth ratio, when already known
   if (S == 1.0) {
@@ -54,18 +74,9 @@ ProfileSolution solveProfile(double rest_half_width, double rest_depth, double s
     solution.depth_ratio = h0 / a0;
     solution.unlimited_depth = h0;
     solution.stretched = h0 == 0.0;  // a flat rest profile is the borderline of stretched
-    gamma_unlimited = rest_gamma;
+    gamma_unlimited = rest.gamma;
   } else if (options.method == SolveMethod::exact) {
-    DepthRatioSolveOptions solve;
-    solve.relative_tolerance = options.relative_tolerance;
-    solve.max_iterations = options.max_iterations;
-    solve.warm_start = options.warm_start_depth_ratio;
-    const DepthRatioSolution ratio = solveDepthRatio(rest_gamma / S, k, solve);
-    solution.depth_ratio = ratio.depth_ratio;
-    solution.iterations = ratio.iterations;
-    solution.stretched = ratio.stretched;
-    solution.unlimited_depth = ratio.depth_ratio * a;
-    gamma_unlimited = ratio.arc_length;
+    gamma_unlimited = solveExact(rest, table, S, options, solution);
   } else {
     const ApproximateDepth approximate = approximateDepth(a0, h0, S);
     solution.unlimited_depth = approximate.depth;
@@ -84,6 +95,41 @@ ProfileSolution solveProfile(double rest_half_width, double rest_depth, double s
   // From k, not from A = k a: exactly 0 for the default reach (3 * (20.0 / 3) == 20 in double).
   solution.net_area = solution.depth * a * (3.0 * k - 20.0) / 48.0;
   return solution;
+}
+
+}  // namespace
+
+double restArcLength(double rest_half_width, double rest_depth, std::optional<double> rest_reach) {
+  const Rest rest = makeRest(rest_half_width, rest_depth, rest_reach);
+  return rest.a0 * rest.gamma;
+}
+
+ProfileSolution solveProfile(double rest_half_width, double rest_depth, double shrink_ratio,
+                             const ProfileSolveOptions& options) {
+  const Rest rest = makeRest(rest_half_width, rest_depth, options.rest_reach);
+  if (rest.k == kDefaultReachRatio) return solveFromRest(rest, defaultDepthRatioTable(), shrink_ratio, options);
+  const std::shared_ptr<const DepthRatioTable> table = sharedDepthRatioTable(rest.k);
+  return solveFromRest(rest, *table, shrink_ratio, options);
+}
+
+RestProfile::RestProfile(double rest_half_width, double rest_depth, std::optional<double> rest_reach)
+    : rest_reach_(rest_reach) {
+  const Rest rest = makeRest(rest_half_width, rest_depth, rest_reach);
+  half_width_ = rest.a0;
+  depth_ = rest.h0;
+  reach_ratio_ = rest.k;
+  normalized_arc_length_ = rest.gamma;
+  table_ = sharedDepthRatioTable(rest.k);
+}
+
+ProfileSolution solveProfile(const RestProfile& rest, double shrink_ratio, const ProfileSolveOptions& options) {
+  if (options.rest_reach && options.rest_reach != rest.restReach())
+    detail::fail("rest reach A0 is the RestProfile's (" +
+                     (rest.restReach() ? detail::formatValue(*rest.restReach()) : std::string("default")) +
+                     "); leave options.rest_reach unset",
+                 *options.rest_reach);
+  const Rest data{rest.halfWidth(), rest.depth(), rest.reachRatio(), rest.normalizedArcLength()};
+  return solveFromRest(data, rest.table(), shrink_ratio, options);
 }
 
 }  // namespace furrow::profile

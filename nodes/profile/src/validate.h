@@ -27,4 +27,11 @@ inline void requireNonNegative(double value, const char* name) {
   if (!(std::isfinite(value) && value >= 0.0)) fail(std::string(name) + " must be finite and >= 0", value);
 }
 
+// T = C / a of the depth solve: T > 1e150 only comes from an absurd shrink ratio, and would
+// overflow r^2 in the quadrature.
+inline void requireTargetLength(double T) {
+  requirePositive(T, "normalised target length T = C/a");
+  if (T > 1e150) fail("normalised target length T = C/a must be <= 1e150 (shrink ratio too small)", T);
+}
+
 }  // namespace furrow::profile::detail

@@ -6,7 +6,8 @@
 //     d(v) = h_l(t) * phi(x0 / a0_l; k_l) * taper(v) * n(v)
 // where phi is the normalised profile (furrow::profile::normalizedShape), h_l the line's current
 // depth, a0 its rest half-width, k = A / a0 its reach ratio, taper in [0, 1] fades the depth out
-// at free line ends and chart clips, and n the rest normal. Only h changes per frame, so
+// at free line ends and chart clips, and n the rest normal. Only h changes per frame (one depth per
+// line, or per depth station along it: vertexDepth), so
 // w(v) = phi(x0/a0) * taper is fixed at bind time and d(v) = h_l * u(v) with the per-unit-depth
 // displacement u(v) = w(v) n(v) -- exactly the line's glTF morph target (wrinkle_morph_targets.h).
 //
@@ -38,6 +39,13 @@ struct WrinkleVertexAttributes {
   Eigen::VectorXd rest_distance;  ///< N: x0 >= 0, model units (ignored where line = -1)
   mesh::Normals rest_normal;      ///< N x 3, unit (ignored where line = -1)
   Eigen::VectorXd taper;          ///< N: in [0, 1], end taper times clip fade (see wrinkleTaper)
+  /// Depth along the line (optional: all three empty = one depth per line, entry = the line id).
+  /// Per vertex the two depth entries it interpolates and the fraction towards the second,
+  ///   h(v) = (1 - f) h[depth_first] + f h[depth_second],
+  /// e.g. the stations of furrow/region/line_stations.h bracketing the vertex's foot point.
+  /// Ignored where line = -1. Entries index bindWrinkles' depth_line.
+  Eigen::VectorXi depth_first, depth_second;
+  Eigen::VectorXd depth_fraction;
 };
 
 /// Rest cross-section of one line (model units).
@@ -50,6 +58,11 @@ struct WrinkleLineShape {
 struct WrinkleBinding {
   int line_count = 0;
   Eigen::VectorXi line;                  ///< N, as the attributes
+  /// Per depth entry, its line (a frame passes one depth per entry). One entry per line, in line
+  /// order, unless the attributes gave depth along the lines.
+  std::vector<int> depth_line;
+  Eigen::VectorXi depth_first, depth_second;  ///< N: the entries a vertex interpolates (-1 where line = -1)
+  Eigen::VectorXd depth_fraction;             ///< N: f in [0, 1] (0 where line = -1)
   Eigen::VectorXd weight;                ///< N: w = phi(x0/a0) * taper, 0 where line = -1
   mesh::Displacements unit_displacement; ///< N x 3: u = w * n (morph target per unit depth)
   mesh::Normals rest_normal;             ///< N x 3: the attributes' rest normals (0 where line = -1)
@@ -57,7 +70,19 @@ struct WrinkleBinding {
   /// computeWrinkleNormalDeltas); the displaced normal is normalize(n + h * delta).
   mesh::Displacements normal_delta;
   std::vector<int> vertices;             ///< the wrinkle vertices (line >= 0), ascending
+
+  int depthCount() const { return static_cast<int>(depth_line.size()); }
 };
+
+/// h(v) = (1 - f) h[first] + f h[second] for a wrinkle vertex v; exactly h[first] when the two
+/// are equal (one depth per line, or a line driven uniformly: the same bits as a depth per line).
+/// depths: depthCount() entries.
+inline double interpolateDepth(double first, double second, double fraction) {
+  return first == second ? first : (1.0 - fraction) * first + fraction * second;
+}
+inline double vertexDepth(const WrinkleBinding& b, const double* depths, int v) {
+  return interpolateDepth(depths[b.depth_first[v]], depths[b.depth_second[v]], b.depth_fraction[v]);
+}
 
 /// The taper factor: smoothstep(min(1, distance_to_free_end / taper_length)) * clip_fade, so the
 /// depth fades to 0 with zero slope at a free end and is untouched beyond the taper length.
@@ -67,10 +92,14 @@ struct WrinkleBinding {
 double wrinkleTaper(double distance_to_free_end, double taper_length, double clip_fade = 1.0);
 
 /// Binds the attributes: w = phi(x0/a0; k) * taper (phi from furrow::profile), u = w n.
+/// depth_line: per depth entry its line, when the attributes give depth along the lines (empty:
+/// one entry per line). A vertex's two entries must belong to its own line.
 /// Errors: InvalidPoseInput naming the vertex (line id out of [-1, L), x0 negative or NaN, taper
-/// outside [0, 1], normal not unit within 1e-3) or the line (a0 <= 0, k <= 2, non-finite); array
-/// sizes that disagree. Complexity O(N).
-WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std::vector<WrinkleLineShape>& lines);
+/// outside [0, 1], normal not unit within 1e-3, depth entries outside [0, E) or of another line,
+/// fraction outside [0, 1]) or the line (a0 <= 0, k <= 2, non-finite); array sizes that disagree.
+/// Complexity O(N).
+WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std::vector<WrinkleLineShape>& lines,
+                            const std::vector<int>& depth_line = {});
 
 /// Fills binding.normal_delta = -grad_s(w) per vertex: the area-weighted mean of the gradients of
 /// the piecewise-linear w over the vertex's triangles, projected into its tangent plane. For a
@@ -81,10 +110,14 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std
 void computeWrinkleNormalDeltas(WrinkleBinding& binding, const mesh::Positions& rest_positions,
                                 const mesh::Triangles& triangles);
 
-/// Checks a frame's depths: L entries, finite, >= 0. Throws InvalidPoseInput naming the line (by
-/// line_names[l] too when given: L names).
+/// Checks a frame's depths: depthCount() entries, finite, >= 0. Throws InvalidPoseInput naming
+/// the line (by line_names[l] too when given: L names) and, with depth along the lines, the entry.
 void validateWrinkleDepths(const WrinkleBinding& binding, const Eigen::VectorXd& depths,
                            const std::vector<std::string>& line_names = {});
+
+/// Per line, the largest of its depth entries (its deepest point; the line's depth with one entry
+/// per line). depths: depthCount() entries (validateWrinkleDepths). O(entries).
+Eigen::VectorXd deepestPerLine(const WrinkleBinding& binding, const Eigen::VectorXd& depths);
 
 /// Mode 1 in place, on bind-space data: positions += h u; if normals is non-null and the binding
 /// has normal deltas, normals = normalize(n + h delta). Only wrinkle vertices are touched.

@@ -2,10 +2,13 @@
 // Export of evaluated frames as one animated glTF (what `furrow eval --frames A:B --out x.glb` writes).
 //
 // The file holds the REST merged mesh with its skin and skeleton, one morph target per wrinkle
-// line (its displacement per unit depth in rest space, furrow::animation::wrinkleMorphTargets) and
-// one animation: every joint component that any frame's pose sets, keyed at every frame (LINEAR),
-// and the morph weights = each line's depth h(t) at every frame. A viewer plays
-// skin(p0 + sum_l h_l u_l): exactly the restSpace wrinkle mode with linear blend skinning.
+// channel (furrow::animation::wrinkleChannels: a whole line when its depth is the same along it at
+// every frame, else one per depth station of the line; each target the displacement per unit
+// depth in rest space times the station's interpolation weight, wrinkleMorphTargets) and one
+// animation: every joint component that any frame's pose sets, keyed at every frame (LINEAR), and
+// the morph weights = each channel's depth h(t) at every frame. A viewer plays
+// skin(p0 + sum_c h_c u_c) = skin(p0 + h(v) u(v)): exactly the restSpace wrinkle mode with linear
+// blend skinning, depth along the lines included.
 #include "furrow/nodes/objects.h"
 
 #include <filesystem>
@@ -23,9 +26,10 @@ struct AnimationExportOptions {
 /// rest mesh. Output: the file at `path` (.glb or .gltf), deterministic (byte-identical for the
 /// same frames). Errors: std::invalid_argument naming the frame that differs (rest mesh, binding,
 /// skeleton) or is out of order; MeshFileError if the file cannot be written.
-/// Complexity O(N * lines + frames * (joints + lines)).
-void writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
-                       const AnimationExportOptions& options = {});
+/// Returns the number of morph targets written (the wrinkle channels).
+/// Complexity O(N * channels + frames * (joints + depth stations)).
+size_t writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
+                         const AnimationExportOptions& options = {});
 
 /// One evaluated frame as a static mesh: the posed positions and normals over the rest mesh's
 /// triangles and UVs, without skin (glTF or OBJ by the extension). Errors as writeGltf / writeObj.

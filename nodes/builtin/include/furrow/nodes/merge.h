@@ -8,7 +8,13 @@
 //           the line's reach).
 // Computes: merged (a MergedMesh object: the watertight merged mesh with per-vertex wrinkle
 //           attributes and origins; furrow::merge::mergeRegions), vertexCount, addedVertices,
-//           removedVertices, clippedGroups (groups clipped at their chart boundary).
+//           removedVertices, clippedGroups (groups clipped at their chart boundary),
+//           rebuiltGroups (the groups merged anew by this evaluation).
+// Incremental: a group whose region and region mesh are the objects merged last time (remesh
+//           keeps an unchanged group's mesh), on the same base mesh with the same options, keeps
+//           its clip, cut and lifted vertices (merge::mergeRegionsReusing); only the numbering,
+//           joining and band triangulation run again over every group. The result is
+//           bit-identical to a merge from scratch (tests/nodes/merge_node_test.cpp).
 // Affects:  every input affects every output. A pose never reaches this node: the merged
 //           topology is fixed at bind time.
 // Errors:   a line outside every UV chart, a group across two charts, a mesh without UVs or

@@ -4,9 +4,11 @@
 #include <furrow/animation/pose.h>
 #include <furrow/animation/wrinkle_displacement.h>
 #include <furrow/graph/value.h>
+#include <furrow/merge/merge_regions.h>
 #include <furrow/merge/merged_mesh.h>
 #include <furrow/mesh/skeleton.h>
 #include <furrow/mesh/types.h>
+#include <furrow/region/line_stations.h>
 #include <furrow/region/remesh_region.h>
 #include <furrow/region/voronoi_region.h>
 #include <furrow/region/wrinkle_lines.h>
@@ -44,6 +46,9 @@ struct LineSetObject final : graph::Object {
   // Per line, its (noded) points lifted onto the base mesh (model units, rest pose); empty
   // without a base mesh. What joint drivers measure the bend at.
   std::vector<std::vector<Eigen::Vector3d>> restPoints;
+  // Where each line's depth is sampled (furrow/region/line_stations.h): what a per-station
+  // shrink, the solver's station depths and the deformer's binding are indexed by.
+  region::LineStations stations;
   static constexpr std::string_view kTypeName = "LineSet";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
@@ -83,6 +88,11 @@ struct RegionMeshesObject final : graph::Object {
 struct MergedMeshObject final : graph::Object {
   merge::MergedMesh merged;
   std::shared_ptr<const RegionMeshesObject> regionMeshes;  // keeps the line set alive
+  // For the next merge (merge::mergeRegionsReusing): every group's part, matched by the address
+  // of its region and region mesh, which `regionMeshes` keeps alive, and of the base mesh, which
+  // `base` keeps alive.
+  merge::MergeReuse reuse;
+  std::shared_ptr<const MeshObject> base;
   static constexpr std::string_view kTypeName = "MergedMesh";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
@@ -134,10 +144,19 @@ struct PosedMeshObject final : graph::Object {
   std::shared_ptr<const WrinkleDeformationObject> deformation;
   mesh::Positions positions;  // N x 3
   mesh::Normals normals;      // N x 3, unit
+  // The depth entries applied (the deformation's, capped by the skin node's fold guard); empty
+  // without a deformation. What an animated export plays.
+  Eigen::VectorXd appliedDepths;
   std::shared_ptr<SkinEvaluatorCache> evaluatorCache;
   static constexpr std::string_view kTypeName = "PosedMesh";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;
+  // The depth entries the frame shows: appliedDepths, or the deformation's where none were
+  // recorded (a frame made without the skin node); empty without a deformation.
+  const Eigen::VectorXd& shownDepths() const {
+    static const Eigen::VectorXd none;
+    return appliedDepths.size() ? appliedDepths : deformation ? deformation->depths : none;
+  }
 };
 
 // The triangle mesh inside any mesh-carrying object (Mesh, MergedMesh, PosedMesh's rest), or null.

@@ -11,9 +11,9 @@
 //           limit changed h), depthRatio (unlimited h / a, the next warm start); and the scalar
 //           restArcLength C. All outputs come from one compute (furrow::profile::solveProfile).
 // Affects:  every input affects every output.
-// Warm start: the previous depthRatio output, when it has as many entries as `shrink`, seeds
-//           Newton (1-2 steps along an animation instead of 4-7 cold). The result is the same to
-//           the solver tolerance (|G - C| <= 1e-12 C) whichever start is used.
+// Start:    the exact solve starts from a precomputed inverse of the arc length
+//           (depth_ratio_table.h) and meets its tolerance in 0 Newton steps, whatever was
+//           evaluated before (depthRatio is still published).
 // Errors:   invalid parameters (a0 <= 0, h0 < 0, reach <= 2 a0, S <= 0 or not finite, S_eff <= 0)
 //           make the node fail with the kernel's message and the index of the entry at fault.
 // Warnings: "depth limit active at N of M entries".

@@ -6,10 +6,14 @@
 // Reads:    restMesh (a Mesh or MergedMesh with skin weights and normals), skeleton, pose,
 //           deformation (optional WrinkleDeformation of the same mesh; unconnected = bare
 //           skinning), method (lbs: linear blend, what glTF viewers play; dqs: dual quaternions),
-//           wrinkleNormals (perturb the normals by the wrinkle's slope).
+//           wrinkleNormals (perturb the normals by the wrinkle's slope), foldGuard (default on:
+//           lower the depth of the depth stations around any triangle the wrinkle would turn over
+//           while bare skinning leaves it the right way up; furrow/animation/fold_guard.h).
 // Computes: mesh (PosedMesh: N x 3 positions and unit normals over the rest mesh's topology, UVs
-//           and skin, which it shares; the pose and deformation that made it). One fused pass
-//           per frame (furrow::animation::FrameEvaluator).
+//           and skin, which it shares; the pose and deformation that made it, and the depths
+//           applied after the fold guard, which an animated export plays); foldGuardCapped (depth
+//           stations lowered this frame). One fused pass per frame, plus one over the wrinkle
+//           triangles' vertices for the guard (furrow::animation::FrameEvaluator).
 // Affects:  every input affects `mesh`.
 // Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
 //           previous compute while mesh, skeleton, binding, method and wrinkleNormals are the

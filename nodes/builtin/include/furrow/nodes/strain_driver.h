@@ -14,7 +14,9 @@
 //           ratio mode would need for that S, so the two drivers' angle plugs compare), side (1
 //           where S < 1 - 1e-5: compressed, the inner side of a bend; -1 where S > 1 + 1e-5:
 //           stretched; 0 otherwise: a glTF skin's float32 inverse bind matrices alone move S by
-//           up to ~1e-6 at the identity pose); binding (the
+//           up to ~1e-6 at the identity pose); stationShrink (S at every depth station of the
+//           lineSet, the smoothed samples interpolated in arc length: S along the lines, what
+//           wrinkleSolver.shrink takes for a depth that varies along a line); binding (the
 //           samples and neighbourhoods, reused by the next compute while lineSet, restMesh and the
 //           three options are the same objects / values, so a pose change costs one pass over the
 //           neighbourhoods).

@@ -8,7 +8,8 @@
 // line) times the merge's clip fade at chart clips.
 //
 // Reads:    merged (MergedMesh: per-vertex line, x0, rest normal, arc length, clip fade; its line
-//           set gives a0, reach, taper and the junctions), depth (h per line), mode (restSpace:
+//           set gives a0, reach, taper, the junctions and the depth stations), depth (h per depth
+//           station, or per line: the same h at all its stations), mode (restSpace:
 //           added in rest space before skinning — what the glTF export's morph targets play;
 //           skinnedNormal: added after skinning along the skinned, renormalised normal, exactly
 //           h phi deep whatever the skin blend, but no glTF viewer can play it).
@@ -18,8 +19,8 @@
 // Affects:  merged -> everything; depth and mode -> deformation, maxDepth.
 // Caching:  the binding is reused from the previous compute while `merged` is the same object, so
 //           a pose change costs O(lines) here.
-// Errors:   a depth array whose size is not the line count, negative or NaN depths (naming the
-//           line); binding errors (naming the vertex).
+// Errors:   a depth array whose size is neither the station count nor the line count, negative
+//           or NaN depths (naming the line); binding errors (naming the vertex).
 // Threading: compute is const; one compute per graph at a time (graph.h).
 #include <furrow/graph/node.h>
 

@@ -9,12 +9,17 @@
 //           snapTolerance (UV distance under which line ends snap together or onto a line),
 //           simplifyTolerance (stroke cleaning tolerance, a fraction of each line's a0, default
 //           1/20: drawn points within it of the cleaned line are dropped; clean_strokes.h).
+//           stationSpacing / junctionBlend (where each line's depth is sampled: at most
+//           stationSpacing reaches apart, and junctionBlend a0 either side of every point where
+//           lines meet; furrow/region/line_stations.h).
 //           With a mesh, the lines of one group share one scale (the length-weighted mean of
 //           their measured ones), so a group's region is one offset distance in UV.
 // Computes: lineSet (a LineSet object: noded lines, junctions, groups), groupCount, lineNames,
 //           lineSigma (per line), anisotropy (per line; 1 = conformal UV layout), lineDeviation
 //           (per line: largest distance, model units, of a drawn point from the cleaned line),
-//           droppedPoints (per line: drawn points removed by cleaning), from
+//           droppedPoints (per line: drawn points removed by cleaning), stationLine / stationArc
+//           (per depth station: its line and arc length, model units; the lineSet carries them
+//           for the drivers, the solver and the deformer), from
 //           furrow::region::validateLines and furrow::rig::estimateLineScale.
 // Affects:  every input affects every output.
 // Errors:   everything validateLines refuses (wrinkle_lines.h: the line and the field or point

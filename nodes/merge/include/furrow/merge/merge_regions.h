@@ -31,6 +31,7 @@
 #include "furrow/region/remesh_region.h"
 #include "furrow/region/voronoi_region.h"
 
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -85,5 +86,39 @@ struct MergeGroup {
 // (location, CDT) and O(b * c) for b region-boundary edges near c chart-boundary / cut edges.
 MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups,
                         const MergeOptions& options = {});
+
+// ---- Incremental merging -------------------------------------------------------------------
+// Steps 1, 2, 3 and 6 of a group (its chart, clip, the base triangles it cuts, its lifted
+// vertices and their attributes) read only the base mesh, that group's region and region mesh,
+// the line fields a region reads (region::sameRegionInputs) and the options; the rest (numbering,
+// joining, the band per chart) is cheap. A merge can therefore keep each group's part for the
+// next one, which recomputes only the groups whose region or mesh changed: after a one-line edit,
+// one group's lift instead of all of them. The output is bit-identical to mergeRegions without
+// reuse (tests/merge/merge_reuse_test.cpp): the parts hold exactly what a full merge computes.
+struct MergeBaseIndex;  // the base mesh's UV charts, locator and chart-boundary grids (private)
+struct MergeGroupPart;  // one group's chart, clip, cut and lifted vertices (private)
+
+// What one merge leaves for the next. Immutable parts, shared (copying a MergeReuse is cheap).
+struct MergeReuse {
+  const mesh::TriangleMesh* base = nullptr;  // the base it was computed on (matched by address)
+  MergeOptions options;                      // line_set unused
+  std::shared_ptr<const MergeBaseIndex> base_index;
+  std::vector<std::shared_ptr<const MergeGroupPart>> parts;  // per group of that merge
+};
+
+struct IncrementalMerge {
+  MergedMesh merged;
+  MergeReuse reuse;                 // for the next call
+  std::vector<int> merged_groups;   // groups computed anew (ascending); the others were reused
+};
+
+// mergeRegions, reusing `previous` (may be null) where it applies: the base index if `base` is
+// the same object with the same chart options; a group's part if, besides, its region and region
+// mesh are the objects a part of `previous` was computed from (matched by address, so the caller
+// must keep everything `previous` was computed from alive and unchanged: the Merge node keeps it
+// in its previous MergedMesh object) and the lift, margins and clip fade are the same. Errors
+// and complexity as mergeRegions, the per-group terms only for the groups computed anew.
+IncrementalMerge mergeRegionsReusing(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups,
+                                     const MergeOptions& options, const MergeReuse* previous);
 
 }  // namespace furrow::merge

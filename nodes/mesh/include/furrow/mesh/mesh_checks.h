@@ -19,6 +19,13 @@ struct MeshCheckOptions {
   bool require_normals = true;
 };
 
+/// Whether skin weights stored as float32 sum to 1 the way the Khronos glTF validator checks it:
+/// the float32 sum of the non-zero weights, in slot order, within 2e-7 per non-zero weight
+/// (ACCESSOR_WEIGHTS_NON_NORMALIZED otherwise). The readers call rows failing this "off" (more
+/// than float storage explains) and renormalise them; writeGltf renormalises them before writing.
+/// O(count).
+bool floatWeightSumIsOne(const double* weights, int count);
+
 /// Checks: array shapes agree (normals and uvs N rows, or empty if not required; joints and
 /// weights both empty or both N x 4), at least one triangle, indices in [0, N), every value
 /// finite, normals of unit length, weights >= 0 summing to 1, joint indices in

@@ -44,28 +44,42 @@ std::uintmax_t checkMeshFile(const std::filesystem::path& path);
 
 /// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
 ///
-/// Which mesh: the first node (in node order) that has both a mesh and a skin; if none, the first
-/// node with a mesh (then the result has no skeleton and positions/normals are transformed by the
-/// node's global transform, with a warning if that is not the identity). All primitives of that
-/// mesh are concatenated (vertex indices offset); other meshes are ignored with a warning.
+/// Which meshes: skinned files (some node has a mesh and a skin) read every node whose mesh is
+/// bound to the skin of the first such node (node order), e.g. a body split into torso, head and
+/// legs; a mesh instantiated twice with that skin is read once (warning). Their primitives are
+/// concatenated into one TriangleMesh, in node then primitive order (vertex indices offset; a
+/// warning gives each glTF mesh's vertex range); Skeleton::mesh_node is the first node, and the
+/// mesh name the glTF mesh names joined by '+'. glTF ignores a skinned mesh node's own transform
+/// (the joints place the mesh), and so does this reader. Meshes on nodes without that skin are
+/// ignored (one warning naming them). Unskinned files read every node with a mesh, each
+/// transformed by its node's global transform (warning when that is not the identity); skin
+/// attributes on a node without a skin are ignored (warning).
 /// Primitives: TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (strips and fans triangulated, windings
 /// kept, degenerate strip triangles dropped); non-indexed primitives are supported.
 /// Attributes: POSITION, NORMAL (computed if missing, warning), TEXCOORD_0 (required), JOINTS_0
-/// (unsigned byte/short) and WEIGHTS_0 (float or normalised unsigned byte/short). JOINTS_1 /
-/// WEIGHTS_1: the four largest influences are kept and renormalised, with a warning. Morph targets
-/// are ignored (warning); animations of a skinned mesh are read (LoadedMesh::animations), those
-/// of an unskinned one ignored (warning). Images are not decoded.
+/// (unsigned byte/short) and WEIGHTS_0 (float or normalised unsigned byte/short).
+/// Skin weights, per vertex: a joint named in two slots is merged into one (warning); with
+/// JOINTS_1 / WEIGHTS_1 the four largest influences are kept (warning); the sum must be 1 within
+/// ReadOptions::checks.weight_sum_tolerance (4/255 for quantised weights), else the file is
+/// refused naming mesh, primitive and vertex. Rows whose float32 sum the Khronos validator calls
+/// non-normalised (floatWeightSumIsOne) are renormalised, with one warning per glTF mesh saying
+/// how many vertices and how far off the worst was; quantised and truncated rows are renormalised
+/// too; every other row is kept bit for bit.
+/// Morph targets are ignored (warning); animations of a skinned mesh are read
+/// (LoadedMesh::animations; channels on nodes that are not joints are skipped, one warning per
+/// animation), those of an unskinned one ignored (warning). Images are not decoded.
 /// Skeleton: the skin's joints in skin order, inverse bind matrices (identity if absent), the
-/// whole node hierarchy with rest TRS (node matrices decomposed).
+/// whole node hierarchy with rest TRS (node matrices decomposed), each joint's parent the nearest
+/// ancestor node that is a joint.
 /// Errors (MeshFileError naming the file and the field): missing/unreadable file, a directory,
 /// a file over kMaxMeshFileBytes, not glTF, a GLB container whose lengths disagree with the file
 /// size (truncated) or whose second chunk is not BIN, truncated or corrupt buffers, accessors
 /// whose count * stride runs past their bufferView (checked before anything is allocated), an
 /// accessor without bufferView of more than kMaxZeroAccessorElements, a node hierarchy with a
-/// cycle (names the node), points/lines primitives, missing
-/// POSITION or TEXCOORD_0, sparse accessors, primitives that differ in skinning, joint index
-/// outside the skin, weights not summing to 1 (ReadOptions::checks tolerance; first bad vertex),
-/// non-finite positions, indices out of range.
+/// cycle (names the node), a node's mesh or skin index out of range, points/lines primitives,
+/// missing POSITION or TEXCOORD_0, sparse accessors, a primitive without JOINTS_0 in a skinned
+/// mesh, joint index outside the skin, negative or non-finite weights, weights not summing to 1
+/// (see above), non-finite positions, indices out of range.
 /// Complexity O(file size).
 LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& options = {});
 

@@ -66,6 +66,8 @@ struct GltfWriteOptions {
 /// Writes a glTF 2.0 file. Vertex data is written as float (indices as unsigned short/int, joints
 /// as unsigned byte/short), so a round trip is exact to float precision. Joint slots with weight 0
 /// are written as joint 0 (what the validator expects); node transforms as JSON doubles (exact).
+/// Skin weights whose float32 sum the validator would call non-normalised (floatWeightSumIsOne)
+/// are divided by their sum first; the others are written as they are.
 ///
 /// Inputs: mesh (validated with validateMesh: UVs and unit normals required); skeleton required
 /// iff the mesh has a skin. With a skeleton the whole node hierarchy is re-emitted (names, rest

@@ -13,8 +13,10 @@
 // known in closed form (phi' is a quadratic per section; they approach the real zeros of phi',
 // t = 28/15, 2 and k, as r grows). A panel is bisected until every such root lies outside its
 // Bernstein ellipse of parameter rho = 3.6, which bounds the Gauss-Legendre error by about
-// rho^-20 of the panel's share. Measured against a long double reference (tests/profile) over
-// r in [1e-3, 2e5] and k in [2.05, 40]: at most 2e-14 relative (the contract is 1e-13).
+// rho^-20 of the panel's share. Measured against a long double reference (tests/profile): at most
+// 2e-14 relative on a grid of r in [1e-3, 2e5] and k in [2.05, 40], and 8.6e-14 on a 1%-spaced
+// scan of r in [1e-3, 1e5] (k = 2.5, r = 0.43, just before the first split; 3.3e-14 for the
+// default k); the contract is 1e-13.
 // 10 points and rho = 3.6 are the cheapest pair found that keeps a 5x margin: 8 or 9 points need
 // more panels, 12 points buy nothing at typical r. The layout is a function of (r, k) only, so
 // results are deterministic. Panels used: 2 for r <~ 0.5, 3 at r = 1, 4 at r = 3, 6 at r = 10,

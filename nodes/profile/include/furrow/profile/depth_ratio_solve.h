@@ -11,8 +11,9 @@
 // keeps a warm start at about 2 steps even when r changes by 10% per frame (it falls back to the
 // Newton step if its denominator is not positive). The initial bracket comes from the bounds of
 // arc_length.h:  (T - k) / M <= r* <= sqrt(T^2 - k^2) / M.
-// A cold start begins at the upper bound; a warm start (the previous frame's r) is used when it
-// lies inside the bracket. The bracket shrinks with the sign of every residual, and a step that
+// A cold start begins at the upper bound; a warm start is used when it lies inside the bracket:
+// the previous frame's r, or (what solveProfile passes) the depth-ratio table's r
+// (depth_ratio_table.h), at which the first check already passes. The bracket shrinks with the sign of every residual, and a step that
 // leaves it is replaced by bisection, so the iteration cannot diverge.
 // Stops when |Gamma(r) - T| <= relative_tolerance * T (the residual is checked before each step,
 // so a warm start at the root takes 0 steps).
@@ -24,7 +25,8 @@
 // non-finite warm start, tolerance outside (0, 1e-3] or max_iterations < 1; std::runtime_error if
 // max_iterations steps do not converge (does not happen for valid input; see the benchmarks for
 // typical counts).
-// Complexity: (iterations + 1) x normalizedArcLengthWithDerivative.
+// Complexity: (iterations + 1) x normalizedArcLengthWithDerivative: about 2.8 steps cold, 2.0-2.2
+// warm-started along an animation, 0 from the table (bench/profile NewtonSteps).
 #include "furrow/profile/shape_function.h"
 
 #include <optional>

@@ -1,0 +1,73 @@
+#pragma once
+// The fold guard: a wrinkle never turns over a triangle that bare skinning leaves the right way up.
+// Method: docs/method.md#fold-guard
+//
+// Per frame, with B_v the bare skinned position of vertex v, D_v its skinned displacement per
+// unit depth (restSpace: the blended matrix times u = phi taper n; skinnedNormal: phi taper times
+// the skinned normal) and h_v its depth (vertexDepth of the depth entries), the wrinkled triangle
+// (i, j, k) has edges e(lambda) = (B_j - B_i) + lambda (h_j D_j - h_i D_i) (and likewise for k)
+// when its depths are scaled by lambda. Its orientation against the bare face n = (B_j - B_i) x
+// (B_k - B_i) is the quadratic g(lambda) = (e1 x e2) . n, with g(0) = |n|^2 > 0. A triangle is
+// turned over when g(1) < min_area_ratio |n|^2. The guard finds the largest lambda_t in [0, 1]
+// with g >= min_area_ratio |n|^2 on [0, lambda_t] and scales the depth of every depth entry the
+// triangle's corners interpolate by at most lambda_t (an entry takes the smallest over its
+// triangles); a few passes settle entries shared by triangles with different limits.
+// Triangles that bare skinning itself turns over (their bare face against the mean of their
+// corners' skinned normals) or that have no area are left alone: the wrinkle cannot unfold them.
+// The depth is so limited per depth station, so a glTF export of the capped depths plays the
+// guarded mesh exactly; the limit is continuous in the pose (roots of a quadratic).
+//
+// Inputs: the binding and the mesh's triangles (construction); per frame, for vertices() in
+// order, B, D and the skinned normals (3 doubles each), and the entries' depths.
+// Outputs: the depths, capped in place; the number of entries capped and of triangles still
+// turned over after the passes (0 in every test so far).
+// Complexity: O(triangles touching wrinkle vertices) for the first pass, then O(triangles of the
+// entries the last pass changed) per pass. Deterministic.
+// Threading: const after construction; cap() may run on several threads with their own buffers.
+#include "furrow/animation/wrinkle_displacement.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace furrow::animation {
+
+struct FoldGuardOptions {
+  double min_area_ratio = 1e-3;  ///< a guarded triangle keeps at least this share of its bare face
+  int passes = 8;                ///< at most this many capping passes (each followed by a check)
+};
+
+struct FoldGuardResult {
+  int capped_entries = 0;     ///< depth entries whose depth was lowered
+  int unresolved_triangles = 0;  ///< triangles still turned over after the last pass
+  int passes = 0;                ///< capping passes run (0: nothing was turned over)
+};
+
+class FoldGuard {
+ public:
+  FoldGuard(const WrinkleBinding& binding, const mesh::Triangles& triangles, const FoldGuardOptions& options = {});
+
+  /// The vertices whose bare positions, unit displacements and skinned normals cap() reads, ascending.
+  const std::vector<int>& vertices() const { return vertices_; }
+
+  /// bare, unit, normals: 3 doubles per entry of vertices(). depths: the frame's depth entries.
+  FoldGuardResult cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths) const;
+
+ private:
+  struct VertexDepth {
+    int first = -1, second = -1;  // depth entries (-1: not a wrinkle vertex)
+    double fraction = 0.0;
+  };
+  // lambda_t of one triangle (corners as indices into vertices(); 1 = nothing to cap) from the
+  // guard vertices' bare positions and displacements h_v D_v, 6 doubles per vertex.
+  double limitOf(const std::array<int, 3>& triangle, const double* frame, const double* normals) const;
+
+  std::vector<int> vertices_;
+  std::vector<VertexDepth> vertex_depth_;  // per guard vertex
+  std::vector<std::array<int, 3>> triangles_;  // corners as indices into vertices()
+  std::vector<std::vector<int>> entry_triangles_;  // per depth entry, the triangles that interpolate it
+  FoldGuardOptions options_;
+};
+
+}  // namespace furrow::animation

@@ -1,0 +1,146 @@
+#include "furrow/animation/fold_guard.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace furrow::animation {
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+
+V3 at(const double* rows, int slot) { return Eigen::Map<const V3>(rows + 3 * slot); }
+
+// The largest lambda in [0, 1] with a + b x + c x^2 >= 0 on [0, lambda], given a > 0.
+double firstRootOrOne(double a, double b, double c) {
+  if (a + b + c >= 0 && (c <= 0 || b >= 0 || -b / (2 * c) >= 1)) return 1.0;  // no dip below 0 on [0, 1]
+  double root = 1.0;
+  if (std::abs(c) < 1e-300) {
+    if (b < 0) root = -a / b;
+  } else {
+    const double disc = b * b - 4 * a * c;
+    if (disc >= 0) {
+      const double s = std::sqrt(disc);
+      // Numerically stable pair of roots.
+      const double q = -0.5 * (b + (b >= 0 ? s : -s));
+      double r1 = q / c, r2 = q != 0 ? a / q : r1;
+      if (r1 > r2) std::swap(r1, r2);
+      if (r1 > 0) root = r1;
+      else if (r2 > 0) root = r2;
+    }
+  }
+  return std::clamp(root, 0.0, 1.0);
+}
+
+}  // namespace
+
+FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Triangles& t, const FoldGuardOptions& options) : options_(options) {
+  const Eigen::Index n = b.line.size();
+  std::vector<int> slot(static_cast<size_t>(n), -1);
+  std::vector<int> kept;
+  for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
+    bool touches = false;
+    for (int c = 0; c < 3; ++c) touches |= t(f, c) >= 0 && t(f, c) < n && b.line[t(f, c)] >= 0;
+    if (!touches) continue;
+    kept.push_back(f);
+    for (int c = 0; c < 3; ++c) slot[static_cast<size_t>(t(f, c))] = 0;
+  }
+  for (int v = 0; v < static_cast<int>(n); ++v)
+    if (slot[static_cast<size_t>(v)] == 0) {
+      slot[static_cast<size_t>(v)] = static_cast<int>(vertices_.size());
+      vertices_.push_back(v);
+    }
+  for (int v : vertices_)
+    vertex_depth_.push_back(b.line[v] < 0 ? VertexDepth{} : VertexDepth{b.depth_first[v], b.depth_second[v], b.depth_fraction[v]});
+  for (int f : kept) {
+    const std::array<int, 3> slots{slot[static_cast<size_t>(t(f, 0))], slot[static_cast<size_t>(t(f, 1))],
+                                   slot[static_cast<size_t>(t(f, 2))]};
+    for (int k : slots) {
+      const VertexDepth& d = vertex_depth_[static_cast<size_t>(k)];
+      for (int e : {d.first, d.second}) {
+        if (e < 0) continue;
+        if (entry_triangles_.size() <= static_cast<size_t>(e)) entry_triangles_.resize(static_cast<size_t>(e) + 1);
+        auto& list = entry_triangles_[static_cast<size_t>(e)];
+        if (list.empty() || list.back() != static_cast<int>(triangles_.size())) list.push_back(static_cast<int>(triangles_.size()));
+      }
+    }
+    triangles_.push_back(slots);
+  }
+}
+
+double FoldGuard::limitOf(const std::array<int, 3>& tri, const double* frame, const double* normals) const {
+  const double* c0 = frame + 6 * tri[0];
+  const double* c1 = frame + 6 * tri[1];
+  const double* c2 = frame + 6 * tri[2];
+  const V3 p0 = Eigen::Map<const V3>(c0), d0 = Eigen::Map<const V3>(c0 + 3);
+  const V3 e1 = Eigen::Map<const V3>(c1) - p0, e2 = Eigen::Map<const V3>(c2) - p0;
+  const V3 f1 = Eigen::Map<const V3>(c1 + 3) - d0, f2 = Eigen::Map<const V3>(c2 + 3) - d0;
+  const V3 n = e1.cross(e2);
+  const double a = n.squaredNorm();
+  if (!(a > 0)) return 1.0;  // degenerate
+  const double floor = options_.min_area_ratio * a;
+  const double lambda = firstRootOrOne(a - floor, (e1.cross(f2) + f1.cross(e2)).dot(n), f1.cross(f2).dot(n));
+  if (lambda >= 1.0) return 1.0;
+  // Folded by bare skinning itself (its face against its corners' skinned normals): left alone.
+  const V3 normalSum = at(normals, tri[0]) + at(normals, tri[1]) + at(normals, tri[2]);
+  return n.dot(normalSum) < 0 ? 1.0 : lambda;
+}
+
+FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths) const {
+  FoldGuardResult result;
+  const size_t entries = static_cast<size_t>(depths.size());
+  std::vector<double> limit(entries, 1.0);
+  std::vector<char> capped(entries, 0), changed(entries, 0);
+  std::vector<int> stamp(triangles_.size(), -1), check;
+  // Per guard vertex, interleaved so a triangle corner is one read: B_v, then h_v D_v.
+  std::vector<double> frame(6 * vertices_.size(), 0.0);
+  for (size_t k = 0; k < vertices_.size(); ++k)
+    for (size_t c = 0; c < 3; ++c) frame[6 * k + c] = bare[3 * k + c];
+  for (int pass = 0;; ++pass) {
+    for (size_t k = 0; k < vertices_.size(); ++k) {
+      const VertexDepth& v = vertex_depth_[k];
+      const double h = v.first < 0 ? 0.0 : interpolateDepth(depths[v.first], depths[v.second], v.fraction);
+      for (size_t c = 0; c < 3; ++c) frame[6 * k + 3 + c] = h * unit[3 * k + c];
+    }
+    // Pass 0 checks every triangle; later passes only those whose depths the last pass changed.
+    check.clear();
+    if (pass == 0) {
+      for (size_t t = 0; t < triangles_.size(); ++t) check.push_back(static_cast<int>(t));
+    } else {
+      for (size_t e = 0; e < entries && e < entry_triangles_.size(); ++e) {
+        if (!changed[e]) continue;
+        for (int t : entry_triangles_[e])
+          if (stamp[static_cast<size_t>(t)] != pass) stamp[static_cast<size_t>(t)] = pass, check.push_back(t);
+      }
+    }
+    std::fill(limit.begin(), limit.end(), 1.0);
+    int turned = 0;
+    for (int t : check) {
+      const auto& tri = triangles_[static_cast<size_t>(t)];
+      const double lambda = limitOf(tri, frame.data(), normals);
+      if (lambda >= 1.0) continue;
+      ++turned;
+      for (int slot : tri) {
+        const VertexDepth& k = vertex_depth_[static_cast<size_t>(slot)];
+        if (k.first < 0) continue;
+        limit[static_cast<size_t>(k.first)] = std::min(limit[static_cast<size_t>(k.first)], lambda);
+        limit[static_cast<size_t>(k.second)] = std::min(limit[static_cast<size_t>(k.second)], lambda);
+      }
+    }
+    result.unresolved_triangles = turned;
+    result.passes = pass;
+    if (turned == 0 || pass == options_.passes) break;
+    for (size_t e = 0; e < entries; ++e) {
+      changed[e] = limit[e] < 1.0;
+      if (!changed[e]) continue;
+      depths[static_cast<Eigen::Index>(e)] *= limit[e];
+      capped[e] = 1;
+    }
+  }
+  result.capped_entries = static_cast<int>(std::count(capped.begin(), capped.end(), 1));
+  return result;
+}
+
+}  // namespace furrow::animation

@@ -1,0 +1,31 @@
+#pragma once
+// How much of a mesh's UV layout is covered more than once (mirrored or overlapping charts, or
+// several meshes laid out in the same unit square). Wrinkle lines are drawn in UV, so a UV point
+// covered twice names two places on the surface: readers warn about it.
+
+#include "furrow/mesh/types.h"
+
+namespace furrow::mesh {
+
+struct UvOverlapOptions {
+  /// Sampling grid: resolution x resolution cells over the UV bounding box; a cell counts as
+  /// covered by a triangle when its centre is strictly inside it (a centre on a shared edge is
+  /// not counted twice). Default 256.
+  int resolution = 256;
+};
+
+struct UvOverlap {
+  long long covered_cells = 0;     ///< cells covered by at least one triangle
+  long long overlapped_cells = 0;  ///< cells covered by two or more
+  /// overlapped / covered (0 when nothing is covered): the share of the layout's area that maps
+  /// to more than one place on the surface, to the grid's resolution.
+  double fraction() const { return covered_cells ? static_cast<double>(overlapped_cells) / covered_cells : 0.0; }
+};
+
+/// Samples triangles `triangles` (rows of F x 3 indices into `uvs`) on the grid. Degenerate
+/// (zero-area) UV triangles cover nothing. Deterministic. Errors: std::invalid_argument for a
+/// resolution outside [1, 4096] or an index out of range. Complexity O(F + resolution^2 + the
+/// cells under the triangles' bounding boxes).
+UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvOverlapOptions& options = {});
+
+}  // namespace furrow::mesh

@@ -1,0 +1,156 @@
+// The fold guard kernel (furrow/animation/fold_guard.h) on a flat sheet with a crease along x:
+// a displacement straight out of the sheet turns nothing over and is left alone; one that leans
+// the crease walls over each other is capped until no triangle is turned over, only at the
+// depth entries of the turned triangles; a triangle bare skinning itself folds is left alone.
+#include "furrow/animation/fold_guard.h"
+
+#include "test_support.h"
+
+#include <Eigen/Geometry>
+
+using namespace furrow;
+using namespace furrow::animation;
+
+namespace {
+
+// A (n+1) x (n+1) grid over [-1, 1]^2 in z = 0; every vertex within 0.5 of y = 0 is a wrinkle
+// vertex of line 0 with weight phi-like 1 - 2|y| and its depth interpolated from entry 0 at
+// x = -1 to entry 1 at x = 1.
+struct Sheet {
+  mesh::Positions bare;
+  mesh::Triangles triangles;
+  WrinkleBinding binding;
+};
+
+Sheet makeSheet(int n) {
+  Sheet s;
+  const int side = n + 1, count = side * side;
+  s.bare.resize(count, 3);
+  s.binding.line_count = 1;
+  s.binding.line = Eigen::VectorXi::Constant(count, -1);
+  s.binding.weight = Eigen::VectorXd::Zero(count);
+  s.binding.depth_line = {0, 0};
+  s.binding.depth_first = Eigen::VectorXi::Constant(count, -1);
+  s.binding.depth_second = Eigen::VectorXi::Constant(count, -1);
+  s.binding.depth_fraction = Eigen::VectorXd::Zero(count);
+  for (int r = 0; r < side; ++r)
+    for (int c = 0; c < side; ++c) {
+      const int v = r * side + c;
+      const double x = -1 + 2.0 * c / n, y = -1 + 2.0 * r / n;
+      s.bare.row(v) << x, y, 0;
+      if (std::abs(y) > 0.5) continue;
+      s.binding.line[v] = 0;
+      s.binding.weight[v] = 1 - 2 * std::abs(y);
+      s.binding.depth_first[v] = 0;
+      s.binding.depth_second[v] = 1;
+      s.binding.depth_fraction[v] = (x + 1) / 2;
+      s.binding.vertices.push_back(v);
+    }
+  s.triangles.resize(2 * n * n, 3);
+  for (int r = 0, f = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const int v = r * side + c;
+      s.triangles.row(f++) << v, v + 1, v + side + 1;
+      s.triangles.row(f++) << v, v + side + 1, v + side;
+    }
+  return s;
+}
+
+// Per guard vertex: bare position, unit displacement w * direction(y), normal +z.
+struct Frame {
+  std::vector<double> bare, unit, normals;
+};
+
+Frame frameOf(const Sheet& s, const FoldGuard& guard, double lean) {
+  Frame f;
+  for (int v : guard.vertices()) {
+    const Eigen::Vector3d p = s.bare.row(v).transpose();
+    // The wall on either side leans towards the line by `lean` per unit of depth.
+    const Eigen::Vector3d d = s.binding.weight[v] * Eigen::Vector3d(0, p.y() > 0 ? -lean : lean, -1);
+    for (int c = 0; c < 3; ++c) {
+      f.bare.push_back(p[c]);
+      f.unit.push_back(d[c]);
+      f.normals.push_back(c == 2 ? 1.0 : 0.0);
+    }
+  }
+  return f;
+}
+
+int turnedOver(const Sheet& s, const FoldGuard& guard, const Frame& f, const Eigen::VectorXd& depths) {
+  std::vector<int> slot(static_cast<size_t>(s.bare.rows()), -1);
+  for (size_t k = 0; k < guard.vertices().size(); ++k) slot[static_cast<size_t>(guard.vertices()[k])] = static_cast<int>(k);
+  int turned = 0;
+  for (int t = 0; t < s.triangles.rows(); ++t) {
+    Eigen::Vector3d p[3], q[3];
+    bool guarded = true;
+    for (int c = 0; c < 3; ++c) {
+      const int v = s.triangles(t, c), k = slot[static_cast<size_t>(v)];
+      guarded &= k >= 0;
+      p[c] = s.bare.row(v).transpose();
+      q[c] = p[c];
+      if (k >= 0 && s.binding.line[v] >= 0)
+        q[c] += vertexDepth(s.binding, depths.data(), v) * Eigen::Map<const Eigen::Vector3d>(f.unit.data() + 3 * k);
+    }
+    if (!guarded) continue;
+    if ((q[1] - q[0]).cross(q[2] - q[0]).dot((p[1] - p[0]).cross(p[2] - p[0])) < 0) ++turned;
+  }
+  return turned;
+}
+
+// A 20 x 20 sheet, its guard and a frame whose walls lean by `lean`.
+struct Guarded {
+  explicit Guarded(double lean) : sheet(makeSheet(20)), guard(sheet.binding, sheet.triangles), frame(frameOf(sheet, guard, lean)) {}
+  FoldGuardResult cap(Eigen::VectorXd& depths) const {
+    return guard.cap(frame.bare.data(), frame.unit.data(), frame.normals.data(), depths);
+  }
+  Sheet sheet;
+  FoldGuard guard;
+  Frame frame;
+};
+
+}  // namespace
+
+TEST(FoldGuard, ADisplacementOutOfTheSheetIsLeftAlone) {
+  const Guarded g(0.0);
+  Eigen::VectorXd depths(2);
+  depths << 0.3, 0.7;
+  const Eigen::VectorXd before = depths;
+  EXPECT_EQ(g.cap(depths).capped_entries, 0);
+  EXPECT_EQ(depths, before);
+}
+
+TEST(FoldGuard, LeaningWallsAreCappedUntilNothingIsTurnedOver) {
+  const Guarded g(3.0);
+  const Sheet& s = g.sheet;
+  const FoldGuard& guard = g.guard;
+  const Frame& f = g.frame;
+  // The walls lean 3 per unit depth: the vertices on the line and their neighbours 0.1 away
+  // (weight 0.8) cross when 3 h + 2.4 h > 0.1, h > 0.0185.
+  Eigen::VectorXd depths(2);
+  depths << 0.01, 0.5;
+  ASSERT_EQ(turnedOver(s, guard, f, Eigen::Vector2d(0.0, 0.0)), 0);
+  const int unguarded = turnedOver(s, guard, f, depths);
+  EXPECT_GT(unguarded, 10);
+  const FoldGuardResult r = g.cap(depths);
+  EXPECT_EQ(r.unresolved_triangles, 0);
+  EXPECT_EQ(turnedOver(s, guard, f, depths), 0);
+  EXPECT_GT(r.capped_entries, 0);
+  EXPECT_LE(depths.maxCoeff(), 0.1 / 5.4 + 1e-12);
+  // Tight: a quarter deeper and triangles turn over again.
+  EXPECT_GT(turnedOver(s, guard, f, 1.25 * depths), 0);
+  std::printf("leaning walls: %d triangles turned over unguarded; depths capped to %.4f, %.4f\n", unguarded, depths[0],
+              depths[1]);
+}
+
+TEST(FoldGuard, ATriangleFoldedByBareSkinningIsLeftAlone) {
+  Sheet s = makeSheet(4);
+  const FoldGuard guard(s.binding, s.triangles);
+  Frame f = frameOf(s, guard, 3.0);
+  // Every normal points down: bare skinning "folds" every triangle, the guard leaves them.
+  for (size_t k = 2; k < f.normals.size(); k += 3) f.normals[k] = -1.0;
+  Eigen::VectorXd depths(2);
+  depths << 0.5, 0.5;
+  const FoldGuardResult r = guard.cap(f.bare.data(), f.unit.data(), f.normals.data(), depths);
+  EXPECT_EQ(r.capped_entries, 0);
+  EXPECT_EQ(depths[1], 0.5);
+}

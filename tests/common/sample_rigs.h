@@ -1,0 +1,46 @@
+#pragma once
+// The sample rigs (samples/*.json) loaded through the graph for tests on the real hand, with an
+// extra skin node of the merged mesh (to compare the wrinkled output with bare skinning, or to
+// apply a frame's wrinkles at rest). The source tree is FURROW_SOURCE_DIR (set by
+// tests/CMakeLists.txt), else the working directory. Callers skip without the hand
+// (FURROW_REQUIRE_SAMPLE_HAND, furrow_test_support.h).
+#include <furrow/graph/furrow_graph.h>
+#include <furrow/nodes/builtin.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace furrow::test_support {
+
+inline std::filesystem::path sampleFile(const std::string& name) {
+  const char* src = std::getenv("FURROW_SOURCE_DIR");
+  return std::filesystem::path(src ? src : ".") / "samples" / name;
+}
+
+/// samples/<rig> plus a skin node `skin` of merge.merged posed by the pose node `pose` (the rig's,
+/// or a new one at the rest pose if the rig has no node of that name) and, when `deformation` is
+/// non-empty, deformed by that plug.
+inline std::unique_ptr<graph::Graph> loadWithExtraSkin(const std::string& rig, const std::string& skin,
+                                                       const std::string& pose, const std::string& deformation = "") {
+  auto g = graph::loadRig(sampleFile(rig), nodes::builtinRegistry());
+  const auto names = g->nodeNames();
+  if (std::find(names.begin(), names.end(), pose) == names.end()) {
+    g->addNode("pose", pose);
+    g->connect("hand.skeleton", pose + ".skeleton");
+  }
+  g->addNode("skin", skin);
+  g->connect("merge.merged", skin + ".restMesh");
+  g->connect("hand.skeleton", skin + ".skeleton");
+  g->connect(pose + ".pose", skin + ".pose");
+  if (!deformation.empty()) g->connect(deformation, skin + ".deformation");
+  return g;
+}
+
+/// The rig plus a `bare` skin node: the rig's merged mesh skinned at the rig's pose without the
+/// wrinkle (plug bare.mesh), to compare the wrinkled output (skin.mesh) against.
+inline std::unique_ptr<graph::Graph> loadWithBareSkin(const std::string& rig) { return loadWithExtraSkin(rig, "bare", "pose"); }
+
+}  // namespace furrow::test_support

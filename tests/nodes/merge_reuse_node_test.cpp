@@ -1,0 +1,83 @@
+// The sample rig's bind-time chain after one line edit (skipped without samples/assets): the
+// region, remesh and merge nodes recompute only the edited line's group (their rebuiltGroups), an
+// h0 edit recomputes none, and the merged mesh is bit-identical (every field, merged_digest.h) to
+// the one a freshly loaded rig with the edited lines builds.
+#include <furrow/graph/furrow_graph.h>
+#include <furrow/nodes/builtin.h>
+#include <furrow/nodes/objects.h>
+
+#include "furrow_test_support.h"
+#include "merged_digest.h"
+
+#include <gtest/gtest.h>
+
+namespace furrow::nodes {
+namespace {
+
+using graph::Json;
+using Groups = std::vector<graph::Int>;
+
+std::filesystem::path rigFile() {
+  const char* src = std::getenv("FURROW_SOURCE_DIR");
+  return std::filesystem::path(src ? src : ".") / "samples" / "hand_rig.json";
+}
+
+std::uint64_t mergedDigest(graph::Graph& g) {
+  return merge::test::digestOf(g.getObject<MergedMeshObject>("merge.merged")->merged);
+}
+
+// The digest a freshly loaded rig with these lines gives.
+std::uint64_t freshDigest(const Json& lines) {
+  auto g = graph::loadRig(rigFile(), builtinRegistry());
+  g->setValue("lines.lines", lines);
+  return mergedDigest(*g);
+}
+
+int lineIndex(const Json& lines, const std::string& name) {
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (lines[i]["name"] == name) return static_cast<int>(i);
+  return -1;
+}
+
+void expectRebuilt(graph::Graph& g, const Groups& groups, const std::string& what) {
+  for (const char* node : {"region", "remesh", "merge"})
+    EXPECT_EQ(g.get<Groups>(std::string(node) + ".rebuiltGroups"), groups) << node << " after " << what;
+}
+
+TEST(MergeReuseNode, OneLineEditRebuildsItsGroupOnlyAndMatchesAFreshRig) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  auto g = graph::loadRig(rigFile(), builtinRegistry());
+  const auto before = mergedDigest(*g);
+  EXPECT_EQ(g->get<Groups>("merge.rebuiltGroups").size(), static_cast<size_t>(g->get<graph::Int>("region.groupCount")));
+  Json lines = std::get<Json>(g->authoredValue("lines.lines"));
+  const auto set = g->getObject<LineSetObject>("lines.lineSet");
+
+  // A redrawn stroke: every point of one finger crease moved by 1e-3 in UV.
+  const int moved = lineIndex(lines, "middle-pip");
+  ASSERT_GE(moved, 0);
+  for (auto& p : lines[static_cast<size_t>(moved)]["points"]) p[0] = p[0].get<double>() + 1e-3;
+  g->setValue("lines.lines", lines);
+  const auto afterMove = mergedDigest(*g);
+  expectRebuilt(*g, {set->set.group_of_line[static_cast<size_t>(moved)]}, "moving middle-pip");
+  EXPECT_NE(afterMove, before);
+  EXPECT_EQ(afterMove, freshDigest(lines));
+
+  // a0 of a palm crease (by 10 %: 20 % would join its group with a neighbour's, renumbering
+  // every group, which voronoiRegion then rebuilds).
+  const int widened = lineIndex(lines, "palm-distal");
+  lines[static_cast<size_t>(widened)]["a0"] = 1.1 * lines[static_cast<size_t>(widened)]["a0"].get<double>();
+  g->setValue("lines.lines", lines);
+  const auto afterA0 = mergedDigest(*g);
+  ASSERT_EQ(g->get<graph::Int>("region.groupCount"), static_cast<graph::Int>(set->set.groups.size()));
+  expectRebuilt(*g, {set->set.group_of_line[static_cast<size_t>(widened)]}, "widening palm-distal");
+  EXPECT_EQ(afterA0, freshDigest(lines));
+
+  // h0 reaches no region: nothing is rebuilt and the merged mesh stays the same, bit for bit.
+  lines[static_cast<size_t>(widened)]["h0"] = 2.0 * lines[static_cast<size_t>(widened)]["h0"].get<double>();
+  g->setValue("lines.lines", lines);
+  EXPECT_EQ(mergedDigest(*g), afterA0);
+  expectRebuilt(*g, {}, "deepening palm-distal");
+}
+
+}  // namespace
+}  // namespace furrow::nodes

@@ -1,0 +1,117 @@
+"""furrow.SurfaceProjector and furrow.lines on the sample rig: strokes drawn on the surface become
+lines, mirror equals `furrow lines mirror`, edits are refused with the kernel's message."""
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import furrow
+import support
+
+CLI = os.path.join(os.environ.get("FURROW_BINARY_DIR", ""), "host_adapters", "cli", "furrow")
+
+
+class Lines(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        support.require_sample_hand(cls)
+        cls.g = furrow.load_rig(support.HAND_RIG)
+        cls.g.set("pose.file", "")
+        cls.rest = furrow.lines.base_mesh(cls.g)
+        cls.projector = furrow.lines.projector_of(cls.rest)
+        cls.records = cls.g.get("lines.lines")
+        cls.charts = cls.g.get("lines.lineSet").line_charts
+
+    def setUp(self):
+        self.g.set("lines.lines", self.records)
+
+    def lifted(self, index):
+        return self.projector.lift(np.array(self.records[index]["points"]), self.charts[index])
+
+    def test_a_lifted_line_maps_back_to_its_uv_points(self):
+        for index in range(len(self.records)):
+            mapped = self.projector.map(self.lifted(index), name=self.records[index]["name"])
+            error = np.abs(mapped["uv"] - np.array(self.records[index]["points"])).max()
+            self.assertLess(error, 1e-9, self.records[index]["name"])
+            self.assertLess(mapped["max_distance"], 1e-9)
+            self.assertEqual(mapped["chart"], self.charts[index])
+
+    def test_added_strokes_get_uv_points_defaults_and_the_authored_joints_of_finger_creases(self):
+        # Every line removed, then drawn again from its lifted 3-D points with no joint given.
+        names = [r["name"] for r in self.records]
+        strokes = [(name, self.lifted(i)) for i, name in enumerate(names)]
+        self.g.set("lines.lines", [])
+        added = furrow.lines.add_strokes(self.g, strokes)
+        self.assertEqual([r["name"] for r in added], names)
+        a0 = self.projector.bounding_box_diagonal / 200
+        matches = 0
+        for record, original in zip(added, self.records):
+            self.assertLess(np.abs(np.array(record["points"]) - np.array(original["points"])).max(), 1e-9)
+            self.assertAlmostEqual(record["a0"], a0, places=15)
+            self.assertAlmostEqual(record["h0"], 0.4 * a0, places=15)
+            matches += (record.get("joint"), record.get("parentJoint")) == (original["joint"], original["parentJoint"])
+            if "palm" not in original["name"]:  # finger, thumb and knuckle creases: the authored joints
+                self.assertEqual(record["joint"], original["joint"], original["name"])
+                self.assertEqual(record["parentJoint"], original["parentJoint"], original["name"])
+        self.assertEqual(matches, 19)
+
+    def test_names_are_made_unique_and_given_joints_are_kept(self):
+        self.g.set("lines.lines", self.records[:5] + self.records[6:])  # line 5 drawn again as another name
+        added = furrow.lines.add_strokes(self.g, [(self.records[0]["name"], self.lifted(5))], joint="wrist",
+                                         parent_joint="", a0=0.001, h0=0.0002)
+        self.assertEqual(added[0]["name"], self.records[0]["name"] + "-2")
+        self.assertEqual(added[0]["joint"], "wrist")
+        self.assertNotIn("parentJoint", added[0])
+        self.assertEqual((added[0]["a0"], added[0]["h0"]), (0.001, 0.0002))
+
+    def test_a_stroke_off_the_surface_is_refused_and_nothing_changes(self):
+        far = self.lifted(0) + np.array([0.0, 0.0, 0.05])
+        with self.assertRaisesRegex(furrow.StrokeError, "in-the-air.*point 0"):
+            furrow.lines.add_strokes(self.g, [("in-the-air", far)])
+        self.assertEqual(self.g.get("lines.lines"), self.records)
+        with self.assertRaisesRegex(furrow.StrokeError, r"must be an \(n, 3\) array"):
+            self.projector.map(np.zeros((4, 2)))
+
+    def test_a_failing_check_restores_the_records(self):
+        with self.assertRaises(furrow.ComputeError):
+            furrow.lines.update_line(self.g, self.records[0]["name"], {"a0": -1.0})
+        self.assertEqual(self.g.get("lines.lines"), self.records)
+
+    def test_update_and_remove(self):
+        name = self.records[3]["name"]
+        furrow.lines.update_line(self.g, name, {"h0": 0.0005, "reach": None})
+        self.assertEqual(self.g.get("lines.lines")[3]["h0"], 0.0005)
+        furrow.lines.remove_line(self.g, name)
+        self.assertNotIn(name, self.g.get("lines.lineNames"))
+        with self.assertRaisesRegex(furrow.GraphError, f"no line '{name}'"):
+            furrow.lines.remove_line(self.g, name)
+
+    @unittest.skipUnless(os.path.exists(CLI), "the furrow CLI is not built")
+    def test_mirror_equals_the_command_line(self):
+        right = os.path.join(support.SOURCE_DIR, "samples", "assets", "right.glb")
+        mirrored = furrow.lines.mirror_lines(self.g, "x", furrow.lines.read_mesh(right), align_centers=True,
+                                             renames=[("-pip", "-PIP")])
+        with tempfile.TemporaryDirectory() as folder:
+            # The rig's relative paths (assets/, poses/) must resolve from the copy's folder.
+            for item in ("assets", "poses"):
+                os.symlink(os.path.join(support.SOURCE_DIR, "samples", item), os.path.join(folder, item))
+            shutil.copy(support.HAND_RIG, os.path.join(folder, "rig.json"))
+            out = os.path.join(folder, "right.json")
+            subprocess.run([CLI, "lines", "mirror", os.path.join(folder, "rig.json"), "--plane", "x", "--align-centers",
+                            "--to", right, "--out", out, "--rename", "-pip=-PIP"], check=True, capture_output=True)
+            with open(out) as f:
+                cli = next(n for n in json.load(f)["nodes"] if n["type"] == "wrinkleLines")["values"]["lines"]
+        self.assertEqual(len(mirrored), len(cli))
+        for ours, theirs in zip(mirrored, cli):
+            self.assertEqual(ours, theirs)  # the same kernel on the same input: the same numbers
+        self.assertIn("index-PIP", [r["name"] for r in mirrored])
+        with self.assertRaisesRegex(furrow.GraphError, "plane 'w'"):
+            furrow.lines.mirror_lines(self.g, "w", self.rest)
+
+
+if __name__ == "__main__":
+    unittest.main()
