@@ -3,7 +3,9 @@
 //  - crossSectionDeviation: plane cuts through the displaced mesh, perpendicular to a line at
 //    points along it; along each cut (sampled between the edge crossings, so between vertices)
 //    the displacement along the rest normal is compared with h phi(x / a0), x the model's own
-//    distance of that point (its UV's exact nearest-site distance times sigma).
+//    distance of that point (the merged mesh's profile distance x0, MergedMesh::wrinkle.distance,
+//    interpolated: what the mesh's piecewise-linear sampling of phi adds; whether x0 is the
+//    distance on the skin is tests/nodes/posed_crease_test.cpp's RestCreaseWidth).
 //  - regionBoundaryDihedrals: the dihedral angle across every edge between a region triangle and
 //    a band triangle (the region boundary) and between a band and a base triangle (the cut
 //    boundary), against the base mesh's own dihedral at that place: the same two triangles with
@@ -121,9 +123,9 @@ inline void measureSection(const CreaseSurface& c, const mesh::UvLocator& locato
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
     for (int q = 0; q < 3; ++q) uv += s.barycentric(q) * m.mesh.uvs.row(t(s.triangle, q)).transpose();
     for (int q = 0; q < 3; ++q) n += s.barycentric(q) * c.normals->row(t(s.triangle, q)).transpose();
-    const region::NearestSite site = region.nearest(uv);
-    if (site.line != l) continue;
-    const double x = site.distance * line.sigma;
+    if (region.nearest(uv).line != l) continue;
+    double x = 0;  // the deformer's x0 at the sample (every corner is on line l: `keep`)
+    for (int q = 0; q < 3; ++q) x += s.barycentric(q) * m.wrinkle.distance(t(s.triangle, q));
     const double shown = (barycentricPoint(*c.displaced, t, s) - barycentricPoint(*c.flat, t, s)).dot(n.normalized());
     const double deviation = std::abs(shown - h * profile::normalizedShape(x / a0, k)) / h;
     ++out.samples;

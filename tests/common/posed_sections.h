@@ -4,8 +4,8 @@
 // A section at a point of a line is the cut of a mesh by the plane through the point,
 // perpendicular to the line's tangent there, chained into an ordered polyline (edge crossing to
 // edge crossing through the line's own full-taper region triangles). Every point of a chain
-// carries its material coordinate: x0, the signed rest distance from the line (its UV's exact
-// nearest-site distance times sigma; positive on the left of the line's UV direction), so cuts of
+// carries its material coordinate: x0, the signed rest distance from the line (the merged mesh's
+// profile distance, interpolated; positive on the left of the line's UV direction), so cuts of
 // different meshes of one topology (rest, bare posed, wrinkled posed) can be compared over the
 // same piece of skin.
 //
@@ -154,15 +154,34 @@ struct SectionCurve {
   }
 };
 
-/// Signed rest distance (model units) of UV point `uv` from line `l`, NaN when its nearest site is
-/// on another line.
-inline double signedRestDistance(const region::Region& region, const region::LineSet& lines, int l, const Eigen::Vector2d& uv) {
+/// The side of line `l` UV point `uv` lies on (+1 left of the line's UV direction, -1 right),
+/// 0 when its nearest site is on another line.
+inline double sideOfLine(const region::Region& region, int l, const Eigen::Vector2d& uv) {
   const region::NearestSite site = region.nearest(uv);
-  if (site.line != l) return std::numeric_limits<double>::quiet_NaN();
-  const region::WrinkleLine& line = lines.lines[static_cast<size_t>(l)];
+  if (site.line != l) return 0.0;
+  const region::WrinkleLine& line = region.line_set->lines[static_cast<size_t>(l)];
   const Eigen::Vector2d d = line.points[static_cast<size_t>(site.segment) + 1] - line.points[static_cast<size_t>(site.segment)];
   const Eigen::Vector2d r = uv - site.foot;
-  return (d.x() * r.y() - d.y() * r.x() >= 0 ? 1.0 : -1.0) * site.distance * line.sigma;
+  return d.x() * r.y() - d.y() * r.x() >= 0 ? 1.0 : -1.0;
+}
+
+/// Signed rest distance x0 (model units) of a section sample: the merged mesh's own profile
+/// distance (MergedMesh::wrinkle.distance, the deformer's x0) interpolated from the four vertices
+/// when all of them belong to line l, else (beyond the line's region, where it is the UV distance
+/// times sigma) that UV distance; NaN when its nearest site is on another line.
+inline double signedRestDistance(const region::Region& region, const merge::MergedMesh& m, int l, const Eigen::Vector2d& uv,
+                                 const std::array<std::pair<int, double>, 4>& weights) {
+  const double side = sideOfLine(region, l, uv);
+  if (side == 0) return std::numeric_limits<double>::quiet_NaN();
+  double x0 = 0;
+  for (const auto& [v, w] : weights) {
+    if (m.wrinkle.line[static_cast<size_t>(v)] != l) {
+      const region::WrinkleLine& line = region.line_set->lines[static_cast<size_t>(l)];
+      return side * region.nearest(uv).distance * line.sigma;
+    }
+    x0 += w * m.wrinkle.distance(v);
+  }
+  return side * x0;
 }
 
 /// Samples `chain` of positions `x` (topology and UVs of `m`), oriented so that x0 increases.
@@ -175,7 +194,7 @@ inline SectionCurve sampleSection(const Chain& chain, const mesh::Positions& x, 
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     Eigen::Vector2d uv = Eigen::Vector2d::Zero();
     for (const auto& [v, k] : w) p += k * x.row(v).transpose(), uv += k * m.mesh.uvs.row(v).transpose();
-    const double x0 = signedRestDistance(region, lines, l, uv);
+    const double x0 = signedRestDistance(region, m, l, uv, w);
     c.arc.push_back(c.p.empty() ? 0.0 : c.arc.back() + (p - c.p.back()).norm());
     c.weights.push_back(w), c.p.push_back(p), c.x0.push_back(x0), c.triangle.push_back(f);
   };

@@ -19,8 +19,14 @@ struct DisplacedMerge {
   mesh::Positions displaced;
 };
 
+// With x0 = UV distance * sigma: the finger fixture's lines have sigma 1 (UV units) on a side
+// chart stretched 1.78x across them, so on the skin its levels would lie 1.78x apart; these tests
+// measure the levels and the lift in the metric the region placed them in. x0 on the skin is
+// MergeFinger.ProfileDistanceIsTheDistanceOnTheCylinder, and on the hand rest_crease_test.cpp.
 DisplacedMerge displaceAtRest(const mesh::TriangleMesh& base, const Pipeline& p) {
-  DisplacedMerge d{mergeRegions(base, p.groups()), {}, {}};
+  MergeOptions options;
+  options.profile_distance = ProfileDistance::Uv;
+  DisplacedMerge d{mergeRegions(base, p.groups(), options), {}, {}};
   const MergedMesh& m = d.merged;
   animation::WrinkleVertexAttributes attributes;
   attributes.line = Eigen::Map<const Eigen::VectorXi>(m.wrinkle.line.data(), static_cast<long>(m.wrinkle.line.size()));
@@ -137,10 +143,12 @@ TEST(CreaseSection, RegionVerticesNearTheBoundaryLieOnTheFlatFacetAndKeepTheInte
     const double off = (m.mesh.positions.row(v).transpose() - on_facet).norm();
     // The written normal is the corner normals' blend: what a renderer shades the base facet with.
     EXPECT_LT((m.mesh.normals.row(v).transpose() - blendNormal(c, n, b)).norm(), 1e-12) << "vertex " << v;
-    if (m.wrinkle.distance(v) >= 0.75 * reach) {
+    // The lift fades with the region mesh's own distance (UV * sigma) towards the region boundary.
+    const double x_uv = p->meshes[0].distance_model(m.origin[static_cast<size_t>(v)].region_vertex);
+    if (x_uv >= 0.75 * reach) {
       ++flat;
-      EXPECT_LT(off, 1e-12) << "vertex " << v << " at x0 = " << m.wrinkle.distance(v);
-    } else if (m.wrinkle.distance(v) <= 0.25 * reach) {
+      EXPECT_LT(off, 1e-12) << "vertex " << v << " at x_uv = " << x_uv;
+    } else if (x_uv <= 0.25 * reach) {
       ++smooth;
       EXPECT_LT((m.mesh.positions.row(v).transpose() - pnTrianglePoint(c, n, b)).norm(), 1e-12) << "vertex " << v;
     }

@@ -41,7 +41,8 @@ TEST(MergeFinger, CreaseAtJointIsWatertightAndTilesTheCut) {
     EXPECT_EQ(m.wrinkle.segment[static_cast<size_t>(v)], s.segment);
     EXPECT_EQ(m.wrinkle.t[static_cast<size_t>(v)], s.t);
     EXPECT_EQ(m.wrinkle.endpoint[static_cast<size_t>(v)], s.vertex);
-    EXPECT_EQ(m.wrinkle.distance(v), p->meshes[0].distance_model(o.region_vertex));
+    if (p->meshes[0].distance_model(o.region_vertex) >= region::reachModel(p->lines.lines[0]))
+      EXPECT_EQ(m.wrinkle.distance(v), p->meshes[0].distance_model(o.region_vertex));  // the region boundary
     EXPECT_EQ(m.mesh.uvs(v, 0), p->meshes[0].uv(o.region_vertex, 0));
   }
   // Arc length along the line (model units) of vertices on the line, against a walk along it.
@@ -131,6 +132,49 @@ TEST(MergeFinger, AreaChangeOfTheCutShrinksWithTheEdgeLength) {
 // PN triangles from the radial normals put the new vertices much nearer the true cylinder than
 // the flat 16-gon does, where the lift is fully smooth (within 0.25 A of the line: LiftFade); the
 // faded vertices lie between the facet and the PN patch.
+// x0 on the skin (skin_distance.h): the finger's side is a cylinder and the crease nearly a ring
+// around it (its UV line is straight in u but for a 0.004 kink), so within 2 a0 of the line the
+// distance on the skin is the distance along the finger's axis to the line's lifted points,
+// whatever the UV map's scales (the fixture's sigma is 1: UV units, not the skin's).
+TEST(MergeFinger, ProfileDistanceIsTheDistanceOnTheCylinder) {
+  const mesh::TriangleMesh base = finger();
+  const auto p = buildPipeline(base, fingerCrease());
+  const MergedMesh m = mergeRegions(base, p->groups());
+  MergeOptions uv_option;
+  uv_option.profile_distance = ProfileDistance::Uv;
+  const MergedMesh uv = mergeRegions(base, p->groups(), uv_option);
+  const region::WrinkleLine& line = p->lines.lines[0];
+  // The side of the finger unrolled (a cylinder is developable: distances on it are plane
+  // distances in (radius * angle, y)), and the line's vertices on it in order around the finger.
+  const auto unrolled = [](const Eigen::Vector3d& x) { return Eigen::Vector2d(0.008 * std::atan2(x.x(), x.z()), x.y()); };
+  std::vector<std::pair<double, Eigen::Vector2d>> on_line;
+  for (int v : m.line_vertices[0])
+    if (m.wrinkle.distance(v) == 0.0) on_line.push_back({unrolled(m.mesh.positions.row(v).transpose()).x(), unrolled(m.mesh.positions.row(v).transpose())});
+  std::sort(on_line.begin(), on_line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  ASSERT_GE(on_line.size(), 10u);
+  double worst = 0, worst_uv = 0;
+  int checked = 0;
+  for (int v = 0; v < m.mesh.vertexCount(); ++v) {
+    if (m.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region || !(m.wrinkle.distance(v) <= 2 * line.a0)) continue;
+    if (m.wrinkle.endpoint[static_cast<size_t>(v)] == 0 || m.wrinkle.endpoint[static_cast<size_t>(v)] == 2) continue;  // round ends
+    const Eigen::Vector2d x = unrolled(m.mesh.positions.row(v).transpose());
+    double on_skin = 1e9;
+    for (size_t i = 0; i + 1 < on_line.size(); ++i) {
+      const Eigen::Vector2d a = on_line[i].second, d = on_line[i + 1].second - a;
+      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      on_skin = std::min(on_skin, (a + t * d - x).norm());
+    }
+    worst = std::max(worst, std::abs(m.wrinkle.distance(v) - on_skin) / line.a0);
+    worst_uv = std::max(worst_uv, std::abs(uv.wrinkle.distance(v) - on_skin) / line.a0);
+    ++checked;
+  }
+  std::printf("finger: %d vertices within 2 a0, |x0 - distance on the cylinder| max %.3f a0 (UV * sigma: %.3f a0)\n", checked, worst, worst_uv);
+  // Measured 0.021 a0 (the PN surface of the 16-gon is not quite the cylinder); UV * sigma 0.80 a0.
+  EXPECT_GE(checked, 50);
+  EXPECT_LE(worst, 0.03);
+  EXPECT_GE(worst_uv, 0.3);
+}
+
 TEST(MergeFinger, PnLiftFollowsTheCylinder) {
   const mesh::TriangleMesh base = finger();
   const auto p = buildPipeline(base, fingerCrease());
@@ -142,7 +186,9 @@ TEST(MergeFinger, PnLiftFollowsTheCylinder) {
   for (int v = 0; v < pn.mesh.vertexCount(); ++v) {
     if (pn.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region) continue;
     const auto r = [&](const mesh::TriangleMesh& m) { return std::hypot(m.positions(v, 0), m.positions(v, 2)); };
-    const bool smooth = pn.wrinkle.distance(v) <= 0.25 * region::reachModel(p->lines.lines[0]);
+    // The lift fades with the region mesh's own distance (UV * sigma) towards the region boundary.
+    const int rv = pn.origin[static_cast<size_t>(v)].region_vertex;
+    const bool smooth = p->meshes[0].distance_model(rv) <= 0.25 * region::reachModel(p->lines.lines[0]);
     if (smooth) err_pn = std::max(err_pn, std::abs(r(pn.mesh) - radius));
     err_flat = std::max(err_flat, std::abs(r(fl.mesh) - radius));
     EXPECT_LE(r(fl.mesh), r(pn.mesh) + 1e-15) << "vertex " << v;  // PN bulges out from the chord

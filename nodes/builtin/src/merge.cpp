@@ -13,6 +13,9 @@ void Merge::declare(graph::NodeTypeBuilder& t) {
   t.objectInput("mesh", std::string(MeshObject::kTypeName)).doc("The base mesh.");
   t.objectInput("regionMeshes", std::string(RegionMeshesObject::kTypeName)).doc("Region meshes (remesh.regionMeshes).");
   t.input("lift", "pn").choices({"pn", "flat"}).doc("pn: on the smooth PN-triangle surface; flat: on the base triangles.");
+  t.input("distance", "skin").choices({"skin", "uv"}).doc(
+      "What the profile's x0 measures. skin: the distance on the rest surface, so the crease is a0 wide "
+      "however the UV map stretches; uv: UV distance times the line's sigma.");
   t.input("cutMargin", 0.5).minimum(0.0).doc("Cut margin around the region, times its boundary edge length.");
   t.input("clipMargin", 0.5).minimum(0.0).doc("Clip margin at chart boundaries, times the boundary edge length.");
   t.input("clipFadeLength", 0.0).minimum(0.0).doc("Depth fade length at a chart clip (model units); 0 = the reach.");
@@ -22,7 +25,7 @@ void Merge::declare(graph::NodeTypeBuilder& t) {
   t.output("removedVertices", graph::ValueType::Int).doc("Base vertices removed under the regions.");
   t.output("clippedGroups", graph::ValueType::IntArray).doc("Groups clipped at their chart boundary.");
   t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups merged anew by the last evaluation (the others reused).");
-  t.affects({"mesh", "regionMeshes", "lift", "cutMargin", "clipMargin", "clipFadeLength"},
+  t.affects({"mesh", "regionMeshes", "lift", "distance", "cutMargin", "clipMargin", "clipFadeLength"},
             {"merged", "vertexCount", "addedVertices", "removedVertices", "clippedGroups", "rebuiltGroups"});
 }
 
@@ -35,6 +38,7 @@ void Merge::compute(graph::ComputeContext& c) const {
   }
   merge::MergeOptions options;
   options.lift = c.get<std::string>("lift") == "flat" ? merge::LiftMode::Flat : merge::LiftMode::PnTriangles;
+  options.profile_distance = c.get<std::string>("distance") == "uv" ? merge::ProfileDistance::Uv : merge::ProfileDistance::Skin;
   options.cut_margin = c.get<double>("cutMargin");
   options.clip_margin = c.get<double>("clipMargin");
   options.clip_fade_length = c.get<double>("clipFadeLength");

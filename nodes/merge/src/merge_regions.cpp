@@ -58,7 +58,7 @@ bool sameChartOptions(const mesh::UvChartOptions& a, const mesh::UvChartOptions&
 }
 
 bool sameOptions(const MergeOptions& a, const MergeOptions& b) {
-  return a.lift == b.lift && a.cut_margin == b.cut_margin && a.clip_margin == b.clip_margin &&
+  return a.lift == b.lift && a.profile_distance == b.profile_distance && a.cut_margin == b.cut_margin && a.clip_margin == b.clip_margin &&
          a.clip_fade_length == b.clip_fade_length && sameChartOptions(a.charts, b.charts);
 }
 

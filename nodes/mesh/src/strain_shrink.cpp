@@ -1,5 +1,6 @@
 #include "furrow/mesh/strain_shrink.h"
 
+#include "furrow/mesh/uv_jacobian.h"
 #include "furrow/mesh/uv_locator.h"
 #include "furrow/mesh/weld.h"
 
@@ -88,15 +89,9 @@ Vector3d liftToRest(const RestGeometry& g, const UvLocation& at) {
   return p;
 }
 
-// t3 = J t: the UV direction through the triangle's UV -> 3-D Jacobian J = E U^-1.
+// t3 = J t: the UV direction through the triangle's UV -> 3-D map (uv_jacobian.h).
 Vector3d tangentOnRest(const RestGeometry& g, int f, const Vector2d& uv_tangent) {
-  Eigen::Matrix<double, 3, 2> e;
-  e.col(0) = g.corner(f, 1) - g.corner(f, 0);
-  e.col(1) = g.corner(f, 2) - g.corner(f, 0);
-  Eigen::Matrix2d u;
-  u.col(0) = g.uvCorner(f, 1) - g.uvCorner(f, 0);
-  u.col(1) = g.uvCorner(f, 2) - g.uvCorner(f, 0);
-  return e * u.inverse() * uv_tangent;  // the locator never returns a zero-UV-area triangle
+  return *uvJacobian(g.mesh, f) * uv_tangent;  // the locator never returns a zero-UV-area triangle
 }
 
 // d_i in the rest edges of triangle f (the across-the-line direction in its plane); false

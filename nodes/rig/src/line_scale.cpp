@@ -1,6 +1,7 @@
 #include "furrow/rig/line_scale.h"
 
-#include <Eigen/LU>
+#include <furrow/mesh/uv_jacobian.h>
+
 #include <Eigen/SVD>
 
 #include <sstream>
@@ -43,20 +44,12 @@ LineScale estimateLineScale(const mesh::TriangleMesh& mesh, const mesh::UvLocato
                                     std::to_string(faceChart) + "; a line must stay inside one chart");
       }
       chart = faceChart;
-      const auto tri = mesh.triangles.row(f);
-      Eigen::Matrix2d uvEdges;
-      uvEdges.col(0) = (mesh.uvs.row(tri[1]) - mesh.uvs.row(tri[0])).transpose();
-      uvEdges.col(1) = (mesh.uvs.row(tri[2]) - mesh.uvs.row(tri[0])).transpose();
-      Eigen::Matrix<double, 3, 2> edges3d;
-      edges3d.col(0) = (mesh.positions.row(tri[1]) - mesh.positions.row(tri[0])).transpose();
-      edges3d.col(1) = (mesh.positions.row(tri[2]) - mesh.positions.row(tri[0])).transpose();
-      const double det = uvEdges.determinant();
-      if (std::abs(det) < 1e-300) {
+      const std::optional<mesh::UvJacobian> jacobian = mesh::uvJacobian(mesh, f);
+      if (!jacobian) {
         throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " under " + formatPoint(p) +
                                     " has zero UV area");
       }
-      const Eigen::Matrix<double, 3, 2> jacobian = edges3d * uvEdges.inverse();
-      const Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>> svd(jacobian);
+      const Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>> svd(*jacobian);
       const Eigen::Vector2d singular = svd.singularValues();
       if (!(singular[1] > 0)) {
         throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " has zero 3-D area");

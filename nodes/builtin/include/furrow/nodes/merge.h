@@ -3,7 +3,8 @@
 //
 // Reads:    mesh (the base Mesh, with UVs, normals and optional skin), regionMeshes
 //           (RegionMeshes, in the base mesh's UV space), lift (pn: positions on the PN-triangle
-//           surface of the base normals; flat: on the base triangles), cutMargin and clipMargin
+//           surface of the base normals; flat: on the base triangles), distance (skin: the
+//           profile's x0 measured on the rest surface; uv: UV distance * sigma), cutMargin and clipMargin
 //           (times the region boundary's median edge length), clipFadeLength (model units; 0 =
 //           the line's reach).
 // Computes: merged (a MergedMesh object: the watertight merged mesh with per-vertex wrinkle

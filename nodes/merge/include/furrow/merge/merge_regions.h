@@ -21,7 +21,8 @@
 //  6. Lift: each new vertex is placed on the ORIGINAL base triangle that contains its UV (PN
 //     triangles from the corner normals, faded to the flat facet over the outer part of the
 //     reach so the region meets the band and base with continuous position and normal; or flat
-//     barycentric); normal and skin interpolated from the corners (surface_lift.h, LiftFade).
+//     barycentric); normal and skin interpolated from the corners (surface_lift.h, LiftFade);
+//     its profile distance x0 measured on the rest surface (skin_distance.h; or UV * sigma).
 //
 // Everything is deterministic: the same input gives a bit-identical MergedMesh.
 #include "furrow/merge/merged_mesh.h"
@@ -47,8 +48,15 @@ enum class LiftMode {
   Flat,         // barycentric on the flat base triangle
 };
 
+// What the profile's distance x0 (WrinkleAttributes::distance) measures.
+enum class ProfileDistance {
+  Skin,  // on the rest surface (skin_distance.h): the crease is a0 wide however the UV map stretches
+  Uv,    // UV distance times the line's sigma (the region mesh's distance_model)
+};
+
 struct MergeOptions {
   LiftMode lift = LiftMode::PnTriangles;
+  ProfileDistance profile_distance = ProfileDistance::Skin;
   // Base triangles closer than cut_margin * h_g to a group's kept region are removed too (h_g:
   // median UV length of the group's region-boundary edges). Keeps band triangles from being
   // slivers between the cut boundary and the region boundary. Default 0.5; > 0.

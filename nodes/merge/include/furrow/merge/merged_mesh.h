@@ -36,7 +36,7 @@ struct WrinkleAttributes {
   std::vector<int> segment;   // noded segment id on that line (points[s] -> points[s + 1])
   std::vector<double> t;      // parameter of the nearest point along the segment, [0, 1]
   std::vector<int> endpoint;  // line point index when the nearest site is a segment end, else -1
-  Eigen::VectorXd distance;   // x0: rest distance to the site, MODEL units
+  Eigen::VectorXd distance;   // x0: rest distance to the site, MODEL units (MergeOptions::profile_distance)
   Eigen::VectorXd arc_length; // arc length (model units) along the line from its first point to the foot
   mesh::Normals rest_normal;  // N x 3, unit: the direction of the displacement, rest space
   Eigen::VectorXd clip_fade;  // [0, 1]; 0 on a chart clip, 1 away from it (and on unclipped regions)
