@@ -148,52 +148,65 @@ Channels subdivideChannels(const SurfaceMesh& base, const Channels& channels, in
   return out;
 }
 
-}  // namespace
+// Where each attribute sits in the channel matrix of a welded vertex:
+// [normal 3][uv 2][dense weight per used joint], padded to a multiple of 3 columns.
+struct ChannelLayout {
+  bool has_normals = false, has_uvs = false, has_skin = false;
+  std::vector<int> used_joints;  ///< ascending joint indices with a positive weight somewhere
+  Eigen::Index normal_col = 0, uv_col = 0, weight_col = 0;
+  Eigen::Index columns() const { return (weight_col + static_cast<Eigen::Index>(used_joints.size()) + 2) / 3 * 3; }
+};
 
-TriangleMesh loopSubdivide(const TriangleMesh& mesh, int steps, const LoopSubdivisionOptions& options) {
-  validate(mesh, steps);
-  double tolerance = options.weld_tolerance;
-  if (std::isnan(tolerance)) fail("options.weld_tolerance is NaN");
-  if (tolerance < 0) tolerance = defaultWeldTolerance(mesh.positions);
-  const WeldResult weld = weldByPosition(mesh.positions, tolerance);
-  const SurfaceMesh base = buildSurfaceMesh(mesh, weld);
-  const int classes = weld.class_count;
-
-  // Attribute channels per welded vertex: [normal 3][uv 2][dense weight per used joint], padded to 3.
-  const bool has_normals = mesh.normals.rows() > 0, has_uvs = mesh.uvs.rows() > 0, has_skin = mesh.hasSkin();
-  std::vector<int> used_joints;
-  if (has_skin) {
+// The channel layout of the mesh's attributes (the joints any vertex uses with a positive weight).
+ChannelLayout layoutChannels(const TriangleMesh& mesh) {
+  ChannelLayout l;
+  l.has_normals = mesh.normals.rows() > 0;
+  l.has_uvs = mesh.uvs.rows() > 0;
+  l.has_skin = mesh.hasSkin();
+  if (l.has_skin) {
     for (int v = 0; v < mesh.vertexCount(); ++v)
       for (int c = 0; c < 4; ++c)
-        if (mesh.weights(v, c) > 0) used_joints.push_back(mesh.joints(v, c));
-    std::sort(used_joints.begin(), used_joints.end());
-    used_joints.erase(std::unique(used_joints.begin(), used_joints.end()), used_joints.end());
+        if (mesh.weights(v, c) > 0) l.used_joints.push_back(mesh.joints(v, c));
+    std::sort(l.used_joints.begin(), l.used_joints.end());
+    l.used_joints.erase(std::unique(l.used_joints.begin(), l.used_joints.end()), l.used_joints.end());
   }
-  const Eigen::Index normal_col = 0, uv_col = has_normals ? 3 : 0, weight_col = uv_col + (has_uvs ? 2 : 0);
-  const Eigen::Index used = weight_col + static_cast<Eigen::Index>(used_joints.size());
-  Channels channels = Channels::Zero(classes, (used + 2) / 3 * 3);
+  l.normal_col = 0;
+  l.uv_col = l.has_normals ? 3 : 0;
+  l.weight_col = l.uv_col + (l.has_uvs ? 2 : 0);
+  return l;
+}
+
+// Attribute channels per welded vertex: the members' summed normals, the smallest member's uv,
+// the members' mean of their normalised dense weights.
+Channels gatherChannels(const TriangleMesh& mesh, const WeldResult& weld, const ChannelLayout& l) {
+  const int classes = weld.class_count;
+  Channels channels = Channels::Zero(classes, l.columns());
   std::vector<int> members(static_cast<size_t>(classes), 0);
   std::vector<bool> has_uv(static_cast<size_t>(classes), false);
   for (int v = 0; v < mesh.vertexCount(); ++v) {
     const int id = weld.class_id[static_cast<size_t>(v)];
     ++members[static_cast<size_t>(id)];
-    if (has_normals) channels.block<1, 3>(id, normal_col) += mesh.normals.row(v);
-    if (has_uvs && !has_uv[static_cast<size_t>(id)]) {  // the smallest member's uv (v ascends)
-      channels.block<1, 2>(id, uv_col) = mesh.uvs.row(v);
+    if (l.has_normals) channels.block<1, 3>(id, l.normal_col) += mesh.normals.row(v);
+    if (l.has_uvs && !has_uv[static_cast<size_t>(id)]) {  // the smallest member's uv (v ascends)
+      channels.block<1, 2>(id, l.uv_col) = mesh.uvs.row(v);
       has_uv[static_cast<size_t>(id)] = true;
     }
-    if (has_skin) {
+    if (l.has_skin) {
       const double sum = mesh.weights.row(v).sum();
       for (int c = 0; c < 4; ++c) {
         if (mesh.weights(v, c) <= 0) continue;
-        const auto col = std::lower_bound(used_joints.begin(), used_joints.end(), mesh.joints(v, c)) - used_joints.begin();
-        channels(id, weight_col + col) += mesh.weights(v, c) / sum;
+        const auto col = std::lower_bound(l.used_joints.begin(), l.used_joints.end(), mesh.joints(v, c)) - l.used_joints.begin();
+        channels(id, l.weight_col + col) += mesh.weights(v, c) / sum;
       }
     }
   }
   for (int id = 0; id < classes; ++id)
-    channels.block(id, weight_col, 1, static_cast<Eigen::Index>(used_joints.size())) /= members[static_cast<size_t>(id)];
+    channels.block(id, l.weight_col, 1, static_cast<Eigen::Index>(l.used_joints.size())) /= members[static_cast<size_t>(id)];
+  return channels;
+}
 
+// The subdivided positions and triangles (no attributes yet), in CGAL's vertex order.
+TriangleMesh subdividePositions(const SurfaceMesh& base, int steps) {
   SurfaceMesh positioned = base;
   subdivide(positioned, steps);
   TriangleMesh out;
@@ -204,43 +217,67 @@ TriangleMesh loopSubdivide(const TriangleMesh& mesh, int steps, const LoopSubdiv
     const Point& p = positioned.point(v);
     out.positions.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
   }
-  if (channels.cols() == 0) return out;
-  const Channels result = subdivideChannels(base, channels, steps, out.triangles, n);
+  return out;
+}
 
-  if (has_normals) {
-    out.normals = result.middleCols<3>(normal_col);
-    Normals fallback;
-    for (Eigen::Index v = 0; v < n; ++v) {
-      const double length = out.normals.row(v).norm();
-      if (length >= 1e-12) {
-        out.normals.row(v) /= length;
-        continue;
-      }
-      if (fallback.rows() == 0) fallback = computeAreaWeightedNormals(out.positions, out.triangles).normals;
-      out.normals.row(v) = fallback.row(v);
+// The Loop-averaged normals renormalised; one shorter than 1e-12 takes the area-weighted normal.
+void setSubdividedNormals(TriangleMesh& out, const Channels& result, Eigen::Index normal_col) {
+  out.normals = result.middleCols<3>(normal_col);
+  Normals fallback;
+  for (Eigen::Index v = 0; v < out.positions.rows(); ++v) {
+    const double length = out.normals.row(v).norm();
+    if (length >= 1e-12) {
+      out.normals.row(v) /= length;
+      continue;
+    }
+    if (fallback.rows() == 0) fallback = computeAreaWeightedNormals(out.positions, out.triangles).normals;
+    out.normals.row(v) = fallback.row(v);
+  }
+}
+
+// Each vertex keeps its 4 largest dense weights (ties: lower joint), renormalised to sum 1.
+void setSubdividedSkin(TriangleMesh& out, const Channels& result, const ChannelLayout& l) {
+  const Eigen::Index n = out.positions.rows();
+  const std::vector<int>& used_joints = l.used_joints;
+  out.joints = JointIndices::Zero(n, 4);
+  out.weights = JointWeights::Zero(n, 4);
+  std::vector<std::pair<double, int>> dense(used_joints.size());
+  for (Eigen::Index v = 0; v < n; ++v) {
+    for (size_t j = 0; j < used_joints.size(); ++j)
+      dense[j] = {result(v, l.weight_col + static_cast<Eigen::Index>(j)), used_joints[j]};
+    const auto keep = std::min<size_t>(4, dense.size());
+    std::partial_sort(dense.begin(), dense.begin() + static_cast<std::ptrdiff_t>(keep), dense.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    double sum = 0;
+    for (size_t c = 0; c < keep; ++c) sum += std::max(dense[c].first, 0.0);
+    for (size_t c = 0; c < keep; ++c) {
+      const double w = std::max(dense[c].first, 0.0);  // stencils are convex: only -0.0 can occur
+      if (w <= 0) continue;
+      out.joints(v, static_cast<Eigen::Index>(c)) = dense[c].second;
+      out.weights(v, static_cast<Eigen::Index>(c)) = w / sum;
     }
   }
-  if (has_uvs) out.uvs = result.middleCols<2>(uv_col);
-  if (has_skin) {
-    out.joints = JointIndices::Zero(n, 4);
-    out.weights = JointWeights::Zero(n, 4);
-    std::vector<std::pair<double, int>> dense(used_joints.size());
-    for (Eigen::Index v = 0; v < n; ++v) {
-      for (size_t j = 0; j < used_joints.size(); ++j)
-        dense[j] = {result(v, weight_col + static_cast<Eigen::Index>(j)), used_joints[j]};
-      const auto keep = std::min<size_t>(4, dense.size());
-      std::partial_sort(dense.begin(), dense.begin() + static_cast<std::ptrdiff_t>(keep), dense.end(),
-                        [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
-      double sum = 0;
-      for (size_t c = 0; c < keep; ++c) sum += std::max(dense[c].first, 0.0);
-      for (size_t c = 0; c < keep; ++c) {
-        const double w = std::max(dense[c].first, 0.0);  // stencils are convex: only -0.0 can occur
-        if (w <= 0) continue;
-        out.joints(v, static_cast<Eigen::Index>(c)) = dense[c].second;
-        out.weights(v, static_cast<Eigen::Index>(c)) = w / sum;
-      }
-    }
-  }
+}
+
+}  // namespace
+
+TriangleMesh loopSubdivide(const TriangleMesh& mesh, int steps, const LoopSubdivisionOptions& options) {
+  validate(mesh, steps);
+  double tolerance = options.weld_tolerance;
+  if (std::isnan(tolerance)) fail("options.weld_tolerance is NaN");
+  if (tolerance < 0) tolerance = defaultWeldTolerance(mesh.positions);
+  const WeldResult weld = weldByPosition(mesh.positions, tolerance);
+  const SurfaceMesh base = buildSurfaceMesh(mesh, weld);
+  const ChannelLayout layout = layoutChannels(mesh);
+  const Channels channels = gatherChannels(mesh, weld, layout);
+
+  TriangleMesh out = subdividePositions(base, steps);
+  if (channels.cols() == 0) return out;
+  const auto n = static_cast<Eigen::Index>(out.positions.rows());
+  const Channels result = subdivideChannels(base, channels, steps, out.triangles, n);
+  if (layout.has_normals) setSubdividedNormals(out, result, layout.normal_col);
+  if (layout.has_uvs) out.uvs = result.middleCols<2>(layout.uv_col);
+  if (layout.has_skin) setSubdividedSkin(out, result, layout);
   return out;
 }
 
