@@ -62,12 +62,10 @@ bool isSpike(const Prepared& p, size_t k) {
   return turn > 179.0 * 3.14159265358979323846 / 180.0;
 }
 
-}  // namespace
+using Dropped = std::vector<std::vector<char>>;  // per polyline, per vertex: 1 when left out
 
-SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& polylines, double separation) {
-  if (!(separation > 0.0) || !std::isfinite(separation))
-    throw std::invalid_argument("separateConstraints: separation must be finite and > 0");
-  // 1. Polylines without repeated points, and every segment in one grid.
+// Step 1: the polylines without repeated points, and every segment of theirs in `grid`.
+std::vector<Prepared> prepareAll(const std::vector<ConstraintPolyline>& polylines, detail::SegmentGrid& grid) {
   std::vector<Prepared> lines;
   std::vector<detail::GridSegment> segments;
   for (const ConstraintPolyline& in : polylines) {
@@ -77,13 +75,14 @@ SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& 
     for (size_t s = 0; s < p.segmentCount(); ++s)
       segments.push_back({p.points[s], p.points[(s + 1) % p.points.size()], id, static_cast<int>(s)});
   }
-  detail::SegmentGrid grid;
   grid.build(segments);
-  const double fold_window = 4.0 * separation;
-  std::vector<std::vector<char>> dropped(lines.size());
-  for (size_t i = 0; i < lines.size(); ++i) dropped[i].assign(lines[i].points.size(), 0);
+  return lines;
+}
 
-  // 2. Free vertices at fault: spikes, and vertices near another constraint or a far part of their own.
+// Step 2: marks the free vertices at fault: spikes, and vertices within `separation` of another
+// constraint or of a part of their own more than `fold_window` away along it.
+void dropVerticesAtFault(const std::vector<Prepared>& lines, const detail::SegmentGrid& grid, double separation,
+                         double fold_window, Dropped& dropped) {
   const Vector2d pad = Vector2d::Constant(separation);
   for (size_t i = 0; i < lines.size(); ++i) {
     const Prepared& p = lines[i];
@@ -102,8 +101,13 @@ SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& 
       });
     }
   }
-  // 3. Free segments that cross or come near another constraint's segment: drop their ends (for
-  //    two free polylines, those of the later one).
+}
+
+// Step 3: marks both ends of every free segment that crosses or comes within `separation` of
+// another constraint's segment (for two free polylines, those of the later one).
+void dropCrossingSegments(const std::vector<Prepared>& lines, const detail::SegmentGrid& grid, double separation,
+                          double fold_window, Dropped& dropped) {
+  const Vector2d pad = Vector2d::Constant(separation);
   for (const detail::GridSegment& a : grid.segments()) {
     const Prepared& p = lines[static_cast<size_t>(a.line)];
     if (p.fixed) continue;
@@ -121,7 +125,11 @@ SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& 
       if (segmentSegmentDistance(a.a, a.b, b.a, b.b) < separation) dropped[static_cast<size_t>(a.line)][k0] = dropped[static_cast<size_t>(a.line)][k1] = 1;
     });
   }
-  // 4. Free polylines split at their dropped vertices.
+}
+
+// Step 4: the output in input order: untouched polylines as they are, the others as the runs of
+// their kept vertices (a closed one's runs start after its first dropped vertex; runs of one point go).
+SeparatedConstraints splitAtDropped(const std::vector<Prepared>& lines, const Dropped& dropped) {
   SeparatedConstraints out;
   for (size_t i = 0; i < lines.size(); ++i) {
     const Prepared& p = lines[i];
@@ -134,7 +142,6 @@ SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& 
       continue;
     }
     out.dropped_vertices += static_cast<int>(std::count(dropped[i].begin(), dropped[i].end(), 1));
-    // Runs of kept vertices; a closed polyline's runs start after its first dropped vertex.
     const size_t start = p.closed ? first_dropped + 1 : 0, count = p.closed ? n - 1 : n;
     std::vector<Vector2d> piece;
     auto flush = [&] {
@@ -152,6 +159,21 @@ SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& 
     flush();
   }
   return out;
+}
+
+}  // namespace
+
+SeparatedConstraints separateConstraints(const std::vector<ConstraintPolyline>& polylines, double separation) {
+  if (!(separation > 0.0) || !std::isfinite(separation))
+    throw std::invalid_argument("separateConstraints: separation must be finite and > 0");
+  detail::SegmentGrid grid;
+  const std::vector<Prepared> lines = prepareAll(polylines, grid);
+  const double fold_window = 4.0 * separation;
+  Dropped dropped(lines.size());
+  for (size_t i = 0; i < lines.size(); ++i) dropped[i].assign(lines[i].points.size(), 0);
+  dropVerticesAtFault(lines, grid, separation, fold_window, dropped);
+  dropCrossingSegments(lines, grid, separation, fold_window, dropped);
+  return splitAtDropped(lines, dropped);
 }
 
 }  // namespace furrow::region
