@@ -106,15 +106,107 @@ void checkLinesOnCharts(const region::LineSet& set, const BaseUv& uv, const std:
                                     ") are one group (their regions meet) but lie in different UV charts; move them apart");
 }
 
-}  // namespace
-
-void WrinkleLines::compute(graph::ComputeContext& c) const {
-  const Json& records = c.get<Json>("lines");
+// The node's line records with its sigma and chart inputs, parsed as a lines document.
+region::LinesDocument parseLineRecords(graph::ComputeContext& c, const Json& records) {
   const Vec2 lo = c.get<Vec2>("chartMin"), hi = c.get<Vec2>("chartMax");
   Json document = {{"lines", records},
                    {"sigma", c.get<double>("sigma")},
                    {"chart", {{"min", {lo.x(), lo.y()}}, {"max", {hi.x(), hi.y()}}}}};
-  region::LinesDocument parsed = region::parseLinesJson(document, "node '" + c.nodeName() + "' lines");
+  return region::parseLinesJson(document, "node '" + c.nodeName() + "' lines");
+}
+
+// Measures each line on the base mesh: its chart, anisotropy (warned above 1.5) and, unless its
+// record gives one, its sigma; then widens the rectangle test to the mesh's UV box.
+void measureLinesOnMesh(graph::ComputeContext& c, const BaseUv& uv, const Json& records, region::LinesDocument& parsed,
+                        std::vector<int>& chart, std::vector<double>& anisotropy, region::LineValidationOptions& options) {
+  for (size_t i = 0; i < parsed.lines.size(); ++i) {
+    auto& line = parsed.lines[i];
+    const rig::LineScale scale =
+        rig::estimateLineScale(uv.base, uv.locator, uv.charts.triangle_chart, line.name, line.points,
+                               scaleSamplesPerSegment(line.points.size()));
+    if (!records[i].contains("sigma")) line.sigma = scale.sigma;
+    chart[i] = scale.chart;
+    anisotropy[i] = scale.anisotropy;
+    if (scale.anisotropy > 1.5) {
+      std::ostringstream note;
+      note << "line '" << line.name << "': the UV layout under it is anisotropic (" << scale.anisotropy
+           << "x); widths across the line may be off by up to that factor";
+      c.warn(note.str());
+    }
+  }
+  // With a mesh, the charts themselves are the bound: keep the rectangle test permissive.
+  options.chart.min = uv.base.uvs.colwise().minCoeff().transpose();
+  options.chart.max = uv.base.uvs.colwise().maxCoeff().transpose();
+}
+
+// One UV scale per group: the region of a group is built in UV, and lines that meet with
+// different UV reaches leave notches (and, at shared end points, unclosable boundaries).
+// The group's scale is the length-weighted mean of its lines' measured scales (a line
+// record's own "sigma" still wins). Sets it on `parsed`; returns whether any line's changed.
+bool shareGroupSigma(const region::LineSet& set, const Json& records, region::LinesDocument& parsed) {
+  bool changed = false;
+  for (const auto& group : set.groups) {
+    double weighted = 0, length = 0;
+    for (int id : group) {
+      const auto& pts = set.lines[id].points;
+      double l = 0;
+      for (size_t k = 0; k + 1 < pts.size(); ++k) l += (pts[k + 1] - pts[k]).norm();
+      weighted += l * set.lines[id].sigma;
+      length += l;
+    }
+    for (int id : group) {
+      if (records[id].contains("sigma")) continue;
+      const double shared = weighted / length;
+      changed |= parsed.lines[id].sigma != shared;
+      parsed.lines[id].sigma = shared;
+    }
+  }
+  return changed;
+}
+
+// Each noded point lifted to the base mesh's surface (model units) through its line's chart.
+std::vector<std::vector<Eigen::Vector3d>> liftLines(const region::LineSet& set, const BaseUv& uv, const std::vector<int>& chart) {
+  std::vector<std::vector<Eigen::Vector3d>> rest;
+  const auto& base = uv.base;
+  for (size_t i = 0; i < set.lines.size(); ++i) {
+    std::vector<Eigen::Vector3d> lifted;
+    for (const Vec2& point : set.lines[i].points) {
+      const auto at = uv.locator.nearest(point, chart[i]);
+      if (!at) throw std::invalid_argument("line '" + set.lines[i].name + "': a point is not on its UV chart");
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) p += at->barycentric[k] * base.positions.row(base.triangles(at->triangle, k)).transpose();
+      lifted.push_back(p);
+    }
+    rest.push_back(std::move(lifted));
+  }
+  return rest;
+}
+
+// Sets every output but lineSet from the finished object (per-line arrays in line order).
+void setLineOutputs(graph::ComputeContext& c, const LineSetObject& object, std::vector<double> anisotropy) {
+  std::vector<std::string> names;
+  std::vector<double> sigma;
+  for (const auto& line : object.set.lines) {
+    names.push_back(line.name);
+    sigma.push_back(line.sigma);
+  }
+  c.set("groupCount", graph::Int(object.set.groups.size()));
+  c.set("lineNames", std::move(names));
+  c.set("lineSigma", std::move(sigma));
+  c.set("anisotropy", std::move(anisotropy));
+  c.set("lineDeviation", object.set.max_deviation);
+  c.set("droppedPoints", std::vector<graph::Int>(object.set.dropped_points.begin(), object.set.dropped_points.end()));
+  std::vector<double> stationArc;
+  for (const auto& arcs : object.stations.arc) stationArc.insert(stationArc.end(), arcs.begin(), arcs.end());
+  c.set("stationLine", std::vector<graph::Int>(object.stations.line.begin(), object.stations.line.end()));
+  c.set("stationArc", std::move(stationArc));
+}
+
+}  // namespace
+
+void WrinkleLines::compute(graph::ComputeContext& c) const {
+  const Json& records = c.get<Json>("lines");
+  region::LinesDocument parsed = parseLineRecords(c, records);
 
   auto object = std::make_shared<LineSetObject>();
   std::vector<int> chart(parsed.lines.size(), -1);
@@ -127,90 +219,19 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   std::unique_ptr<BaseUv> uv;
   if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh"))
     uv = std::make_unique<BaseUv>(static_cast<const MeshObject&>(*meshObject).mesh);
-  if (uv) {
-    const auto& base = uv->base;
-    const auto& charts = uv->charts;
-    const auto& locator = uv->locator;
-    for (size_t i = 0; i < parsed.lines.size(); ++i) {
-      auto& line = parsed.lines[i];
-      const rig::LineScale scale =
-          rig::estimateLineScale(base, locator, charts.triangle_chart, line.name, line.points,
-                                 scaleSamplesPerSegment(line.points.size()));
-      if (!records[i].contains("sigma")) line.sigma = scale.sigma;
-      chart[i] = scale.chart;
-      anisotropy[i] = scale.anisotropy;
-      if (scale.anisotropy > 1.5) {
-        std::ostringstream note;
-        note << "line '" << line.name << "': the UV layout under it is anisotropic (" << scale.anisotropy
-             << "x); widths across the line may be off by up to that factor";
-        c.warn(note.str());
-      }
-    }
-    // With a mesh, the charts themselves are the bound: keep the rectangle test permissive.
-    options.chart.min = base.uvs.colwise().minCoeff().transpose();
-    options.chart.max = base.uvs.colwise().maxCoeff().transpose();
-  }
+  if (uv) measureLinesOnMesh(c, *uv, records, parsed, chart, anisotropy, options);
   object->set = region::validateLines(parsed.lines, options);
-  if (uv) {
-    // One UV scale per group: the region of a group is built in UV, and lines that meet with
-    // different UV reaches leave notches (and, at shared end points, unclosable boundaries).
-    // The group's scale is the length-weighted mean of its lines' measured scales (a line
-    // record's own "sigma" still wins); lineSigma reports what was used.
-    bool changed = false;
-    for (const auto& group : object->set.groups) {
-      double weighted = 0, length = 0;
-      for (int id : group) {
-        const auto& pts = object->set.lines[id].points;
-        double l = 0;
-        for (size_t k = 0; k + 1 < pts.size(); ++k) l += (pts[k + 1] - pts[k]).norm();
-        weighted += l * object->set.lines[id].sigma;
-        length += l;
-      }
-      for (int id : group) {
-        if (records[id].contains("sigma")) continue;
-        const double shared = weighted / length;
-        changed |= parsed.lines[id].sigma != shared;
-        parsed.lines[id].sigma = shared;
-      }
-    }
-    if (changed) object->set = region::validateLines(std::move(parsed.lines), options);
-  }
+  if (uv && shareGroupSigma(object->set, records, parsed))
+    object->set = region::validateLines(std::move(parsed.lines), options);
   if (uv) {
     checkLinesOnCharts(object->set, *uv, chart, c.nodeName());
-    const auto& base = uv->base;
-    for (size_t i = 0; i < object->set.lines.size(); ++i) {
-      std::vector<Eigen::Vector3d> lifted;
-      for (const Vec2& point : object->set.lines[i].points) {
-        const auto at = uv->locator.nearest(point, chart[i]);
-        if (!at) throw std::invalid_argument("line '" + object->set.lines[i].name + "': a point is not on its UV chart");
-        Eigen::Vector3d p = Eigen::Vector3d::Zero();
-        for (int k = 0; k < 3; ++k) p += at->barycentric[k] * base.positions.row(base.triangles(at->triangle, k)).transpose();
-        lifted.push_back(p);
-      }
-      object->restPoints.push_back(std::move(lifted));
-    }
+    object->restPoints = liftLines(object->set, *uv, chart);
   }
   // validateLines keeps line order, so the per-line data stays aligned.
   object->chart = std::move(chart);
   object->anisotropy = anisotropy;
   object->stations = region::lineStations(object->set, {c.get<double>("stationSpacing"), c.get<double>("junctionBlend")});
-
-  std::vector<std::string> names;
-  std::vector<double> sigma;
-  for (const auto& line : object->set.lines) {
-    names.push_back(line.name);
-    sigma.push_back(line.sigma);
-  }
-  c.set("groupCount", graph::Int(object->set.groups.size()));
-  c.set("lineNames", std::move(names));
-  c.set("lineSigma", std::move(sigma));
-  c.set("anisotropy", std::move(anisotropy));
-  c.set("lineDeviation", object->set.max_deviation);
-  c.set("droppedPoints", std::vector<graph::Int>(object->set.dropped_points.begin(), object->set.dropped_points.end()));
-  std::vector<double> stationArc;
-  for (const auto& arcs : object->stations.arc) stationArc.insert(stationArc.end(), arcs.begin(), arcs.end());
-  c.set("stationLine", std::vector<graph::Int>(object->stations.line.begin(), object->stations.line.end()));
-  c.set("stationArc", std::move(stationArc));
+  setLineOutputs(c, *object, std::move(anisotropy));
   c.set("lineSet", graph::ObjectPtr(std::move(object)));
 }
 
