@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include "cli_registry.h"
+
 #include <furrow/nodes/builtin.h>
 
 #include <iostream>
@@ -43,6 +45,25 @@ std::vector<std::string> outputsToEvaluate(const graph::Graph& g) {
       if (!anyRead || read.count(o)) out.push_back(o);
   }
   return out;
+}
+
+std::vector<std::string> nodesOfType(const graph::Graph& g, const std::string& type) {
+  std::vector<std::string> found;
+  for (const auto& name : g.nodeNames())
+    if (g.nodeType(name).name() == type) found.push_back(name);
+  return found;
+}
+
+std::string onlyNodeOfType(const graph::Graph& g, const std::string& type, const std::string& rigFile) {
+  const std::vector<std::string> found = nodesOfType(g, type);
+  if (found.empty()) throw UsageError(rigFile + ": the rig has no node of type '" + type + "'");
+  if (found.size() > 1) {
+    std::string names;
+    for (const auto& name : found) names += (names.empty() ? "" : ", ") + name;
+    throw UsageError(rigFile + ": the rig has " + std::to_string(found.size()) + " nodes of type '" + type + "' (" +
+                     names + "); which one is meant is ambiguous");
+  }
+  return found.front();
 }
 
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh) {

@@ -26,6 +26,14 @@ std::unique_ptr<graph::Graph> loadRigOrReport(const std::string& file);
 // needs it, and a mesh without skin has no skeleton to give.
 std::vector<std::string> outputsToEvaluate(const graph::Graph& graph);
 
+// The names of the graph's nodes of `type` (a registered type name), in node order.
+std::vector<std::string> nodesOfType(const graph::Graph& graph, const std::string& type);
+
+// The graph's one node of `type`, for commands that find the nodes they read by type rather than
+// by the sample rig's names. UsageError naming `rigFile` and the type when the rig has none of
+// that type, or several (which one is meant would be ambiguous).
+std::string onlyNodeOfType(const graph::Graph& graph, const std::string& type, const std::string& rigFile);
+
 // A mesh's UV triangles, for drawing under a region picture.
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh);
 

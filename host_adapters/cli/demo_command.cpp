@@ -37,71 +37,85 @@ void writeText(mesh::AtomicFileSet& files, const fs::path& file, const std::stri
   files.write(file, [&](const fs::path& staged) { mesh::writeBytes(staged, text, staged); });
 }
 
-void runDemo(const std::string& rigFile, const fs::path& outDir) {
-  using Clock = std::chrono::steady_clock;
-  requireInputFile(rigFile, "--rig");
-  fs::create_directories(outDir);
-  mesh::AtomicFileSet files;
-  std::cout << "furrow demo: rig " << rigFile << "\n";
-  auto graph = loadRigOrReport(rigFile);
-  const auto start = Clock::now();
-  const auto merged = graph->getObject<nodes::MergedMeshObject>("merge.merged");
-  const auto meshes = graph->getObject<nodes::RegionMeshesObject>("remesh.regionMeshes");
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const auto base = graph->getObject<nodes::MeshObject>("hand.mesh");
-  const auto& lines = meshes->regions->lines->set;
-  std::cout << "  base mesh: " << base->summary() << "\n  " << meshes->regions->lines->summary() << "\n  "
-            << meshes->regions->summary() << "\n  " << meshes->summary() << "\n  " << merged->summary()
+using Clock = std::chrono::steady_clock;
+
+// The nodes the demo reads, found by type (the sample names them hand, remesh, merge, pose, skin).
+struct DemoNodes {
+  std::string meshSource, remesh, merge, pose, skin;
+};
+
+// Each node the demo reads: the rig's only one of its type (UsageError naming the rig and type).
+DemoNodes findDemoNodes(const graph::Graph& graph, const std::string& rigFile) {
+  return {onlyNodeOfType(graph, "meshSource", rigFile), onlyNodeOfType(graph, "remesh", rigFile),
+          onlyNodeOfType(graph, "merge", rigFile), onlyNodeOfType(graph, "pose", rigFile),
+          onlyNodeOfType(graph, "skin", rigFile)};
+}
+
+// What the rest pose evaluated to: the rig's objects, the time per node, every node's warnings.
+void printEvaluation(const graph::Graph& graph, const nodes::MeshObject& base, const nodes::RegionMeshesObject& meshes,
+                     const nodes::MergedMeshObject& merged, double seconds) {
+  std::cout << "  base mesh: " << base.summary() << "\n  " << meshes.regions->lines->summary() << "\n  "
+            << meshes.regions->summary() << "\n  " << meshes.summary() << "\n  " << merged.summary()
             << "\n  evaluated in " << std::fixed
             << std::setprecision(3) << seconds << " s:";
-  for (const auto& node : graph->nodeNames()) {
-    std::cout << " " << node << " " << std::setprecision(3) << graph->statistics(node).seconds << " s;";
+  for (const auto& node : graph.nodeNames()) {
+    std::cout << " " << node << " " << std::setprecision(3) << graph.statistics(node).seconds << " s;";
   }
   std::cout << "\n";
-  for (const auto& node : graph->nodeNames()) {
-    for (const auto& w : graph->nodeWarnings(node)) std::cout << "  warning: " << node << ": " << w << "\n";
+  for (const auto& node : graph.nodeNames()) {
+    for (const auto& w : graph.nodeWarnings(node)) std::cout << "  warning: " << node << ": " << w << "\n";
   }
+}
 
+// Stages region.svg (over the base mesh's UV layout), hand_merged.glb and region.json.
+void stageRestOutputs(mesh::AtomicFileSet& files, const fs::path& outDir, const nodes::MeshObject& base,
+                      const nodes::RegionMeshesObject& meshes, const nodes::MergedMeshObject& merged,
+                      const nodes::SkeletonObject* skeleton) {
+  const auto& lines = meshes.regions->lines->set;
   std::vector<region::Region> regions;
   std::vector<region::RegionMesh> regionMeshes;
-  for (size_t g = 0; g < meshes->meshes.size(); ++g) {
-    regions.push_back(*meshes->regions->groups[g].region);
-    regionMeshes.push_back(*meshes->meshes[g]);
+  for (size_t g = 0; g < meshes.meshes.size(); ++g) {
+    regions.push_back(*meshes.regions->groups[g].region);
+    regionMeshes.push_back(*meshes.meshes[g]);
   }
-  const region::UvLayout layout = uvLayoutOf(base->mesh);
+  const region::UvLayout layout = uvLayoutOf(base.mesh);
   {
     std::ostringstream svg;
     region::writeRegionSvg(svg, lines, regions, regionMeshes, &layout);
     writeText(files, outDir / "region.svg", svg.str());
   }
-  const auto skeleton = graph->getObject<nodes::SkeletonObject>("hand.skeleton");
   files.write(outDir / "hand_merged.glb", [&](const fs::path& staged) {
-    mesh::writeGltf(staged, merged->merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
+    mesh::writeGltf(staged, merged.merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
   });
   writeText(files, outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n");
+}
 
-  // The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
-  // -> deformer -> skin, exported as one animated glTF and the depth of every line per frame.
-  const std::string plug = posedMeshPlug(*graph, "");
+// The pose animation: frames of the rig's pose file, evaluated through pose -> driver -> solver
+// -> deformer -> skin; the range is checked (UsageError) before any work, the timing printed.
+std::vector<PosedMeshPtr> poseFrames(graph::Graph& graph, const DemoNodes& n) {
+  const std::string plug = n.skin + ".mesh";
   // The range is checked as doubles, before any conversion to int (a pose file may say 1e300).
-  const double firstFrame = std::floor(graph->get<double>("pose.firstFrame"));
-  const double lastFrame = std::ceil(graph->get<double>("pose.lastFrame"));
+  const double firstFrame = std::floor(graph.get<double>(n.pose + ".firstFrame"));
+  const double lastFrame = std::ceil(graph.get<double>(n.pose + ".lastFrame"));
   if (!(lastFrame - firstFrame + 1 <= static_cast<double>(kMaxFramesPerCommand)) || std::abs(firstFrame) > 1e9)
     throw UsageError("the pose file's frames " + std::to_string(firstFrame) + " .. " + std::to_string(lastFrame) +
                      " are out of range or more than one command evaluates (" + std::to_string(kMaxFramesPerCommand) + " frames)");
   const int first = static_cast<int>(firstFrame), last = static_cast<int>(lastFrame);
-  std::cout << "  posing frames " << first << ".." << last << " (" << graph->get<std::string>("pose.file") << "):\n";
+  std::cout << "  posing frames " << first << ".." << last << " (" << graph.get<std::string>(n.pose + ".file") << "):\n";
   std::vector<PosedMeshPtr> frames;
   const auto poseStart = Clock::now();
-  forEachFrame(*graph, plug, {first, last, graph->context().fps, true}, [&](int, const PosedMeshPtr& f) { frames.push_back(f); });
+  forEachFrame(graph, plug, {first, last, graph.context().fps, true}, [&](int, const PosedMeshPtr& f) { frames.push_back(f); });
   const double poseSeconds = std::chrono::duration<double>(Clock::now() - poseStart).count();
   std::cout << "  " << frames.size() << " frames in " << std::setprecision(3) << poseSeconds << " s ("
             << std::setprecision(2) << 1000 * poseSeconds / static_cast<double>(frames.size()) << " ms per frame)\n";
+  return frames;
+}
+
+// depths.json: per line its depth stations' arc lengths, then per frame per line the depth at each.
+graph::Json depthsJson(double fps, const region::LineStations& stations, const std::vector<PosedMeshPtr>& frames) {
   const auto& names = frames.front()->deformation->binding->lineNames;
   const auto& binding = frames.front()->deformation->binding->binding;
-  // Per line, its depth stations' arc lengths, then per frame per line the depth at each.
-  const region::LineStations& stations = meshes->regions->lines->stations;
-  graph::Json depths = {{"fps", graph->context().fps}, {"lines", names}, {"stationArc", stations.arc},
+  graph::Json depths = {{"fps", fps}, {"lines", names}, {"stationArc", stations.arc},
                         {"frames", graph::Json::array()}};
   for (const auto& f : frames) {
     graph::Json row = graph::Json::array();
@@ -113,11 +127,14 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     }
     depths["frames"].push_back({{"frame", f->pose->frame}, {"depth", row}});
   }
-  writeText(files, outDir / "depths.json", depths.dump(1) + "\n");
-  files.write(outDir / "hand_fist.glb",
-              [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {graph->context().fps}); });
-  files.commit();
-  // The deepest point of each line (its depth varies along it with a strain driver and near junctions).
+  return depths;
+}
+
+// The deepest point of each line (its depth varies along it with a strain driver and near
+// junctions), in mm, at five frames from the first to the last.
+void printDepthTable(const std::vector<PosedMeshPtr>& frames) {
+  const auto& names = frames.front()->deformation->binding->lineNames;
+  const auto& binding = frames.front()->deformation->binding->binding;
   auto deepest = [&](const PosedMeshPtr& f, size_t l) {
     return animation::deepestPerLine(binding, f->shownDepths())[static_cast<Eigen::Index>(l)];
   };
@@ -130,6 +147,31 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
     for (size_t k : shown) std::cout << std::setw(8) << std::setprecision(3) << 1000 * deepest(frames[k], l);
     std::cout << "\n";
   }
+}
+
+void runDemo(const std::string& rigFile, const fs::path& outDir) {
+  requireInputFile(rigFile, "--rig");
+  fs::create_directories(outDir);
+  mesh::AtomicFileSet files;
+  std::cout << "furrow demo: rig " << rigFile << "\n";
+  auto graph = loadRigOrReport(rigFile);
+  const DemoNodes n = findDemoNodes(*graph, rigFile);
+  const auto start = Clock::now();
+  const auto merged = graph->getObject<nodes::MergedMeshObject>(n.merge + ".merged");
+  const auto meshes = graph->getObject<nodes::RegionMeshesObject>(n.remesh + ".regionMeshes");
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const auto base = graph->getObject<nodes::MeshObject>(n.meshSource + ".mesh");
+  printEvaluation(*graph, *base, *meshes, *merged, seconds);
+  const auto skeleton = graph->getObject<nodes::SkeletonObject>(n.meshSource + ".skeleton");
+  stageRestOutputs(files, outDir, *base, *meshes, *merged, skeleton.get());
+
+  const std::vector<PosedMeshPtr> frames = poseFrames(*graph, n);
+  writeText(files, outDir / "depths.json",
+            depthsJson(graph->context().fps, meshes->regions->lines->stations, frames).dump(1) + "\n");
+  files.write(outDir / "hand_fist.glb",
+              [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {graph->context().fps}); });
+  files.commit();
+  printDepthTable(frames);
   std::cout << "  wrote:\n";
   for (const auto& f : files.targets()) std::cout << "    " << f.string() << " (" << fs::file_size(f) << " bytes)\n";
 }

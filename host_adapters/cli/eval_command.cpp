@@ -34,13 +34,9 @@ struct EvalOptions {
 };
 
 void setOnNodesOfType(graph::Graph& g, const std::string& type, const std::string& plug, const std::string& value) {
-  bool any = false;
-  for (const auto& node : g.nodeNames()) {
-    if (g.nodeType(node).name() != type) continue;
-    g.setValue(node + "." + plug, value);
-    any = true;
-  }
-  if (!any) throw UsageError("the rig has no node of type '" + type + "' to set '" + plug + "' on");
+  const std::vector<std::string> nodes = nodesOfType(g, type);
+  for (const auto& node : nodes) g.setValue(node + "." + plug, value);
+  if (nodes.empty()) throw UsageError("the rig has no node of type '" + type + "' to set '" + plug + "' on");
 }
 
 // The file of one frame: the pattern's one %d / %0Nd replaced by the frame number (formatted by

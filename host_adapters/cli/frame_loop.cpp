@@ -1,5 +1,6 @@
 #include "frame_loop.h"
 
+#include "cli_common.h"
 #include "cli_registry.h"
 
 #include <iostream>
@@ -8,9 +9,7 @@ namespace furrow::cli {
 
 std::string posedMeshPlug(graph::Graph& g, const std::string& requested) {
   if (!requested.empty()) return requested;
-  std::vector<std::string> skins;
-  for (const auto& node : g.nodeNames())
-    if (g.nodeType(node).name() == "skin") skins.push_back(node);
+  const std::vector<std::string> skins = nodesOfType(g, "skin");
   if (skins.size() != 1)
     throw UsageError("the rig has " + std::to_string(skins.size()) +
                      " nodes of type 'skin'; name the output with --output NODE.PLUG");

@@ -54,10 +54,8 @@ bool isGraphRig(const std::string& path) {
 }
 
 // The rig's only node of `type`; "" if it has none; UsageError if it has several.
-std::string onlyNodeOfType(furrow::graph::Graph& g, const std::string& type, const std::string& rig) {
-  std::vector<std::string> found;
-  for (const auto& name : g.nodeNames())
-    if (g.nodeType(name).name() == type) found.push_back(name);
+std::string atMostOneNodeOfType(const furrow::graph::Graph& g, const std::string& type, const std::string& rig) {
+  const std::vector<std::string> found = furrow::cli::nodesOfType(g, type);
   if (found.size() > 1)
     throw UsageError("region: " + rig + " has " + std::to_string(found.size()) + " nodes of type '" + type +
                      "'; which one to draw is ambiguous");
@@ -89,9 +87,9 @@ void buildWithDefaults(const RegionArgs& a, RegionResult& r) {
 void regionsOfRig(const std::string& path, const RegionArgs& a, RegionResult& r) {
   using namespace furrow::region;
   auto graph = furrow::cli::loadRigOrReport(path);
-  const std::string lines = onlyNodeOfType(*graph, "wrinkleLines", path);
-  const std::string region = onlyNodeOfType(*graph, "voronoiRegion", path);
-  const std::string remesh = a.no_mesh ? "" : onlyNodeOfType(*graph, "remesh", path);
+  const std::string lines = atMostOneNodeOfType(*graph, "wrinkleLines", path);
+  const std::string region = atMostOneNodeOfType(*graph, "voronoiRegion", path);
+  const std::string remesh = a.no_mesh ? "" : atMostOneNodeOfType(*graph, "remesh", path);
   if (lines.empty()) throw UsageError("region: " + path + " has no wrinkleLines node");
   if (a.snap_tolerance) overridePlug(*graph, lines, "snapTolerance", *a.snap_tolerance);
   if (!a.levels.empty()) overridePlug(*graph, region, "levels", a.levels);
