@@ -72,10 +72,9 @@ std::vector<ChartBoundaryLoop> chainLoops(std::vector<BoundaryEdge> edges, const
   return loops;
 }
 
-}  // namespace
-
-UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles,
-                         const UvChartOptions& options) {
+// Throws std::invalid_argument on a UV row count unlike the positions', a non-finite UV or an
+// out-of-range triangle index.
+void checkChartInputs(const Positions& positions, const Uvs& uvs, const Triangles& triangles) {
   const int n = static_cast<int>(positions.rows()), nf = static_cast<int>(triangles.rows());
   if (uvs.rows() != n) throw std::invalid_argument("computeUvCharts: uvs has " + std::to_string(uvs.rows()) + " rows, positions " + std::to_string(n));
   for (int v = 0; v < n; ++v)
@@ -84,17 +83,19 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
     for (int k = 0; k < 3; ++k)
       if (triangles(f, k) < 0 || triangles(f, k) >= n)
         throw std::invalid_argument("computeUvCharts: triangle " + std::to_string(f) + " has vertex index " + std::to_string(triangles(f, k)));
-  UvCharts r;
-  r.weld = weldByPosition(positions, options.weld_tolerance < 0 ? defaultWeldTolerance(positions) : options.weld_tolerance);
+}
 
-  // UV vertices: within each 3-D class, the first member whose UV matches.
+// UV vertices: within each 3-D class, the first member whose UV matches (uv_vertex); the seam
+// vertices and the count of 3-D classes split in UV.
+void assignUvVertices(const Uvs& uvs, double uv_tolerance, UvCharts& r) {
+  const int n = static_cast<int>(uvs.rows());
   std::vector<std::vector<int>> reps(static_cast<size_t>(r.weld.class_count));
   r.uv_vertex.resize(static_cast<size_t>(n));
   for (int v = 0; v < n; ++v) {
     auto& list = reps[static_cast<size_t>(r.weld.class_id[v])];
     int match = -1;
     for (int w : list)
-      if ((uvs.row(v) - uvs.row(w)).cwiseAbs().maxCoeff() <= options.uv_tolerance) {
+      if ((uvs.row(v) - uvs.row(w)).cwiseAbs().maxCoeff() <= uv_tolerance) {
         match = w;
         break;
       }
@@ -104,11 +105,14 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
   for (int v = 0; v < n; ++v)
     if (reps[static_cast<size_t>(r.weld.class_id[v])].size() > 1) r.seam_vertices.push_back(v);
   for (const auto& list : reps) r.seam_positions += list.size() > 1 ? 1 : 0;
+}
 
-  // Edges keyed in UV-vertex ids and in 3-D class ids.
-  std::map<std::array<int, 2>, std::vector<int>> uv_edges;   // -> triangles (with direction via lookup)
-  std::map<std::array<int, 2>, int> edges_3d;                // -> use count
-  for (int f = 0; f < nf; ++f)
+using UvEdges = std::map<std::array<int, 2>, std::vector<int>>;  // UV-vertex ids lo, hi -> triangles
+using Edges3d = std::map<std::array<int, 2>, int>;               // 3-D class ids lo, hi -> use count
+
+// Every triangle edge keyed in UV-vertex ids and in 3-D class ids (degenerate keys left out).
+void collectEdges(const Triangles& triangles, const UvCharts& r, UvEdges& uv_edges, Edges3d& edges_3d) {
+  for (int f = 0; f < static_cast<int>(triangles.rows()); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = triangles(f, k), b = triangles(f, (k + 1) % 3);
       const int ua = r.uv_vertex[a], ub = r.uv_vertex[b];
@@ -116,6 +120,11 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
       if (ua != ub) uv_edges[{std::min(ua, ub), std::max(ua, ub)}].push_back(f);
       if (ca != cb) ++edges_3d[{std::min(ca, cb), std::max(ca, cb)}];
     }
+}
+
+// Charts: triangles joined through shared UV edges, numbered by smallest triangle (triangle_chart,
+// one empty chart each).
+void numberCharts(int nf, const UvEdges& uv_edges, UvCharts& r) {
   std::vector<int> parent(static_cast<size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
   for (const auto& [edge, tris] : uv_edges)
@@ -133,8 +142,13 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
       r.triangle_chart[f] = r.triangle_chart[root];
     }
   }
+}
 
-  r.vertex_chart.assign(static_cast<size_t>(n), -1);
+// Each chart's triangles, vertices, areas (UV and 3-D), UV box, orientation and its flipped and
+// degenerate triangles; each vertex's (smallest) chart.
+void measureCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles, UvCharts& r) {
+  const int nf = static_cast<int>(triangles.rows());
+  r.vertex_chart.assign(static_cast<size_t>(positions.rows()), -1);
   std::vector<double> signed_area(r.charts.size(), 0.0);
   std::vector<double> tri_area(static_cast<size_t>(nf));
   for (int f = 0; f < nf; ++f) {
@@ -167,8 +181,11 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
       else if ((tri_area[f] > 0 ? 1 : -1) != chart.orientation) ++chart.flipped_triangles;
     }
   }
+}
 
-  // Boundary half-edges per chart, with the seam flag from the 3-D edge use count.
+// Boundary half-edges per chart (UV edges of one triangle), each flagged a seam when its 3-D edge
+// is used twice or more, chained into each chart's loops; the sorted seam edges.
+void chartBoundaries(const Uvs& uvs, const Triangles& triangles, const UvEdges& uv_edges, const Edges3d& edges_3d, UvCharts& r) {
   std::vector<std::vector<BoundaryEdge>> boundary(r.charts.size());
   std::vector<std::array<int, 2>> seams;
   for (const auto& [edge, tris] : uv_edges) {
@@ -192,6 +209,22 @@ UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Trian
   r.seam_edges = std::move(seams);
   for (size_t c = 0; c < r.charts.size(); ++c)
     r.charts[c].boundary_loops = chainLoops(std::move(boundary[c]), uvs, r.charts[c].orientation);
+}
+
+}  // namespace
+
+UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles,
+                         const UvChartOptions& options) {
+  checkChartInputs(positions, uvs, triangles);
+  UvCharts r;
+  r.weld = weldByPosition(positions, options.weld_tolerance < 0 ? defaultWeldTolerance(positions) : options.weld_tolerance);
+  assignUvVertices(uvs, options.uv_tolerance, r);
+  UvEdges uv_edges;
+  Edges3d edges_3d;
+  collectEdges(triangles, r, uv_edges, edges_3d);
+  numberCharts(static_cast<int>(triangles.rows()), uv_edges, r);
+  measureCharts(positions, uvs, triangles, r);
+  chartBoundaries(uvs, triangles, uv_edges, edges_3d, r);
   return r;
 }
 

@@ -210,40 +210,34 @@ void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Animatio
   model.animations.push_back(out);
 }
 
-}  // namespace
-
-void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, const Skeleton* skeleton,
-               const GltfExtras& extras, const GltfWriteOptions& options) {
-  validateMesh(mesh, skeleton, "writeGltf");
-  if (mesh.hasSkin() && !skeleton) invalid("the mesh is skinned but no skeleton was given");
-  if (skeleton) validateSkeleton(*skeleton);
+// JOINTS_0 (unsigned byte for up to 256 joints, else unsigned short) and WEIGHTS_0 of a skinned mesh.
+void addSkinAttributes(BufferBuilder& buffers, const TriangleMesh& mesh, const Skeleton& skeleton, tinygltf::Primitive& prim) {
   const Eigen::Index n = mesh.positions.rows();
+  const bool small = skeleton.jointCount() <= 256;
+  std::vector<uint8_t> j8;
+  std::vector<uint16_t> j16;
+  for (Eigen::Index v = 0; v < n; ++v)
+    for (int k = 0; k < 4; ++k) {
+      // glTF wants unused influences (weight 0) to point at joint 0 with no duplicates among the used ones.
+      const int j = mesh.weights(v, k) > 0 ? mesh.joints(v, k) : 0;
+      small ? j8.push_back(static_cast<uint8_t>(j)) : j16.push_back(static_cast<uint16_t>(j));
+    }
+  prim.attributes["JOINTS_0"] =
+      small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
+            : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["WEIGHTS_0"] = buffers.addFloat(storedWeights(mesh.weights), TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+}
 
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = options.generator;
-  BufferBuilder buffers(model);
-
+// The triangle primitive: POSITION (with bounds), NORMAL, TEXCOORD_0, the skin if any, and the
+// indices (unsigned short up to 65,535 vertices, else unsigned int).
+tinygltf::Primitive addPrimitive(BufferBuilder& buffers, const TriangleMesh& mesh, const Skeleton* skeleton) {
+  const Eigen::Index n = mesh.positions.rows();
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.attributes["POSITION"] = buffers.addFloat(mesh.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
   prim.attributes["NORMAL"] = buffers.addFloat(mesh.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   prim.attributes["TEXCOORD_0"] = buffers.addFloat(mesh.uvs, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  if (mesh.hasSkin()) {
-    const bool small = skeleton->jointCount() <= 256;
-    std::vector<uint8_t> j8;
-    std::vector<uint16_t> j16;
-    for (Eigen::Index v = 0; v < n; ++v)
-      for (int k = 0; k < 4; ++k) {
-        // glTF wants unused influences (weight 0) to point at joint 0 with no duplicates among the used ones.
-        const int j = mesh.weights(v, k) > 0 ? mesh.joints(v, k) : 0;
-        small ? j8.push_back(static_cast<uint8_t>(j)) : j16.push_back(static_cast<uint16_t>(j));
-      }
-    prim.attributes["JOINTS_0"] =
-        small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
-              : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
-    prim.attributes["WEIGHTS_0"] = buffers.addFloat(storedWeights(mesh.weights), TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  }
+  if (mesh.hasSkin()) addSkinAttributes(buffers, mesh, *skeleton, prim);
   const Eigen::Index f = mesh.triangles.rows();
   if (n <= 65535) {
     std::vector<uint16_t> idx(mesh.triangles.data(), mesh.triangles.data() + 3 * f);
@@ -254,55 +248,68 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
     prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                       static_cast<int>(3 * f), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   }
+  return prim;
+}
 
-  tinygltf::Mesh gmesh;
-  gmesh.name = options.mesh_name;
-  const size_t targets = extras.morph_targets.size();
-  if (targets > 0) {
-    tinygltf::Value::Array names;
-    for (size_t t = 0; t < targets; ++t) {
-      const MorphTarget& target = extras.morph_targets[t];
-      const std::string who = "morph target " + std::to_string(t) + " ('" + target.name + "')";
-      if (target.positions.rows() != n) invalid(who + " has " + std::to_string(target.positions.rows()) + " rows, expected " + std::to_string(n));
-      if (target.normals.rows() != 0 && target.normals.rows() != n) invalid(who + " normals have the wrong row count");
-      if (!target.positions.allFinite() || !target.normals.allFinite()) invalid(who + " has non-finite values");
-      std::map<std::string, int> attributes;
-      // A target that moves few vertices (a wrinkle line's) is written sparse: its rows, not N.
-      std::vector<std::uint32_t> rows;
-      for (Eigen::Index v = 0; v < n; ++v)
-        if (!target.positions.row(v).isZero(0) || (target.normals.rows() > 0 && !target.normals.row(v).isZero(0)))
-          rows.push_back(static_cast<std::uint32_t>(v));
-      if (options.sparse_targets && 2 * rows.size() < static_cast<size_t>(n)) {
-        auto pick = [&](const Displacements& all) {
-          RowMatrixXd picked(static_cast<Eigen::Index>(rows.size()), 3);
-          for (size_t k = 0; k < rows.size(); ++k) picked.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
-          return picked;
-        };
-        int indices = -1;
-        attributes["POSITION"] = buffers.addSparseFloat(rows, pick(target.positions), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, true, &indices);
-        if (target.normals.rows() > 0)
-          attributes["NORMAL"] = buffers.addSparseFloat(rows, pick(target.normals), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, false, &indices);
-      } else {
-        attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-        if (target.normals.rows() > 0)
-          attributes["NORMAL"] = buffers.addFloat(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-      }
-      prim.targets.push_back(attributes);
-      names.emplace_back(target.name);
-    }
-    if (!extras.default_morph_weights.empty() && extras.default_morph_weights.size() != targets)
-      invalid("default_morph_weights has " + std::to_string(extras.default_morph_weights.size()) + " entries for " +
-              std::to_string(targets) + " targets");
-    gmesh.weights = extras.default_morph_weights.empty() ? std::vector<double>(targets, 0.0) : extras.default_morph_weights;
-    tinygltf::Value::Object obj;
-    obj["targetNames"] = tinygltf::Value(names);
-    gmesh.extras = tinygltf::Value(obj);
-  } else if (!extras.default_morph_weights.empty()) {
-    invalid("default_morph_weights given without morph targets");
+// One morph target's attributes (POSITION with bounds, NORMAL if given) over n vertices; checked
+// first (invalid_argument naming target t). Sparse when asked and it moves under half the vertices.
+std::map<std::string, int> addMorphTarget(BufferBuilder& buffers, const MorphTarget& target, size_t t, Eigen::Index n,
+                                          bool sparse_targets) {
+  const std::string who = "morph target " + std::to_string(t) + " ('" + target.name + "')";
+  if (target.positions.rows() != n) invalid(who + " has " + std::to_string(target.positions.rows()) + " rows, expected " + std::to_string(n));
+  if (target.normals.rows() != 0 && target.normals.rows() != n) invalid(who + " normals have the wrong row count");
+  if (!target.positions.allFinite() || !target.normals.allFinite()) invalid(who + " has non-finite values");
+  std::map<std::string, int> attributes;
+  // A target that moves few vertices (a wrinkle line's) is written sparse: its rows, not N.
+  std::vector<std::uint32_t> rows;
+  for (Eigen::Index v = 0; v < n; ++v)
+    if (!target.positions.row(v).isZero(0) || (target.normals.rows() > 0 && !target.normals.row(v).isZero(0)))
+      rows.push_back(static_cast<std::uint32_t>(v));
+  if (sparse_targets && 2 * rows.size() < static_cast<size_t>(n)) {
+    auto pick = [&](const Displacements& all) {
+      RowMatrixXd picked(static_cast<Eigen::Index>(rows.size()), 3);
+      for (size_t k = 0; k < rows.size(); ++k) picked.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
+      return picked;
+    };
+    int indices = -1;
+    attributes["POSITION"] = buffers.addSparseFloat(rows, pick(target.positions), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, true, &indices);
+    if (target.normals.rows() > 0)
+      attributes["NORMAL"] = buffers.addSparseFloat(rows, pick(target.normals), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, false, &indices);
+  } else {
+    attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    if (target.normals.rows() > 0)
+      attributes["NORMAL"] = buffers.addFloat(target.normals, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
   }
-  gmesh.primitives.push_back(prim);
-  model.meshes.push_back(gmesh);
+  return attributes;
+}
 
+// The morph targets onto the primitive, with the mesh's default weights and "targetNames" extras;
+// default weights without targets, or of the wrong count, are invalid_argument.
+void addMorphTargets(BufferBuilder& buffers, const GltfExtras& extras, Eigen::Index n, bool sparse_targets,
+                     tinygltf::Primitive& prim, tinygltf::Mesh& gmesh) {
+  const size_t targets = extras.morph_targets.size();
+  if (targets == 0) {
+    if (!extras.default_morph_weights.empty()) invalid("default_morph_weights given without morph targets");
+    return;
+  }
+  tinygltf::Value::Array names;
+  for (size_t t = 0; t < targets; ++t) {
+    prim.targets.push_back(addMorphTarget(buffers, extras.morph_targets[t], t, n, sparse_targets));
+    names.emplace_back(extras.morph_targets[t].name);
+  }
+  if (!extras.default_morph_weights.empty() && extras.default_morph_weights.size() != targets)
+    invalid("default_morph_weights has " + std::to_string(extras.default_morph_weights.size()) + " entries for " +
+            std::to_string(targets) + " targets");
+  gmesh.weights = extras.default_morph_weights.empty() ? std::vector<double>(targets, 0.0) : extras.default_morph_weights;
+  tinygltf::Value::Object obj;
+  obj["targetNames"] = tinygltf::Value(names);
+  gmesh.extras = tinygltf::Value(obj);
+}
+
+// The scene: the skeleton's nodes (roots in the scene) or one node of its own for the mesh, which
+// carries mesh 0 and, when skinned, skin 0 with its inverse bind matrices. Returns the mesh node.
+int addSceneAndSkin(tinygltf::Model& model, BufferBuilder& buffers, const TriangleMesh& mesh, const Skeleton* skeleton,
+                    const std::string& mesh_name) {
   int mesh_node = -1;
   tinygltf::Scene scene;
   if (skeleton) {
@@ -313,7 +320,7 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
   }
   if (mesh_node < 0) {
     tinygltf::Node node;
-    node.name = options.mesh_name;
+    node.name = mesh_name;
     model.nodes.push_back(node);
     mesh_node = static_cast<int>(model.nodes.size() - 1);
     scene.nodes.push_back(mesh_node);
@@ -335,10 +342,12 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
   }
   model.scenes.push_back(scene);
   model.defaultScene = 0;
-  for (size_t a = 0; a < extras.animations.size(); ++a)
-    addAnimation(model, buffers, extras.animations[a], skeleton, mesh_node, targets, a);
-  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) & ~size_t{3}, 0);
+  return mesh_node;
+}
 
+// Serialises the model to `path` (.glb, or .gltf with the buffer embedded or in NAME.bin beside
+// it), every file staged and renamed into place together.
+void saveModel(const std::filesystem::path& path, tinygltf::Model& model, const GltfWriteOptions& options) {
   const bool binary = options.binary.value_or(lowercaseExtension(path) == ".glb");
   tinygltf::TinyGLTF writer;
   const std::string file = path.string();
@@ -360,6 +369,33 @@ void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, cons
     writeBytes(staged, out.str(), path);
   }
   files.commit();
+}
+
+}  // namespace
+
+void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, const Skeleton* skeleton,
+               const GltfExtras& extras, const GltfWriteOptions& options) {
+  validateMesh(mesh, skeleton, "writeGltf");
+  if (mesh.hasSkin() && !skeleton) invalid("the mesh is skinned but no skeleton was given");
+  if (skeleton) validateSkeleton(*skeleton);
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = options.generator;
+  BufferBuilder buffers(model);
+
+  tinygltf::Primitive prim = addPrimitive(buffers, mesh, skeleton);
+  tinygltf::Mesh gmesh;
+  gmesh.name = options.mesh_name;
+  addMorphTargets(buffers, extras, mesh.positions.rows(), options.sparse_targets, prim, gmesh);
+  gmesh.primitives.push_back(prim);
+  model.meshes.push_back(gmesh);
+
+  const int mesh_node = addSceneAndSkin(model, buffers, mesh, skeleton, options.mesh_name);
+  for (size_t a = 0; a < extras.animations.size(); ++a)
+    addAnimation(model, buffers, extras.animations[a], skeleton, mesh_node, extras.morph_targets.size(), a);
+  model.buffers[0].data.resize((model.buffers[0].data.size() + 3) & ~size_t{3}, 0);
+  saveModel(path, model, options);
 }
 
 }  // namespace furrow::mesh
