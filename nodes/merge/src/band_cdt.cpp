@@ -31,11 +31,9 @@ std::string describe(const Eigen::Vector2d& p) {
   return s.str();
 }
 
-}  // namespace
-
-std::vector<std::array<int, 3>> triangulateBand(const BandInput& input,
-                                                const std::function<bool(const Eigen::Vector2d&)>& keep) {
-  Cdt cdt;
+// Inserts the points (info: their index) and the constraints; throws std::runtime_error on two
+// coincident points, constraints that cross, or a point lying on a constraint.
+std::vector<Cdt::Vertex_handle> insertBand(const BandInput& input, Cdt& cdt) {
   std::vector<Cdt::Vertex_handle> handle(input.points.size());
   Cdt::Face_handle hint;
   for (size_t i = 0; i < input.points.size(); ++i) {
@@ -57,22 +55,34 @@ std::vector<std::array<int, 3>> triangulateBand(const BandInput& input,
     if (!cdt.is_edge(handle[static_cast<size_t>(c[0])], handle[static_cast<size_t>(c[1])]))
       throw std::runtime_error("merge band: constraint " + describe(input.points[static_cast<size_t>(c[0])]) + " - " +
                                describe(input.points[static_cast<size_t>(c[1])]) + " has a point on it");
-  // Faces connected without crossing a constraint form a component that lies entirely in the band
-  // or entirely outside it, so `keep` is asked once per component, at the centroid of its
-  // largest face: slivers between nearly collinear constraint edges are never asked. A component
-  // that touches the convex hull through an unconstrained edge is outside every loop.
+  return handle;
+}
+
+// The finite faces in CGAL's order, and each one's index in it.
+struct FaceList {
   std::vector<Cdt::Face_handle> faces;
-  std::map<Cdt::Face_handle, int> face_index;
-  for (auto f : cdt.finite_face_handles()) {
-    face_index.emplace(f, static_cast<int>(faces.size()));
-    faces.push_back(f);
-  }
-  const auto area = [&](Cdt::Face_handle f) {
-    const auto& a = input.points[static_cast<size_t>(f->vertex(0)->info().id)];
-    const auto& b = input.points[static_cast<size_t>(f->vertex(1)->info().id)];
-    const auto& c = input.points[static_cast<size_t>(f->vertex(2)->info().id)];
-    return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-  };
+  std::map<Cdt::Face_handle, int> index;
+};
+
+const Eigen::Vector2d& corner(const BandInput& input, Cdt::Face_handle f, int k) {
+  return input.points[static_cast<size_t>(f->vertex(k)->info().id)];
+}
+
+double signedArea(const BandInput& input, Cdt::Face_handle f) {
+  const auto& a = corner(input, f, 0);
+  const auto& b = corner(input, f, 1);
+  const auto& c = corner(input, f, 2);
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+// Faces connected without crossing a constraint form a component that lies entirely in the band
+// or entirely outside it, so `keep` is asked once per component, at the centroid of its
+// largest face: slivers between nearly collinear constraint edges are never asked. A component
+// that touches the convex hull through an unconstrained edge is outside every loop.
+// Returns, per face, whether its component is kept.
+std::vector<char> keptFaces(const Cdt& cdt, const FaceList& list, const BandInput& input,
+                            const std::function<bool(const Eigen::Vector2d&)>& keep) {
+  const auto& faces = list.faces;
   std::vector<int> component(faces.size(), -1);
   std::vector<char> component_kept;
   for (size_t seed = 0; seed < faces.size(); ++seed) {
@@ -92,23 +102,41 @@ std::vector<std::array<int, 3>> triangulateBand(const BandInput& input,
           unbounded = true;
           continue;
         }
-        const size_t j = static_cast<size_t>(face_index.at(g));
+        const size_t j = static_cast<size_t>(list.index.at(g));
         if (component[j] < 0) component[j] = id, stack.push_back(j);
       }
     }
     size_t largest = members.front();
     for (size_t i : members)
-      if (area(faces[i]) > area(faces[largest]) || (area(faces[i]) == area(faces[largest]) && i < largest)) largest = i;
+      if (signedArea(input, faces[i]) > signedArea(input, faces[largest]) ||
+          (signedArea(input, faces[i]) == signedArea(input, faces[largest]) && i < largest))
+        largest = i;
     const Cdt::Face_handle f = faces[largest];
-    const Eigen::Vector2d centroid = (input.points[static_cast<size_t>(f->vertex(0)->info().id)] +
-                                      input.points[static_cast<size_t>(f->vertex(1)->info().id)] +
-                                      input.points[static_cast<size_t>(f->vertex(2)->info().id)]) / 3.0;
+    const Eigen::Vector2d centroid = (corner(input, f, 0) + corner(input, f, 1) + corner(input, f, 2)) / 3.0;
     component_kept.push_back(!unbounded && keep(centroid) ? 1 : 0);
   }
+  std::vector<char> kept(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) kept[i] = component_kept[static_cast<size_t>(component[i])];
+  return kept;
+}
+
+}  // namespace
+
+std::vector<std::array<int, 3>> triangulateBand(const BandInput& input,
+                                                const std::function<bool(const Eigen::Vector2d&)>& keep) {
+  Cdt cdt;
+  insertBand(input, cdt);
+  FaceList list;
+  for (auto f : cdt.finite_face_handles()) {
+    list.index.emplace(f, static_cast<int>(list.faces.size()));
+    list.faces.push_back(f);
+  }
+  const std::vector<char> kept = keptFaces(cdt, list, input, keep);
   std::vector<std::array<int, 3>> out;
-  for (size_t i = 0; i < faces.size(); ++i) {
-    if (!component_kept[static_cast<size_t>(component[i])]) continue;
-    std::array<int, 3> t{faces[i]->vertex(0)->info().id, faces[i]->vertex(1)->info().id, faces[i]->vertex(2)->info().id};
+  for (size_t i = 0; i < list.faces.size(); ++i) {
+    if (!kept[i]) continue;
+    const Cdt::Face_handle f = list.faces[i];
+    std::array<int, 3> t{f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id};
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
     out.push_back(t);
   }
