@@ -51,6 +51,76 @@ mesh::Animation readGltfAnimation(const std::filesystem::path& path, const std::
   throw std::invalid_argument(path.string() + ": no animation named '" + name + "'");
 }
 
+// The parsed pose file: the previous frame's when the file (path, modification time), the
+// animation name and the skeleton are unchanged, else read afresh.
+std::shared_ptr<const PoseObjectCache> poseFileCache(graph::ComputeContext& c, const std::filesystem::path& path,
+                                                     const std::shared_ptr<const SkeletonObject>& skeleton) {
+  std::error_code ec;
+  const auto modified = std::filesystem::last_write_time(path, ec);
+  const std::string& animationName = c.get<std::string>("animation");
+  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("pose")); previous && *previous) {
+    auto old = std::static_pointer_cast<const PoseObject>(*previous)->fileCache;
+    if (old && old->path == path && old->animationName == animationName && !ec && old->modified == modified &&
+        old->skeleton == skeleton.get())
+      return old;
+  }
+  auto fresh = std::make_shared<PoseObjectCache>();
+  fresh->path = path;
+  fresh->animationName = animationName;
+  fresh->modified = modified;
+  fresh->skeleton = skeleton.get();
+  if (isGltf(path)) fresh->gltf = readGltfAnimation(path, animationName, skeleton->skeleton);
+  else fresh->animation = animation::readPoseAnimation(path, skeleton->skeleton);
+  return fresh;
+}
+
+// The file's pose at the context's frame (glTF: its time) into `pose`; sets keyCount, firstFrame
+// and lastFrame (a glTF animation's span over its joint tracks, in frames).
+void samplePoseFile(graph::ComputeContext& c, const PoseObjectCache& cache, const mesh::Skeleton& s, animation::Pose& pose) {
+  if (cache.gltf) {
+    pose = animation::sampleGltfAnimation(*cache.gltf, s, c.context().time);
+    double first = 0, last = 0;
+    size_t keys = 0;
+    for (const auto& track : cache.gltf->joint_tracks) {
+      if (track.times.empty()) continue;
+      first = keys ? std::min(first, track.times.front()) : track.times.front();
+      last = keys ? std::max(last, track.times.back()) : track.times.back();
+      keys = std::max(keys, track.times.size());
+    }
+    c.set("keyCount", graph::Int(keys));
+    c.set("firstFrame", first * c.context().fps);
+    c.set("lastFrame", last * c.context().fps);
+  } else {
+    animation::samplePoseAnimation(cache.animation, c.context().frame, pose);
+    c.set("keyCount", graph::Int(cache.animation.keys.size()));
+    c.set("firstFrame", cache.animation.firstFrame());
+    c.set("lastFrame", cache.animation.lastFrame());
+  }
+}
+
+// The host's per-joint overrides (input 'joints') on top of `pose`: local TRS replaced, or
+// model-space targets when space is "model".
+void applyJointOverrides(graph::ComputeContext& c, const mesh::Skeleton& s, animation::Pose& pose) {
+  const Json& joints = c.get<Json>("joints");
+  if (joints.empty()) return;
+  const animation::Pose overrides = animation::parsePoseJoints(joints, s, "node '" + c.nodeName() + "' input 'joints'");
+  if (c.get<std::string>("space") == "model") {
+    std::vector<animation::ModelSpaceJointPose> targets;
+    for (int j = 0; j < s.jointCount(); ++j) {
+      const auto& o = overrides.joints[static_cast<size_t>(j)];
+      if (o.rotation || o.translation) targets.push_back({j, o.rotation, o.translation});
+    }
+    animation::setModelSpaceJoints(pose, s, targets);
+  } else {
+    for (int j = 0; j < s.jointCount(); ++j) {
+      const auto& o = overrides.joints[static_cast<size_t>(j)];
+      auto& target = pose.joints[static_cast<size_t>(j)];
+      if (o.rotation) target.rotation = o.rotation;
+      if (o.translation) target.translation = o.translation;
+    }
+  }
+}
+
 }  // namespace
 
 void PoseNode::declare(graph::NodeTypeBuilder& t) {
@@ -82,73 +152,15 @@ void PoseNode::compute(graph::ComputeContext& c) const {
 
   const std::string& file = c.get<std::string>("file");
   if (!file.empty()) {
-    const std::filesystem::path path = c.resolvePath(file);
-    std::error_code ec;
-    const auto modified = std::filesystem::last_write_time(path, ec);
-    const std::string& animationName = c.get<std::string>("animation");
-    std::shared_ptr<const PoseObjectCache> cache;
-    if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("pose")); previous && *previous) {
-      auto old = std::static_pointer_cast<const PoseObject>(*previous)->fileCache;
-      if (old && old->path == path && old->animationName == animationName && !ec && old->modified == modified &&
-          old->skeleton == skeleton.get())
-        cache = old;
-    }
-    if (!cache) {
-      auto fresh = std::make_shared<PoseObjectCache>();
-      fresh->path = path;
-      fresh->animationName = animationName;
-      fresh->modified = modified;
-      fresh->skeleton = skeleton.get();
-      if (isGltf(path)) fresh->gltf = readGltfAnimation(path, animationName, s);
-      else fresh->animation = animation::readPoseAnimation(path, s);
-      cache = std::move(fresh);
-    }
-    if (cache->gltf) {
-      result->pose = animation::sampleGltfAnimation(*cache->gltf, s, c.context().time);
-      double first = 0, last = 0;
-      size_t keys = 0;
-      for (const auto& track : cache->gltf->joint_tracks) {
-        if (track.times.empty()) continue;
-        first = keys ? std::min(first, track.times.front()) : track.times.front();
-        last = keys ? std::max(last, track.times.back()) : track.times.back();
-        keys = std::max(keys, track.times.size());
-      }
-      c.set("keyCount", graph::Int(keys));
-      c.set("firstFrame", first * c.context().fps);
-      c.set("lastFrame", last * c.context().fps);
-    } else {
-      animation::samplePoseAnimation(cache->animation, c.context().frame, result->pose);
-      c.set("keyCount", graph::Int(cache->animation.keys.size()));
-      c.set("firstFrame", cache->animation.firstFrame());
-      c.set("lastFrame", cache->animation.lastFrame());
-    }
+    std::shared_ptr<const PoseObjectCache> cache = poseFileCache(c, c.resolvePath(file), skeleton);
+    samplePoseFile(c, *cache, s, result->pose);
     result->fileCache = std::move(cache);
   } else {
     c.set("keyCount", graph::Int(0));
     c.set("firstFrame", 0.0);
     c.set("lastFrame", 0.0);
   }
-
-  const Json& joints = c.get<Json>("joints");
-  if (!joints.empty()) {
-    const animation::Pose overrides =
-        animation::parsePoseJoints(joints, s, "node '" + c.nodeName() + "' input 'joints'");
-    if (c.get<std::string>("space") == "model") {
-      std::vector<animation::ModelSpaceJointPose> targets;
-      for (int j = 0; j < s.jointCount(); ++j) {
-        const auto& o = overrides.joints[static_cast<size_t>(j)];
-        if (o.rotation || o.translation) targets.push_back({j, o.rotation, o.translation});
-      }
-      animation::setModelSpaceJoints(result->pose, s, targets);
-    } else {
-      for (int j = 0; j < s.jointCount(); ++j) {
-        const auto& o = overrides.joints[static_cast<size_t>(j)];
-        auto& target = result->pose.joints[static_cast<size_t>(j)];
-        if (o.rotation) target.rotation = o.rotation;
-        if (o.translation) target.translation = o.translation;
-      }
-    }
-  }
+  applyJointOverrides(c, s, result->pose);
   animation::validatePose(result->pose, s);
   c.set("pose", graph::ObjectPtr(std::move(result)));
 }
