@@ -46,6 +46,9 @@ struct RegionResult {
   std::unique_ptr<furrow::region::UvLayout> layout;
 };
 
+// The rig format is read here, not by the region library: a document with "format" and "nodes" is
+// a node-graph rig (loaded and evaluated); one with "nodes" alone is read for the lines of its
+// wrinkleLines nodes; anything else is a lines file.
 bool isGraphRig(const std::string& path) {
   std::ifstream in(path);
   if (!in) return false;
@@ -116,10 +119,34 @@ void regionsOfRig(const std::string& path, const RegionArgs& a, RegionResult& r)
   buildWithDefaults(a, r);
 }
 
-// Regions (and meshes) of a plain lines file, with the library defaults and the flags.
+// The lines of every wrinkleLines node of a {"nodes": [...]} document, in node order (each node's
+// values a lines block); LineError naming `source` and the node when there are none, or a node has
+// no values.
+furrow::region::LinesDocument linesOfRigNodes(const nlohmann::json& doc, const std::string& source) {
+  using furrow::region::LineError;
+  furrow::region::LinesDocument out;
+  bool chart_seen = false;
+  const nlohmann::json& nodes = doc["nodes"];
+  if (!nodes.is_array()) throw LineError(source + ".nodes: must be an array");
+  bool found = false;
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    const nlohmann::json& node = nodes[n];
+    if (!node.is_object() || !node.contains("type") || node["type"] != "wrinkleLines") continue;
+    found = true;
+    const std::string at = source + ".nodes[" + std::to_string(n) + "].values";
+    if (!node.contains("values")) throw LineError(at + ": missing");
+    furrow::region::parseLinesBlock(node["values"], at, out, chart_seen);
+  }
+  if (!found) throw LineError(source + ": rig has no node of type \"wrinkleLines\"");
+  return out;
+}
+
+// Regions (and meshes) of a plain lines file (or a "nodes" document without "format"), with the
+// library defaults and the flags.
 void regionsOfLinesFile(const std::string& path, const RegionArgs& a, RegionResult& r) {
   using namespace furrow::region;
-  LinesDocument doc = readLinesFile(path);
+  const nlohmann::json json = readLinesFileJson(path);
+  LinesDocument doc = json.is_object() && json.contains("nodes") ? linesOfRigNodes(json, path) : parseLinesJson(json, path);
   LineValidationOptions vo;
   vo.chart = doc.chart;
   if (a.snap_tolerance) vo.snap_tolerance = *a.snap_tolerance;

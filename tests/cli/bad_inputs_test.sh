@@ -86,6 +86,13 @@ for name in ["truncated", "garbage_bin", "huge_count", "cycle", "zero_huge", "ze
 save("outside.json", lines_rig([{"name": "stray", "points": [[0.2, 0.2], [1.7, 0.2]], "a0": 0.01, "h0": 0.001}]))
 save("noskin.json", rig([{"type": "wrinkleLines", "name": "lines"}]))
 save("nolines.json", rig([{"type": "remesh", "name": "remesh"}]))
+# "nodes" without "format": `furrow region` reads the lines of its wrinkleLines nodes (the CLI reads
+# the rig format; the region library reads only lines files).
+save("nodes_lines.json", {"nodes": [{"type": "meshSource", "values": {}},
+                                    {"type": "wrinkleLines", "values": {"lines": line, "snapTolerance": 1e-4}}]})
+save("nodes_nolines.json", {"nodes": [{"type": "remesh"}]})
+save("nodes_novalues.json", {"nodes": [{"type": "wrinkleLines"}]})
+save("nodes_notarray.json", {"nodes": 3})
 two = lines_rig(); two["nodes"].append({"type": "remesh", "name": "remesh2"})
 two["connections"].append({"from": "region.regions", "to": "remesh2.regions"}); save("two_remesh.json", two)
 save("toplevel_array.json", [1, 2])
@@ -286,6 +293,9 @@ check "region json write fails part way (disk full): nothing left" 1 "big.json: 
 PREP="echo old > a.json" check "region failing keeps the old output intact" 1 "missing/b.svg" -- bash -c '"$@"; status=$?; [ "$(cat a.json)" = old ] || exit 99; exit $status' - $furrow region "$rig" --json a.json --svg missing/b.svg
 check "region json and svg the same file" 1 "same.json: is written twice" -- $furrow region "$rig" --json same.json --svg same.json
 check "region rig without wrinkleLines" 2 "nolines.json has no wrinkleLines node" -- $furrow region "$fx/nolines.json" --json x.json
+check "region nodes document without wrinkleLines" 2 'nodes_nolines.json: rig has no node of type "wrinkleLines"' -- $furrow region "$fx/nodes_nolines.json" --json x.json
+check "region nodes document, wrinkleLines without values" 2 'nodes_novalues.json.nodes\[0\].values: missing' -- $furrow region "$fx/nodes_novalues.json" --json x.json
+check "region nodes not an array" 2 'nodes_notarray.json.nodes: must be an array' -- $furrow region "$fx/nodes_notarray.json" --json x.json
 check "region rig with two remesh nodes" 2 "two_remesh.json has 2 nodes of type 'remesh'" -- $furrow region "$fx/two_remesh.json" --json x.json
 check "region line outside the chart" 2 "line \"stray\".*outside the UV chart" -- $furrow region "$fx/outside.json" --json x.json
 check "region malformed rig" 2 "malformed.json" -- $furrow region "$fx/malformed.json" --json x.json
@@ -375,6 +385,8 @@ cli_count=$(region_vertices "$out/region.txt") override_count=$(region_vertices 
 echo "region vertices: rig's remesh node $rig_count, furrow region $cli_count, with --spacing 0.002 $override_count"
 [ -n "$rig_count" ] && [ "$rig_count" = "$cli_count" ] || { echo "FAILED: furrow region differs from the rig's remesh node"; failed=$((failed + 1)); }
 [ -n "$override_count" ] && [ "$override_count" -lt "$cli_count" ] || { echo "FAILED: --spacing did not override the rig"; failed=$((failed + 1)); }
+"$furrow" region "$fx/nodes_lines.json" --json "$out/nodes_lines.json" > "$out/nodes_lines.txt" 2>&1 &&
+  grep -q "^1 lines, 1 groups" "$out/nodes_lines.txt" || { echo "FAILED: furrow region on a nodes document's lines"; cat "$out/nodes_lines.txt"; failed=$((failed + 1)); }
 echo "cases: $cases, failed: $failed"
 [ "$cases" -ge 100 ] || { echo "FAILED: only $cases cases (the suite promises >= 100)"; failed=$((failed + 1)); }
 [ "$failed" -eq 0 ]

@@ -330,11 +330,25 @@ TEST(LinesJson, ParsesLinesFileAndRig) {
   EXPECT_EQ(d.chart.max, Vector2d(2, 1));
   EXPECT_NO_THROW(validateLines(d.lines, LineValidationOptions{d.chart}));
 
-  const std::string rig = R"({"format": 1, "nodes": [{"type": "mesh", "values": {}}, {"type": "wrinkleLines", "values": )" +
-                          block + "}]}";
-  const LinesDocument r = parseLinesJson(nlohmann::json::parse(rig));
+  // A rig node's values: the same block among other plugs. The rig format itself is the CLI's
+  // (tests/cli: `furrow region` on a "nodes" document); this library refuses it as a lines file.
+  nlohmann::json values = nlohmann::json::parse(block);
+  values["snapTolerance"] = 1e-4;
+  LinesDocument r;
+  bool chart_seen = false;
+  parseLinesBlock(values, "rig.json.nodes[1].values", r, chart_seen);
   EXPECT_EQ(r.lines.size(), 2u);
   EXPECT_EQ(r.lines[1].name, "k");
+  EXPECT_TRUE(chart_seen);
+  EXPECT_EQ(r.chart.max, Vector2d(2, 1));
+  try {
+    parseLinesBlock(values, "rig.json.nodes[2].values", r, chart_seen);
+    FAIL() << "a second chart was accepted";
+  } catch (const LineError& e) {
+    EXPECT_NE(std::string(e.what()).find("rig.json.nodes[2].values.chart: a second chart is not supported"), std::string::npos) << e.what();
+  }
+  const std::string rig = R"({"format": 1, "nodes": [{"type": "wrinkleLines", "values": )" + block + "}]}";
+  EXPECT_THROW(parseLinesJson(nlohmann::json::parse(rig)), LineError);
 }
 
 TEST(LinesJson, ErrorsNameLineAndPoint) {
@@ -345,7 +359,7 @@ TEST(LinesJson, ErrorsNameLineAndPoint) {
   expectParseError(R"({"lines": [{"name": "a", "points": [[0.1, 0.1], [0.2, 0.2]], "a0": 1, "h0": 0, "raech": 3}]})",
                    {"unknown key \"raech\""});
   expectParseError(R"({"lines": 3})", {"lines", "array"});
-  expectParseError(R"({"format": 1, "nodes": [{"type": "mesh"}]})", {"no node of type \"wrinkleLines\""});
+  expectParseError(R"({"format": 1, "nodes": [{"type": "mesh"}]})", {"f.json", "unknown top-level key \"format\""});
   expectParseError(R"([1, 2])", {"f.json", "object"});
   expectParseError(R"({"sigmaa": 2, "lines": []})", {"f.json", "unknown top-level key \"sigmaa\""});
 }

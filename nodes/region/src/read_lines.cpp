@@ -42,7 +42,9 @@ UvChart parseChart(const json& j, const std::string& where) {
   return chart;
 }
 
-void parseBlock(const json& block, const std::string& where, LinesDocument& doc, bool& chart_seen) {
+}  // namespace
+
+void parseLinesBlock(const json& block, const std::string& where, LinesDocument& doc, bool& chart_seen) {
   if (!block.is_object() || !block.contains("lines")) fail(where, "needs a \"lines\" array");
   const json& arr = block["lines"];
   if (!arr.is_array()) fail(where + ".lines", "must be an array");
@@ -91,38 +93,21 @@ void parseBlock(const json& block, const std::string& where, LinesDocument& doc,
   }
 }
 
-}  // namespace
-
 LinesDocument parseLinesJson(const json& doc, const std::string& source) {
   LinesDocument out;
   bool chart_seen = false;
   if (!doc.is_object()) fail(source, "must be a JSON object");
-  if (doc.contains("nodes")) {
-    const json& nodes = doc["nodes"];
-    if (!nodes.is_array()) fail(source + ".nodes", "must be an array");
-    bool found = false;
-    for (size_t n = 0; n < nodes.size(); ++n) {
-      const json& node = nodes[n];
-      if (!node.is_object() || !node.contains("type") || node["type"] != "wrinkleLines") continue;
-      found = true;
-      const std::string at = source + ".nodes[" + std::to_string(n) + "].values";
-      if (!node.contains("values")) fail(at, "missing");
-      parseBlock(node["values"], at, out, chart_seen);
-    }
-    if (!found) fail(source, "rig has no node of type \"wrinkleLines\"");
-    return out;
-  }
   // A lines file: its top-level keys are a closed set (a typo such as "sigmaa" would otherwise
   // silently fall back to the default). Blocks inside a rig node's values hold other plugs too.
   static const std::set<std::string> top_level{"lines", "sigma", "chart"};
   for (auto it = doc.begin(); it != doc.end(); ++it)
     if (!top_level.count(it.key()))
       fail(source, "unknown top-level key \"" + it.key() + "\" (expected \"lines\", \"sigma\", \"chart\")");
-  parseBlock(doc, source, out, chart_seen);
+  parseLinesBlock(doc, source, out, chart_seen);
   return out;
 }
 
-LinesDocument readLinesFile(const std::string& path) {
+json readLinesFileJson(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw LineError(path + ": is a directory, not a lines file");
   const auto bytes = std::filesystem::file_size(path, ec);
@@ -137,7 +122,9 @@ LinesDocument readLinesFile(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw LineError(path + ": invalid JSON: " + e.what());
   }
-  return parseLinesJson(doc, path);
+  return doc;
 }
+
+LinesDocument readLinesFile(const std::string& path) { return parseLinesJson(readLinesFileJson(path), path); }
 
 }  // namespace furrow::region
