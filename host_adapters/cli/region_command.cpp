@@ -2,7 +2,8 @@
 //
 // A node-graph rig is evaluated as the rig itself does: its remesh node (found by type) gives the
 // region meshes, built with the rig's own region and remesh options; flags override those plugs.
-// A plain lines file is built with the library defaults, which flags override.
+// A plain lines file (or a {"nodes": [...]} document without "format": the lines of its
+// wrinkleLines nodes) is built with the library defaults, which flags override.
 #include "cli_common.h"
 #include "cli_inputs.h"
 #include "cli_registry.h"
