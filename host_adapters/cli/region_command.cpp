@@ -2,7 +2,8 @@
 //
 // A node-graph rig is evaluated as the rig itself does: its remesh node (found by type) gives the
 // region meshes, built with the rig's own region and remesh options; flags override those plugs.
-// A plain lines file is built with the library defaults, which flags override.
+// A plain lines file (or a {"nodes": [...]} document without "format": the lines of its
+// wrinkleLines nodes) is built with the library defaults, which flags override.
 #include "cli_common.h"
 #include "cli_inputs.h"
 #include "cli_registry.h"
@@ -46,6 +47,9 @@ struct RegionResult {
   std::unique_ptr<furrow::region::UvLayout> layout;
 };
 
+// The rig format is read here, not by the region library: a document with "format" and "nodes" is
+// a node-graph rig (loaded and evaluated); one with "nodes" alone is read for the lines of its
+// wrinkleLines nodes; anything else is a lines file.
 bool isGraphRig(const std::string& path) {
   std::ifstream in(path);
   if (!in) return false;
@@ -54,10 +58,8 @@ bool isGraphRig(const std::string& path) {
 }
 
 // The rig's only node of `type`; "" if it has none; UsageError if it has several.
-std::string onlyNodeOfType(furrow::graph::Graph& g, const std::string& type, const std::string& rig) {
-  std::vector<std::string> found;
-  for (const auto& name : g.nodeNames())
-    if (g.nodeType(name).name() == type) found.push_back(name);
+std::string atMostOneNodeOfType(const furrow::graph::Graph& g, const std::string& type, const std::string& rig) {
+  const std::vector<std::string> found = furrow::cli::nodesOfType(g, type);
   if (found.size() > 1)
     throw UsageError("region: " + rig + " has " + std::to_string(found.size()) + " nodes of type '" + type +
                      "'; which one to draw is ambiguous");
@@ -89,9 +91,9 @@ void buildWithDefaults(const RegionArgs& a, RegionResult& r) {
 void regionsOfRig(const std::string& path, const RegionArgs& a, RegionResult& r) {
   using namespace furrow::region;
   auto graph = furrow::cli::loadRigOrReport(path);
-  const std::string lines = onlyNodeOfType(*graph, "wrinkleLines", path);
-  const std::string region = onlyNodeOfType(*graph, "voronoiRegion", path);
-  const std::string remesh = a.no_mesh ? "" : onlyNodeOfType(*graph, "remesh", path);
+  const std::string lines = atMostOneNodeOfType(*graph, "wrinkleLines", path);
+  const std::string region = atMostOneNodeOfType(*graph, "voronoiRegion", path);
+  const std::string remesh = a.no_mesh ? "" : atMostOneNodeOfType(*graph, "remesh", path);
   if (lines.empty()) throw UsageError("region: " + path + " has no wrinkleLines node");
   if (a.snap_tolerance) overridePlug(*graph, lines, "snapTolerance", *a.snap_tolerance);
   if (!a.levels.empty()) overridePlug(*graph, region, "levels", a.levels);
@@ -118,10 +120,34 @@ void regionsOfRig(const std::string& path, const RegionArgs& a, RegionResult& r)
   buildWithDefaults(a, r);
 }
 
-// Regions (and meshes) of a plain lines file, with the library defaults and the flags.
+// The lines of every wrinkleLines node of a {"nodes": [...]} document, in node order (each node's
+// values a lines block); LineError naming `source` and the node when there are none, or a node has
+// no values.
+furrow::region::LinesDocument linesOfRigNodes(const nlohmann::json& doc, const std::string& source) {
+  using furrow::region::LineError;
+  furrow::region::LinesDocument out;
+  bool chart_seen = false;
+  const nlohmann::json& nodes = doc["nodes"];
+  if (!nodes.is_array()) throw LineError(source + ".nodes: must be an array");
+  bool found = false;
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    const nlohmann::json& node = nodes[n];
+    if (!node.is_object() || !node.contains("type") || node["type"] != "wrinkleLines") continue;
+    found = true;
+    const std::string at = source + ".nodes[" + std::to_string(n) + "].values";
+    if (!node.contains("values")) throw LineError(at + ": missing");
+    furrow::region::parseLinesBlock(node["values"], at, out, chart_seen);
+  }
+  if (!found) throw LineError(source + ": rig has no node of type \"wrinkleLines\"");
+  return out;
+}
+
+// Regions (and meshes) of a plain lines file (or a "nodes" document without "format"), with the
+// library defaults and the flags.
 void regionsOfLinesFile(const std::string& path, const RegionArgs& a, RegionResult& r) {
   using namespace furrow::region;
-  LinesDocument doc = readLinesFile(path);
+  const nlohmann::json json = readLinesFileJson(path);
+  LinesDocument doc = json.is_object() && json.contains("nodes") ? linesOfRigNodes(json, path) : parseLinesJson(json, path);
   LineValidationOptions vo;
   vo.chart = doc.chart;
   if (a.snap_tolerance) vo.snap_tolerance = *a.snap_tolerance;
