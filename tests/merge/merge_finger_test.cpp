@@ -43,7 +43,11 @@ TEST(MergeFinger, CreaseAtJointIsWatertightAndTilesTheCut) {
     EXPECT_EQ(m.wrinkle.endpoint[static_cast<size_t>(v)], s.vertex);
     if (p->meshes[0].distance_model(o.region_vertex) >= region::reachModel(p->lines.lines[0]))
       EXPECT_EQ(m.wrinkle.distance(v), p->meshes[0].distance_model(o.region_vertex));  // the region boundary
-    EXPECT_EQ(m.mesh.uvs(v, 0), p->meshes[0].uv(o.region_vertex, 0));
+    // Placed on the skin (skin_placement.h): on the ray from its foot through its region-mesh UV.
+    const Vector2d foot = s.foot, from = p->meshes[0].uv.row(o.region_vertex).transpose(), to = m.mesh.uvs.row(v).transpose();
+    const Vector2d a = from - foot, b = to - foot;
+    EXPECT_LE(std::abs(a.x() * b.y() - a.y() * b.x()), 1e-12 * (1 + a.squaredNorm())) << "vertex " << v;
+    EXPECT_GE(a.dot(b), 0.0) << "vertex " << v;
   }
   // Arc length along the line (model units) of vertices on the line, against a walk along it.
   const region::WrinkleLine& line = p->lines.lines[0];
@@ -145,31 +149,36 @@ TEST(MergeFinger, ProfileDistanceIsTheDistanceOnTheCylinder) {
   const MergedMesh uv = mergeRegions(base, p->groups(), uv_option);
   const region::WrinkleLine& line = p->lines.lines[0];
   // The side of the finger unrolled (a cylinder is developable: distances on it are plane
-  // distances in (radius * angle, y)), and the line's vertices on it in order around the finger.
+  // distances in (radius * angle, y)); per merged mesh the largest |x0 - distance on the
+  // cylinder to its line vertices (in order around the finger)| over its vertices within 2 a0.
   const auto unrolled = [](const Eigen::Vector3d& x) { return Eigen::Vector2d(0.008 * std::atan2(x.x(), x.z()), x.y()); };
-  std::vector<std::pair<double, Eigen::Vector2d>> on_line;
-  for (int v : m.line_vertices[0])
-    if (m.wrinkle.distance(v) == 0.0) on_line.push_back({unrolled(m.mesh.positions.row(v).transpose()).x(), unrolled(m.mesh.positions.row(v).transpose())});
-  std::sort(on_line.begin(), on_line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  ASSERT_GE(on_line.size(), 10u);
-  double worst = 0, worst_uv = 0;
   int checked = 0;
-  for (int v = 0; v < m.mesh.vertexCount(); ++v) {
-    if (m.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region || !(m.wrinkle.distance(v) <= 2 * line.a0)) continue;
-    if (m.wrinkle.endpoint[static_cast<size_t>(v)] == 0 || m.wrinkle.endpoint[static_cast<size_t>(v)] == 2) continue;  // round ends
-    const Eigen::Vector2d x = unrolled(m.mesh.positions.row(v).transpose());
-    double on_skin = 1e9;
-    for (size_t i = 0; i + 1 < on_line.size(); ++i) {
-      const Eigen::Vector2d a = on_line[i].second, d = on_line[i + 1].second - a;
-      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      on_skin = std::min(on_skin, (a + t * d - x).norm());
+  const auto worstOf = [&](const MergedMesh& mm) {
+    std::vector<Eigen::Vector2d> on_line;
+    for (int v : mm.line_vertices[0])
+      if (mm.wrinkle.distance(v) == 0.0) on_line.push_back(unrolled(mm.mesh.positions.row(v).transpose()));
+    std::sort(on_line.begin(), on_line.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+    EXPECT_GE(on_line.size(), 10u);
+    double worst = 0;
+    checked = 0;
+    for (int v = 0; v < mm.mesh.vertexCount(); ++v) {
+      if (mm.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region || !(mm.wrinkle.distance(v) <= 2 * line.a0)) continue;
+      if (mm.wrinkle.endpoint[static_cast<size_t>(v)] == 0 || mm.wrinkle.endpoint[static_cast<size_t>(v)] == 2) continue;  // round ends
+      const Eigen::Vector2d x = unrolled(mm.mesh.positions.row(v).transpose());
+      double on_skin = 1e9;
+      for (size_t i = 0; i + 1 < on_line.size(); ++i) {
+        const Eigen::Vector2d a = on_line[i], d = on_line[i + 1] - a;
+        const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        on_skin = std::min(on_skin, (a + t * d - x).norm());
+      }
+      worst = std::max(worst, std::abs(mm.wrinkle.distance(v) - on_skin) / line.a0);
+      ++checked;
     }
-    worst = std::max(worst, std::abs(m.wrinkle.distance(v) - on_skin) / line.a0);
-    worst_uv = std::max(worst_uv, std::abs(uv.wrinkle.distance(v) - on_skin) / line.a0);
-    ++checked;
-  }
+    return worst;
+  };
+  const double worst_uv = worstOf(uv), worst = worstOf(m);
   std::printf("finger: %d vertices within 2 a0, |x0 - distance on the cylinder| max %.3f a0 (UV * sigma: %.3f a0)\n", checked, worst, worst_uv);
-  // Measured 0.021 a0 (the PN surface of the 16-gon is not quite the cylinder); UV * sigma 0.80 a0.
+  // Measured 0.020 a0 (the PN surface of the 16-gon is not quite the cylinder); UV * sigma 1.49 a0.
   EXPECT_GE(checked, 50);
   EXPECT_LE(worst, 0.03);
   EXPECT_GE(worst_uv, 0.3);
@@ -178,9 +187,12 @@ TEST(MergeFinger, ProfileDistanceIsTheDistanceOnTheCylinder) {
 TEST(MergeFinger, PnLiftFollowsTheCylinder) {
   const mesh::TriangleMesh base = finger();
   const auto p = buildPipeline(base, fingerCrease());
-  MergeOptions flat;
+  // Both with x0 = UV * sigma, so that the vertices sit at the same UV in both (placed on the skin,
+  // the flat and the PN surface would measure their distances differently).
+  MergeOptions flat, smooth_lift;
   flat.lift = LiftMode::Flat;
-  const MergedMesh pn = mergeRegions(base, p->groups()), fl = mergeRegions(base, p->groups(), flat);
+  flat.profile_distance = smooth_lift.profile_distance = ProfileDistance::Uv;
+  const MergedMesh pn = mergeRegions(base, p->groups(), smooth_lift), fl = mergeRegions(base, p->groups(), flat);
   const double radius = 0.008;
   double err_pn = 0, err_flat = 0;
   for (int v = 0; v < pn.mesh.vertexCount(); ++v) {

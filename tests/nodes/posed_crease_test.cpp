@@ -31,6 +31,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
+#include <map>
 
 namespace furrow::nodes {
 namespace {
@@ -346,15 +348,15 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
   const Rig r = bindRig(*g);
   const char* rig = GetParam().c_str();
   std::printf("%s: %zu section sites on %zu lines\n", rig, r.sites.size(), r.lines->lines.size());
-  // The measure itself, on the rest mesh with the rest depths. x0 is the model's distance (UV
-  // distance times sigma) and the 3-D arc across a line per unit of it is not constant (S_mesh at
-  // rest spans 0.88 - 1.20 over the sections, and varies across each): against one S per section
-  // the rest crease deviates by up to 4.0 % of h (median 1.0 %); per material point (what
-  // rest_crease_test.cpp measures) by 0.7 %, the mesh's linear interpolation of phi.
+  // The measure itself, on the rest mesh with the rest depths. x0 is the model's distance (on the
+  // skin: merge.distance = skin), so the 3-D arc across a line per unit of it is 1 (S_mesh at rest
+  // 0.986 - 1.015 over the sections; 0.88 - 1.20 with x0 = UV * sigma), and against one S per
+  // section the rest crease deviates by up to 2.7 % of h (median 0.8 %; 4.0 % with UV * sigma);
+  // per material point by 0.8 %, the mesh's linear interpolation of phi (rest_crease_test.cpp).
   const Stats rest = measureAll(r, {&r.restWrinkled, &r.m->mesh.positions, &r.m->mesh.normals, r.restDepths, r.restDepths});
   std::printf("%s at rest: %s\n", rig, summary(rest).c_str());
   EXPECT_GE(rest.count[kMeasured], 300);
-  EXPECT_LE(quantile(rest.deviation, 1), 0.05);
+  EXPECT_LE(quantile(rest.deviation, 1), 0.04);
   EXPECT_LE(quantile(rest.material, 1), 0.01);
   for (int frame = 0; frame <= 48; frame += 12)
     eachMode(*g, r, rig, frame, [&](const std::string& mode, const Stats& s) {
@@ -394,9 +396,35 @@ INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease, ::testing::Values("hand_rig.js
 
 // Issue 12 item 1: the crease is a0 wide on the skin, however the UV map stretches. At rest,
 // every a0 along every line, the crease's edge (phi(1) = 0: where the rest wrinkled surface's
-// offset from the bare one, along the bare normal at the same material point, changes sign) lies
-// at arc length a0 from the line along the bare section, on both sides. Relative errors per side.
+// offset from the bare one, along the bare normal at the same material point, changes sign on the
+// plane section) lies a0 from the line: the 3-D distance from that point to the line drawn on the
+// bare rest mesh (its UV points every a0 / 16 lifted through the mesh). Relative errors per side.
+std::vector<Eigen::Vector3d> liftedLine(const Rig& r, const mesh::UvLocator& locator, int l) {
+  const region::WrinkleLine& line = r.lines->lines[static_cast<size_t>(l)];
+  const mesh::Triangles& t = r.m->mesh.triangles;
+  std::vector<Eigen::Vector3d> points;
+  for (size_t i = 0; i + 1 < line.points.size(); ++i) {
+    const Eigen::Vector2d a = line.points[i], d = line.points[i + 1] - a;
+    const int steps = std::max(1, static_cast<int>(std::ceil(16 * d.norm() / region::halfWidthUv(line))));
+    for (int k = 0; k <= steps; ++k)
+      if (const auto loc = locator.locate(a + static_cast<double>(k) / steps * d)) points.push_back(at(r.m->mesh.positions, t, *loc));
+  }
+  return points;
+}
+
+double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double u = d.squaredNorm() > 0 ? std::clamp((p - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (line[i] + u * d - p).norm());
+  }
+  return best;
+}
+
 std::vector<double> restWidthErrors(const Rig& r) {
+  const mesh::UvLocator locator(r.m->mesh.uvs, r.m->mesh.triangles);
+  std::map<int, std::vector<Eigen::Vector3d>> lifted;
   std::vector<double> errors;
   for (const Rig::Site& s : r.sites) {
     const double a0 = r.lines->lines[static_cast<size_t>(s.line)].a0;
@@ -410,14 +438,14 @@ std::vector<double> restWidthErrors(const Rig& r) {
     }
     const size_t on_line = nearestZero(bare);
     if (!(offset[on_line] < 0)) continue;  // flat there (h = 0)
-    const double line_arc = bare.arcAt(0.0);
+    if (!lifted.count(s.line)) lifted[s.line] = liftedLine(r, locator, s.line);
     for (const int step : {-1, 1})
       for (size_t i = on_line; i + step < bare.p.size() && std::abs(bare.x0[i]) < 2 * a0; i += step) {
         const size_t j = i + step;
         if (offset[j] < 0) continue;
         const double u = offset[i] / (offset[i] - offset[j]);
-        const double edge_arc = (1 - u) * bare.arc[i] + u * bare.arc[j];
-        errors.push_back(std::abs(edge_arc - line_arc) / a0 - 1);
+        const Eigen::Vector3d edge = (1 - u) * bare.p[i] + u * bare.p[j];
+        errors.push_back(distanceToPolyline(lifted[s.line], edge) / a0 - 1);
         break;
       }
   }
@@ -443,12 +471,10 @@ TEST(RestCreaseWidth, TheCreaseIsA0WideOnTheSkinEverywhereAlongEveryLine) {
   };
   report("on the skin", skin);
   report("UV * sigma", uv);
-  // Measured: median 0.7 %, p95 1.9 %, max 3.9 % (x0 UV * sigma: 2.8 / 14.4 / 25.4 %). The issue's
-  // 2 % holds for 95 % of the edges; the worst (finger flexion creases, a0 = 0.5 mm, on a base
-  // mesh whose facets are several a0 across) are 2-4 % wide of a0.
+  // Measured: median 0.0 %, p95 0.8 %, max 1.6 % (x0 = UV * sigma: 2.8 / 14.4 / 25.4 %; x0 on the
+  // skin without placing the vertices there, skin_placement.h: 0.7 / 1.8 / 2.3 %).
   EXPECT_GE(skin.size(), 600u);
-  EXPECT_LE(quantile(magnitudes(skin), 0.95), 0.02);
-  EXPECT_LE(quantile(magnitudes(skin), 1), 0.05);
+  EXPECT_LE(quantile(magnitudes(skin), 1), 0.02);
   // Not vacuous: with the UV model the widths follow the UV map's stretch.
   EXPECT_GE(quantile(magnitudes(uv), 1), 0.05);
 }

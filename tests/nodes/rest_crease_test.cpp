@@ -62,12 +62,10 @@ TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePerce
               dev.sections, dev.samples, 100 * dev.worst,
               dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
   EXPECT_GE(dev.sections, 10 * static_cast<int>(lines->set.lines.size()));
-  // 1 % held (0.73 %) while x0 was UV * sigma, the metric the region placed its levels in. With x0
-  // on the skin (merge.distance = skin, the default) the levels lie r times their UV value, r the
-  // local skin-to-UV scale over sigma (0.88 - 1.25 on the hand), and the widest gap between them
-  // (1.63 - 2.66 a) grows with r: worst 1.28 % of h at 1.73 a0. The width on the skin, which the
-  // UV metric missed by up to 25 %, is RestCreaseWidth (posed_crease_test.cpp).
-  EXPECT_LE(dev.worst, 0.015);
+  // Measured 0.81 % (0.73 % with x0 = UV * sigma, the metric the region placed its levels in;
+  // 1.28 % with x0 on the skin but the vertices left at their UV places, where the levels lie r
+  // times their value: skin_placement.h moves them onto their levels on the skin).
+  EXPECT_LE(dev.worst, 0.01);
 }
 
 TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBaseMesh) {

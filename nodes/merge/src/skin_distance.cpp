@@ -16,11 +16,14 @@ double skinOffsetLength(const Eigen::Matrix<double, 3, 2>& jacobian, const Eigen
   return across.norm();
 }
 
-double profileDistance(double x_uv, double x_skin, double a0, double reach) {
+double uvShare(double x_uv, double x_skin, double a0, double reach) {
   const double start = 2.0 * a0;
   const double s = std::clamp((std::max(x_uv, x_skin) - start) / (reach - start), 0.0, 1.0);
-  const double w = s * s * (3.0 - 2.0 * s);
-  return x_skin + w * (x_uv - x_skin);
+  return s * s * (3.0 - 2.0 * s);
+}
+
+double profileDistance(double x_uv, double x_skin, double a0, double reach) {
+  return x_skin + uvShare(x_uv, x_skin, a0, reach) * (x_uv - x_skin);
 }
 
 }  // namespace furrow::merge

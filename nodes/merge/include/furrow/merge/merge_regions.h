@@ -22,7 +22,9 @@
 //     triangles from the corner normals, faded to the flat facet over the outer part of the
 //     reach so the region meets the band and base with continuous position and normal; or flat
 //     barycentric); normal and skin interpolated from the corners (surface_lift.h, LiftFade);
-//     its profile distance x0 measured on the rest surface (skin_distance.h; or UV * sigma).
+//     with ProfileDistance::Skin it is first moved along its UV offset from its foot onto its
+//     level on the skin (within 2 a0, fading to no move at the reach and clip edges), and its
+//     profile distance x0 is measured on the rest surface (skin_distance.h); or x0 = UV * sigma.
 //
 // Everything is deterministic: the same input gives a bit-identical MergedMesh.
 #include "furrow/merge/merged_mesh.h"

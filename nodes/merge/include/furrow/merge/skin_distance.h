@@ -33,4 +33,7 @@ double skinOffsetLength(const Eigen::Matrix<double, 3, 2>& jacobian, const Eigen
 
 double profileDistance(double x_uv, double x_skin, double a0, double reach);
 
+// The share of x_uv in profileDistance: 0 while both are within 2 a0, 1 from the reach on.
+double uvShare(double x_uv, double x_skin, double a0, double reach);
+
 }  // namespace furrow::merge

@@ -1,0 +1,150 @@
+#include "skin_placement.h"
+
+#include "group_part.h"
+
+#include "furrow/merge/skin_distance.h"
+#include "furrow/merge/surface_lift.h"
+#include "furrow/mesh/uv_jacobian.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace furrow::merge::detail {
+
+namespace {
+
+// The point of the lifted rest surface (PN weight `pn`) over UV point `uv`.
+Eigen::Vector3d liftedPoint(const LiftInputs& in, const Eigen::Vector2d& uv, double pn) {
+  const mesh::UvLocation loc = locateInChart(in, uv);
+  std::array<Eigen::Vector3d, 3> p, n;
+  for (int c = 0; c < 3; ++c) {
+    p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
+    n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
+  }
+  return fadedPnPoint(p, n, loc.barycentric, pn);
+}
+
+double signedArea(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d u = b - a, v = c - a;
+  return 0.5 * (u.x() * v.y() - u.y() * v.x());
+}
+
+// The skin distance each kept vertex is moved to: its level's (the UV distance times sigma) in
+// full within 2 a0, none at the reach or on a clip edge.
+double targetDistance(const LiftInputs& in, long i, double skin) {
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(in.rm.site[static_cast<size_t>(i)].line)];
+  const double x_uv = in.rm.distance_model(i);
+  const double share = uvShare(x_uv, skin, line.a0, region::reachModel(line));
+  return skin + (1.0 - share) * clipFadeOf(in, i) * (x_uv - skin);
+}
+
+// Region triangles whose corners' moves turn them over or leave them under a quarter of their UV area.
+std::vector<int> squashedTriangles(const LiftInputs& in, const std::vector<char>& keep_triangle, const std::vector<int>& slot,
+                                   const std::vector<Eigen::Vector2d>& placed) {
+  std::vector<int> bad;
+  const region::RegionMesh& rm = in.rm;
+  for (long f = 0; f < rm.triangles.rows(); ++f) {
+    if (!keep_triangle[static_cast<size_t>(f)]) continue;
+    Eigen::Vector2d before[3], after[3];
+    for (int c = 0; c < 3; ++c) {
+      const int v = rm.triangles(f, c);
+      before[c] = rm.uv.row(v).transpose(), after[c] = placed[static_cast<size_t>(slot[static_cast<size_t>(v)])];
+    }
+    const double a0 = signedArea(before[0], before[1], before[2]), a1 = signedArea(after[0], after[1], after[2]);
+    if (!(a1 * (a0 > 0 ? 1 : -1) >= 0.25 * std::abs(a0))) bad.push_back(static_cast<int>(f));
+  }
+  return bad;
+}
+
+}  // namespace
+
+mesh::UvLocation locateInChart(const LiftInputs& in, const Eigen::Vector2d& uv) {
+  const std::optional<mesh::UvLocation> loc = in.index.locator.locate(uv, in.chart);
+  return loc ? *loc : *in.index.locator.nearest(uv, in.chart);
+}
+
+double pnWeightOf(const LiftInputs& in, long i) {
+  if (in.options.lift != LiftMode::PnTriangles) return 0.0;
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(in.rm.site[static_cast<size_t>(i)].line)];
+  const double reach = region::reachModel(line);
+  // Distance to the region boundary: to the reach of the nearest line, or to a clip edge.
+  const double to_clip = pointDistance(in.fade_grid, in.rm.uv.row(i).transpose(), reach / line.sigma);
+  return pnLiftWeight(std::min(reach - in.rm.distance_model(i), to_clip * line.sigma), reach);
+}
+
+double clipFadeOf(const LiftInputs& in, long i) {
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(in.rm.site[static_cast<size_t>(i)].line)];
+  const double length = in.options.clip_fade_length > 0 ? in.options.clip_fade_length : region::reachModel(line);
+  const double fade_uv = length / line.sigma;
+  const double d = pointDistance(in.fade_grid, in.rm.uv.row(i).transpose(), fade_uv);
+  const double s = std::isfinite(d) ? std::min(d / fade_uv, 1.0) : 1.0;
+  return s * s * (3.0 - 2.0 * s);
+}
+
+// The length of the lifted UV segment from the foot to `uv` (kSkinSteps chords), times the part
+// of it across the line (skinOffsetLength over |J offset|, J the base triangles' UV -> 3-D maps
+// averaged at the chords' midpoints), which removes a shear's share.
+constexpr int kSkinSteps = 4;
+double skinDistance(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn) {
+  const Eigen::Vector2d offset = uv - site.foot;
+  if (offset.squaredNorm() == 0) return 0.0;
+  Eigen::Matrix<double, 3, 2> jacobian = Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Vector3d previous = liftedPoint(in, site.foot, pn);
+  double path = 0;
+  for (int j = 1; j <= kSkinSteps; ++j) {
+    const Eigen::Vector3d next = liftedPoint(in, site.foot + static_cast<double>(j) / kSkinSteps * offset, pn);
+    path += (next - previous).norm(), previous = next;
+    const int mid = locateInChart(in, site.foot + (j - 0.5) / kSkinSteps * offset).triangle;
+    jacobian += *mesh::uvJacobian(in.base, mid) / kSkinSteps;  // the locator skips zero UV areas
+  }
+  const double chord = (jacobian * offset).norm();
+  if (site.isEndpoint() || !(chord > 0)) return path;
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
+  const size_t s = static_cast<size_t>(site.segment);
+  const Eigen::Vector2d tangent = line.points[s + 1] - line.points[s];
+  return path * skinOffsetLength(jacobian, offset, &tangent) / chord;
+}
+
+SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, const std::vector<char>& keep_triangle) {
+  const region::RegionMesh& rm = in.rm;
+  const size_t n = kept.size();
+  SkinPlacement out;
+  out.uv.resize(n), out.distance.resize(n);
+  std::vector<Eigen::Vector2d> original(n);
+  std::vector<double> pn(n);
+  for (size_t k = 0; k < n; ++k) original[k] = out.uv[k] = rm.uv.row(kept[k]).transpose(), pn[k] = pnWeightOf(in, kept[k]);
+  if (in.options.profile_distance == ProfileDistance::Uv) {
+    for (size_t k = 0; k < n; ++k) out.distance[k] = rm.distance_model(kept[k]);
+    return out;
+  }
+  const auto site = [&](size_t k) -> const region::NearestSite& { return rm.site[static_cast<size_t>(kept[k])]; };
+  // 1. Where each vertex would go: along its offset from the foot, scaled so that the skin
+  //    distance becomes the target (one Newton step: the distance is nearly linear in the scale).
+  for (size_t k = 0; k < n; ++k) {
+    const double skin = skinDistance(in, site(k), original[k], pn[k]);
+    out.distance[k] = skin;
+    if (!(skin > 0)) continue;
+    const double target = targetDistance(in, kept[k], skin);
+    if (target == skin) continue;
+    out.uv[k] = site(k).foot + (target / skin) * (original[k] - site(k).foot);
+  }
+  // 2. Halve the moves of squashed triangles' corners, up to four times, then undo them until
+  //    none is left (each round undoes at least one move, and no move at all squashes nothing).
+  std::vector<int> slot(static_cast<size_t>(rm.uv.rows()), -1);
+  for (size_t k = 0; k < n; ++k) slot[static_cast<size_t>(kept[k])] = static_cast<int>(k);
+  for (int round = 0;; ++round) {
+    const std::vector<int> bad = squashedTriangles(in, keep_triangle, slot, out.uv);
+    if (bad.empty()) break;
+    for (int f : bad)
+      for (int c = 0; c < 3; ++c) {
+        const size_t k = static_cast<size_t>(slot[static_cast<size_t>(rm.triangles(f, c))]);
+        out.uv[k] = round < 4 ? 0.5 * (out.uv[k] + original[k]) : original[k];
+      }
+  }
+  // 3. The skin distance where each moved vertex now sits.
+  for (size_t k = 0; k < n; ++k)
+    if (out.uv[k] != original[k]) out.distance[k] = skinDistance(in, site(k), out.uv[k], pn[k]);
+  return out;
+}
+
+}  // namespace furrow::merge::detail
