@@ -88,14 +88,20 @@ double FoldGuard::limitOf(const std::array<int, 3>& tri, const double* frame, co
   return n.dot(normalSum) < 0 ? 1.0 : lambda;
 }
 
-FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths) const {
+FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths,
+                               FoldGuardWorkspace& work) const {
   FoldGuardResult result;
   const size_t entries = static_cast<size_t>(depths.size());
-  std::vector<double> limit(entries, 1.0);
-  std::vector<char> capped(entries, 0), changed(entries, 0);
-  std::vector<int> stamp(triangles_.size(), -1), check;
+  std::vector<double>& limit = work.limit;
+  std::vector<char>& capped = work.capped;
+  std::vector<char>& changed = work.changed;
+  std::vector<int>& stamp = work.stamp;
+  std::vector<int>& check = work.check;
+  limit.assign(entries, 1.0), capped.assign(entries, 0), changed.assign(entries, 0);
+  stamp.assign(triangles_.size(), -1);
   // Per guard vertex, interleaved so a triangle corner is one read: B_v, then h_v D_v.
-  std::vector<double> frame(6 * vertices_.size(), 0.0);
+  std::vector<double>& frame = work.frame;
+  frame.resize(6 * vertices_.size());
   for (size_t k = 0; k < vertices_.size(); ++k)
     for (size_t c = 0; c < 3; ++c) frame[6 * k + c] = bare[3 * k + c];
   for (int pass = 0;; ++pass) {

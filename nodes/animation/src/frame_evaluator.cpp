@@ -173,7 +173,7 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   last_guard_ = {};
   if (guard_ && !no_depths) {
     skinGuardVertices();
-    last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_);
+    last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_, guard_work_);
   }
   for (size_t e = 0; e < depth_table_.size(); ++e) depth_table_[e] = applied_depths_[static_cast<Eigen::Index>(e)];
 

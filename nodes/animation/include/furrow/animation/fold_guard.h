@@ -23,7 +23,7 @@
 // turned over after the passes (0 in every test so far).
 // Complexity: O(triangles touching wrinkle vertices) for the first pass, then O(triangles of the
 // entries the last pass changed) per pass. Deterministic.
-// Threading: const after construction; cap() may run on several threads with their own buffers.
+// Threading: const after construction; cap() may run on several threads with their own workspaces.
 #include "furrow/animation/wrinkle_displacement.h"
 
 #include <Eigen/Core>
@@ -44,6 +44,14 @@ struct FoldGuardResult {
   int passes = 0;                ///< capping passes run (0: nothing was turned over)
 };
 
+/// What cap() works in: sized on first use, kept between frames so a frame allocates nothing.
+struct FoldGuardWorkspace {
+  std::vector<double> frame;  // per guard vertex: B_v, then h_v D_v
+  std::vector<double> limit;  // per depth entry
+  std::vector<char> capped, changed;
+  std::vector<int> stamp, check;
+};
+
 class FoldGuard {
  public:
   FoldGuard(const WrinkleBinding& binding, const mesh::Triangles& triangles, const FoldGuardOptions& options = {});
@@ -52,7 +60,13 @@ class FoldGuard {
   const std::vector<int>& vertices() const { return vertices_; }
 
   /// bare, unit, normals: 3 doubles per entry of vertices(). depths: the frame's depth entries.
-  FoldGuardResult cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths) const;
+  /// `work` is the caller's (one per thread).
+  FoldGuardResult cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths,
+                      FoldGuardWorkspace& work) const;
+  FoldGuardResult cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths) const {
+    FoldGuardWorkspace work;
+    return cap(bare, unit, normals, depths, work);
+  }
 
  private:
   struct VertexDepth {

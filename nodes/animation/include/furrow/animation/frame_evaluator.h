@@ -73,6 +73,7 @@ class FrameEvaluator {
   std::vector<double> compact_depth_fraction_;
   std::optional<FoldGuard> guard_;
   std::vector<double> guard_bare_, guard_unit_, guard_normals_;  // 3 per guard vertex
+  FoldGuardWorkspace guard_work_;
   Eigen::VectorXd applied_depths_;
   FoldGuardResult last_guard_;
 
