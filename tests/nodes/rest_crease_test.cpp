@@ -62,7 +62,7 @@ TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePerce
               dev.sections, dev.samples, 100 * dev.worst,
               dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
   EXPECT_GE(dev.sections, 10 * static_cast<int>(lines->set.lines.size()));
-  // Measured 0.81 % (0.73 % with x0 = UV * sigma, the metric the region placed its levels in;
+  // Measured 0.77 % (0.73 % with x0 = UV * sigma, the metric the region placed its levels in;
   // 1.28 % with x0 on the skin but the vertices left at their UV places, where the levels lie r
   // times their value: skin_placement.h moves them onto their levels on the skin).
   EXPECT_LE(dev.worst, 0.01);

@@ -7,22 +7,12 @@
 #include "furrow/mesh/uv_jacobian.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace furrow::merge::detail {
 
 namespace {
-
-// The point of the lifted rest surface (PN weight `pn`) over UV point `uv`.
-Eigen::Vector3d liftedPoint(const LiftInputs& in, const Eigen::Vector2d& uv, double pn) {
-  const mesh::UvLocation loc = locateInChart(in, uv);
-  std::array<Eigen::Vector3d, 3> p, n;
-  for (int c = 0; c < 3; ++c) {
-    p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
-    n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
-  }
-  return fadedPnPoint(p, n, loc.barycentric, pn);
-}
 
 double signedArea(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   const Eigen::Vector2d u = b - a, v = c - a;
@@ -81,29 +71,63 @@ double clipFadeOf(const LiftInputs& in, long i) {
   return s * s * (3.0 - 2.0 * s);
 }
 
-// The length of the lifted UV segment from the foot to `uv` (kSkinSteps chords), times the part
-// of it across the line (skinOffsetLength over |J offset|, J the base triangles' UV -> 3-D maps
-// averaged at the chords' midpoints), which removes a shear's share.
-constexpr int kSkinSteps = 4;
-double skinDistance(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn) {
-  const Eigen::Vector2d offset = uv - site.foot;
-  if (offset.squaredNorm() == 0) return 0.0;
-  Eigen::Matrix<double, 3, 2> jacobian = Eigen::Matrix<double, 3, 2>::Zero();
-  Eigen::Vector3d previous = liftedPoint(in, site.foot, pn);
-  double path = 0;
-  for (int j = 1; j <= kSkinSteps; ++j) {
-    const Eigen::Vector3d next = liftedPoint(in, site.foot + static_cast<double>(j) / kSkinSteps * offset, pn);
-    path += (next - previous).norm(), previous = next;
-    const int mid = locateInChart(in, site.foot + (j - 0.5) / kSkinSteps * offset).triangle;
-    jacobian += *mesh::uvJacobian(in.base, mid) / kSkinSteps;  // the locator skips zero UV areas
+// The ray from a vertex's foot through its UV, lifted onto the rest surface: the arc length at
+// fractions j / kRaySteps * kRayEnd of the UV offset (kRayEnd > 1: a vertex may move out), times
+// the part of it across the line (skinOffsetLength over |J offset|, J the base triangles' UV -> 3-D
+// maps averaged at the samples up to the vertex), which removes a shear's share.
+namespace {
+
+constexpr int kRaySteps = 6;
+constexpr double kRayEnd = 1.5;
+struct SkinRay {
+  std::array<double, kRaySteps + 1> distance{};  // skin distance at fraction j * kRayEnd / kRaySteps
+  double at(double fraction) const {
+    const double x = std::clamp(fraction, 0.0, kRayEnd) / kRayEnd * kRaySteps;
+    const int j = std::min(static_cast<int>(x), kRaySteps - 1);
+    return distance[static_cast<size_t>(j)] + (x - j) * (distance[static_cast<size_t>(j) + 1] - distance[static_cast<size_t>(j)]);
   }
+  // The fraction where the distance is `target` (clamped to the ray; the distance grows along it).
+  double fractionAt(double target) const {
+    for (int j = 0; j < kRaySteps; ++j) {
+      const double lo = distance[static_cast<size_t>(j)], hi = distance[static_cast<size_t>(j) + 1];
+      if (target <= hi && hi > lo) return (j + std::max(0.0, target - lo) / (hi - lo)) * kRayEnd / kRaySteps;
+    }
+    return kRayEnd;
+  }
+};
+
+SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn) {
+  SkinRay ray;
+  const Eigen::Vector2d offset = uv - site.foot;
+  if (offset.squaredNorm() == 0) return ray;
+  Eigen::Matrix<double, 3, 2> jacobian = Eigen::Matrix<double, 3, 2>::Zero();
+  int in_offset = 0;
+  Eigen::Vector3d previous;
+  for (int j = 0; j <= kRaySteps; ++j) {
+    const double fraction = static_cast<double>(j) / kRaySteps * kRayEnd;
+    const mesh::UvLocation loc = locateInChart(in, site.foot + fraction * offset);
+    std::array<Eigen::Vector3d, 3> p, n;
+    for (int c = 0; c < 3; ++c) {
+      p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
+      n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
+    }
+    const Eigen::Vector3d point = fadedPnPoint(p, n, loc.barycentric, pn);
+    if (j > 0) ray.distance[static_cast<size_t>(j)] = ray.distance[static_cast<size_t>(j) - 1] + (point - previous).norm();
+    previous = point;
+    if (fraction <= 1.0) jacobian += *mesh::uvJacobian(in.base, loc.triangle), ++in_offset;  // no zero UV areas
+  }
+  jacobian /= in_offset;
   const double chord = (jacobian * offset).norm();
-  if (site.isEndpoint() || !(chord > 0)) return path;
+  if (site.isEndpoint() || !(chord > 0)) return ray;
   const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
   const size_t s = static_cast<size_t>(site.segment);
   const Eigen::Vector2d tangent = line.points[s + 1] - line.points[s];
-  return path * skinOffsetLength(jacobian, offset, &tangent) / chord;
+  const double across = skinOffsetLength(jacobian, offset, &tangent) / chord;
+  for (double& d : ray.distance) d *= across;
+  return ray;
 }
+
+}  // namespace
 
 SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, const std::vector<char>& keep_triangle) {
   const region::RegionMesh& rm = in.rm;
@@ -111,25 +135,25 @@ SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, co
   SkinPlacement out;
   out.uv.resize(n), out.distance.resize(n);
   std::vector<Eigen::Vector2d> original(n);
-  std::vector<double> pn(n);
-  for (size_t k = 0; k < n; ++k) original[k] = out.uv[k] = rm.uv.row(kept[k]).transpose(), pn[k] = pnWeightOf(in, kept[k]);
+  for (size_t k = 0; k < n; ++k) original[k] = out.uv[k] = rm.uv.row(kept[k]).transpose();
   if (in.options.profile_distance == ProfileDistance::Uv) {
     for (size_t k = 0; k < n; ++k) out.distance[k] = rm.distance_model(kept[k]);
     return out;
   }
   const auto site = [&](size_t k) -> const region::NearestSite& { return rm.site[static_cast<size_t>(kept[k])]; };
-  // 1. Where each vertex would go: along its offset from the foot, scaled so that the skin
-  //    distance becomes the target (one Newton step: the distance is nearly linear in the scale).
+  // 1. Where each vertex would go: the point of its ray whose skin distance is the target.
+  std::vector<SkinRay> rays(n);
+  std::vector<double> fraction(n, 1.0);
   for (size_t k = 0; k < n; ++k) {
-    const double skin = skinDistance(in, site(k), original[k], pn[k]);
-    out.distance[k] = skin;
+    rays[k] = liftRay(in, site(k), original[k], pnWeightOf(in, kept[k]));
+    const double skin = rays[k].at(1.0);
     if (!(skin > 0)) continue;
-    const double target = targetDistance(in, kept[k], skin);
-    if (target == skin) continue;
-    out.uv[k] = site(k).foot + (target / skin) * (original[k] - site(k).foot);
+    fraction[k] = rays[k].fractionAt(targetDistance(in, kept[k], skin));
   }
   // 2. Halve the moves of squashed triangles' corners, up to four times, then undo them until
   //    none is left (each round undoes at least one move, and no move at all squashes nothing).
+  const auto place = [&](size_t k) { out.uv[k] = fraction[k] == 1.0 ? original[k] : site(k).foot + fraction[k] * (original[k] - site(k).foot); };
+  for (size_t k = 0; k < n; ++k) place(k);
   std::vector<int> slot(static_cast<size_t>(rm.uv.rows()), -1);
   for (size_t k = 0; k < n; ++k) slot[static_cast<size_t>(kept[k])] = static_cast<int>(k);
   for (int round = 0;; ++round) {
@@ -138,12 +162,12 @@ SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, co
     for (int f : bad)
       for (int c = 0; c < 3; ++c) {
         const size_t k = static_cast<size_t>(slot[static_cast<size_t>(rm.triangles(f, c))]);
-        out.uv[k] = round < 4 ? 0.5 * (out.uv[k] + original[k]) : original[k];
+        fraction[k] = round < 4 ? 0.5 * (fraction[k] + 1.0) : 1.0;
+        place(k);
       }
   }
-  // 3. The skin distance where each moved vertex now sits.
-  for (size_t k = 0; k < n; ++k)
-    if (out.uv[k] != original[k]) out.distance[k] = skinDistance(in, site(k), out.uv[k], pn[k]);
+  // 3. The skin distance where each vertex now sits.
+  for (size_t k = 0; k < n; ++k) out.distance[k] = rays[k].at(fraction[k]);
   return out;
 }
 

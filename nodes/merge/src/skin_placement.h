@@ -6,8 +6,9 @@
 // is r times the level (r the local skin-to-UV scale over sigma: 0.88 - 1.25 on the sample hand),
 // so the crease's edge (phi(1) = 0) and the levels that sample phi where it bends most would sit
 // off their places. placeOnSkin moves each vertex along its UV offset from its foot on the line
-// until its distance on the skin is its level's (one Newton step on the distance along that
-// offset), in full within 2 a0 of the line and fading to no move at the reach (and at a clip
+// until its distance on the skin is its level's (the ray from the foot through the vertex, lifted
+// onto the surface at 6 points out to 1.5 times the vertex's offset, and its arc length inverted),
+// in full within 2 a0 of the line and fading to no move at the reach (and at a clip
 // edge), so the region boundary, the band and the base stay where they are. A move that would
 // turn a kept region triangle over or squash it below a quarter of its UV area is halved for its
 // vertices, up to four times, then undone.
@@ -46,9 +47,6 @@ mesh::UvLocation locateInChart(const LiftInputs& in, const Eigen::Vector2d& uv);
 // over MergeOptions::clip_fade_length), both from its region-mesh UV.
 double pnWeightOf(const LiftInputs& in, long i);
 double clipFadeOf(const LiftInputs& in, long i);
-
-// Distance on the lifted rest surface (PN weight `pn`) from the foot of `site` to UV point `uv`.
-double skinDistance(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn);
 
 struct SkinPlacement {
   std::vector<Eigen::Vector2d> uv;  // per kept vertex (part.kept order): where it sits
