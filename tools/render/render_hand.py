@@ -1,7 +1,7 @@
 # Renders the evaluated Furrow hand (a glTF from `furrow eval`) with Blender's Cycles on the CPU.
 #
 #   blender -b --python tools/render/render_hand.py -- --glb FILE --frame N --out PNG
-#       [--view palm|crease] [--samples 64] [--size 960x720] [--fps 24] [--threads 2]
+#       [--view palm|crease|finger] [--samples 64] [--size 960x720] [--fps 24] [--threads 2]
 #
 # The glTF importer turns the skeleton animation into an armature action and the wrinkle morph
 # targets into shape keys with animated values, so setting the scene frame plays both (shape keys
@@ -12,7 +12,8 @@
 # Views (the WebXR left hand: in glTF the fingers point to -y and the palm faces +x; Blender turns
 # glTF's Y-up into Z-up, so in the scene the fingers point to -Z, the thumb to +Y, the palm to +X):
 #   palm:   the whole hand from the palm side, fingers up;
-#   crease: a close-up of the palm's creases (the palm centre, between wrist and finger bases).
+#   crease: a close-up of the palm's creases (the palm centre, between wrist and finger bases);
+#   finger: a close-up of the middle finger's palm side around its PIP crease.
 # Lighting: a sun key (6 degree disc: soft-edged shadows) grazing the palm from the fingertip side,
 # --key-elevation above the palm's plane (default 14 degrees), so the light crosses the transverse
 # creases and each groove shows a lit and a shaded flank; a fill sun from the camera side at
@@ -46,7 +47,7 @@ def parse_args():
     p.add_argument("--frame", type=float, default=0.0, help="animation frame (time = frame / fps)")
     p.add_argument("--fps", type=float, default=24.0, help="frames per second of the animation (furrow: 24)")
     p.add_argument("--out", required=True, help="output PNG")
-    p.add_argument("--view", choices=["palm", "crease"], default="palm")
+    p.add_argument("--view", choices=["palm", "crease", "finger"], default="palm")
     p.add_argument("--samples", type=int, default=64)
     p.add_argument("--size", default="960x720", help="WIDTHxHEIGHT in pixels")
     p.add_argument("--threads", type=int, default=2)
@@ -260,6 +261,14 @@ def main():
     points, _ = evaluated_vertices(meshes)
     if args.view == "palm":
         place_camera(scene, points, -palm_normal, fingers, focal_mm=85, margin=1.08)
+    elif args.view == "finger":
+        heads = bone_heads(["middle-finger-phalanx-intermediate"])
+        if not heads:
+            raise SystemExit("render_hand: --view finger needs the WebXR hand's middle-finger-phalanx-intermediate bone")
+        d = points - heads["middle-finger-phalanx-intermediate"]
+        in_plane = numpy.sqrt(d[:, 1] ** 2 + d[:, 2] ** 2)
+        near = points[(in_plane < 0.014) & (d[:, 0] > -0.004)]
+        place_camera(scene, near if len(near) > 10 else points, -palm_normal, fingers, focal_mm=100, margin=1.0)
     else:
         heads = bone_heads(["wrist", "middle-finger-phalanx-proximal", "index-finger-phalanx-proximal",
                             "pinky-finger-phalanx-proximal"])
