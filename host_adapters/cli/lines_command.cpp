@@ -25,6 +25,7 @@
 #include <furrow/mesh/uv_charts.h>
 #include <furrow/mesh/uv_locator.h>
 #include <furrow/nodes/objects.h>
+#include <furrow/region/line_fields.h>
 
 #include <nlohmann/json.hpp>
 
@@ -252,10 +253,14 @@ std::vector<AddedLine> appendStrokes(RigFile& rig, const AddArgs& a, const std::
     }
     line.max_distance = mapped.max_distance;
     line.stroke_scale = mapped.scale();
-    Json record = {{"name", line.name}, {"points", uvPoints(mapped)}, {"a0", line.a0}, {"h0", line.h0}};
-    if (!line.joint.empty()) record["joint"] = line.joint;
-    if (!line.parent_joint.empty()) record["parentJoint"] = line.parent_joint;
-    rig.lineRecords().push_back(std::move(record));
+    furrow::region::WrinkleLine record;  // written by the table (line_fields.h): unset fields left out
+    record.name = line.name;
+    for (const auto& p : mapped.points) record.points.push_back(p.uv);
+    record.a0 = line.a0;
+    record.h0 = line.h0;
+    record.joint = line.joint;
+    record.parentJoint = line.parent_joint;
+    rig.lineRecords().push_back(furrow::region::lineRecordJson(record));
     names.push_back(line.name);
     added.push_back(line);
   }
@@ -420,9 +425,11 @@ void runMirror(const MirrorArgs& a) {
     }
     distances.push_back(mapped.max_distance);
     records[i]["points"] = uvPoints(mapped);
-    for (const char* key : {"name", "joint", "parentJoint"})
-      if (records[i].contains(key) && records[i][key].is_string())
+    for (const auto& field : furrow::region::kLineFields) {  // names: the line's and its joints'
+      const char* key = field.key;
+      if (field.type == furrow::region::LineFieldType::String && records[i].contains(key) && records[i][key].is_string())
         records[i][key] = renamed(records[i][key].get<std::string>(), rules);
+    }
   }
   // The mirrored rig reads the other mesh, named relative to the output's folder.
   Json& source_node = rig.doc["nodes"];

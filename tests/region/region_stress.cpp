@@ -7,6 +7,8 @@
 #include "line_set_generator.h"
 #include "region_set_checks.h"
 
+#include <furrow/region/line_fields.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -17,14 +19,9 @@
 
 namespace {
 
-nlohmann::json linesJson(const furrow::region::test::GeneratedSet& set) {
-  nlohmann::json lines = nlohmann::json::array();
-  for (const auto& l : set.lines) {
-    nlohmann::json j{{"name", l.name}, {"a0", l.a0}, {"h0", l.h0}, {"sigma", l.sigma}, {"taper", l.taper}};
-    if (l.reach) j["reach"] = *l.reach;
-    for (const auto& p : l.points) j["points"].push_back({p.x(), p.y()});
-    lines.push_back(j);
-  }
+nlohmann::ordered_json linesJson(const furrow::region::test::GeneratedSet& set) {
+  nlohmann::ordered_json lines = nlohmann::ordered_json::array();
+  for (const auto& l : set.lines) lines.push_back(furrow::region::lineRecordJson(l));
   return {{"chart", {{"min", {0, 0}}, {"max", {1, 1}}}}, {"lines", lines}};
 }
 

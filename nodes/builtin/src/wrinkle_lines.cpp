@@ -5,6 +5,7 @@
 
 #include <furrow/mesh/uv_charts.h>
 #include <furrow/mesh/uv_locator.h>
+#include <furrow/region/line_fields.h>
 #include <furrow/region/line_stations.h>
 #include <furrow/region/read_lines.h>
 #include <furrow/rig/line_scale.h>
@@ -20,7 +21,7 @@ using graph::Vec2;
 
 void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.doc("Wrinkle lines drawn in UV (paper section 3.1), validated, noded at junctions and grouped.");
-  t.input("lines", Json::array()).doc("Array of line records: name, points, a0, h0, reach, taper, joint, parentJoint, gain, depthLimit, sigma.");
+  t.input("lines", Json::array()).doc("Array of line records: " + region::lineFieldKeys() + " (furrow/region/line_fields.h).");
   t.objectInput("mesh", std::string(MeshObject::kTypeName))
       .doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
   t.input("sigma", 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");

@@ -1,7 +1,10 @@
 #include "furrow/region/read_lines.h"
 
+#include "furrow/region/line_fields.h"
+
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -42,53 +45,64 @@ UvChart parseChart(const json& j, const std::string& where) {
   return chart;
 }
 
+// One field of a line record (`at` names the line) into `line`.
+void readField(const LineField& f, const json& j, const std::string& at, WrinkleLine& line) {
+  const std::string where = at + "." + f.key;
+  switch (f.type) {
+    case LineFieldType::String:
+      if (!j.is_string()) fail(where, "must be a string");
+      line.*f.text = j.get<std::string>();
+      break;
+    case LineFieldType::UvPoints:
+      if (!j.is_array()) fail(where, "must be an array of [u, v]");
+      for (size_t k = 0; k < j.size(); ++k) (line.*f.points).push_back(uv(j[k], at + " point " + std::to_string(k)));
+      break;
+    case LineFieldType::Number:
+      if (f.optional_number)
+        line.*f.optional_number = number(j, where);
+      else
+        line.*f.number = number(j, where);
+      break;
+  }
+}
+
 }  // namespace
 
 void parseLinesBlock(const json& block, const std::string& where, LinesDocument& doc, bool& chart_seen) {
   if (!block.is_object() || !block.contains("lines")) fail(where, "needs a \"lines\" array");
   const json& arr = block["lines"];
   if (!arr.is_array()) fail(where + ".lines", "must be an array");
-  double sigma = 1.0;
-  if (block.contains("sigma")) sigma = number(block["sigma"], where + ".sigma");
+  // Block-level defaults of the lines' fields (a lines file's "sigma").
+  std::map<std::string, double> inherited;
+  for (const LineField& f : kLineFields)
+    if (f.block_default && block.contains(f.key)) inherited[f.key] = number(block[f.key], where + "." + f.key);
   if (block.contains("chart")) {
     UvChart c = parseChart(block["chart"], where + ".chart");
     if (chart_seen) fail(where + ".chart", "a second chart is not supported");
     doc.chart = std::move(c);
     chart_seen = true;
   }
-  static const std::set<std::string> known{"name", "points", "a0", "h0", "reach", "taper", "joint", "parentJoint", "gain", "depthLimit", "sigma"};
+  const LineField& name = kLineFields[0];  // read first: messages name the line
   for (size_t i = 0; i < arr.size(); ++i) {
     const json& j = arr[i];
     std::string at = where + ".lines[" + std::to_string(i) + "]";
     if (!j.is_object()) fail(at, "must be an object");
     WrinkleLine line;
-    if (j.contains("name")) {
-      if (!j["name"].is_string()) fail(at + ".name", "must be a string");
-      line.name = j["name"].get<std::string>();
+    if (j.contains(name.key)) {
+      readField(name, j[name.key], at, line);
       at += " (\"" + line.name + "\")";
     }
     for (auto it = j.begin(); it != j.end(); ++it)
-      if (!known.count(it.key())) fail(at, "unknown key \"" + it.key() + "\"");
-    for (const char* req : {"name", "points", "a0", "h0"})
-      if (!j.contains(req)) fail(at, std::string("missing \"") + req + "\"");
-    const json& pts = j["points"];
-    if (!pts.is_array()) fail(at + ".points", "must be an array of [u, v]");
-    for (size_t k = 0; k < pts.size(); ++k) line.points.push_back(uv(pts[k], at + " point " + std::to_string(k)));
-    line.a0 = number(j["a0"], at + ".a0");
-    line.h0 = number(j["h0"], at + ".h0");
-    if (j.contains("reach")) line.reach = number(j["reach"], at + ".reach");
-    if (j.contains("taper")) line.taper = number(j["taper"], at + ".taper");
-    line.sigma = j.contains("sigma") ? number(j["sigma"], at + ".sigma") : sigma;
-    if (j.contains("joint")) {
-      if (!j["joint"].is_string()) fail(at + ".joint", "must be a string");
-      line.joint = j["joint"].get<std::string>();
+      if (!findLineField(it.key())) fail(at, "unknown key \"" + it.key() + "\"");
+    for (const LineField& f : kLineFields)
+      if (f.required && !j.contains(f.key)) fail(at, std::string("missing \"") + f.key + "\"");
+    for (const LineField& f : kLineFields) {
+      if (&f == &name) continue;
+      if (j.contains(f.key))
+        readField(f, j[f.key], at, line);
+      else if (const auto it = inherited.find(f.key); it != inherited.end())
+        line.*f.number = it->second;
     }
-    if (j.contains("parentJoint")) {
-      if (!j["parentJoint"].is_string()) fail(at + ".parentJoint", "must be a string");
-      line.parentJoint = j["parentJoint"].get<std::string>();
-    }
-    if (j.contains("gain")) line.gain = number(j["gain"], at + ".gain");
-    if (j.contains("depthLimit")) line.depthLimit = number(j["depthLimit"], at + ".depthLimit");
     doc.lines.push_back(std::move(line));
   }
 }

@@ -1,6 +1,7 @@
 #include "furrow/region/wrinkle_lines.h"
 
 #include "furrow/region/clean_strokes.h"
+#include "furrow/region/line_fields.h"
 #include "furrow/region/nearest_site.h"
 #include "segment_grid.h"
 
@@ -57,19 +58,22 @@ void checkOptions(const LineValidationOptions& o, double diagonal) {
   if (o.max_points_per_line < 2) throw LineError("max_points_per_line must be >= 2");
 }
 
-// Field checks, then magnitudes against the chart diagonal D (UV): see wrinkle_lines.h.
+// Field checks (the ranges of line_fields.h), then magnitudes against the chart diagonal D (UV):
+// see wrinkle_lines.h.
 void checkParameters(const WrinkleLine& l, int i, double diagonal) {
   auto param = [&](const char* field, double v, bool ok, const std::string& rule) {
     if (!std::isfinite(v)) fail(l, i, std::string(field) + " is not finite");
     if (!ok) fail(l, i, std::string(field) + " = " + fmt(v) + " must be " + rule);
   };
-  param("a0", l.a0, l.a0 > 0.0, "> 0");
-  param("h0", l.h0, l.h0 >= 0.0, ">= 0");
-  param("taper", l.taper, l.taper >= 0.0, ">= 0");
-  param("sigma", l.sigma, l.sigma > 0.0, "> 0");
-  param("gain", l.gain, l.gain >= 0.0 && l.gain <= 100.0, "in [0, 100]");
-  param("depthLimit", l.depthLimit, l.depthLimit >= 0.0, ">= 0 (0 = none)");
-  if (l.reach) param("reach", *l.reach, *l.reach > 2.0 * l.a0, "> 2 a0 = " + fmt(2.0 * l.a0));
+  // The ranges of line_fields.h in table order, those relative to a0 after a0 has passed.
+  for (const bool relative : {false, true})
+    for (const LineField& f : kLineFields) {
+      if (f.type != LineFieldType::Number || f.range.lo_times_a0 != relative) continue;
+      const std::optional<double> v = f.optional_number ? l.*f.optional_number : std::optional<double>(l.*f.number);
+      if (!v) continue;
+      param(f.key, *v, inLineFieldRange(f, *v, l.a0),
+            relative ? std::string(f.range.rule) + " = " + fmt(lineFieldLowerBound(f, l.a0)) : std::string(f.range.rule));
+    }
   const double reach = reachModel(l);
   const std::string sig = " (sigma = " + fmt(l.sigma) + ")";
   const double a_uv = l.a0 / l.sigma, reach_uv = reach / l.sigma, taper_uv = l.taper / l.sigma;

@@ -1,8 +1,9 @@
 #pragma once
 // WrinkleLines ("wrinkleLines", version 1): the rig's wrinkle lines, validated and grouped.
 //
-// Reads:    lines (JSON array, one record per line: name, points [[u, v], ...], a0, h0, reach?,
-//           taper?, joint?, sigma? — the schema of README.md "Wrinkle lines"), mesh (optional base
+// Reads:    lines (JSON array, one record per line: the fields of furrow/region/line_fields.h,
+//           kLineFields, which also gives nodes/region/line_record.schema.json and README.md's
+//           "Wrinkle lines" table), mesh (optional base
 //           Mesh: when connected, each line's UV-to-model scale sigma is measured on it and every
 //           point must lie in one of its UV charts), sigma (the scale used without a mesh, for
 //           lines that give none), chartMin/chartMax (the UV chart without a mesh),

@@ -4,11 +4,9 @@
 // and the CLI, which hand a wrinkleLines node's values to parseLinesBlock.
 //
 // A lines file: {"lines": [LINE, ...], "sigma": s?, "chart": CHART?}
-// LINE = {"name": str, "points": [[u, v], ...], "a0": num, "h0": num, "reach": num?, "taper": num?,
-//         "joint": str?, "parentJoint": str?, "gain": num?, "depthLimit": num?, "sigma": num?}
-//   (the WrinkleLine fields of wrinkle_lines.h: parentJoint, the joint it bends against; gain, the
-//   driver gain; depthLimit, the smooth depth limit; sigma, the line's own UV-to-model scale,
-//   else the file's "sigma", else 1);
+// LINE = a line record: its fields (keys, types, which are required, defaults, ranges) are the
+//   table kLineFields of line_fields.h (JSON Schema: nodes/region/line_record.schema.json); a
+//   line without "sigma" takes the file's "sigma", else 1;
 // CHART = {"min": [u, v], "max": [u, v]} or {"polygon": [[u, v], ...]}.
 // Unknown keys in a line, and unknown top-level keys of a lines file, are errors (they are usually
 // typos); a block inside a larger document (a rig node's values) may hold other keys.
