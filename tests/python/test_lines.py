@@ -90,6 +90,19 @@ class Lines(unittest.TestCase):
         with self.assertRaisesRegex(furrow.GraphError, f"no line '{name}'"):
             furrow.lines.remove_line(self.g, name)
 
+    def test_records_have_the_fields_of_the_line_field_table(self):
+        # furrow.line_fields() is the C++ table (line_fields.h) the reader and the node's plug doc use:
+        # the rig's records and those add_strokes writes give its required keys and no other ones.
+        fields = furrow.line_fields()
+        keys = [field["key"] for field in fields]
+        self.assertIn(", ".join(keys), self.g.plug("lines.lines").doc)
+        required = {field["key"] for field in fields if field["required"]}
+        self.g.set("lines.lines", self.records[:5] + self.records[6:])
+        added = furrow.lines.add_strokes(self.g, [("again", self.lifted(5))])
+        for record in self.records + added:
+            self.assertLessEqual(set(record), set(keys), record["name"])
+            self.assertLessEqual(required, set(record), record["name"])
+
     @unittest.skipUnless(os.path.exists(CLI), "the furrow CLI is not built")
     def test_mirror_equals_the_command_line(self):
         right = os.path.join(support.SOURCE_DIR, "samples", "assets", "right.glb")

@@ -16,7 +16,7 @@ if that fails the previous records are restored and the error (furrow.ComputeErr
 """
 import numpy as np
 
-from ._furrow import GraphError, SurfaceProjector
+from ._furrow import GraphError, SurfaceProjector, line_fields
 
 PLANES = {"x": 0, "y": 1, "z": 2}
 
@@ -208,6 +208,11 @@ def renamed(text, renames):
     return text
 
 
+# The string fields of a line record (furrow.line_fields(): the line's name and its joints'), which
+# a mirror renames, as `furrow lines mirror` does.
+_NAME_FIELDS = tuple(field["key"] for field in line_fields() if field["type"] == "string")
+
+
 def mirror_lines(graph, plane, other, *, align_centers=False, renames=(), max_distance=0.0, node=None):
     """The lines mirrored onto `other` (a furrow.Mesh or anything with positions, uvs, triangles,
     in the mirrored model space), as `furrow lines mirror` computes them: every line's points
@@ -234,7 +239,7 @@ def mirror_lines(graph, plane, other, *, align_centers=False, renames=(), max_di
         points = lifter.lift(np.asarray(record["points"], dtype=float), chart, what=f"line '{name}'") * reflect + shift
         mapped = target.map(points, name=name, index=index, max_distance=max_distance)
         mirrored = dict(record, points=mapped["uv"].tolist())
-        for key in ("name", "joint", "parentJoint"):
+        for key in _NAME_FIELDS:
             if isinstance(mirrored.get(key), str):
                 mirrored[key] = renamed(mirrored[key], renames)
         out.append(mirrored)

@@ -7,8 +7,10 @@
 #include <furrow/graph/errors.h>
 #include <furrow/graph/version.h>
 #include <furrow/nodes/mesh_view.h>
+#include <furrow/region/line_fields.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace py = pybind11;
 using namespace furrow;
@@ -39,6 +41,24 @@ double benchEvalFrames(graph::Graph& g, const py::list& poses, const std::string
   return elapsed.count();
 }
 
+// furrow.line_fields(): the line record fields of kLineFields (furrow/region/line_fields.h), so
+// that Python code and its tests name the fields the C++ reader knows.
+py::list lineFields() {
+  py::list fields;
+  for (const region::LineField& f : region::kLineFields) {
+    py::dict d;
+    d["key"] = f.key;
+    d["type"] = f.type == region::LineFieldType::String ? "string" : f.type == region::LineFieldType::UvPoints ? "uv_points" : "number";
+    d["unit"] = f.unit;
+    d["required"] = f.required;
+    d["default"] = f.type == region::LineFieldType::Number && !std::isnan(f.default_value) ? py::object(py::float_(f.default_value)) : py::none();
+    d["default_doc"] = f.default_doc;
+    d["doc"] = f.doc;
+    fields.append(std::move(d));
+  }
+  return fields;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_furrow, m) {
@@ -49,6 +69,10 @@ PYBIND11_MODULE(_furrow, m) {
   python::bindStrokes(m);
   const auto version = graph::sdkVersion();
   m.attr("sdk_version") = py::make_tuple(version.major, version.minor);
+  m.def("line_fields", &lineFields,
+        "The fields of a wrinkle line record, in order: [{'key', 'type' ('string', 'uv_points', 'number'), 'unit', "
+        "'required', 'default' (a number field's value when absent, else None), 'default_doc', 'doc'}] "
+        "(furrow/region/line_fields.h).");
   m.def("_bench_eval_frames", &benchEvalFrames, py::arg("graph"), py::arg("poses"),
         py::arg("mesh_plug") = "skin.mesh", py::arg("pose_node") = "pose", py::arg("rounds") = 1,
         "Benchmark baseline: the per-frame loop in C++ (seconds for rounds x len(poses) frames).");

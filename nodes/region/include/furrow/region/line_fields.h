@@ -12,9 +12,10 @@
 //     tests/region/line_fields_test.cpp checks that the file equals it);
 //   - README.md "Wrinkle lines", whose field table is lineFieldsMarkdown() (the same test checks it),
 //     and the example record of nodes/region/README.md (the same test checks its keys);
-//   - the wrinkleLines node's `lines` plug doc (lineFieldKeys).
-// The Python module and the Blender add-on still name the fields they write themselves
-// (host_adapters/python/furrow/lines.py, host_adapters/blender/furrow_blender/ui.py).
+//   - the wrinkleLines node's `lines` plug doc (lineFieldKeys);
+//   - the Python module's furrow.line_fields(), whose string fields furrow.lines.mirror_lines
+//     renames; tests/python/test_lines.py checks the rig's records and those furrow.lines writes
+//     against it. (The Blender add-on's panel still names the fields it edits itself.)
 // A new field: add it to WrinkleLine and to kLineFields, then regenerate the schema file and the
 // README table (the test prints both when they differ, and writes them next to the test binary).
 #include "furrow/region/wrinkle_lines.h"
