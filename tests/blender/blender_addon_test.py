@@ -14,8 +14,9 @@ Checked, with tolerances relative to the mesh size (its largest extent):
      by this script from UV points it chose) becomes a line whose UV path is within 1e-4 of those
      points; a0 / h0 / redraw edits re-evaluate only the edited line's group (region, remesh and
      merge rebuiltGroups; none for h0, which keeps the topology) and the edit -> updated Blender
-     mesh time is printed; Delete line; Mirror lines onto right.glb equals `furrow lines mirror`;
-     the overlay lies on the shown mesh.
+     mesh time is printed; the drawn line's record has the fields of furrow.line_fields() only;
+     Delete line; Mirror lines onto right.glb equals `furrow lines mirror`; the overlay lies on
+     the shown mesh.
 """
 import argparse
 import json
@@ -230,6 +231,10 @@ def drawing_lines(args, obj, ui, furrow, size):
     check(len(records) == count + 1 and records[-1]["name"] == "drawn", f"one line added ({len(records)} lines)")
     error = np.abs(np.array(records[-1]["points"]) - expected).max()
     check(error < 1e-4, f"D1. the annotation stroke's UV path is within 1e-4 of the expected (max error {error:.2e})")
+    fields = furrow.line_fields()
+    keys, required = {f["key"] for f in fields}, {f["key"] for f in fields if f["required"]}
+    check(required <= set(records[-1]) <= keys, f"the drawn line's record has fields of furrow.line_fields() only "
+          f"({sorted(records[-1])})")
     check(len(frame.strokes) == 0, "the used annotation stroke is removed")
     check(len(obj.furrow.lines) == count + 1 and obj.furrow.lines[obj.furrow.active_line].name == "drawn",
           "the panel lists the new line, active")

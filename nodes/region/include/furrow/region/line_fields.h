@@ -15,7 +15,8 @@
 //   - the wrinkleLines node's `lines` plug doc (lineFieldKeys);
 //   - the Python module's furrow.line_fields(), whose string fields furrow.lines.mirror_lines
 //     renames; tests/python/test_lines.py checks the rig's records and those furrow.lines writes
-//     against it. (The Blender add-on's panel still names the fields it edits itself.)
+//     against it, tests/blender the record of a line drawn in the add-on. (The add-on's panel
+//     still names the fields it edits itself.)
 // A new field: add it to WrinkleLine and to kLineFields, then regenerate the schema file and the
 // README table (the test prints both when they differ, and writes them next to the test binary).
 #include "furrow/region/wrinkle_lines.h"
