@@ -16,14 +16,16 @@
 #include "furrow/mesh/loop_subdivision.h"
 #include "furrow/mesh/read_mesh.h"
 
+#include "../common/thread_clock.h"
+
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 using namespace furrow;
+using bench::threadNanoseconds;
 using namespace furrow::animation;
 
 namespace {
@@ -84,24 +86,23 @@ const Rig& rig(int loop_steps) {
   return r;
 }
 
-// Thread CPU time, not wall time: the machine is shared, and a preempted interval would skew a ratio.
-double threadNanoseconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
-}
-
-void BM_HandBareLbs(benchmark::State& state) {
+// One bare skinning kernel (LBS or DQS) of the rig's mesh over its poses.
+template <class Skinning>
+void runBareSkinning(benchmark::State& state, Skinning skinning) {
   const Rig& r = rig(static_cast<int>(state.range(0)));
   mesh::Positions p;
   mesh::Normals n;
   size_t f = 0;
   for (auto _ : state) {
-    linearBlendSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
+    skinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
     benchmark::DoNotOptimize(p.data());
     f = (f + 1) % r.poses.size();
   }
   state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+}
+
+void BM_HandBareLbs(benchmark::State& state) {
+  runBareSkinning(state, [](auto&&... args) { linearBlendSkinning(args...); });
 }
 
 void BM_HandFrame(benchmark::State& state) {
@@ -147,16 +148,7 @@ void BM_HandForwardKinematics(benchmark::State& state) {
 }
 
 void BM_HandBareDqs(benchmark::State& state) {
-  const Rig& r = rig(static_cast<int>(state.range(0)));
-  mesh::Positions p;
-  mesh::Normals n;
-  size_t f = 0;
-  for (auto _ : state) {
-    dualQuaternionSkinning(r.mesh.positions, r.mesh.normals, r.mesh.joints, r.mesh.weights, r.skinning[f], p, n);
-    benchmark::DoNotOptimize(p.data());
-    f = (f + 1) % r.poses.size();
-  }
-  state.SetItemsProcessed(state.iterations() * r.mesh.vertexCount());
+  runBareSkinning(state, [](auto&&... args) { dualQuaternionSkinning(args...); });
 }
 
 // All three interleaved, so the ratios compare like with like (same caches, same clock drift).

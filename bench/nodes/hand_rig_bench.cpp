@@ -9,20 +9,16 @@
 #include <furrow/nodes/builtin.h>
 #include <furrow/nodes/objects.h>
 
+#include "../common/thread_clock.h"
+
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <filesystem>
 
 using namespace furrow;
+using bench::threadNanoseconds;
 
 namespace {
-
-double threadNanoseconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
-}
 
 void setFrame(graph::Graph& g, int frame) { g.setContext(graph::EvaluationContext::atFrame(frame)); }
 

@@ -18,6 +18,8 @@
 #include "furrow/profile/depth_ratio_tables.h"
 #include "furrow/profile/solve_profile.h"
 
+#include "../common/thread_clock.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -29,6 +31,7 @@
 namespace {
 
 using namespace furrow::profile;
+using furrow::bench::threadSeconds;
 
 const double kRestRatios[] = {0.02, 0.1, 0.3, 0.6, 1.5};
 
@@ -39,12 +42,6 @@ std::vector<double> sweep(int frames) {
 }
 
 // Thread CPU time, not wall time: the ratio stays meaningful on a loaded machine.
-double threadSeconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
 template <class F>
 double secondsOf(F&& work) {
   const double start = threadSeconds();

@@ -8,26 +8,13 @@
 #   bash tools/render/render_drivers.sh        # FRAME=24 SAMPLES=48 SIZE=960x720 THREADS=2
 #
 # Needs: Blender 3.4 (`blender`), rsvg-convert (librsvg2-bin), a built furrow (build/release).
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-frame=${FRAME:-24}
-samples=${SAMPLES:-48}
-size=${SIZE:-960x720}
-threads=${THREADS:-2}
-furrow=build/release/host_adapters/cli/furrow
-work=out/render
-renders=samples/renders
-[ -x "$furrow" ] || { echo "render_drivers: build furrow first (cmake --build --preset release)" >&2; exit 1; }
-command -v blender >/dev/null || { echo "render_drivers: blender not found" >&2; exit 1; }
-mkdir -p "$work" "$renders"
+name=render_drivers default_frame=24 default_size=960x720
+source "$(dirname "$0")/render_setup.sh"
 "$furrow" eval samples/hand_rig.json --frames "0:$frame" --out "$work/joint.glb" --quiet
 "$furrow" eval samples/hand_rig_strain.json --frames "0:$frame" --output skin.mesh --out "$work/strain.glb" --quiet
 for rig in joint strain; do
   echo "render_drivers: $rig, frame $frame"
-  blender -b --python tools/render/render_hand.py -- --glb "$work/$rig.glb" --frame "$frame" --view crease \
-    --out "$work/${rig}_creases.png" --samples "$samples" --size "$size" --threads "$threads" >"$work/$rig.log" 2>&1 ||
-    { tail -n 20 "$work/$rig.log" >&2; exit 1; }
-  [ -s "$work/${rig}_creases.png" ] || { echo "render_drivers: $rig render not written (log $work/$rig.log)" >&2; exit 1; }
+  render_view "$work/$rig.glb" crease "$work/${rig}_creases.png"
 done
 python3 tools/render/compose.py --out "$renders/hand_drivers_creases.png" --height 480 \
   "$work/joint_creases.png" "joint driver (frame $frame)" \

@@ -8,19 +8,8 @@
 #   bash tools/render/render_skin_width.sh      # FRAME=0 SAMPLES=48 SIZE=800x600 THREADS=2
 #
 # Needs: Blender 3.4 (`blender`), rsvg-convert (librsvg2-bin), a built furrow (build/release).
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-frame=${FRAME:-0}
-samples=${SAMPLES:-48}
-size=${SIZE:-800x600}
-threads=${THREADS:-2}
-furrow=build/release/host_adapters/cli/furrow
-work=out/render
-renders=samples/renders
-[ -x "$furrow" ] || { echo "render_skin_width: build furrow first (cmake --build --preset release)" >&2; exit 1; }
-command -v blender >/dev/null || { echo "render_skin_width: blender not found" >&2; exit 1; }
-command -v rsvg-convert >/dev/null || { echo "render_skin_width: rsvg-convert not found (apt-get install librsvg2-bin)" >&2; exit 1; }
-mkdir -p "$work" "$renders"
+name=render_skin_width default_frame=0 default_size=800x600
+source "$(dirname "$0")/render_setup.sh"
 trap 'rm -f samples/hand_rig_distance_uv.json samples/hand_rig_distance_skin.json' EXIT
 for distance in uv skin; do
   # The sample rig with merge.distance set; relative paths in it resolve against samples/.
@@ -38,10 +27,7 @@ PY
   rm -f "samples/hand_rig_distance_$distance.json"
   for view in finger crease; do
     echo "render_skin_width: distance $distance, view $view"
-    blender -b --python tools/render/render_hand.py -- --glb "$work/distance_$distance.glb" --frame "$frame" --view "$view" \
-      --out "$work/distance_${distance}_$view.png" --samples "$samples" --size "$size" --threads "$threads" \
-      >"$work/distance_${distance}_$view.log" 2>&1 || { tail -n 20 "$work/distance_${distance}_$view.log" >&2; exit 1; }
-    [ -s "$work/distance_${distance}_$view.png" ] || { echo "render_skin_width: render not written" >&2; exit 1; }
+    render_view "$work/distance_$distance.glb" "$view" "$work/distance_${distance}_$view.png"
   done
 done
 python3 tools/render/compose.py --out "$renders/hand_skin_width.png" --height 420 \

@@ -243,28 +243,28 @@ class FURROW_OT_bind(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class FURROW_OT_update(bpy.types.Operator):
-    """Evaluate the rig for the current pose and write the vertex positions"""
-    bl_idname = "furrow.update"
-    bl_label = "Update Furrow mesh"
+class _OnBoundObject:
+    """Operators that work on the active bound (wrinkled) object."""
 
     @classmethod
     def poll(cls, context):
-        return context.active_object is not None and context.active_object.furrow.bound
+        return _active_bound(context)
+
+
+class FURROW_OT_update(_OnBoundObject, bpy.types.Operator):
+    """Evaluate the rig for the current pose and write the vertex positions"""
+    bl_idname = "furrow.update"
+    bl_label = "Update Furrow mesh"
 
     def execute(self, context):
         evaluate(context.active_object, context.evaluated_depsgraph_get(), force=True)
         return {"FINISHED"}
 
 
-class FURROW_OT_rebuild(bpy.types.Operator):
+class FURROW_OT_rebuild(_OnBoundObject, bpy.types.Operator):
     """Rebuild the wrinkled mesh from the rig (new topology)"""
     bl_idname = "furrow.rebuild"
     bl_label = "Rebuild Furrow mesh"
-
-    @classmethod
-    def poll(cls, context):
-        return context.active_object is not None and context.active_object.furrow.bound
 
     def execute(self, context):
         rebuild(context.active_object)
@@ -303,13 +303,6 @@ def _after_lines_edit(obj, binding, started, select=None):
         obj.furrow.active_line = names.index(select) if select in names else len(names) - 1
     refresh(obj, started)
 
-
-class _OnBoundObject:
-    """Operators that work on the active bound (wrinkled) object."""
-
-    @classmethod
-    def poll(cls, context):
-        return _active_bound(context)
 
 
 class FURROW_OT_add_line(_OnBoundObject, bpy.types.Operator):
