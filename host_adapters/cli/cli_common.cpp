@@ -57,13 +57,27 @@ std::vector<std::string> nodesOfType(const graph::Graph& g, const std::string& t
 std::string onlyNodeOfType(const graph::Graph& g, const std::string& type, const std::string& rigFile) {
   const std::vector<std::string> found = nodesOfType(g, type);
   if (found.empty()) throw UsageError(rigFile + ": the rig has no node of type '" + type + "'");
-  if (found.size() > 1) {
-    std::string names;
-    for (const auto& name : found) names += (names.empty() ? "" : ", ") + name;
+  if (found.size() > 1)
     throw UsageError(rigFile + ": the rig has " + std::to_string(found.size()) + " nodes of type '" + type + "' (" +
-                     names + "); which one is meant is ambiguous");
-  }
+                     joinedNames(found) + "); which one is meant is ambiguous");
   return found.front();
+}
+
+std::vector<std::string> finalSkinNodes(const graph::Graph& g) {
+  const std::vector<std::string> skins = nodesOfType(g, "skin");
+  if (skins.size() <= 1) return skins;
+  std::set<std::string> read;
+  for (const auto& c : g.connections()) read.insert(c.source);
+  std::vector<std::string> final;
+  for (const auto& skin : skins)
+    if (!read.count(skin + ".mesh")) final.push_back(skin);
+  return final.empty() ? skins : final;
+}
+
+std::string joinedNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const auto& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
 }
 
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh) {

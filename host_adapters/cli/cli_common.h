@@ -34,6 +34,14 @@ std::vector<std::string> nodesOfType(const graph::Graph& graph, const std::strin
 // that type, or several (which one is meant would be ambiguous).
 std::string onlyNodeOfType(const graph::Graph& graph, const std::string& type, const std::string& rigFile);
 
+// The skin nodes whose posed mesh is the rig's output: all of them when there is at most one, else
+// those whose `mesh` no other node reads (the strain rig also skins the base mesh, for its
+// strainDriver); all of them again if every one is read.
+std::vector<std::string> finalSkinNodes(const graph::Graph& graph);
+
+// "a, b, c".
+std::string joinedNames(const std::vector<std::string>& names);
+
 // A mesh's UV triangles, for drawing under a region picture.
 region::UvLayout uvLayoutOf(const mesh::TriangleMesh& mesh);
 

@@ -44,11 +44,21 @@ struct DemoNodes {
   std::string meshSource, remesh, merge, pose, skin;
 };
 
-// Each node the demo reads: the rig's only one of its type (UsageError naming the rig and type).
+// The skin node whose posed mesh the demo writes (finalSkinNodes; UsageError naming the rig).
+std::string onlyFinalSkinNode(const graph::Graph& graph, const std::string& rigFile) {
+  const std::vector<std::string> skins = finalSkinNodes(graph);
+  if (skins.size() == 1) return skins.front();
+  if (skins.empty()) return onlyNodeOfType(graph, "skin", rigFile);  // its error: no node of that type
+  throw UsageError(rigFile + ": the rig has " + std::to_string(skins.size()) + " nodes of type 'skin' whose mesh no node reads (" +
+                   joinedNames(skins) + "); which one is the output is ambiguous");
+}
+
+// Each node the demo reads: the rig's only one of its type, and its output skin (UsageError naming
+// the rig and type).
 DemoNodes findDemoNodes(const graph::Graph& graph, const std::string& rigFile) {
   return {onlyNodeOfType(graph, "meshSource", rigFile), onlyNodeOfType(graph, "remesh", rigFile),
           onlyNodeOfType(graph, "merge", rigFile), onlyNodeOfType(graph, "pose", rigFile),
-          onlyNodeOfType(graph, "skin", rigFile)};
+          onlyFinalSkinNode(graph, rigFile)};
 }
 
 // What the rest pose evaluated to: the rig's objects, the time per node, every node's warnings.

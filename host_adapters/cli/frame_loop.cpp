@@ -9,10 +9,11 @@ namespace furrow::cli {
 
 std::string posedMeshPlug(graph::Graph& g, const std::string& requested) {
   if (!requested.empty()) return requested;
-  const std::vector<std::string> skins = nodesOfType(g, "skin");
-  if (skins.size() != 1)
-    throw UsageError("the rig has " + std::to_string(skins.size()) +
-                     " nodes of type 'skin'; name the output with --output NODE.PLUG");
+  const std::vector<std::string> skins = finalSkinNodes(g);
+  if (skins.empty()) throw UsageError("the rig has 0 nodes of type 'skin'; name the output with --output NODE.PLUG");
+  if (skins.size() > 1)
+    throw UsageError("the rig has " + std::to_string(skins.size()) + " nodes of type 'skin' whose mesh no node reads (" +
+                     joinedNames(skins) + "); name the output with --output NODE.PLUG");
   return skins.front() + ".mesh";
 }
 

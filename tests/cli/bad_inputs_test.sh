@@ -179,6 +179,12 @@ r = json.load(open(f"{fx}/hand_rig.json"))
 for n in r["nodes"]:
     if n["type"] == "pose": n["values"]["file"] = "poses/dir.json"
 json.dump(r, open(f"{fx}/pose_dir_rig.json", "w"))
+# Two skin nodes whose meshes no node reads: which one is the rig's output is ambiguous.
+r = json.load(open(f"{fx}/hand_rig.json"))
+skin = next(n for n in r["nodes"] if n["type"] == "skin")
+r["nodes"].append(dict(skin, name="skin2"))
+r["connections"] += [dict(c, to="skin2." + c["to"].split(".", 1)[1]) for c in r["connections"] if c["to"].startswith(skin["name"] + ".")]
+json.dump(r, open(f"{fx}/two_skins_rig.json", "w"))
 EOF
   for p in far overflow unknown_joint not_unit malformed; do cp "$fx/poses/$p.json" "$fx/$p.pose.json"; done
 fi
@@ -361,6 +367,8 @@ if [ "$have_sample" -eq 1 ]; then
   check "eval pose malformed" 1 "malformed.pose.json: malformed JSON" -- $H --pose "$fx/malformed.pose.json" --out x.glb
   check "validate pose file is a directory" 1 "dir.json: is a directory" -- $furrow validate "$fx/pose_dir_rig.json"
   check "validate pose translation 1e308" 1 "joint 'wrist'.*exceeds the limit" -- $furrow validate "$fx/pose_far_rig.json"
+  check "eval two final skin nodes" 2 "2 nodes of type 'skin' whose mesh no node reads \\(skin, skin2\\).*--output" -- $furrow eval "$fx/two_skins_rig.json" --out x.glb
+  check "demo two final skin nodes" 2 "two_skins_rig.json: the rig has 2 nodes of type 'skin' whose mesh no node reads \\(skin, skin2\\)" -- $furrow demo --rig "$fx/two_skins_rig.json" --out demo
   check "eval range with a pose failing: no glb left" 1 "joint 'wrist'" -- $H --pose "$fx/far.pose.json" --frames 0:2 --out anim.glb
   check "eval OBJ frames with a pose failing: no frame left" 1 "joint 'wrist'" -- $H --pose "$fx/far.pose.json" --frames 0:2 --out f_%04d.obj
   check "eval animated glb write fails part way (disk full)" 1 "anim.glb: write failed" -- bash -c "$full_disk" 1000 $H --frames 0:2 --out anim.glb

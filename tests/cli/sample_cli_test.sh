@@ -37,6 +37,10 @@ cmp "$out/eval/fist.glb" "$out/demo/hand_fist.glb"
 for f in 0046 0047 0048; do [ -s "$out/eval/fist_$f.obj" ] || { echo "eval did not write fist_$f.obj"; exit 1; }; done
 "$furrow" eval "$source/samples/hand_rig.json" --pose "$source/samples/poses/fist.json" --frames 48 --out "$out/eval/one.obj" --quiet
 cmp "$out/eval/one.obj" "$out/eval/fist_0048.obj"
+# The strain rig has two skin nodes (one skins the base mesh for its strainDriver): eval writes the
+# one whose mesh no node reads, without --output.
+"$furrow" eval "$source/samples/hand_rig_strain.json" --frames 0:1 --out "$out/eval/strain.glb" --quiet
+[ -s "$out/eval/strain.glb" ]
 bash "$source/tools/validate_gltf.sh" "$out/demo/hand_merged.glb" "$out/demo/hand_fist.glb" || status=$?
 [ "$status" -eq 77 ] && echo "glTF validator not available: merged file not validated"
 [ "$status" -eq 0 ] || [ "$status" -eq 77 ]
