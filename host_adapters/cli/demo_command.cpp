@@ -161,7 +161,6 @@ void printDepthTable(const std::vector<PosedMeshPtr>& frames) {
 
 void runDemo(const std::string& rigFile, const fs::path& outDir) {
   requireInputFile(rigFile, "--rig");
-  fs::create_directories(outDir);
   mesh::AtomicFileSet files;
   std::cout << "furrow demo: rig " << rigFile << "\n";
   auto graph = loadRigOrReport(rigFile);
@@ -173,6 +172,7 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   const auto base = graph->getObject<nodes::MeshObject>(n.meshSource + ".mesh");
   printEvaluation(*graph, *base, *meshes, *merged, seconds);
   const auto skeleton = graph->getObject<nodes::SkeletonObject>(n.meshSource + ".skeleton");
+  fs::create_directories(outDir);  // only once the rig has evaluated: a refused rig leaves nothing
   stageRestOutputs(files, outDir, *base, *meshes, *merged, skeleton.get());
 
   const std::vector<PosedMeshPtr> frames = poseFrames(*graph, n);
