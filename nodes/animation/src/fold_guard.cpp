@@ -15,6 +15,10 @@ V3 at(const double* rows, int slot) { return Eigen::Map<const V3>(rows + 3 * slo
 
 // The largest lambda in [0, 1] with a + b x + c x^2 >= 0 on [0, lambda], given a > 0.
 double firstRootOrOne(double a, double b, double c) {
+  // On [0, 1], b x >= min(b, 0) and c x^2 >= min(c, 0): when even their sum leaves a above 0, g
+  // cannot reach 0. Nearly every triangle ends here, on one branch that is almost never taken
+  // the other way (the exact tests below mispredict on the signs of b and c).
+  if (a + std::min(b, 0.0) + std::min(c, 0.0) >= 0) return 1.0;
   if (a + b + c >= 0 && (c <= 0 || b >= 0 || -b / (2 * c) >= 1)) return 1.0;  // no dip below 0 on [0, 1]
   double root = 1.0;
   if (std::abs(c) < 1e-300) {
