@@ -90,7 +90,9 @@ TEST(BodyPose, ElbowsAndKneesBendAndBrowsRiseThroughTheHierarchy) {
     bool neck_only = true;
     for (int k = 0; k < 4; ++k)
       neck_only = neck_only && (b.body.mesh.weights(v, k) == 0 || b.body.mesh.joints(v, k) == b.skeleton().findJoint("B_Neck"));
-    if (neck_only) EXPECT_LT((posed.row(v) - rest_skin.row(v)).norm(), 1e-12) << "vertex " << v;
+    if (neck_only) {
+      EXPECT_LT((posed.row(v) - rest_skin.row(v)).norm(), 1e-12) << "vertex " << v;
+    }
   }
 }
 

@@ -5,7 +5,12 @@
 
 #include "furrow/animation/forward_kinematics.h"
 #include "furrow/animation/linear_blend_skinning.h"
+#include "furrow/mesh/edge_topology.h"
 #include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/uv_locator.h"
+#include "furrow/mesh/uv_overlap.h"
+#include "furrow/mesh/uv_tiles.h"
+#include "furrow/mesh/weld.h"
 #include "furrow/mesh/write_mesh.h"
 
 #include <algorithm>
@@ -26,6 +31,67 @@ int countWarnings(const mesh::Warnings& warnings, std::initializer_list<const ch
 
 double diagonal(const mesh::Positions& p) { return (p.colwise().maxCoeff() - p.colwise().minCoeff()).norm(); }
 
+/// UV area covered twice, before and after the tiles, to three grid resolutions (printed: the
+/// README's numbers), and the round trip a wrinkle line makes: every triangle's UV centre, located
+/// in the tiled layout, lands at that triangle's 3-D centre (on it, or on a coincident triangle).
+void expectOneUvPointOnePlace(const mesh::TriangleMesh& file, const mesh::TriangleMesh& tiled) {
+  for (int resolution : {256, 512, 1024}) {
+    const mesh::UvOverlap before = mesh::measureUvOverlap(file.uvs, file.triangles, {resolution});
+    const mesh::UvOverlap after = mesh::measureUvOverlap(tiled.uvs, tiled.triangles, {resolution});
+    std::cout << "  UV covered twice at " << resolution << "^2: " << before.overlapped_cells << " of " << before.covered_cells
+              << " cells before (" << 100 * before.fraction() << "%), " << after.overlapped_cells << " of "
+              << after.covered_cells << " after (" << 100 * after.fraction() << "%)\n";
+    // Measured: 0 cells at 256 and 512, 9 of 596233 (1.5e-5) at 1024, all inside the head's
+    // large chart, whose outline folds over itself by a sliver (no triangle flips, so it is one
+    // piece): moving whole charts cannot separate that, and no triangle centre falls there.
+    EXPECT_LT(after.fraction(), 1e-4) << resolution;
+    if (resolution <= 512) {
+      EXPECT_EQ(after.overlapped_cells, 0) << resolution;
+    }
+  }
+  const mesh::UvLocator locator(tiled.uvs, tiled.triangles);
+  int same = 0, coincident = 0, elsewhere = 0;
+  for (int f = 0; f < tiled.triangleCount(); ++f) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      c += tiled.uvs.row(tiled.triangles(f, k)).transpose() / 3;
+      p += tiled.positions.row(tiled.triangles(f, k)).transpose() / 3;
+    }
+    const auto loc = locator.locate(c);
+    Eigen::Vector3d q = Eigen::Vector3d::Constant(INFINITY);
+    if (loc) {
+      q.setZero();
+      for (int k = 0; k < 3; ++k) q += loc->barycentric(k) * tiled.positions.row(tiled.triangles(loc->triangle, k)).transpose();
+    }
+    if (loc && loc->triangle == f) ++same;
+    else if ((q - p).norm() <= 1e-9) ++coincident;
+    else ++elsewhere;
+  }
+  std::cout << "  UV centres of " << tiled.triangleCount() << " triangles located: " << same << " on their own triangle, "
+            << coincident << " at the same 3-D place, " << elsewhere << " elsewhere\n";
+  EXPECT_EQ(elsewhere, 0);
+}
+
+/// Welded by position, the tiled body is the file's surface: same classes, same edges, the same
+/// boundary and non-manifold edges (the duplicated vertices weld back to their originals).
+void expectSameWeldedSurface(const mesh::TriangleMesh& file, const mesh::TriangleMesh& tiled) {
+  const mesh::WeldResult a = mesh::weldByPosition(file.positions, mesh::defaultWeldTolerance(file.positions));
+  const mesh::WeldResult b = mesh::weldByPosition(tiled.positions, mesh::defaultWeldTolerance(tiled.positions));
+  EXPECT_EQ(a.class_count, b.class_count);
+  const mesh::EdgeTopology ea = mesh::countEdges(file.triangles, a.class_id), eb = mesh::countEdges(tiled.triangles, b.class_id);
+  std::cout << "  welded: " << b.class_count << " positions, " << eb.edge_count << " edges, " << eb.boundary_edges
+            << " boundary, " << eb.non_manifold_edges << " non-manifold (file: " << ea.boundary_edges << ", "
+            << ea.non_manifold_edges << ")\n";
+  EXPECT_EQ(ea.edge_count, eb.edge_count);
+  EXPECT_EQ(ea.boundary_edges, eb.boundary_edges);
+  EXPECT_EQ(ea.non_manifold_edges, eb.non_manifold_edges);
+  EXPECT_EQ(ea.inconsistently_oriented_edges, eb.inconsistently_oriented_edges);
+  // Every copy is in its original's class.
+  for (int v = file.vertexCount(); v < tiled.vertexCount(); ++v)
+    EXPECT_LT(b.canonical[static_cast<size_t>(v)], file.vertexCount()) << "vertex " << v;
+}
+
 }  // namespace
 
 TEST(BodySample, ThreeMeshesShareOneSkinWithTheDocumentedWarnings) {
@@ -34,7 +100,10 @@ TEST(BodySample, ThreeMeshesShareOneSkinWithTheDocumentedWarnings) {
   for (const auto& w : body.warnings) std::cout << "  warning: " << w << "\n";
   int total = 0;
   for (const auto& part : kBodyParts) total += part.vertices;
-  EXPECT_EQ(body.mesh.vertexCount(), total);
+  // The file's vertices in file order, then 36 copies of vertices shared by charts that moved to
+  // different UV tiles (22 in the head, 14 where the legs' mirrored chart is split at its mirror
+  // line; OverlappingUvChartsMoveIntoTilesSoEveryUvPointNamesOnePlace).
+  EXPECT_EQ(body.mesh.vertexCount(), total + 36);
   EXPECT_EQ(body.mesh_name, "Torso+Head+Legs");
   // One note on the concatenation with each mesh's vertex range, in file order.
   EXPECT_EQ(countWarnings(body.warnings, {"3 meshes sharing skin 0 concatenated", "mesh 0 ('Torso') of node 1: vertices 0..1169",
@@ -49,13 +118,55 @@ TEST(BodySample, ThreeMeshesShareOneSkinWithTheDocumentedWarnings) {
   // The animation's channels on the three mesh nodes (not joints) are skipped in one warning.
   EXPECT_EQ(countWarnings(body.warnings, {"9 channel(s) target nodes that are not joints", "1 ('Torso')", "56 ('Head')", "57 ('Legs')"}), 1);
   // The legs share one mirrored UV layout (left on right), the arms too, and the three meshes
-  // are laid out in the same unit square: UV-drawn lines would be ambiguous, and the reader says
-  // so per mesh and for the whole.
-  EXPECT_EQ(countWarnings(body.warnings, {"mesh 2 ('Legs'): 100% of its UV layout is covered more than once"}), 1);
-  EXPECT_EQ(countWarnings(body.warnings, {"mesh 0 ('Torso'): 36% of its UV layout is covered more than once"}), 1);
-  EXPECT_EQ(countWarnings(body.warnings, {"the 3 meshes' UV layouts together: 89% covered more than once"}), 1);
-  EXPECT_EQ(countWarnings(body.warnings, {"mesh 1 ('Head'): 9% of its UV layout is covered more than once"}), 1);
-  EXPECT_EQ(body.warnings.size(), 8u);
+  // are laid out in the same unit square: the reader moves the overlapping charts into UV tiles
+  // (uv_tiles.h) and says so per mesh; nothing is covered twice afterwards.
+  EXPECT_EQ(countWarnings(body.warnings, {"mesh 0 ('Torso'): 1 of its 4 UV charts overlapped other charts", "(u + 1)"}), 1);
+  EXPECT_EQ(countWarnings(body.warnings, {"mesh 1 ('Head'): 9 of its 11 UV charts overlapped other charts", "(u + 1 .. u + 3)",
+                                          "; 22 vertices shared by charts in different tiles were duplicated (appended after vertex 3013)"}),
+            1);
+  EXPECT_EQ(countWarnings(body.warnings, {"mesh 2 ('Legs'): 4 of its 4 UV charts overlapped other charts", "(u + 3 .. u + 5)",
+                                          "; 14 vertices shared by charts in different tiles were duplicated"}),
+            1);
+  EXPECT_EQ(countWarnings(body.warnings, {"covered more than once"}), 0);
+  EXPECT_EQ(countWarnings(body.warnings, {"duplicated"}), 2);  // the torso's moved chart shared no vertex
+  EXPECT_EQ(body.warnings.size(), 7u);
+}
+
+TEST(BodySample, OverlappingUvChartsMoveIntoTilesSoEveryUvPointNamesOnePlace) {
+  FURROW_REQUIRE_SAMPLE_BODY(path);
+  mesh::ReadOptions keep;
+  keep.uv_tiles.enabled = false;
+  const mesh::LoadedMesh file = mesh::readGltf(path, keep);
+  // The file's own layout, as the reader reports it with the tiles off.
+  EXPECT_EQ(countWarnings(file.warnings, {"mesh 2 ('Legs'): 100% of its UV layout is covered more than once"}), 1);
+  EXPECT_EQ(countWarnings(file.warnings, {"mesh 0 ('Torso'): 36% of its UV layout is covered more than once"}), 1);
+  EXPECT_EQ(countWarnings(file.warnings, {"the 3 meshes' UV layouts together: 89% covered more than once"}), 1);
+  EXPECT_EQ(countWarnings(file.warnings, {"mesh 1 ('Head'): 9% of its UV layout is covered more than once"}), 1);
+  EXPECT_EQ(countWarnings(file.warnings, {"UV tiles"}), 0);
+  EXPECT_EQ(file.mesh.vertexCount(), 3014);
+
+  const mesh::LoadedMesh body = mesh::readGltf(path);
+  mesh::TriangleMesh again = file.mesh;
+  const mesh::UvTileResult tiles = mesh::separateUvTiles(again);
+  std::cout << "  " << tiles.uv_charts << " UV charts, " << tiles.charts << " split by orientation, " << tiles.moved_charts
+            << " moved into " << tiles.tiles - 1 << " more tiles, " << tiles.duplicated_vertices << " vertices duplicated\n";
+  EXPECT_EQ(again.uvs, body.mesh.uvs);  // what the reader does, and deterministic
+  EXPECT_EQ(again.triangles, body.mesh.triangles);
+  EXPECT_EQ(tiles.uv_charts, 15);
+  EXPECT_EQ(tiles.charts, 19);
+  EXPECT_EQ(tiles.moved_charts, 14);
+  EXPECT_EQ(tiles.tiles, 6);
+  EXPECT_EQ(tiles.duplicated_vertices, 36);
+  // The file's vertices keep their positions, normals, skin and v; the copies are appended.
+  const int n = file.mesh.vertexCount();
+  ASSERT_EQ(body.mesh.vertexCount(), n + tiles.duplicated_vertices);
+  EXPECT_EQ(body.mesh.positions.topRows(n), file.mesh.positions);
+  EXPECT_EQ(body.mesh.normals.topRows(n), file.mesh.normals);
+  EXPECT_EQ(body.mesh.weights.topRows(n), file.mesh.weights);
+  EXPECT_EQ(body.mesh.joints.topRows(n), file.mesh.joints);
+  EXPECT_EQ(body.mesh.uvs.col(1).topRows(n), file.mesh.uvs.col(1));
+  expectOneUvPointOnePlace(file.mesh, body.mesh);
+  expectSameWeldedSurface(file.mesh, body.mesh);
 }
 
 TEST(BodySample, RealHierarchyOfFiftyFourJoints) {

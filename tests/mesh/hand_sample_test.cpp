@@ -4,6 +4,7 @@
 #include "furrow/mesh/read_mesh.h"
 #include "furrow/mesh/uv_charts.h"
 #include "furrow/mesh/uv_locator.h"
+#include "furrow/mesh/uv_tiles.h"
 #include "furrow/mesh/write_mesh.h"
 #include "test_support.h"
 
@@ -80,5 +81,33 @@ TEST(MeshSampleHand, RoundTripIsBitExactAndEveryVertexIsLocatable) {
     Eigen::Vector2d q = Eigen::Vector2d::Zero();
     for (int k = 0; k < 3; ++k) q += hit->barycentric(k) * hand.mesh.uvs.row(hand.mesh.triangles(hit->triangle, k)).transpose();
     EXPECT_LT((q - hand.mesh.uvs.row(v).transpose()).norm(), 1e-12);
+  }
+}
+
+TEST(MeshSampleHand, UvTilesLeaveBothHandsBitForBit) {
+  FURROW_REQUIRE_SAMPLE_HAND(path);
+  // The hands' three charts do not overlap in UV: separating UV tiles (on by default) must leave
+  // every array exactly as the file has it, and say nothing.
+  for (const char* name : {"left.glb", "right.glb"}) {
+    const std::filesystem::path file = furrow::test_support::sampleHand(name);
+    ASSERT_FALSE(file.empty()) << name;
+    ReadOptions keep;
+    keep.uv_tiles.enabled = false;
+    const LoadedMesh kept = readMesh(file, keep), tiled = readMesh(file);
+    EXPECT_EQ(tiled.mesh.vertexCount(), kept.mesh.vertexCount()) << name;
+    EXPECT_EQ(tiled.mesh.uvs, kept.mesh.uvs) << name;  // exact, not within a tolerance
+    EXPECT_EQ(tiled.mesh.triangles, kept.mesh.triangles) << name;
+    EXPECT_EQ(tiled.mesh.positions, kept.mesh.positions) << name;
+    EXPECT_EQ(tiled.mesh.normals, kept.mesh.normals) << name;
+    EXPECT_EQ(tiled.mesh.weights, kept.mesh.weights) << name;
+    EXPECT_EQ(tiled.mesh.joints, kept.mesh.joints) << name;
+    EXPECT_EQ(tiled.warnings, kept.warnings) << name;
+    TriangleMesh m = kept.mesh;
+    const UvTileResult r = separateUvTiles(m);
+    EXPECT_EQ(r.uv_charts, 3) << name;
+    EXPECT_EQ(r.charts, 3) << name;
+    EXPECT_EQ(r.moved_charts, 0) << name;
+    EXPECT_EQ(r.tiles, 1) << name;
+    EXPECT_EQ(r.duplicated_vertices, 0) << name;
   }
 }

@@ -181,11 +181,16 @@ TEST(MeshReadGltf, TriangleStripAndFanAreTriangulated) {
   TempDir dir;
   EditableGltf file(dir);
   const int index_count = file.doc["accessors"][file.primitive()["indices"].get<int>()]["count"];
-  const LoadedMesh as_list = readGltf(file.gltf);
+  // The finger's index list read as a strip or fan gives triangles lying across each other in UV,
+  // which the reader would move into UV tiles (renumbering corners of split vertices); the
+  // file's indices are what is tested here.
+  ReadOptions keep_uvs;
+  keep_uvs.uv_tiles.enabled = false;
+  const LoadedMesh as_list = readGltf(file.gltf, keep_uvs);
   for (int mode : {5, 6}) {
     file.primitive()["mode"] = mode;
     file.save();
-    const LoadedMesh read = readGltf(file.gltf);
+    const LoadedMesh read = readGltf(file.gltf, keep_uvs);
     const Eigen::Map<const Eigen::VectorXi> idx(as_list.mesh.triangles.data(), index_count);
     int expected = index_count - 2;  // fan: every triangle kept
     if (mode == 5) {                   // strip: triangles with a repeated index are dropped
@@ -462,9 +467,13 @@ TEST(MeshReadGltf, MeshesSharingTheSkinAreConcatenatedOthersIgnored) {
                                                              std::to_string(n) + ".." + std::to_string(2 * n - 1)));
   EXPECT_TRUE(has("node " + std::to_string(nodes + 1) + " ('again') instantiates mesh 0", "read once"));
   EXPECT_TRUE(has("ignored (not bound to skin 0)", "of node " + std::to_string(nodes + 2) + " ('static')"));
-  // The copy lies on the same UV layout: UV points name two places, which the reader says.
+  // The copy lies on the same UV layout, which the reader says. It also lies at the same 3-D place
+  // (glTF ignores a skinned mesh's node transform), so welded it is the same surface: one chart
+  // with the original, which UV tiles (uv_tiles.h) do not split; a UV point names one place.
   EXPECT_TRUE(has("the 2 meshes' UV layouts together: 100% covered more than once", "ambiguous"));
+  EXPECT_FALSE(has("UV charts overlapped other charts", "UV tiles"));
   EXPECT_EQ(both.warnings.size(), 4u);
+  EXPECT_EQ(both.mesh.uvs.bottomRows(n), single.mesh.uvs);
 }
 
 TEST(MeshReadGltf, WeightSumsOffBeyondFloatAreRenormalisedAndNamed) {

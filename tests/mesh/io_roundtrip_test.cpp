@@ -291,7 +291,11 @@ TEST(MeshObjRead, PolygonsAreTriangulatedAndVerticesSplitPerTriple) {
                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 0.5 0\n"
                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.2 0.5\nvt 0.9 0.9\n"
                   "f 1/1 2/2 3/3 4/4\nf 1/1 4/6 5/5\n");
-  const LoadedMesh read = readObj(dir / "quad.obj");
+  // The triangle lies on the quad in UV; the reader would move it to the next UV tile and split
+  // vertex 1 (uv_tiles_test.cpp). Here only the triangulation and the triples are tested.
+  ReadOptions keep_uvs;
+  keep_uvs.uv_tiles.enabled = false;
+  const LoadedMesh read = readObj(dir / "quad.obj", keep_uvs);
   EXPECT_EQ(read.mesh.triangleCount(), 3);
   EXPECT_EQ(read.mesh.vertexCount(), 6);  // (4,4) and (4,6) are distinct triples
   ASSERT_EQ(read.warnings.size(), 1u);    // normals computed

@@ -11,15 +11,20 @@ void MeshSource::declare(graph::NodeTypeBuilder& t) {
   t.doc("Reads a base mesh (glTF 2.0 .gltf/.glb with its skin, or OBJ) from a file.");
   t.input("file", "").path().doc("Mesh file, relative to the rig file.");
   t.input("requireSkin", false).doc("Fail unless the mesh is skinned.");
+  t.input("separateUvTiles", true)
+      .doc("Move UV charts that overlap other charts by whole UV tiles in u (furrow/mesh/uv_tiles.h), so every "
+           "chart has UV area of its own; false keeps the file's UVs.");
   t.objectOutput("mesh", std::string(MeshObject::kTypeName)).doc("The triangle mesh with UVs and skin weights.");
   t.objectOutput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skin's joints and hierarchy.");
-  t.affects({"file", "requireSkin"}, {"mesh", "skeleton"});
+  t.affects({"file", "requireSkin", "separateUvTiles"}, {"mesh", "skeleton"});
 }
 
 void MeshSource::compute(graph::ComputeContext& c) const {
   const std::string& file = c.get<std::string>("file");
   if (file.empty()) throw std::invalid_argument("input 'file' is empty; name a .glb, .gltf or .obj file");
-  mesh::LoadedMesh loaded = mesh::readMesh(c.resolvePath(file));
+  mesh::ReadOptions options;
+  options.uv_tiles.enabled = c.get<bool>("separateUvTiles");
+  mesh::LoadedMesh loaded = mesh::readMesh(c.resolvePath(file), options);
   for (auto& w : loaded.warnings) c.warn(std::move(w));
   const bool skinned = loaded.skeleton.has_value();
   if (!skinned && (c.get<bool>("requireSkin") || c.isRequested("skeleton"))) {

@@ -223,6 +223,32 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
                        percent(all) + " covered more than once; a wrinkle line drawn there in UV is ambiguous");
 }
 
+// Overlapping charts moved into UV tiles (ReadOptions::uv_tiles): one warning per glTF mesh that
+// had charts moved, naming it, how many of its charts moved and to which tiles.
+void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
+                   const UvTileOptions& options, TriangleMesh& mesh, Warnings& warnings) {
+  if (!options.enabled) return;
+  UvTileResult tiles;
+  try {
+    tiles = separateUvTiles(mesh, options);
+  } catch (const std::invalid_argument& e) {
+    throw MeshFileError(ctx.path(), std::string("UV tiles: ") + e.what());
+  }
+  if (tiles.moved_charts == 0) return;
+  Eigen::Index face = 0;
+  size_t part = 0;
+  for (const detail::MeshInstance& instance : pick.instances) {
+    Eigen::Index faces = 0;
+    const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
+    for (size_t k = 0; k < prims; ++k) faces += static_cast<Eigen::Index>(parts[part++].triangles.size());
+    const std::string name = "mesh " + std::to_string(instance.mesh) + " ('" +
+                             ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "')";
+    const std::string note = describeUvTiles(tiles, face, face + faces, name);
+    if (!note.empty()) warnings.push_back(ctx.path() + ": " + note);
+    face += faces;
+  }
+}
+
 // Which vertex range of the one TriangleMesh came from which glTF mesh: what a user needs to find
 // a vertex of the file again.
 void noteConcatenation(const GltfContext& ctx, const detail::MeshSelection& pick,
@@ -302,6 +328,7 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   result.mesh = detail::concatenatePrimitives(parts, skinned);
   result.mesh_name = names;
   if (pick.instances.size() > 1) noteConcatenation(ctx, pick, parts, result.warnings);
+  separateTiles(ctx, pick, parts, options.uv_tiles, result.mesh, result.warnings);
   warnUvOverlap(ctx, pick, parts, result.mesh, result.warnings);
   if (skinned) {
     const int mesh_node = pick.instances.front().node;

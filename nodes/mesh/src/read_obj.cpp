@@ -125,6 +125,16 @@ LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options
   } catch (const std::invalid_argument& e) {
     throw MeshFileError(file, e.what());
   }
+  if (!options.uv_tiles.enabled) return result;
+  UvTileResult tiles;
+  try {
+    tiles = separateUvTiles(mesh, options.uv_tiles);
+  } catch (const std::invalid_argument& e) {  // options out of range: named with the file, as for glTF
+    throw MeshFileError(file, std::string("UV tiles: ") + e.what());
+  }
+  // The OBJ's shapes are merged into one mesh: one warning for the file.
+  const std::string note = describeUvTiles(tiles, 0, mesh.triangleCount(), "the mesh");
+  if (!note.empty()) result.warnings.push_back(file + ": " + note);
   return result;
 }
 

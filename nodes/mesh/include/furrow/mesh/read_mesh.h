@@ -5,6 +5,7 @@
 #include "furrow/mesh/skeleton.h"
 #include "furrow/mesh/write_mesh.h"
 #include "furrow/mesh/types.h"
+#include "furrow/mesh/uv_tiles.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +28,11 @@ struct LoadedMesh {
 struct ReadOptions {
   /// Applied to the result (UVs required, weight-sum tolerance 1e-3, unit normals, ...).
   MeshCheckOptions checks;
+  /// UV charts that overlap earlier charts (mirrored limbs, meshes sharing the unit square) are
+  /// moved by whole tiles in u (separateUvTiles, furrow/mesh/uv_tiles.h), with a warning per
+  /// glTF mesh (per OBJ file) naming how many charts moved; on by default, a layout without
+  /// overlap is kept as it is. enabled = false keeps the file's UVs.
+  UvTileOptions uv_tiles;
 };
 
 /// The largest mesh file read (.glb, .gltf, .obj): 2 GiB. Readers hold the whole file in memory; a
@@ -65,6 +71,9 @@ std::uintmax_t checkMeshFile(const std::filesystem::path& path);
 /// non-normalised (floatWeightSumIsOne) are renormalised, with one warning per glTF mesh saying
 /// how many vertices and how far off the worst was; quantised and truncated rows are renormalised
 /// too; every other row is kept bit for bit.
+/// UVs: overlapping charts moved into tiles (ReadOptions::uv_tiles), before the overlap that
+/// remains (a chart folded onto itself, or every overlap when uv_tiles is off) is measured and
+/// reported per glTF mesh and across the meshes (warnings, furrow/mesh/uv_overlap.h).
 /// Morph targets are ignored (warning); animations of a skinned mesh are read
 /// (LoadedMesh::animations; channels on nodes that are not joints are skipped, one warning per
 /// animation), those of an unskinned one ignored (warning). Images are not decoded.
@@ -86,7 +95,8 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
 /// OBJ reader: v / vt / vn / f (polygons fan-triangulated by tinyobjloader); every shape merged;
 /// a vertex per distinct (position, uv, normal) index triple. No skin, no skeleton. UVs converted
 /// to glTF's convention (v flipped). Normals computed (warning) if any face corner lacks one.
-/// Lines and points are ignored with a warning; materials are not read.
+/// Lines and points are ignored with a warning; materials are not read. Overlapping UV charts are
+/// moved into tiles as for glTF (ReadOptions::uv_tiles; one warning for the file).
 /// Errors (MeshFileError): missing file, no faces, a face corner without a UV (names the face),
 /// indices out of range, non-finite values.
 LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options = {});

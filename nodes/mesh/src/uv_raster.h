@@ -1,0 +1,42 @@
+#pragma once
+// Internal: the UV sampling grid shared by measureUvOverlap and separateUvTiles. A cell counts as
+// covered by a triangle when its centre is strictly inside it, so a centre on an edge shared by
+// two triangles is counted once at most.
+
+#include "furrow/mesh/types.h"
+
+#include <cmath>
+
+namespace furrow::mesh::detail {
+
+struct UvGrid {
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero(), cell = Eigen::Vector2d::Ones();
+  int resolution = 1;
+
+  /// The cell of x along one axis, clamped to the grid in double before the cast.
+  int index(double x, double origin, double size) const {
+    const double q = std::floor((x - origin) / size);
+    return q >= resolution - 1 ? resolution - 1 : q >= 0 ? static_cast<int>(q) : 0;
+  }
+
+  /// Calls visit(cell id = y * resolution + x) for every cell whose centre is strictly inside
+  /// triangle (a, b, c); nothing for a zero-area triangle.
+  template <class Visit>
+  void forEachCoveredCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Visit&& visit) const {
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0) return;
+    const Eigen::Vector2d tlo = a.cwiseMin(b).cwiseMin(c), thi = a.cwiseMax(b).cwiseMax(c);
+    for (int y = index(tlo.y(), lo.y(), cell.y()); y <= index(thi.y(), lo.y(), cell.y()); ++y)
+      for (int x = index(tlo.x(), lo.x(), cell.x()); x <= index(thi.x(), lo.x(), cell.x()); ++x) {
+        const Eigen::Vector2d p = lo + Eigen::Vector2d((x + 0.5) * cell.x(), (y + 0.5) * cell.y());
+        // Edge functions, signed by the triangle's orientation: inside when none is negative.
+        const double e0 = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
+        const double e1 = ((c - b).x() * (p - b).y() - (c - b).y() * (p - b).x()) / area;
+        const double e2 = ((a - c).x() * (p - c).y() - (a - c).y() * (p - c).x()) / area;
+        if (e0 <= 0 || e1 <= 0 || e2 <= 0) continue;
+        visit(static_cast<long long>(y) * resolution + x);
+      }
+  }
+};
+
+}  // namespace furrow::mesh::detail

@@ -1,0 +1,195 @@
+// Overlapping UV charts moved into UV tiles (furrow/mesh/uv_tiles.h) on synthetic mirrored
+// layouts: two charts on the same UV square, and one chart folded onto itself at its mirror line.
+#include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/uv_charts.h"
+#include "furrow/mesh/uv_locator.h"
+#include "furrow/mesh/uv_overlap.h"
+#include "furrow/mesh/uv_tiles.h"
+#include "furrow/mesh/write_mesh.h"
+#include "test_support.h"
+
+#include <algorithm>
+
+using namespace furrow::mesh;
+
+namespace {
+
+// A flat strip x in [-1, 1], y in [0, 1] (z = 0), n x n quads per half. The left half maps to UV
+// (-x, y) and the right half to (x, y): mirrored, both on the unit square. shared_midline: the
+// halves share the vertices at x = 0 (one UV chart folded at the mirror line); else the right
+// half is moved 0.5 further right in 3-D (x in [0.5, 1.5]), so the halves are two meshes apart
+// (two charts with the same UV square; touching at x = 0 they would weld into one chart).
+TriangleMesh mirroredStrip(int n, bool shared_midline) {
+  std::vector<Eigen::Vector3d> p;
+  std::vector<Eigen::Vector2d> uv;
+  std::vector<std::array<int, 3>> tris;
+  const auto half = [&](int side) {  // side -1 left, +1 right
+    std::vector<int> id((n + 1) * (n + 1));
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const double s = static_cast<double>(i) / n, y = static_cast<double>(j) / n;
+        if (shared_midline && side > 0 && i == 0) {
+          id[j * (n + 1)] = j * (n + 1);  // the left half's x = 0 vertex of this row
+          continue;
+        }
+        id[j * (n + 1) + i] = static_cast<int>(p.size());
+        p.emplace_back(side * s + (shared_midline || side < 0 ? 0.0 : 0.5), y, 0);
+        uv.emplace_back(s, y);
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        int a = id[j * (n + 1) + i], b = id[j * (n + 1) + i + 1], c = id[(j + 1) * (n + 1) + i + 1], d = id[(j + 1) * (n + 1) + i];
+        if (side < 0) std::swap(b, d);  // keep the 3-D winding facing +z
+        tris.push_back({a, b, c});
+        tris.push_back({a, c, d});
+      }
+  };
+  half(-1);
+  half(+1);
+  TriangleMesh m;
+  m.positions.resize(static_cast<Eigen::Index>(p.size()), 3);
+  m.uvs.resize(static_cast<Eigen::Index>(p.size()), 2);
+  m.normals.resize(static_cast<Eigen::Index>(p.size()), 3);
+  for (size_t v = 0; v < p.size(); ++v) {
+    m.positions.row(static_cast<Eigen::Index>(v)) = p[v].transpose();
+    m.uvs.row(static_cast<Eigen::Index>(v)) = uv[v].transpose();
+    m.normals.row(static_cast<Eigen::Index>(v)) = Eigen::RowVector3d(0, 0, 1);
+  }
+  m.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (size_t f = 0; f < tris.size(); ++f)
+    for (int k = 0; k < 3; ++k) m.triangles(static_cast<Eigen::Index>(f), k) = tris[f][static_cast<size_t>(k)];
+  return m;
+}
+
+// Every UV point of the moved layout names one place: located in the tiled UVs, the 3-D point is
+// the one the original UVs give on the same triangle.
+void expectEveryPointUnique(const TriangleMesh& tiled) {
+  const UvLocator locator(tiled.uvs, tiled.triangles);
+  for (int f = 0; f < tiled.triangleCount(); ++f) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      centre += tiled.uvs.row(tiled.triangles(f, k)).transpose() / 3;
+      p += tiled.positions.row(tiled.triangles(f, k)).transpose() / 3;
+    }
+    const auto loc = locator.locate(centre);
+    ASSERT_TRUE(loc) << "triangle " << f;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) q += loc->barycentric(k) * tiled.positions.row(tiled.triangles(loc->triangle, k)).transpose();
+    EXPECT_LT((q - p).norm(), 1e-12) << "triangle " << f << "'s centre located on triangle " << loc->triangle;
+  }
+}
+
+}  // namespace
+
+TEST(UvTiles, TwoMirroredChartsOnOneSquare) {
+  const TriangleMesh original = mirroredStrip(4, false);
+  ASSERT_DOUBLE_EQ(measureUvOverlap(original.uvs, original.triangles).fraction(), 1.0);
+  TriangleMesh m = original;
+  const UvTileResult r = separateUvTiles(m);
+  EXPECT_EQ(r.uv_charts, 2);
+  EXPECT_EQ(r.charts, 2);
+  EXPECT_EQ(r.moved_charts, 1);
+  EXPECT_EQ(r.tiles, 2);
+  EXPECT_EQ(r.tile_width, 1.0);
+  EXPECT_EQ(r.chart_tile, (std::vector<int>{0, 1}));
+  EXPECT_EQ(r.duplicated_vertices, 0);
+  // The first chart (file order) keeps its UVs; the second moves by exactly one in u.
+  const int half = original.vertexCount() / 2;
+  EXPECT_EQ(m.uvs.topRows(half), original.uvs.topRows(half));
+  EXPECT_EQ(m.uvs.col(1), original.uvs.col(1));
+  EXPECT_EQ(m.uvs.bottomRows(half).col(0), (original.uvs.bottomRows(half).col(0).array() + 1).matrix());
+  EXPECT_EQ(m.positions, original.positions);
+  EXPECT_EQ(m.triangles, original.triangles);
+  EXPECT_EQ(measureUvOverlap(m.uvs, m.triangles).overlapped_cells, 0);
+  expectEveryPointUnique(m);
+  // Deterministic, and a separated layout stays as it is.
+  TriangleMesh again = original;
+  separateUvTiles(again);
+  EXPECT_EQ(again.uvs, m.uvs);
+  TriangleMesh twice = m;
+  EXPECT_EQ(separateUvTiles(twice).moved_charts, 0);
+  EXPECT_EQ(twice.uvs, m.uvs);
+  EXPECT_EQ(describeUvTiles(r, 0, original.triangleCount(), "mesh 'Strip'"),
+            "mesh 'Strip': 1 of its 2 UV charts overlapped other charts and were moved by whole UV tiles (u + 1) so that "
+            "every chart has UV area of its own; Furrow uses no textures (uv_tiles, meshSource.separateUvTiles = false "
+            "keeps the file's UVs)");
+  EXPECT_EQ(describeUvTiles(r, 0, original.triangleCount() / 2, "first"), "");  // the first chart did not move
+}
+
+TEST(UvTiles, AChartFoldedAtItsMirrorLineIsSplitThere) {
+  const TriangleMesh original = mirroredStrip(4, true);
+  ASSERT_EQ(computeUvCharts(original).charts.size(), 1u);  // one chart, left on right
+  TriangleMesh m = original;
+  const UvTileResult r = separateUvTiles(m);
+  EXPECT_EQ(r.uv_charts, 1);
+  EXPECT_EQ(r.charts, 2);  // one per orientation
+  EXPECT_EQ(r.moved_charts, 1);
+  EXPECT_EQ(r.duplicated_vertices, 5);  // the midline, one copy per row, for the moved half
+  ASSERT_EQ(m.vertexCount(), original.vertexCount() + 5);
+  EXPECT_EQ(m.positions.topRows(original.vertexCount()), original.positions);
+  for (int i = 0; i < 5; ++i) {
+    const int copy = original.vertexCount() + i;
+    EXPECT_EQ(m.positions(copy, 0), 0.0);
+    EXPECT_EQ(m.uvs(copy, 0), 1.0);  // u = 0 on the midline, moved to tile 1
+  }
+  EXPECT_EQ(measureUvOverlap(m.uvs, m.triangles).overlapped_cells, 0);
+  expectEveryPointUnique(m);
+}
+
+TEST(UvTiles, LayoutsWithoutOverlapAndOptions) {
+  TriangleMesh m = mirroredStrip(3, false);
+  for (Eigen::Index v = m.vertexCount() / 2; v < m.vertexCount(); ++v) m.uvs(v, 0) += 2.5;  // already apart
+  const TriangleMesh before = m;
+  const UvTileResult r = separateUvTiles(m);
+  EXPECT_EQ(r.moved_charts, 0);
+  EXPECT_EQ(m.uvs, before.uvs);  // bit for bit
+  EXPECT_EQ(r.tile_width, 4.0);  // the layout spans u in [0, 3.5]
+  UvTileOptions bad;
+  bad.resolution = 0;
+  EXPECT_THROW(separateUvTiles(m, bad), std::invalid_argument);
+  bad = {};
+  bad.tolerated_overlap = 1;
+  EXPECT_THROW(separateUvTiles(m, bad), std::invalid_argument);
+  // A layout wider than one unit moves by its width, so tiles never overlap.
+  TriangleMesh wide = mirroredStrip(3, false);
+  wide.uvs.col(0) *= 1.5;
+  const UvTileResult w = separateUvTiles(wide);
+  EXPECT_EQ(w.tile_width, 2.0);
+  EXPECT_EQ(w.moved_charts, 1);
+  EXPECT_EQ(measureUvOverlap(wide.uvs, wide.triangles).overlapped_cells, 0);
+}
+
+TEST(UvTiles, ReadersSeparateByDefaultAndKeepTheFileUvsWhenAsked) {
+  const furrow::mesh::test::TempDir dir;
+  const TriangleMesh original = mirroredStrip(4, false);
+  writeObj(dir / "strip.obj", original, "Strip");
+  const LoadedMesh tiled = readObj(dir / "strip.obj");
+  EXPECT_EQ(measureUvOverlap(tiled.mesh.uvs, tiled.mesh.triangles).overlapped_cells, 0);
+  EXPECT_EQ(std::count_if(tiled.warnings.begin(), tiled.warnings.end(), [](const std::string& w) {
+              return w.find("strip.obj: the mesh: 1 of its 2 UV charts overlapped other charts") != std::string::npos;
+            }),
+            1);
+  ReadOptions keep;
+  keep.uv_tiles.enabled = false;
+  const LoadedMesh kept = readObj(dir / "strip.obj", keep);
+  // OBJ's v flip (1 - v) moves UVs by an ulp, enough to move a few cell centres across edges.
+  EXPECT_GT(measureUvOverlap(kept.mesh.uvs, kept.mesh.triangles).fraction(), 0.99);
+  EXPECT_TRUE(kept.warnings.empty());
+  ReadOptions bad;
+  bad.uv_tiles.resolution = 0;
+  EXPECT_THROW(readObj(dir / "strip.obj", bad), MeshFileError);  // named with the file, as other read errors
+  // glTF: one warning naming the mesh.
+  writeGltf(dir / "strip.glb", original, nullptr);
+  const LoadedMesh g = readGltf(dir / "strip.glb");
+  EXPECT_EQ(measureUvOverlap(g.mesh.uvs, g.mesh.triangles).overlapped_cells, 0);
+  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(), [](const std::string& w) {
+              return w.find("strip.glb: mesh 0 (") != std::string::npos && w.find("1 of its 2 UV charts") != std::string::npos;
+            }),
+            1);
+  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(), [](const std::string& w) {
+              return w.find("covered more than once") != std::string::npos;
+            }),
+            0);
+  EXPECT_THROW(readGltf(dir / "strip.glb", bad), MeshFileError);
+}
