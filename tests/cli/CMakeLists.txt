@@ -16,3 +16,8 @@ add_test(NAME furrow_cli_lines
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lines_cli_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/lines_out)
 set_tests_properties(furrow_cli_lines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The body rig (samples/body_rig.json): demo on the sample body's UV tiles (issue 15 item 5).
+add_test(NAME furrow_cli_body_rig
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/body_rig_cli_test.sh $<TARGET_FILE:furrow> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/body_rig_out)
+set_tests_properties(furrow_cli_body_rig PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
