@@ -131,7 +131,8 @@ void measureLinesOnMesh(graph::ComputeContext& c, const BaseUv& uv, const Json& 
     if (scale.anisotropy > 1.5) {
       std::ostringstream note;
       note << "line '" << line.name << "': the UV layout under it is anisotropic (" << scale.anisotropy
-           << "x); widths across the line may be off by up to that factor";
+           << "x): the region's reach, and the crease beyond 2 a0, follow UV distances and may be off the skin's "
+              "by up to that factor (the crease itself is measured on the skin: merge.distance = skin)";
       c.warn(note.str());
     }
   }
