@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace furrow::test_support {
@@ -27,13 +28,17 @@ inline std::unique_ptr<graph::Graph> loadWithExtraSkin(const std::string& rig, c
                                                        const std::string& pose, const std::string& deformation = "") {
   auto g = graph::loadRig(sampleFile(rig), nodes::builtinRegistry());
   const auto names = g->nodeNames();
+  // The mesh source by type: the hand rigs call it `hand`, the body rig `body`.
+  const auto source = std::find_if(names.begin(), names.end(), [&](const std::string& n) { return g->nodeType(n).name() == "meshSource"; });
+  if (source == names.end()) throw std::runtime_error(rig + ": no meshSource node");
+  const std::string skeleton = *source + ".skeleton";
   if (std::find(names.begin(), names.end(), pose) == names.end()) {
     g->addNode("pose", pose);
-    g->connect("hand.skeleton", pose + ".skeleton");
+    g->connect(skeleton, pose + ".skeleton");
   }
   g->addNode("skin", skin);
   g->connect("merge.merged", skin + ".restMesh");
-  g->connect("hand.skeleton", skin + ".skeleton");
+  g->connect(skeleton, skin + ".skeleton");
   g->connect(pose + ".pose", skin + ".pose");
   if (!deformation.empty()) g->connect(deformation, skin + ".deformation");
   return g;

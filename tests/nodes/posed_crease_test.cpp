@@ -457,26 +457,52 @@ std::vector<double> magnitudes(std::vector<double> v) {
   return v;
 }
 
+// |width / a0 - 1| of a rig at rest, with x0 on the skin (the default) and as UV * sigma.
+struct WidthErrors {
+  std::vector<double> skin, uv;
+};
+
+WidthErrors restWidthErrorsBothWays(graph::Graph& g, const char* rig) {
+  WidthErrors e{restWidthErrors(bindRig(g)), {}};
+  g.setValue("merge.distance", std::string("uv"));  // x0 = UV distance * sigma, as before issue 12
+  e.uv = restWidthErrors(bindRig(g));
+  const auto report = [rig](const char* what, const std::vector<double>& errors) {
+    std::vector<double> wider, narrower;
+    for (double x : errors) (x >= 0 ? wider : narrower).push_back(std::abs(x));
+    std::printf("%s: rest crease width, x0 %s: %zu edges, |width / a0 - 1| median / p95 / max %s %% (widest +%.1f %%, narrowest -%.1f %%)\n",
+                rig, what, errors.size(), percentiles(magnitudes(errors)).c_str(), 100 * quantile(wider, 1),
+                100 * quantile(narrower, 1));
+  };
+  report("on the skin", e.skin);
+  report("UV * sigma", e.uv);
+  return e;
+}
+
 TEST(RestCreaseWidth, TheCreaseIsA0WideOnTheSkinEverywhereAlongEveryLine) {
   FURROW_REQUIRE_SAMPLE_HAND(hand);
   auto g = loadWithBareSkin("hand_rig.json");
-  const std::vector<double> skin = restWidthErrors(bindRig(*g));
-  g->setValue("merge.distance", std::string("uv"));  // x0 = UV distance * sigma, as before issue 12
-  const std::vector<double> uv = restWidthErrors(bindRig(*g));
-  const auto report = [](const char* what, const std::vector<double>& e) {
-    std::vector<double> wider, narrower;
-    for (double x : e) (x >= 0 ? wider : narrower).push_back(std::abs(x));
-    std::printf("rest crease width, x0 %s: %zu edges, |width / a0 - 1| median / p95 / max %s %% (widest +%.1f %%, narrowest -%.1f %%)\n",
-                what, e.size(), percentiles(magnitudes(e)).c_str(), 100 * quantile(wider, 1), 100 * quantile(narrower, 1));
-  };
-  report("on the skin", skin);
-  report("UV * sigma", uv);
+  const WidthErrors e = restWidthErrorsBothWays(*g, "hand_rig.json");
   // Measured: median 0.0 %, p95 0.8 %, max 1.6 % (x0 = UV * sigma: 2.8 / 14.4 / 25.4 %; x0 on the
   // skin without placing the vertices there, skin_placement.h: 0.7 / 1.8 / 2.3 %).
-  EXPECT_GE(skin.size(), 600u);
-  EXPECT_LE(quantile(magnitudes(skin), 1), 0.02);
+  EXPECT_GE(e.skin.size(), 600u);
+  EXPECT_LE(quantile(magnitudes(e.skin), 1), 0.02);
   // Not vacuous: with the UV model the widths follow the UV map's stretch.
-  EXPECT_GE(quantile(magnitudes(uv), 1), 0.05);
+  EXPECT_GE(quantile(magnitudes(e.uv), 1), 0.05);
+}
+
+// The same on the sample body: a coarse mesh (triangles ~3 cm) whose UV layout is 1.5-2.2x
+// anisotropic under the limb lines, in UV tiles the reader made.
+TEST(RestCreaseWidth, OnTheSampleBodyToo) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  if (test_support::sampleHand("body.glb").empty()) GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  auto g = loadWithBareSkin("body_rig.json");
+  const WidthErrors e = restWidthErrorsBothWays(*g, "body_rig.json");
+  // Measured: median 0.1 %, p95 2.3 %, max 3.8 % over 108 edges (x0 = UV * sigma: 16.5 / 116 /
+  // 133 %: the body's UV map stretches the limbs far more than the hand's).
+  EXPECT_GE(e.skin.size(), 80u);
+  EXPECT_LE(quantile(magnitudes(e.skin), 0.5), 0.01);
+  EXPECT_LE(quantile(magnitudes(e.skin), 1), 0.05);
+  EXPECT_GE(quantile(magnitudes(e.uv), 1), 0.5);  // not vacuous
 }
 
 // The strain-driven rig with gain 1 and no depth limit on every line: the solver then keeps the
