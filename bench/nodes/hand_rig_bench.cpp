@@ -1,8 +1,9 @@
-// Per-frame pose evaluation of the sample rig through the graph (samples/hand_rig.json: set the
-// context frame, pull skin.mesh: pose -> wrinkleDriver -> wrinkleSolver -> wrinkleDeformer ->
-// skin) against bare linear blend skinning of the same merged mesh (the kernel alone, skinning
-// matrices precomputed, output buffers reused), interleaved in one loop and timed in thread CPU
-// time. Counter rig_over_lbs: the goal is <= 1.2. Skips without the sample hand.
+// Per-frame pose evaluation of a sample rig through the graph (set the context frame, pull
+// skin.mesh: pose -> driver -> solver -> deformer -> skin, the fold guard included) against bare
+// linear blend skinning of the same merged mesh (the kernel alone, skinning matrices precomputed,
+// output buffers reused), interleaved in one loop and timed in thread CPU time. Two rigs:
+// samples/hand_rig.json (the fist, frames 0-48) and samples/body_rig.json (body_bend, frames 0-24).
+// Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard). Skips without the asset.
 #include <furrow/animation/forward_kinematics.h>
 #include <furrow/animation/linear_blend_skinning.h>
 #include <furrow/graph/furrow_graph.h>
@@ -14,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
 
 using namespace furrow;
 using bench::threadNanoseconds;
@@ -22,18 +24,24 @@ namespace {
 
 void setFrame(graph::Graph& g, int frame) { g.setContext(graph::EvaluationContext::atFrame(frame)); }
 
-void BM_HandRigFrameVersusBareLbs(benchmark::State& state) {
-  const std::filesystem::path rig = FURROW_SOURCE_DIR "/samples/hand_rig.json";
-  if (!std::filesystem::exists(FURROW_SOURCE_DIR "/samples/assets/left.glb")) {
-    state.SkipWithError("samples/assets/left.glb missing: run samples/fetch_sample.sh");
+std::string meshSourceOf(const graph::Graph& g) {
+  for (const auto& name : g.nodeNames())
+    if (g.nodeType(name).name() == "meshSource") return name;
+  return "";
+}
+
+void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame) {
+  const std::filesystem::path rig = std::filesystem::path(FURROW_SOURCE_DIR "/samples") / rigFile;
+  if (!std::filesystem::exists(std::filesystem::path(FURROW_SOURCE_DIR "/samples/assets") / asset)) {
+    state.SkipWithError((std::string("samples/assets/") + asset + " missing: run samples/fetch_sample.sh").c_str());
     return;
   }
   auto g = graph::loadRig(rig, nodes::builtinRegistry());
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
-  const auto skeleton = g->getObject<nodes::SkeletonObject>("hand.skeleton");
+  const auto skeleton = g->getObject<nodes::SkeletonObject>(meshSourceOf(*g) + ".skeleton");
   const mesh::TriangleMesh& m = merged->merged.mesh;
   std::vector<animation::JointTransforms> skinning;
-  for (int f = 0; f <= 48; ++f) {
+  for (int f = 0; f <= lastFrame; ++f) {
     setFrame(*g, f);
     skinning.push_back(animation::skinningMatrices(skeleton->skeleton, g->getObject<nodes::PoseObject>("pose.pose")->pose));
   }
@@ -52,7 +60,7 @@ void BM_HandRigFrameVersusBareLbs(benchmark::State& state) {
     const double t2 = threadNanoseconds();
     lbs += t1 - t0;
     rigTime += t2 - t1;
-    f = (f + 1) % 49;
+    f = (f + 1) % (lastFrame + 1);
   }
   const double frames = static_cast<double>(state.iterations());
   state.counters["vertices"] = m.vertexCount();
@@ -63,5 +71,6 @@ void BM_HandRigFrameVersusBareLbs(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_HandRigFrameVersusBareLbs)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, hand, "hand_rig.json", "left.glb", 48)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, body, "body_rig.json", "body.glb", 24)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_MAIN();
