@@ -195,24 +195,37 @@ void transformUnskinned(const GltfContext& ctx, const detail::MeshInstance& inst
                      " has a transform; it was applied to positions and normals");
 }
 
+// The triangles each glTF mesh read contributed to the concatenated mesh, in order, with the name
+// warnings give it: "mesh <index> ('<name>')".
+struct MeshFaces {
+  std::string name;
+  Eigen::Index first = 0, count = 0;
+};
+std::vector<MeshFaces> facesPerMesh(const GltfContext& ctx, const detail::MeshSelection& pick,
+                                    const std::vector<detail::PrimitiveData>& parts) {
+  std::vector<MeshFaces> out;
+  Eigen::Index face = 0;
+  size_t part = 0;
+  for (const detail::MeshInstance& instance : pick.instances) {
+    const auto& gltfMesh = ctx.model().meshes[static_cast<size_t>(instance.mesh)];
+    MeshFaces m{"mesh " + std::to_string(instance.mesh) + " ('" + gltfMesh.name + "')", face, 0};
+    for (size_t k = 0; k < gltfMesh.primitives.size(); ++k) m.count += static_cast<Eigen::Index>(parts[part++].triangles.size());
+    face += m.count;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 // UV points covered twice name two places on the surface, and wrinkle lines are drawn in UV: say
 // so, per glTF mesh (mirrored charts) and across the meshes read (layouts sharing the unit square).
 void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
                    const TriangleMesh& mesh, Warnings& warnings) {
   constexpr double kReported = 0.01;  // below 1 % of the layout: slivers, not a second surface
   const auto percent = [](double f) { return std::to_string(static_cast<int>(std::lround(100 * f))) + "%"; };
-  Eigen::Index face = 0;
-  size_t part = 0;
-  for (const detail::MeshInstance& instance : pick.instances) {
-    Eigen::Index faces = 0;
-    const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
-    for (size_t k = 0; k < prims; ++k) faces += static_cast<Eigen::Index>(parts[part++].triangles.size());
-    const Triangles own = mesh.triangles.middleRows(face, faces);
-    face += faces;
-    const double f = measureUvOverlap(mesh.uvs, own).fraction();
+  for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
+    const double f = measureUvOverlap(mesh.uvs, mesh.triangles.middleRows(m.first, m.count)).fraction();
     if (f >= kReported)
-      warnings.push_back(ctx.path() + ": mesh " + std::to_string(instance.mesh) + " ('" +
-                         ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "'): " + percent(f) +
+      warnings.push_back(ctx.path() + ": " + m.name + ": " + percent(f) +
                          " of its UV layout is covered more than once (overlapping or mirrored charts); a wrinkle line "
                          "drawn there in UV is ambiguous");
   }
@@ -235,17 +248,9 @@ void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, co
     throw MeshFileError(ctx.path(), std::string("UV tiles: ") + e.what());
   }
   if (tiles.moved_charts == 0) return;
-  Eigen::Index face = 0;
-  size_t part = 0;
-  for (const detail::MeshInstance& instance : pick.instances) {
-    Eigen::Index faces = 0;
-    const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
-    for (size_t k = 0; k < prims; ++k) faces += static_cast<Eigen::Index>(parts[part++].triangles.size());
-    const std::string name = "mesh " + std::to_string(instance.mesh) + " ('" +
-                             ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "')";
-    const std::string note = describeUvTiles(tiles, face, face + faces, name);
+  for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
+    const std::string note = describeUvTiles(tiles, m.first, m.first + m.count, m.name);
     if (!note.empty()) warnings.push_back(ctx.path() + ": " + note);
-    face += faces;
   }
 }
 
