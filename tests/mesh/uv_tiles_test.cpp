@@ -193,3 +193,66 @@ TEST(UvTiles, ReadersSeparateByDefaultAndKeepTheFileUvsWhenAsked) {
             0);
   EXPECT_THROW(readGltf(dir / "strip.glb", bad), MeshFileError);
 }
+
+// N separate 3-D quads (one chart each) all mapped onto the whole unit square: every chart
+// overlaps every other one.
+TriangleMesh stackedCharts(int n) {
+  TriangleMesh m;
+  m.positions.resize(4 * n, 3), m.uvs.resize(4 * n, 2), m.normals.resize(4 * n, 3), m.triangles.resize(2 * n, 3);
+  const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (int q = 0; q < n; ++q) {
+    for (int k = 0; k < 4; ++k) {
+      m.positions.row(4 * q + k) = Eigen::RowVector3d(corner[k][0], corner[k][1], 2.0 * q);  // apart in z: no weld
+      m.uvs.row(4 * q + k) = Eigen::RowVector2d(corner[k][0], corner[k][1]);
+      m.normals.row(4 * q + k) = Eigen::RowVector3d(0, 0, 1);
+    }
+    m.triangles.row(2 * q) = Eigen::RowVector3i(4 * q, 4 * q + 1, 4 * q + 2);
+    m.triangles.row(2 * q + 1) = Eigen::RowVector3i(4 * q, 4 * q + 2, 4 * q + 3);
+  }
+  return m;
+}
+
+// The limits bound memory and time on layouts nobody would draw on (a fuzzer's, stacked copies):
+// past max_tiles the charts stay overlapping, past the scan budget nothing moves; both say so.
+TEST(UvTiles, TileCapAndScanBudgetLeaveTheRestOverlappingAndSaySo) {
+  UvTileOptions options;
+  options.resolution = 64;
+  options.max_tiles = 4;
+  TriangleMesh m = stackedCharts(10);
+  const UvTileResult capped = separateUvTiles(m, options);
+  EXPECT_EQ(capped.tiles, 4);
+  EXPECT_EQ(capped.moved_charts, 3);     // tiles 1, 2, 3
+  EXPECT_EQ(capped.unplaced_charts, 6);  // the other six stay in tile 0
+  EXPECT_NE(describeUvTileLimits(capped, options, "stack.obj").find("6 UV charts overlap charts in all 4 UV tiles"),
+            std::string::npos);
+
+  options.max_scanned_grids = 5;  // ten charts, each spanning the whole grid
+  TriangleMesh again = stackedCharts(10);
+  const TriangleMesh before = again;
+  const UvTileResult over = separateUvTiles(again, options);
+  EXPECT_TRUE(over.over_budget);
+  EXPECT_EQ(over.moved_charts, 0);
+  EXPECT_EQ(again.uvs, before.uvs);
+  EXPECT_NE(describeUvTileLimits(over, options, "stack.obj").find("more than 5 grids"), std::string::npos);
+  EXPECT_EQ(describeUvTileLimits(separateUvTiles(again), {}, "x"), "");  // the defaults: all 10 placed
+
+  UvTileOptions bad;
+  bad.max_tiles = 0;
+  EXPECT_THROW(separateUvTiles(again, bad), std::invalid_argument);
+  bad = {};
+  bad.max_scanned_grids = 0;
+  EXPECT_THROW(separateUvTiles(again, bad), std::invalid_argument);
+}
+
+TEST(UvOverlap, OverTheScanBudgetNothingIsCountedAndItSaysSo) {
+  const TriangleMesh m = stackedCharts(10);
+  UvOverlapOptions options;
+  options.resolution = 32;
+  EXPECT_GT(measureUvOverlap(m.uvs, m.triangles, options).fraction(), 0.99);  // ten layers
+  options.max_scanned_grids = 5;
+  const UvOverlap over = measureUvOverlap(m.uvs, m.triangles, options);
+  EXPECT_FALSE(over.measured);
+  EXPECT_EQ(over.covered_cells, 0);
+  options.max_scanned_grids = 0;
+  EXPECT_THROW(measureUvOverlap(m.uvs, m.triangles, options), std::invalid_argument);
+}

@@ -223,7 +223,11 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
   constexpr double kReported = 0.01;  // below 1 % of the layout: slivers, not a second surface
   const auto percent = [](double f) { return std::to_string(static_cast<int>(std::lround(100 * f))) + "%"; };
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
-    const double f = measureUvOverlap(mesh.uvs, mesh.triangles.middleRows(m.first, m.count)).fraction();
+    const UvOverlap overlap = measureUvOverlap(mesh.uvs, mesh.triangles.middleRows(m.first, m.count));
+    if (!overlap.measured)
+      warnings.push_back(ctx.path() + ": " + m.name + ": its UV layout was not checked for overlap (its triangles "
+                         "span more than UvOverlapOptions::max_scanned_grids grids of cells)");
+    const double f = overlap.fraction();
     if (f >= kReported)
       warnings.push_back(ctx.path() + ": " + m.name + ": " + percent(f) +
                          " of its UV layout is covered more than once (overlapping or mirrored charts); a wrinkle line "
@@ -247,6 +251,8 @@ void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, co
   } catch (const std::invalid_argument& e) {
     throw MeshFileError(ctx.path(), std::string("UV tiles: ") + e.what());
   }
+  const std::string limits = describeUvTileLimits(tiles, options, ctx.path());
+  if (!limits.empty()) warnings.push_back(limits);
   if (tiles.moved_charts == 0) return;
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
     const std::string note = describeUvTiles(tiles, m.first, m.first + m.count, m.name);

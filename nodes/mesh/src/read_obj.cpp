@@ -132,6 +132,8 @@ LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options
   } catch (const std::invalid_argument& e) {  // options out of range: named with the file, as for glTF
     throw MeshFileError(file, std::string("UV tiles: ") + e.what());
   }
+  const std::string limits = describeUvTileLimits(tiles, options.uv_tiles, file);
+  if (!limits.empty()) result.warnings.push_back(limits);
   // The OBJ's shapes are merged into one mesh: one warning for the file.
   const std::string note = describeUvTiles(tiles, 0, mesh.triangleCount(), "the mesh");
   if (!note.empty()) result.warnings.push_back(file + ": " + note);

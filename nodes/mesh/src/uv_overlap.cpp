@@ -12,6 +12,8 @@ namespace furrow::mesh {
 UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvOverlapOptions& options) {
   const int r = options.resolution;
   if (r < 1 || r > 4096) throw std::invalid_argument("measureUvOverlap: resolution must be in [1, 4096]");
+  if (options.max_scanned_grids < 1 || options.max_scanned_grids > 4096)
+    throw std::invalid_argument("measureUvOverlap: max_scanned_grids must be in [1, 4096]");
   UvOverlap out;
   if (triangles.rows() == 0) return out;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
@@ -31,6 +33,11 @@ UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvO
   grid.lo = lo;
   grid.cell = ((hi - lo) / r).cwiseMax(Eigen::Vector2d::Constant(1e-300));
   grid.resolution = r;
+  const long long budget = static_cast<long long>(options.max_scanned_grids) * r * r;
+  if (grid.boxCells(uvs, triangles, budget) > budget) {
+    out.measured = false;
+    return out;
+  }
   std::vector<unsigned char> count(static_cast<size_t>(r) * static_cast<size_t>(r), 0);
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
     grid.forEachCoveredCell(uvs.row(triangles(f, 0)).transpose(), uvs.row(triangles(f, 1)).transpose(),

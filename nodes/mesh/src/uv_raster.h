@@ -19,6 +19,23 @@ struct UvGrid {
     return q >= resolution - 1 ? resolution - 1 : q >= 0 ? static_cast<int>(q) : 0;
   }
 
+  /// The cells the triangles' UV bounding boxes span (what forEachCoveredCell scans), summed;
+  /// stops counting once above `budget`, so a caller can refuse the scan before doing it.
+  long long boxCells(const Uvs& uvs, const Triangles& triangles, long long budget) const {
+    long long total = 0;
+    for (Eigen::Index f = 0; f < triangles.rows() && total <= budget; ++f) {
+      Eigen::Vector2d tlo = uvs.row(triangles(f, 0)).transpose(), thi = tlo;
+      for (int k = 1; k < 3; ++k) {
+        tlo = tlo.cwiseMin(uvs.row(triangles(f, k)).transpose());
+        thi = thi.cwiseMax(uvs.row(triangles(f, k)).transpose());
+      }
+      const long long nx = index(thi.x(), lo.x(), cell.x()) - index(tlo.x(), lo.x(), cell.x()) + 1;
+      const long long ny = index(thi.y(), lo.y(), cell.y()) - index(tlo.y(), lo.y(), cell.y()) + 1;
+      total += nx * ny;
+    }
+    return total;
+  }
+
   /// Calls visit(cell id = y * resolution + x) for every cell whose centre is strictly inside
   /// triangle (a, b, c); nothing for a zero-area triangle.
   template <class Visit>

@@ -82,7 +82,7 @@ bool layoutGrid(const UvCharts& charts, int resolution, detail::UvGrid& grid, do
 // to the first tile where at most `tolerated` of its own cells are taken. Returns the tile of
 // each piece; `tile_count` is the number of tiles used.
 std::vector<int> assignTiles(const TriangleMesh& mesh, const std::vector<std::vector<int>>& pieces, const detail::UvGrid& grid,
-                             double tolerated, int& tile_count) {
+                             double tolerated, int max_tiles, int& tile_count, int& unplaced) {
   const size_t cells = static_cast<size_t>(grid.resolution) * static_cast<size_t>(grid.resolution);
   std::vector<std::vector<unsigned char>> tiles(1, std::vector<unsigned char>(cells, 0));
   std::vector<unsigned char> mark(cells, 0);  // a cell counts once per piece, even where the piece overlaps itself
@@ -101,11 +101,15 @@ std::vector<int> assignTiles(const TriangleMesh& mesh, const std::vector<std::ve
     for (long long id : own) mark[static_cast<size_t>(id)] = 0;
     const double allowed = tolerated * static_cast<double>(own.size());
     size_t k = 0;
-    for (;; ++k) {
+    for (; k < static_cast<size_t>(max_tiles); ++k) {
       if (k == tiles.size()) tiles.emplace_back(cells, 0);  // an empty tile always takes the piece
       long long taken = 0;
       for (long long id : own) taken += tiles[k][static_cast<size_t>(id)];
       if (static_cast<double>(taken) <= allowed) break;
+    }
+    if (k == static_cast<size_t>(max_tiles)) {  // every tile taken under it: it stays overlapping
+      ++unplaced;
+      continue;
     }
     for (long long id : own) tiles[k][static_cast<size_t>(id)] = 1;
     tile_of[pi] = static_cast<int>(k);
@@ -166,6 +170,11 @@ UvTileResult separateUvTiles(TriangleMesh& mesh, const UvTileOptions& options) {
   if (r < 1 || r > 4096) throw std::invalid_argument("separateUvTiles: resolution must be in [1, 4096], not " + std::to_string(r));
   if (!(options.tolerated_overlap >= 0 && options.tolerated_overlap < 1))
     throw std::invalid_argument("separateUvTiles: tolerated_overlap must be in [0, 1)");
+  if (options.max_tiles < 1 || options.max_tiles > 1024)
+    throw std::invalid_argument("separateUvTiles: max_tiles must be in [1, 1024], not " + std::to_string(options.max_tiles));
+  if (options.max_scanned_grids < 1 || options.max_scanned_grids > 4096)
+    throw std::invalid_argument("separateUvTiles: max_scanned_grids must be in [1, 4096], not " +
+                                std::to_string(options.max_scanned_grids));
   UvTileResult out;
   out.vertex_count_before = mesh.vertexCount();
   if (mesh.triangleCount() == 0) return out;
@@ -178,7 +187,12 @@ UvTileResult separateUvTiles(TriangleMesh& mesh, const UvTileOptions& options) {
   for (const auto& piece : pieces) out.chart_first_triangle.push_back(piece.front());
   detail::UvGrid grid;
   if (pieces.size() < 2 || !layoutGrid(charts, r, grid, out.tile_width)) return out;
-  out.chart_tile = assignTiles(mesh, pieces, grid, options.tolerated_overlap, out.tiles);
+  const long long budget = static_cast<long long>(options.max_scanned_grids) * r * r;
+  if (grid.boxCells(mesh.uvs, mesh.triangles, budget) > budget) {
+    out.over_budget = true;
+    return out;
+  }
+  out.chart_tile = assignTiles(mesh, pieces, grid, options.tolerated_overlap, options.max_tiles, out.tiles, out.unplaced_charts);
   for (int t : out.chart_tile) out.moved_charts += t > 0 ? 1 : 0;
   // Nothing overlapped: the mesh is not touched at all (bit for bit, same vertex count).
   if (out.moved_charts > 0) moveToTiles(mesh, pieces, out);
@@ -212,6 +226,19 @@ std::string describeUvTiles(const UvTileResult& result, long long first_triangle
     text += "; " + std::to_string(duplicated) + " vertices shared by charts in different tiles were "
             "duplicated (appended after vertex " + std::to_string(result.vertex_count_before - 1) + ")";
   return text;
+}
+
+std::string describeUvTileLimits(const UvTileResult& result, const UvTileOptions& options, const std::string& what) {
+  if (result.over_budget)
+    return what + ": the UV layout was not checked for overlapping charts: its triangles span more than " +
+           std::to_string(options.max_scanned_grids) + " grids of " + std::to_string(options.resolution) + "^2 cells "
+           "(UvTileOptions::max_scanned_grids); the file's UVs are kept, so a wrinkle line drawn where charts overlap "
+           "is ambiguous";
+  if (result.unplaced_charts > 0)
+    return what + ": " + std::to_string(result.unplaced_charts) + " UV charts overlap charts in all " +
+           std::to_string(options.max_tiles) + " UV tiles (UvTileOptions::max_tiles) and were left where they are; "
+           "a wrinkle line drawn there in UV is ambiguous";
+  return "";
 }
 
 }  // namespace furrow::mesh

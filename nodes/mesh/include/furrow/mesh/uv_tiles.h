@@ -33,6 +33,15 @@ struct UvTileOptions {
   /// earlier charts. Default 0.002 (a few cells of a large chart: slivers where two charts meet
   /// along a seam with slightly different UVs are not a second surface), in [0, 1).
   double tolerated_overlap = 0.002;
+  /// At most this many tiles (tile 0 included): a chart that overlaps every one of them stays in
+  /// tile 0 (UvTileResult::unplaced_charts, and the readers warn). Bounds the memory
+  /// (max_tiles x resolution^2 bytes). Default 32, in [1, 1024].
+  int max_tiles = 32;
+  /// At most this many grids' worth of cells are scanned for the charts' triangles (each scans
+  /// the cells of its UV bounding box); a layout that would need more (a dense mesh with UVs all
+  /// over the square, stacked copies) is left as it is (UvTileResult::over_budget, and the readers
+  /// warn). Bounds the time (a normal layout scans about one grid). Default 64, in [1, 4096].
+  int max_scanned_grids = 64;
   /// How the charts are found (3-D weld, UV tolerance): computeUvCharts.
   UvChartOptions charts;
 };
@@ -53,6 +62,8 @@ struct UvTileResult {
   std::vector<int> chart_first_triangle;  ///< per chart: its smallest triangle index (increasing)
   std::vector<int> chart_duplicated;  ///< per chart: the copies made for it (sum = duplicated_vertices)
   int vertex_count_before = 0;  ///< vertices before the split (duplicates are appended after them)
+  int unplaced_charts = 0;  ///< charts left in tile 0 because all max_tiles tiles were taken under them
+  bool over_budget = false;  ///< the layout needed more than max_scanned_grids: nothing moved
 };
 
 /// Moves overlapping charts of `mesh` into tiles, in place. Charts (see UvTileResult) are taken
@@ -73,8 +84,13 @@ UvTileResult separateUvTiles(TriangleMesh& mesh, const UvTileOptions& options = 
 /// The readers' warning for the charts whose smallest triangle is in [first_triangle,
 /// end_triangle) (one glTF mesh of several): "`what`: 3 of its 6 UV charts overlapped other
 /// charts and were moved by whole UV tiles (u + 1 .. u + 2) ...", with the vertices duplicated
-/// for those charts, or "" if none of them moved.
+/// for those charts, or "" if none of them moved. Whole-mesh notes (over_budget, charts left
+/// unplaced) come from describeUvTileLimits.
 std::string describeUvTiles(const UvTileResult& result, long long first_triangle, long long end_triangle,
                             const std::string& what);
+
+/// The readers' warning when separateUvTiles stopped at a limit (over_budget, unplaced_charts),
+/// naming `what` (the file), the limit and what was left overlapping; "" if none was reached.
+std::string describeUvTileLimits(const UvTileResult& result, const UvTileOptions& options, const std::string& what);
 
 }  // namespace furrow::mesh
