@@ -152,7 +152,9 @@ TEST(MeshUvOverlap, SharedAreaOfCopiesMatchesTheGeometry) {
     Triangles both(4, 3);
     both << square, (square.array() + 4).matrix();
     EXPECT_EQ(measureUvOverlap(uvs, square).overlapped_cells, 0);  // a shared edge is not an overlap
-    EXPECT_NEAR(measureUvOverlap(uvs, both).fraction(), (1 - s) / (1 + s), 2.0 / 256) << "shift " << s;
+    UvOverlapOptions fixed;  // the grid's accuracy at 256 cells a side, not fitted to these 4 triangles
+    fixed.fit_to_mesh = false;
+    EXPECT_NEAR(measureUvOverlap(uvs, both, fixed).fraction(), (1 - s) / (1 + s), 2.0 / 256) << "shift " << s;
   }
   // Mirrored (reversed winding) copies overlap just the same.
   uvs << 0, 0, 1, 0, 1, 1, 0, 1, 0, 0, 1, 0, 1, 1, 0, 1;

@@ -244,7 +244,9 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
 // had charts moved, naming it, how many of its charts moved and to which tiles.
 void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
                    const UvTileOptions& options, TriangleMesh& mesh, Warnings& warnings) {
-  if (!options.enabled) return;
+  // Only a layout with UV area covered twice has charts to move: the cheap raster decides, and the
+  // charts (a weld of the whole mesh) are computed only then.
+  if (!options.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return;
   UvTileResult tiles;
   try {
     tiles = separateUvTiles(mesh, options);

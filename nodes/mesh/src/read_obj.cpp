@@ -1,5 +1,6 @@
 // OBJ reader (tinyobjloader, double-precision build so written OBJ files read back exactly).
 #include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/uv_overlap.h"
 #include "furrow/mesh/vertex_normals.h"
 
 #include <tiny_obj_loader.h>
@@ -125,7 +126,8 @@ LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options
   } catch (const std::invalid_argument& e) {
     throw MeshFileError(file, e.what());
   }
-  if (!options.uv_tiles.enabled) return result;
+  // As readGltf: the charts are computed only for a layout the raster finds covered twice.
+  if (!options.uv_tiles.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return result;
   UvTileResult tiles;
   try {
     tiles = separateUvTiles(mesh, options.uv_tiles);

@@ -10,8 +10,9 @@
 namespace furrow::mesh {
 
 UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvOverlapOptions& options) {
-  const int r = options.resolution;
-  if (r < 1 || r > 4096) throw std::invalid_argument("measureUvOverlap: resolution must be in [1, 4096]");
+  if (options.resolution < 1 || options.resolution > 4096)
+    throw std::invalid_argument("measureUvOverlap: resolution must be in [1, 4096]");
+  const int r = detail::gridResolution(options.resolution, options.fit_to_mesh, triangles.rows());
   if (options.max_scanned_grids < 1 || options.max_scanned_grids > 4096)
     throw std::invalid_argument("measureUvOverlap: max_scanned_grids must be in [1, 4096]");
   UvOverlap out;

@@ -5,9 +5,21 @@
 
 #include "furrow/mesh/types.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace furrow::mesh::detail {
+
+/// The grid's resolution for a layout of `triangles` triangles: the requested one, or (fit_to_mesh) fewer cells
+/// for a small mesh (8 sqrt(F) a side, at least 16), so that sampling follows the mesh's own detail
+/// and a mesh of a few triangles does not scan a grid of a quarter of a million cells (what made
+/// reading tiny files, and fuzzing the readers, a hundred times slower). The sample hand (2,314
+/// triangles) and body (5,126) keep the requested resolution.
+inline int gridResolution(int requested, bool fit_to_mesh, Eigen::Index triangles) {
+  if (!fit_to_mesh) return requested;
+  const double side = std::ceil(8.0 * std::sqrt(static_cast<double>(triangles)));
+  return side >= requested ? requested : side <= 16 ? std::min(16, requested) : static_cast<int>(side);
+}
 
 struct UvGrid {
   Eigen::Vector2d lo = Eigen::Vector2d::Zero(), cell = Eigen::Vector2d::Ones();

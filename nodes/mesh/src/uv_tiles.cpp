@@ -166,8 +166,9 @@ void moveToTiles(TriangleMesh& mesh, const std::vector<std::vector<int>>& pieces
 }  // namespace
 
 UvTileResult separateUvTiles(TriangleMesh& mesh, const UvTileOptions& options) {
-  const int r = options.resolution;
-  if (r < 1 || r > 4096) throw std::invalid_argument("separateUvTiles: resolution must be in [1, 4096], not " + std::to_string(r));
+  if (options.resolution < 1 || options.resolution > 4096)
+    throw std::invalid_argument("separateUvTiles: resolution must be in [1, 4096], not " + std::to_string(options.resolution));
+  const int r = detail::gridResolution(options.resolution, options.fit_to_mesh, mesh.triangleCount());
   if (!(options.tolerated_overlap >= 0 && options.tolerated_overlap < 1))
     throw std::invalid_argument("separateUvTiles: tolerated_overlap must be in [0, 1)");
   if (options.max_tiles < 1 || options.max_tiles > 1024)

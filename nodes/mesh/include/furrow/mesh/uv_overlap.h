@@ -12,6 +12,9 @@ struct UvOverlapOptions {
   /// covered by a triangle when its centre is strictly inside it (a centre on a shared edge is
   /// not counted twice). Default 256.
   int resolution = 256;
+  /// A mesh of F triangles samples at most 8 sqrt(F) cells a side (at least 16), as
+  /// UvTileOptions::fit_to_mesh. Default true; false samples at `resolution` whatever the mesh.
+  bool fit_to_mesh = true;
   /// At most this many grids' worth of cells are scanned (each triangle scans the cells of its
   /// UV bounding box); a layout that would need more is not measured (UvOverlap::measured false).
   /// Bounds the time on dense meshes with UVs all over the square. Default 64, in [1, 4096].

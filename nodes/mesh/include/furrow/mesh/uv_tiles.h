@@ -29,6 +29,9 @@ struct UvTileOptions {
   /// measureUvOverlap). Charts covering no cell centre (smaller than a cell) never move.
   /// Default 512, in [1, 4096].
   int resolution = 512;
+  /// A mesh of F triangles samples at most 8 sqrt(F) cells a side (at least 16): the grid follows
+  /// the mesh's detail, and a file of a few triangles does not scan 512^2 cells. Default true.
+  bool fit_to_mesh = true;
   /// A chart stays in a tile when at most this share of its cells is already covered there by
   /// earlier charts. Default 0.002 (a few cells of a large chart: slivers where two charts meet
   /// along a seam with slightly different UVs are not a second surface), in [0, 1).
