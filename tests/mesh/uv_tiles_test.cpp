@@ -256,3 +256,16 @@ TEST(UvOverlap, OverTheScanBudgetNothingIsCountedAndItSaysSo) {
   options.max_scanned_grids = 0;
   EXPECT_THROW(measureUvOverlap(m.uvs, m.triangles, options), std::invalid_argument);
 }
+
+// Found by furrow_fuzz_gltf_reader (the sample hand with mutated UVs near 1e300): two overlapping
+// charts and a third 1e300 away in u. The tile width would be 1e300, the shifts would not be
+// whole numbers (and overflowed a cast in the warning): such a layout is left as it is.
+TEST(UvTiles, ALayoutTooWideForWholeTileShiftsIsLeftAsItIs) {
+  TriangleMesh m = stackedCharts(3);
+  for (int k = 8; k < 12; ++k) m.uvs(k, 0) += 1e300;
+  const TriangleMesh before = m;
+  const UvTileResult r = separateUvTiles(m);
+  EXPECT_EQ(r.moved_charts, 0);
+  EXPECT_EQ(m.uvs, before.uvs);
+  EXPECT_EQ(describeUvTiles(r, 0, m.triangleCount(), "wide"), "");
+}

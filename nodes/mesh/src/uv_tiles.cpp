@@ -61,7 +61,9 @@ std::vector<std::vector<int>> orientationPieces(const TriangleMesh& mesh, const 
 
 // The grid shared by every tile: the layout's bounding box (all charts), resolution^2 cells, so
 // a cell of tile k is the same cell of tile 0 moved by k tile widths. False for a span that
-// overflows (computeUvCharts already refused non-finite UVs): no grid, nothing moves.
+// overflows (computeUvCharts already refused non-finite UVs) or so wide that 1024 tiles of it
+// would not stay whole numbers in a double (2^53; found by furrow_fuzz_gltf_reader: UVs near
+// 1e300 made the tile shift overflow): no grid, nothing moves.
 bool layoutGrid(const UvCharts& charts, int resolution, detail::UvGrid& grid, double& tile_width) {
   Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   for (const UvChart& c : charts.charts) {
@@ -75,7 +77,7 @@ bool layoutGrid(const UvCharts& charts, int resolution, detail::UvGrid& grid, do
   // A whole number, so a texture on the unit square still maps the same under REPEAT; at least
   // the u extent, so the tiles' layouts never reach into each other.
   tile_width = std::max(1.0, std::ceil(hi.x() - lo.x()));
-  return true;
+  return tile_width * 1024 < 9007199254740992.0;
 }
 
 // First fit, in piece order (file order, so the same file gives the same tiles): each piece goes
