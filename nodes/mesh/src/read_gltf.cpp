@@ -244,17 +244,7 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
 // had charts moved, naming it, how many of its charts moved and to which tiles.
 void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
                    const UvTileOptions& options, TriangleMesh& mesh, Warnings& warnings) {
-  // Only a layout with UV area covered twice has charts to move: the cheap raster decides, and the
-  // charts (a weld of the whole mesh) are computed only then.
-  if (!options.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return;
-  UvTileResult tiles;
-  try {
-    tiles = separateUvTiles(mesh, options);
-  } catch (const std::invalid_argument& e) {
-    throw MeshFileError(ctx.path(), std::string("UV tiles: ") + e.what());
-  }
-  const std::string limits = describeUvTileLimits(tiles, options, ctx.path());
-  if (!limits.empty()) warnings.push_back(limits);
+  const UvTileResult tiles = separateUvTilesOnRead(mesh, options, ctx.path(), warnings);
   if (tiles.moved_charts == 0) return;
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
     const std::string note = describeUvTiles(tiles, m.first, m.first + m.count, m.name);

@@ -1,6 +1,5 @@
 // OBJ reader (tinyobjloader, double-precision build so written OBJ files read back exactly).
 #include "furrow/mesh/read_mesh.h"
-#include "furrow/mesh/uv_overlap.h"
 #include "furrow/mesh/vertex_normals.h"
 
 #include <tiny_obj_loader.h>
@@ -126,16 +125,7 @@ LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options
   } catch (const std::invalid_argument& e) {
     throw MeshFileError(file, e.what());
   }
-  // As readGltf: the charts are computed only for a layout the raster finds covered twice.
-  if (!options.uv_tiles.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return result;
-  UvTileResult tiles;
-  try {
-    tiles = separateUvTiles(mesh, options.uv_tiles);
-  } catch (const std::invalid_argument& e) {  // options out of range: named with the file, as for glTF
-    throw MeshFileError(file, std::string("UV tiles: ") + e.what());
-  }
-  const std::string limits = describeUvTileLimits(tiles, options.uv_tiles, file);
-  if (!limits.empty()) result.warnings.push_back(limits);
+  const UvTileResult tiles = separateUvTilesOnRead(mesh, options.uv_tiles, file, result.warnings);
   // The OBJ's shapes are merged into one mesh: one warning for the file.
   const std::string note = describeUvTiles(tiles, 0, mesh.triangleCount(), "the mesh");
   if (!note.empty()) result.warnings.push_back(file + ": " + note);

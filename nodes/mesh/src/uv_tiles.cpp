@@ -1,5 +1,8 @@
 #include "furrow/mesh/uv_tiles.h"
 
+#include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/uv_overlap.h"
+
 #include "uv_raster.h"
 
 #include <algorithm>
@@ -242,6 +245,20 @@ std::string describeUvTileLimits(const UvTileResult& result, const UvTileOptions
            std::to_string(options.max_tiles) + " UV tiles (UvTileOptions::max_tiles) and were left where they are; "
            "a wrinkle line drawn there in UV is ambiguous";
   return "";
+}
+
+UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file,
+                                   Warnings& warnings) {
+  if (!options.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return {};
+  UvTileResult tiles;
+  try {
+    tiles = separateUvTiles(mesh, options);
+  } catch (const std::invalid_argument& e) {  // options out of range: named with the file
+    throw MeshFileError(file, std::string("UV tiles: ") + e.what());
+  }
+  const std::string limits = describeUvTileLimits(tiles, options, file);
+  if (!limits.empty()) warnings.push_back(limits);
+  return tiles;
 }
 
 }  // namespace furrow::mesh

@@ -48,6 +48,14 @@ inline constexpr std::uint64_t kMaxZeroAccessorElements = std::uint64_t{1} << 24
 /// "file not found" otherwise) of at most kMaxMeshFileBytes. Returns its size in bytes.
 std::uintmax_t checkMeshFile(const std::filesystem::path& path);
 
+/// What every reader does last (ReadOptions::uv_tiles): nothing when `options.enabled` is false or
+/// the layout has no UV area covered twice (measureUvOverlap: the charts, a weld of the whole
+/// mesh, are computed only then); else separateUvTiles, its option errors as MeshFileError
+/// naming `file`, and the warning of any limit it reached (describeUvTileLimits) appended.
+/// Returns its result (nothing moved when skipped); each reader words the per-mesh warning.
+UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file,
+                                   Warnings& warnings);
+
 /// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
 ///
 /// Which meshes: skinned files (some node has a mesh and a skin) read every node whose mesh is
