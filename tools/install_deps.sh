@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libcgal-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtinygltf-dev libtinyobjloader-dev libcli11-dev libpolyclipping-dev
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14
   python3-dev python3-numpy python3-pybind11
   nodejs npm
   assimp-testmodels assimp-utils

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Builds Furrow and runs the whole test suite: once in Release, once under AddressSanitizer +
+# Checks the formatting (clang-format-14 against .clang-format), then builds Furrow and runs the
+# whole test suite: once in Release, once under AddressSanitizer +
 # UBSan, the libFuzzer targets for a minute each (clang-14, ASan + UBSan), the threading test
 # under ThreadSanitizer (clang-14), then installs the SDK and builds the sample plugin out of
 # tree against it.
-# Usage: tools/test.sh [release|asan|fuzz|tsan|install]...   (default: all five, in that order)
+# Usage: tools/test.sh [format|release|asan|fuzz|tsan|install]...   (default: all six, in that order)
 # FURROW_FUZZ_SECONDS: how long each fuzz target runs (default 60).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${FURROW_JOBS:-$(nproc)}
 steps=("$@")
-[ "${#steps[@]}" -gt 0 ] || steps=(release asan fuzz tsan install)
+[ "${#steps[@]}" -gt 0 ] || steps=(format release asan fuzz tsan install)
 
 bash tools/install_deps.sh
 bash samples/fetch_sample.sh || echo "test.sh: the sample hand could not be fetched; tests that need it will skip"
@@ -80,8 +81,25 @@ run_fuzz() {
   [ "${#failed[@]}" -eq 0 ] || { echo "test.sh: fuzz failed: ${failed[*]}" >&2; exit 1; }
 }
 
+# Every C/C++ file git tracks must be as clang-format-14 writes it (tools/format.sh rewrites them).
+check_format() {
+  echo "=== format (clang-format-14)"
+  command -v clang-format-14 >/dev/null || {
+    echo "test.sh: clang-format-14 is missing (apt-get install clang-format-14)" >&2; exit 1; }
+  local unformatted
+  unformatted=$(git ls-files -z '*.c' '*.cpp' '*.h' | xargs -0 clang-format-14 --dry-run 2>&1 \
+    | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: warning: code should be clang-formatted.*/\1/p' | sort -u)
+  if [ -n "$unformatted" ]; then
+    echo "$unformatted" | sed 's/^/  not formatted: /'
+    echo "test.sh: $(echo "$unformatted" | wc -l) file(s) differ from clang-format-14's output; run tools/format.sh" >&2
+    exit 1
+  fi
+  echo "  $(git ls-files '*.c' '*.cpp' '*.h' | wc -l) files formatted"
+}
+
 for step in "${steps[@]}"; do
   case "$step" in
+    format) check_format ;;
     release|asan) run_preset "$step" ;;
     fuzz) run_fuzz ;;
     tsan) require_clang; run_preset tsan ;;
@@ -94,6 +112,6 @@ for step in "${steps[@]}"; do
       cmake --build build/plugin -j "$jobs"
       LD_LIBRARY_PATH="$PWD/build/sdk/lib" ctest --test-dir build/plugin --output-on-failure
       ;;
-    *) echo "test.sh: unknown step '$step' (release, asan, fuzz, tsan, install)" >&2; exit 2 ;;
+    *) echo "test.sh: unknown step '$step' (format, release, asan, fuzz, tsan, install)" >&2; exit 2 ;;
   esac
 done

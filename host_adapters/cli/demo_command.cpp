@@ -39,6 +39,24 @@ void writeText(mesh::AtomicFileSet& files, const fs::path& file, const std::stri
 
 using Clock = std::chrono::steady_clock;
 
+// The output files' names, from the rig's and the pose file's names, so demos of two rigs can
+// share a folder: hand_rig.json + fist.json -> hand_merged.glb, hand_fist.glb; body_rig.json +
+// body_bend.json -> body_merged.glb, body_bend.glb; hand_rig_strain.json -> hand_strain_*.glb.
+struct DemoFileNames {
+  std::string merged, posed;
+};
+
+DemoFileNames demoFileNames(const std::string& rigFile, const std::string& poseFile) {
+  std::string rig = fs::path(rigFile).stem().string();
+  if (const size_t at = rig.find("_rig"); at != std::string::npos && at > 0 &&
+                                          (at + 4 == rig.size() || rig[at + 4] == '_'))
+    rig.erase(at, 4);
+  std::string pose = fs::path(poseFile).stem().string();
+  if (pose.rfind(rig + "_", 0) == 0 && pose.size() > rig.size() + 1) pose.erase(0, rig.size() + 1);
+  if (pose.empty()) pose = "posed";
+  return {rig + "_merged.glb", rig + "_" + pose + ".glb"};
+}
+
 // The nodes the demo reads, found by type (the sample names them hand, remesh, merge, pose, skin).
 struct DemoNodes {
   std::string meshSource, remesh, merge, pose, skin;
@@ -77,8 +95,9 @@ void printEvaluation(const graph::Graph& graph, const nodes::MeshObject& base, c
   }
 }
 
-// Stages region.svg (over the base mesh's UV layout), hand_merged.glb and region.json.
-void stageRestOutputs(mesh::AtomicFileSet& files, const fs::path& outDir, const nodes::MeshObject& base,
+// Stages region.svg (over the base mesh's UV layout), the merged mesh and region.json.
+void stageRestOutputs(mesh::AtomicFileSet& files, const fs::path& outDir, const std::string& mergedFile,
+                      const nodes::MeshObject& base,
                       const nodes::RegionMeshesObject& meshes, const nodes::MergedMeshObject& merged,
                       const nodes::SkeletonObject* skeleton) {
   const auto& lines = meshes.regions->lines->set;
@@ -94,7 +113,7 @@ void stageRestOutputs(mesh::AtomicFileSet& files, const fs::path& outDir, const 
     region::writeRegionSvg(svg, lines, regions, regionMeshes, &layout);
     writeText(files, outDir / "region.svg", svg.str());
   }
-  files.write(outDir / "hand_merged.glb", [&](const fs::path& staged) {
+  files.write(outDir / mergedFile, [&](const fs::path& staged) {
     mesh::writeGltf(staged, merged.merged.mesh, skeleton ? &skeleton->skeleton : nullptr);
   });
   writeText(files, outDir / "region.json", region::regionResultJson(lines, regions, regionMeshes).dump(1) + "\n");
@@ -172,13 +191,14 @@ void runDemo(const std::string& rigFile, const fs::path& outDir) {
   const auto base = graph->getObject<nodes::MeshObject>(n.meshSource + ".mesh");
   printEvaluation(*graph, *base, *meshes, *merged, seconds);
   const auto skeleton = graph->getObject<nodes::SkeletonObject>(n.meshSource + ".skeleton");
+  const DemoFileNames names = demoFileNames(rigFile, graph->get<std::string>(n.pose + ".file"));
   fs::create_directories(outDir);  // only once the rig has evaluated: a refused rig leaves nothing
-  stageRestOutputs(files, outDir, *base, *meshes, *merged, skeleton.get());
+  stageRestOutputs(files, outDir, names.merged, *base, *meshes, *merged, skeleton.get());
 
   const std::vector<PosedMeshPtr> frames = poseFrames(*graph, n);
   writeText(files, outDir / "depths.json",
             depthsJson(graph->context().fps, meshes->regions->lines->stations, frames).dump(1) + "\n");
-  files.write(outDir / "hand_fist.glb",
+  files.write(outDir / names.posed,
               [&](const fs::path& staged) { nodes::writeAnimatedGltf(staged, frames, {graph->context().fps}); });
   files.commit();
   printDepthTable(frames);

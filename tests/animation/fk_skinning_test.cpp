@@ -6,6 +6,7 @@
 #include "furrow/animation/skinning.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace furrow;
@@ -57,6 +58,26 @@ TEST(ForwardKinematics, RestPoseReproducesRestTransformsAndIdentitySkinning) {
   for (int j = 0; j < 3; ++j) EXPECT_EQ(g[j], rest[j]);  // same association order: bit for bit
   for (const auto& k : skinningMatrices(s, restPose(s))) EXPECT_TRUE(k.isIdentity(1e-14));
   EXPECT_THROW(globalJointTransforms(s, Pose{}), InvalidPoseInput);
+}
+
+// Float32 inverse bind matrices (as a glTF file stores them) leave the rest pose off by float
+// precision; refined, the rest skinning is the identity to double precision. A joint bound in
+// another pose keeps its matrix.
+TEST(ForwardKinematics, FloatInverseBindMatricesAreRefinedToTheRestPoseOthersKept) {
+  mesh::Skeleton s = planarChain();
+  for (auto& joint : s.joints) joint.inverse_bind = joint.inverse_bind.cast<float>().cast<double>();
+  Eigen::Matrix4d other_pose = s.joints[2].inverse_bind;
+  other_pose(0, 3) += 1e-3;  // bound 1 mm off along x: a real bind pose, not a rounding
+  s.joints[2].inverse_bind = other_pose;
+  double before = 0;
+  for (const auto& k : skinningMatrices(s, restPose(s))) before = std::max(before, (k - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff());
+  EXPECT_GT(before, 1e-9);
+  EXPECT_EQ(mesh::refineInverseBindMatrices(s), 2);
+  const auto k = skinningMatrices(s, restPose(s));
+  EXPECT_TRUE(k[0].isIdentity(1e-14));
+  EXPECT_TRUE(k[1].isIdentity(1e-14));
+  EXPECT_EQ(s.joints[2].inverse_bind, other_pose);
+  EXPECT_EQ(mesh::refineInverseBindMatrices(s), 0);  // nothing left to refine
 }
 
 TEST(ForwardKinematics, RotateJointIsAboutTheParentFrameAxis) {

@@ -229,10 +229,11 @@ TEST(BodySample, EveryMeshIsSkinnedAndTheRestPoseGivesTheBindPositions) {
   const double size = diagonal(body.mesh.positions);
   const double off = (posed - body.mesh.positions).rowwise().norm().maxCoeff();
   std::cout << "  rest pose: max offset " << off << " of size " << size << " (" << off / size << ")\n";
-  // The file stores joint TRS and inverse bind matrices as float32 over chains 13 deep, so
-  // G * IBM is the identity only to ~2e-6 (measured: 1.6e-6 of the size, 3.1 um): the bound is
-  // that precision, far below any mistake in the hierarchy (the Head node's offset alone is 0.5 m).
-  EXPECT_LT(off, 2e-6 * size);
+  // The file stores inverse bind matrices as float32 over chains 13 deep (G * IBM is the identity
+  // only to 1.6e-6 of the size, 3.1 um, as read); the reader refines each to the exact inverse
+  // of its joint's rest transform (mesh::refineInverseBindMatrices). What is left (measured: 1.6e-8
+  // of the size, 31 nm) is the float32 weights: their sum is 1 only to float precision.
+  EXPECT_LT(off, 1e-7 * size);
 }
 
 TEST(BodySample, WrittenBodyPassesTheValidatorAndReadsBackUnchanged) {

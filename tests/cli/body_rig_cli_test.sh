@@ -12,7 +12,7 @@ grep -q "OK (10 nodes, 17 connections" "$out/validate.txt"
 "$furrow" demo --rig "$source/samples/body_rig.json" --out "$out/demo" | tee "$out/demo.txt"
 grep -q "base mesh: Mesh: 3050 vertices, 5126 triangles, skinned" "$out/demo.txt"
 grep -q "LineSet: 6 lines in 5 groups" "$out/demo.txt"
-for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do
+for f in region.svg region.json depths.json body_merged.glb body_bend.glb; do
   [ -s "$out/demo/$f" ] || { echo "demo did not write $f"; exit 1; }
 done
 # Depth at rest is h0; at the last frame (elbows 100, knees 90, brows 20 degrees) every line is
@@ -25,8 +25,8 @@ grep -E "^ +forehead-1 +1\.000 .* 2\.[0-9]{3}$" "$out/demo.txt"
 grep -E "^ +forehead-2 +1\.000 .* 2\.[0-9]{3}$" "$out/demo.txt"
 # Determinism: a second run writes byte-identical files.
 "$furrow" demo --rig "$source/samples/body_rig.json" --out "$out/demo2" > /dev/null
-for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do cmp "$out/demo/$f" "$out/demo2/$f"; done
+for f in region.svg region.json depths.json body_merged.glb body_bend.glb; do cmp "$out/demo/$f" "$out/demo2/$f"; done
 status=0
-bash "$source/tools/validate_gltf.sh" "$out/demo/hand_merged.glb" "$out/demo/hand_fist.glb" || status=$?
+bash "$source/tools/validate_gltf.sh" "$out/demo/body_merged.glb" "$out/demo/body_bend.glb" || status=$?
 [ "$status" -eq 77 ] && echo "glTF validator not available: body files not validated"
 [ "$status" -eq 0 ] || [ "$status" -eq 77 ]

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace furrow::mesh;
@@ -57,7 +58,12 @@ void expectSameSkeleton(const Skeleton& a, const Skeleton& b) {
     EXPECT_EQ(a.joints[j].name, b.joints[j].name);
     EXPECT_EQ(a.joints[j].parent, b.joints[j].parent);
     EXPECT_EQ(a.joints[j].node, b.joints[j].node);
-    EXPECT_EQ(b.joints[j].inverse_bind, toFloatPrecision(a.joints[j].inverse_bind)) << a.joints[j].name;
+    // Written as float32; read back as the exact inverse of the joint's rest transform when the
+    // float matrix is that inverse to float precision (refineInverseBindMatrices), else as written.
+    const Eigen::Matrix4d written = toFloatPrecision(a.joints[j].inverse_bind);
+    const Eigen::Matrix4d exact = jointGlobalRestTransforms(b)[static_cast<size_t>(j)].inverse();
+    const bool refined = (written - exact).cwiseAbs().maxCoeff() <= 1e-5 * std::max(1.0, written.cwiseAbs().maxCoeff());
+    EXPECT_EQ(b.joints[j].inverse_bind, refined ? exact : written) << a.joints[j].name;
     EXPECT_TRUE(a.joints[j].parent_offset.isApprox(b.joints[j].parent_offset, 1e-15));
   }
 }

@@ -140,6 +140,7 @@ Skeleton readSkeleton(const GltfContext& ctx, int skin_index, int mesh_node) {
   } catch (const std::invalid_argument& e) {
     ctx.fail(who + ": " + e.what());
   }
+  if (ibm.rows() > 0) refineInverseBindMatrices(s);  // float32 matrices -> exact inverses of the rest pose
   return s;
 }
 

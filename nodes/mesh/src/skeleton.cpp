@@ -1,5 +1,6 @@
 #include "furrow/mesh/skeleton.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -62,6 +63,22 @@ std::vector<Eigen::Matrix4d> jointGlobalRestTransforms(const Skeleton& s) {
     g[j] = base * joint.parent_offset * joint.rest_local.matrix();
   }
   return g;
+}
+
+int refineInverseBindMatrices(Skeleton& s, double relative_tolerance) {
+  const std::vector<Eigen::Matrix4d> global = jointGlobalRestTransforms(s);
+  int refined = 0;
+  for (size_t j = 0; j < s.joints.size(); ++j) {
+    Eigen::Matrix4d& stored = s.joints[j].inverse_bind;
+    const Eigen::Matrix4d exact = global[j].inverse();
+    if (!exact.allFinite()) continue;
+    const double scale = std::max(1.0, stored.cwiseAbs().maxCoeff());
+    if ((exact - stored).cwiseAbs().maxCoeff() <= relative_tolerance * scale && exact != stored) {
+      stored = exact;
+      ++refined;
+    }
+  }
+  return refined;
 }
 
 void rebuildJointHierarchy(Skeleton& s) {

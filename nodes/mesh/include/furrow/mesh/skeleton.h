@@ -69,6 +69,15 @@ std::vector<Eigen::Matrix4d> nodeGlobalTransforms(const Skeleton& skeleton);
 /// Global rest transform G(j) of every joint (see Joint::parent_offset). O(joints).
 std::vector<Eigen::Matrix4d> jointGlobalRestTransforms(const Skeleton& skeleton);
 
+/// Inverse bind matrices stored as float32 (glTF) are the inverses of the joints' rest transforms
+/// only to float precision: over a chain 13 joints deep ~1e-6 of the model's size, which the rest
+/// pose would move every vertex by. Each joint whose inverse bind matrix agrees with the exact
+/// (double) inverse of its rest transform G(j) within `relative_tolerance` (every entry, relative
+/// to the larger of 1 and the matrix's largest entry) gets that exact inverse, so the rest pose
+/// reproduces the bind positions to double precision; a joint bound in another pose (a larger
+/// difference) keeps the file's matrix. Returns how many joints were refined.
+int refineInverseBindMatrices(Skeleton& skeleton, double relative_tolerance = 1e-5);
+
 /// Checks the skeleton's internal consistency: indices in range, parents acyclic, the node tree a
 /// forest, topological_order a permutation with parents first, unit rotations, finite values.
 /// Throws std::invalid_argument naming the joint or node at fault.
