@@ -6,7 +6,7 @@ target_link_libraries(furrow_test_not_a_plugin PRIVATE Furrow::graph)
 
 furrow_add_test(NAME furrow_graph_tests
   SOURCES evaluation_test.cpp errors_test.cpp serialization_test.cpp threading_test.cpp plugin_test.cpp
-    node_type_test.cpp
+    node_type_test.cpp typed_plug_test.cpp
   DEPS Furrow::graph Threads::Threads)
 add_dependencies(furrow_graph_tests furrow_sample_plugin furrow_test_old_sdk_plugin furrow_test_not_a_plugin)
 target_compile_definitions(furrow_graph_tests PRIVATE

@@ -4,6 +4,7 @@
 #include "furrow/graph/graph.h"
 #include "furrow/graph/node.h"
 #include "furrow/graph/node_type.h"
+#include "furrow/graph/plug.h"
 #include "furrow/graph/plugin.h"
 #include "furrow/graph/registry.h"
 #include "furrow/graph/serialization.h"

@@ -14,10 +14,13 @@
 // until an edit upstream dirties it again. Values set before the throw are discarded.
 #include "furrow/graph/node_type.h"
 #include "furrow/graph/errors.h"
+#include "furrow/graph/plug.h"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace furrow::graph {
 
@@ -77,17 +80,63 @@ class ComputeContext {
   std::shared_ptr<const T> getObject(std::string_view name) {
     const ObjectPtr& object = get<ObjectPtr>(name);
     if (!object) throw GraphError(where(name) + ": no object connected");
+    return cast<T>(object, name);
+  }
+
+  // The same through typed handles (plug.h). get(Input<T>) is get<T>(name); get(ObjectInput<O>)
+  // is getObject<O>(name): never null. getOptional(ObjectInput<O>) is null when nothing is
+  // connected (an optional object input) and throws only for another object type.
+  template <class T>
+  const T& get(const Input<T>& plug) {
+    return get<T>(plug.name);
+  }
+  template <class O>
+  std::shared_ptr<const O> get(const ObjectInput<O>& plug) {
+    return getObject<O>(plug.name);
+  }
+  template <class O>
+  std::shared_ptr<const O> getOptional(const ObjectInput<O>& plug) {
+    const ObjectPtr& object = get<ObjectPtr>(plug.name);
+    return object ? cast<O>(object, plug.name) : nullptr;
+  }
+  // set(Output<T>, value) takes a T (or what converts to one); set(ObjectOutput<O>, object) a
+  // shared_ptr to O (or to a subclass).
+  template <class T>
+  void set(const Output<T>& plug, std::type_identity_t<T> value) {
+    set(plug.name, Value(std::move(value)));
+  }
+  template <class O>
+  void set(const ObjectOutput<O>& plug, std::type_identity_t<std::shared_ptr<const O>> object) {
+    set(plug.name, Value(ObjectPtr(std::move(object))));
+  }
+  // The output's last value (see previous(name)), typed: null if there is none or it holds
+  // another type. The object form is a second owner of the object while it is held.
+  template <class T>
+  const T* previous(const Output<T>& plug) const {
+    return std::get_if<T>(&previous(plug.name));
+  }
+  template <class O>
+  std::shared_ptr<const O> previous(const ObjectOutput<O>& plug) const {
+    const auto* object = std::get_if<ObjectPtr>(&previous(plug.name));
+    return object ? std::dynamic_pointer_cast<const O>(*object) : nullptr;
+  }
+  bool isRequested(OutputRef output) const { return requested() == output.name; }
+
+ protected:
+  std::string where(std::string_view plug) const {
+    return "node '" + nodeName() + "' plug '" + std::string(plug) + "'";
+  }
+
+ private:
+  // A non-null object of input `name` as a T; throws if it is of another type.
+  template <class T>
+  std::shared_ptr<const T> cast(const ObjectPtr& object, std::string_view name) const {
     auto typed = std::dynamic_pointer_cast<const T>(object);
     if (!typed) {
       throw GraphError(where(name) + ": holds a " + std::string(object->typeName()) +
                        " object, not the expected type");
     }
     return typed;
-  }
-
- protected:
-  std::string where(std::string_view plug) const {
-    return "node '" + nodeName() + "' plug '" + std::string(plug) + "'";
   }
 };
 

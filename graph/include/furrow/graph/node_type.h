@@ -10,12 +10,15 @@
 // an output nothing affects would be computed once and never dirtied (a silently stale cache),
 // so build() refuses it. Types are immutable once registered and may be read by any number of
 // threads.
+#include "furrow/graph/plug.h"
 #include "furrow/graph/value.h"
 
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace furrow::graph {
@@ -74,15 +77,24 @@ class NodeType {
   std::function<std::unique_ptr<Node>()> factory_;
 };
 
-// Declares a node type. Passed to `T::declare(NodeTypeBuilder&)` by Registry::add<T>.
+// Declares a node type. Passed to `T::declare(NodeTypeBuilder&)` by Registry::add<T>. Plugs
+// are best declared through typed handles (plug.h), the node's own names for them:
 //
+//     struct Plugs {
+//       static constexpr Input<double> a{"a"}, b{"b"};
+//       static constexpr Output<double> sum{"sum"};
+//     };
 //     static void declare(NodeTypeBuilder& t) {
 //       t.doc("Adds two numbers.");
-//       t.input("a", 0.0).doc("First term.");
-//       t.input("b", 0.0).range(-10, 10);
-//       t.output("sum", ValueType::Double);
-//       t.affects({"a", "b"}, {"sum"});
+//       t.input(Plugs::a, 0.0).doc("First term.");
+//       t.input(Plugs::b, 0.0).range(-10, 10);
+//       t.output(Plugs::sum);
+//       t.affects({Plugs::a, Plugs::b}, {Plugs::sum});
 //     }
+//
+// The handle overloads forward to the string ones (`t.input("a", 0.0)`,
+// `t.output("sum", ValueType::Double)`, `t.affects({"a", "b"}, {"sum"})`), which declare the same
+// type and stay for hosts and code that build types at run time.
 //
 // Mistakes in a declaration (duplicate plug, default out of range, affects naming an unknown
 // plug, an output that no input affects and that is declared neither timeDependent nor
@@ -126,6 +138,32 @@ class NodeTypeBuilder {
   // Outputs that depend on nothing (e.g. a version string or a fixed table): no input and not
   // the time. An output declared constant must not also be affected or time-dependent.
   void constant(const std::vector<std::string>& outputs);
+
+  // The same through typed handles (plug.h): the value type comes from the handle's T, the
+  // object type from O::kTypeName. The default converts to T (`t.input(Plugs::gain, 1)` is the
+  // double 1.0; a string literal is a std::string).
+  template <class T>
+  PlugBuilder input(const Input<T>& plug, std::type_identity_t<T> defaultValue) {
+    return input(std::string(plug.name), ValueTypeOf<T>::value, Value(std::move(defaultValue)));
+  }
+  template <class O>
+  PlugBuilder objectInput(const ObjectInput<O>& plug) {
+    return objectInput(std::string(plug.name), std::string(objectTypeNameOf<O>()));
+  }
+  template <class T>
+  PlugBuilder output(const Output<T>& plug) {
+    return output(std::string(plug.name), ValueTypeOf<T>::value);
+  }
+  template <class O>
+  PlugBuilder objectOutput(const ObjectOutput<O>& plug) {
+    return objectOutput(std::string(plug.name), std::string(objectTypeNameOf<O>()));
+  }
+  void affects(std::initializer_list<InputRef> inputs, std::initializer_list<OutputRef> outputs) {
+    affects(names(inputs), names(outputs));
+  }
+  void timeDependent(std::initializer_list<OutputRef> outputs) { timeDependent(names(outputs)); }
+  void constant(std::initializer_list<OutputRef> outputs) { constant(names(outputs)); }
+
   void migration(Migration migrate);
   void factory(std::function<std::unique_ptr<Node>()> make);
 
@@ -133,6 +171,13 @@ class NodeTypeBuilder {
   std::shared_ptr<const NodeType> build();
 
  private:
+  template <class Ref>
+  static std::vector<std::string> names(std::initializer_list<Ref> plugs) {
+    std::vector<std::string> out;
+    out.reserve(plugs.size());
+    for (const Ref& plug : plugs) out.emplace_back(plug.name);
+    return out;
+  }
   PlugBuilder add(PlugSpec spec);
   int requirePlug(const std::string& name, Direction direction) const;
   void checkOutputDependencies() const;
