@@ -8,14 +8,15 @@ namespace furrow::nodes {
 
 using graph::Int;
 using graph::Mat4;
-using graph::ValueType;
 using graph::Vec3;
 
 namespace {
 
-Eigen::Isometry3d rigid(const Mat4& m, const char* plug) {
+// The transform on input `plug`, which must be affine.
+Eigen::Isometry3d rigid(graph::ComputeContext& c, const graph::Input<Mat4>& plug) {
+  const Mat4& m = c.get(plug);
   if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
-    throw std::invalid_argument(std::string("input '") + plug +
+    throw std::invalid_argument("input '" + std::string(plug.name) +
                                 "' is not an affine transform (bottom row must be 0 0 0 1)");
   }
   Eigen::Isometry3d iso;
@@ -28,50 +29,50 @@ Eigen::Isometry3d rigid(const Mat4& m, const char* plug) {
 void JointAngleDriver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Skin shrink ratio S at each wrinkle point from the bend of one joint, taken as one "
         "rotation about an arbitrary axis (never Euler angles).");
-  t.input("parentRest", Mat4(Mat4::Identity())).doc("Parent joint's world transform at rest.");
-  t.input("jointRest", Mat4(Mat4::Identity())).doc("Joint's world transform at rest.");
-  t.input("parentCurrent", Mat4(Mat4::Identity())).doc("Parent joint's world transform now.");
-  t.input("jointCurrent", Mat4(Mat4::Identity())).doc("Joint's world transform now.");
-  t.input("points", std::vector<Vec3>{}).doc("Wrinkle points in rest space (model units).");
-  t.input("mode", "ratio").choices({"ratio", "arcLength"})
+  t.input(Plugs::parentRest, Mat4(Mat4::Identity())).doc("Parent joint's world transform at rest.");
+  t.input(Plugs::jointRest, Mat4(Mat4::Identity())).doc("Joint's world transform at rest.");
+  t.input(Plugs::parentCurrent, Mat4(Mat4::Identity())).doc("Parent joint's world transform now.");
+  t.input(Plugs::jointCurrent, Mat4(Mat4::Identity())).doc("Joint's world transform now.");
+  t.input(Plugs::points, std::vector<Vec3>{}).doc("Wrinkle points in rest space (model units).");
+  t.input(Plugs::mode, "ratio").choices({"ratio", "arcLength"})
       .doc("ratio: S = beta'/beta on the point's side; arcLength: S = 1 -/+ d theta / width.");
-  t.input("width", 0.0).minimum(0.0).doc("Width of the skin region across the line (arcLength mode).");
-  t.input("measure", "swing").choices({"swing", "axisAngle"})
+  t.input(Plugs::width, 0.0).minimum(0.0).doc("Width of the skin region across the line (arcLength mode).");
+  t.input(Plugs::measure, "swing").choices({"swing", "axisAngle"})
       .doc("swing: ignore twist about the bone; axisAngle: the whole relative rotation.");
-  t.input("childBoneAxis", Vec3(Vec3::Zero()))
+  t.input(Plugs::childBoneAxis, Vec3(Vec3::Zero()))
       .doc("Bone direction in the joint's local frame; zero = from the parent to the joint at rest.");
-  t.output("shrink", ValueType::DoubleArray).doc("S per point.");
-  t.output("side", ValueType::IntArray).doc("1 inner (flexion) side, -1 outer, 0 on the axis.");
-  t.output("angle", ValueType::Double).doc("Bend angle theta (radians).");
-  t.output("axis", ValueType::Vec3).doc("Bend axis (rest space); zero when straight.");
-  t.affects({"parentRest", "jointRest", "parentCurrent", "jointCurrent", "points", "mode", "width",
-             "measure", "childBoneAxis"},
-            {"shrink", "side", "angle", "axis"});
+  t.output(Plugs::shrink).doc("S per point.");
+  t.output(Plugs::side).doc("1 inner (flexion) side, -1 outer, 0 on the axis.");
+  t.output(Plugs::angle).doc("Bend angle theta (radians).");
+  t.output(Plugs::axis).doc("Bend axis (rest space); zero when straight.");
+  t.affects({Plugs::parentRest, Plugs::jointRest, Plugs::parentCurrent, Plugs::jointCurrent, Plugs::points,
+             Plugs::mode, Plugs::width, Plugs::measure, Plugs::childBoneAxis},
+            {Plugs::shrink, Plugs::side, Plugs::angle, Plugs::axis});
 }
 
 void JointAngleDriver::compute(graph::ComputeContext& c) const {
   profile::JointTransforms transforms;
-  transforms.parent_rest = rigid(c.get<Mat4>("parentRest"), "parentRest");
-  transforms.joint_rest = rigid(c.get<Mat4>("jointRest"), "jointRest");
-  transforms.parent_current = rigid(c.get<Mat4>("parentCurrent"), "parentCurrent");
-  transforms.joint_current = rigid(c.get<Mat4>("jointCurrent"), "jointCurrent");
+  transforms.parent_rest = rigid(c, Plugs::parentRest);
+  transforms.joint_rest = rigid(c, Plugs::jointRest);
+  transforms.parent_current = rigid(c, Plugs::parentCurrent);
+  transforms.joint_current = rigid(c, Plugs::jointCurrent);
   profile::JointShrinkOptions options;
-  options.mode = c.get<std::string>("mode") == "arcLength" ? profile::ShrinkMode::arc_length
+  options.mode = c.get(Plugs::mode) == "arcLength" ? profile::ShrinkMode::arc_length
                                                           : profile::ShrinkMode::angle_ratio;
-  options.region_width = c.get<double>("width");
-  options.bend.measure = c.get<std::string>("measure") == "axisAngle" ? profile::BendMeasure::axis_angle
+  options.region_width = c.get(Plugs::width);
+  options.bend.measure = c.get(Plugs::measure) == "axisAngle" ? profile::BendMeasure::axis_angle
                                                                      : profile::BendMeasure::swing;
-  if (const Vec3& axis = c.get<Vec3>("childBoneAxis"); axis != Vec3::Zero()) options.bend.child_bone_axis = axis;
+  if (const Vec3& axis = c.get(Plugs::childBoneAxis); axis != Vec3::Zero()) options.bend.child_bone_axis = axis;
 
   const profile::JointShrink result =
-      profile::jointShrinkRatios(transforms, c.get<std::vector<Vec3>>("points"), options);
+      profile::jointShrinkRatios(transforms, c.get(Plugs::points), options);
   std::vector<Int> side;
   side.reserve(result.side.size());
   for (auto s : result.side) side.push_back(s == profile::JointSide::inner ? 1 : s == profile::JointSide::outer ? -1 : 0);
-  c.set("shrink", result.shrink);
-  c.set("side", std::move(side));
-  c.set("angle", result.bend.angle);
-  c.set("axis", Vec3(result.bend.axis));
+  c.set(Plugs::shrink, result.shrink);
+  c.set(Plugs::side, std::move(side));
+  c.set(Plugs::angle, result.bend.angle);
+  c.set(Plugs::axis, Vec3(result.bend.axis));
 }
 
 FURROW_BUILTIN_NODE(JointAngleDriver, "jointAngleDriver", 1)

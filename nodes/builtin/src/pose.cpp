@@ -27,6 +27,8 @@ struct PoseObjectCache {
 
 namespace {
 
+using Plugs = PoseNode::Plugs;
+
 bool isGltf(const std::filesystem::path& path) {
   const std::string e = mesh::lowercaseExtension(path);
   return e == ".glb" || e == ".gltf";
@@ -57,9 +59,9 @@ std::shared_ptr<const PoseObjectCache> poseFileCache(graph::ComputeContext& c, c
                                                      const std::shared_ptr<const SkeletonObject>& skeleton) {
   std::error_code ec;
   const auto modified = std::filesystem::last_write_time(path, ec);
-  const std::string& animationName = c.get<std::string>("animation");
-  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("pose")); previous && *previous) {
-    auto old = std::static_pointer_cast<const PoseObject>(*previous)->fileCache;
+  const std::string& animationName = c.get(Plugs::animation);
+  if (const auto previous = c.previous(Plugs::pose)) {
+    auto old = previous->fileCache;
     if (old && old->path == path && old->animationName == animationName && !ec && old->modified == modified &&
         old->skeleton == skeleton.get())
       return old;
@@ -87,24 +89,24 @@ void samplePoseFile(graph::ComputeContext& c, const PoseObjectCache& cache, cons
       last = keys ? std::max(last, track.times.back()) : track.times.back();
       keys = std::max(keys, track.times.size());
     }
-    c.set("keyCount", graph::Int(keys));
-    c.set("firstFrame", first * c.context().fps);
-    c.set("lastFrame", last * c.context().fps);
+    c.set(Plugs::keyCount, graph::Int(keys));
+    c.set(Plugs::firstFrame, first * c.context().fps);
+    c.set(Plugs::lastFrame, last * c.context().fps);
   } else {
     animation::samplePoseAnimation(cache.animation, c.context().frame, pose);
-    c.set("keyCount", graph::Int(cache.animation.keys.size()));
-    c.set("firstFrame", cache.animation.firstFrame());
-    c.set("lastFrame", cache.animation.lastFrame());
+    c.set(Plugs::keyCount, graph::Int(cache.animation.keys.size()));
+    c.set(Plugs::firstFrame, cache.animation.firstFrame());
+    c.set(Plugs::lastFrame, cache.animation.lastFrame());
   }
 }
 
 // The host's per-joint overrides (input 'joints') on top of `pose`: local TRS replaced, or
 // model-space targets when space is "model".
 void applyJointOverrides(graph::ComputeContext& c, const mesh::Skeleton& s, animation::Pose& pose) {
-  const Json& joints = c.get<Json>("joints");
+  const Json& joints = c.get(Plugs::joints);
   if (joints.empty()) return;
   const animation::Pose overrides = animation::parsePoseJoints(joints, s, "node '" + c.nodeName() + "' input 'joints'");
-  if (c.get<std::string>("space") == "model") {
+  if (c.get(Plugs::space) == "model") {
     std::vector<animation::ModelSpaceJointPose> targets;
     for (int j = 0; j < s.jointCount(); ++j) {
       const auto& o = overrides.joints[static_cast<size_t>(j)];
@@ -126,43 +128,44 @@ void applyJointOverrides(graph::ComputeContext& c, const mesh::Skeleton& s, anim
 void PoseNode::declare(graph::NodeTypeBuilder& t) {
   t.doc("The skeleton's pose at the context frame: a pose file (single pose or keyed animation) "
         "sampled at that frame, with a host's per-joint overrides on top.");
-  t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton (meshSource.skeleton).");
-  t.input("file", "").path()
+  t.objectInput(Plugs::skeleton).doc("The skeleton (meshSource.skeleton).");
+  t.input(Plugs::file, "").path()
       .doc("Pose JSON file (nodes/animation/README.md), or a .glb/.gltf whose skin animation is played; empty = the rest pose.");
-  t.input("animation", "").doc("glTF files: the animation's name; empty = the first.");
-  t.input("joints", Json::object())
+  t.input(Plugs::animation, "").doc("glTF files: the animation's name; empty = the first.");
+  t.input(Plugs::joints, Json::object())
       .doc("Overrides {\"<joint>\": {\"rotation\": [x, y, z, w], \"translation\": [x, y, z]}} over the file's pose.");
-  t.input("space", "local").choices({"local", "model"})
+  t.input(Plugs::space, "local").choices({"local", "model"})
       .doc("local: overrides replace the joint's local TRS (glTF channels); model: they are model-space targets.");
-  t.objectOutput("pose", std::string(PoseObject::kTypeName)).doc("The pose at the context frame.");
-  t.output("keyCount", graph::ValueType::Int).doc("Keys in the pose file (0 without one).");
-  t.output("firstFrame", graph::ValueType::Double).doc("First key's frame.");
-  t.output("lastFrame", graph::ValueType::Double).doc("Last key's frame.");
-  t.affects({"skeleton", "file", "animation", "joints", "space"}, {"pose", "keyCount", "firstFrame", "lastFrame"});
-  t.timeDependent({"pose"});
+  t.objectOutput(Plugs::pose).doc("The pose at the context frame.");
+  t.output(Plugs::keyCount).doc("Keys in the pose file (0 without one).");
+  t.output(Plugs::firstFrame).doc("First key's frame.");
+  t.output(Plugs::lastFrame).doc("Last key's frame.");
+  t.affects({Plugs::skeleton, Plugs::file, Plugs::animation, Plugs::joints, Plugs::space},
+            {Plugs::pose, Plugs::keyCount, Plugs::firstFrame, Plugs::lastFrame});
+  t.timeDependent({Plugs::pose});
 }
 
 void PoseNode::compute(graph::ComputeContext& c) const {
-  auto skeleton = c.getObject<SkeletonObject>("skeleton");
+  auto skeleton = c.get(Plugs::skeleton);
   const mesh::Skeleton& s = skeleton->skeleton;
   auto result = std::make_shared<PoseObject>();
   result->skeleton = skeleton;
   result->frame = c.context().frame;
   result->pose = animation::restPose(s);
 
-  const std::string& file = c.get<std::string>("file");
+  const std::string& file = c.get(Plugs::file);
   if (!file.empty()) {
     std::shared_ptr<const PoseObjectCache> cache = poseFileCache(c, c.resolvePath(file), skeleton);
     samplePoseFile(c, *cache, s, result->pose);
     result->fileCache = std::move(cache);
   } else {
-    c.set("keyCount", graph::Int(0));
-    c.set("firstFrame", 0.0);
-    c.set("lastFrame", 0.0);
+    c.set(Plugs::keyCount, graph::Int(0));
+    c.set(Plugs::firstFrame, 0.0);
+    c.set(Plugs::lastFrame, 0.0);
   }
   applyJointOverrides(c, s, result->pose);
   animation::validatePose(result->pose, s);
-  c.set("pose", graph::ObjectPtr(std::move(result)));
+  c.set(Plugs::pose, std::move(result));
 }
 
 FURROW_BUILTIN_NODE(PoseNode, "pose", 1)

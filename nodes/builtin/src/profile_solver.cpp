@@ -8,48 +8,48 @@
 
 namespace furrow::nodes {
 
-using graph::ValueType;
-
 void ProfileSolver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Depth of a wrinkle at the current pose from its rest profile and the skin shrink ratio "
         "(paper section 4.1: skin incompressibility, Eq. 6, or the approximation Eq. 9).");
-  t.input("a0", 1.0).minimum(0.0).doc("Rest half-width a0 (model units), > 0.");
-  t.input("h0", 0.1).minimum(0.0).doc("Rest depth h0 (model units), >= 0.");
-  t.input("restReach", 0.0).minimum(0.0)
+  t.input(Plugs::a0, 1.0).minimum(0.0).doc("Rest half-width a0 (model units), > 0.");
+  t.input(Plugs::h0, 0.1).minimum(0.0).doc("Rest depth h0 (model units), >= 0.");
+  t.input(Plugs::restReach, 0.0).minimum(0.0)
       .doc("Rest reach A0 (model units), > 2 a0; 0 = 20 a0 / 3, which preserves volume.");
-  t.input("shrink", std::vector<double>{1.0})
+  t.input(Plugs::shrink, std::vector<double>{1.0})
       .doc("Skin shrink ratio S per point (or one for the whole line); 1 = rest, < 1 shrinks.");
-  t.input("method", "exact").choices({"exact", "approx"})
+  t.input(Plugs::method, "exact").choices({"exact", "approx"})
       .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
-  t.input("gain", 1.0).minimum(0.0).doc("Driver gain g: S_eff = 1 - g (1 - S).");
-  t.input("depthLimit", 0.0).minimum(0.0)
+  t.input(Plugs::gain, 1.0).minimum(0.0).doc("Driver gain g: S_eff = 1 - g (1 - S).");
+  t.input(Plugs::depthLimit, 0.0).minimum(0.0)
       .doc("Smooth depth limit L (model units); the depth never exceeds it. 0 = no limit.");
-  t.input("depthLimitKnee", 0.5).range(0.0, 0.999)
+  t.input(Plugs::depthLimitKnee, 0.5).range(0.0, 0.999)
       .doc("Depths up to knee * L pass unchanged; above, they saturate smoothly towards L.");
-  t.output("a", ValueType::DoubleArray).doc("Half-width a = S_eff a0 per entry.");
-  t.output("h", ValueType::DoubleArray).doc("Depth h per entry (after the depth limit).");
-  t.output("A", ValueType::DoubleArray).doc("Reach A = S_eff A0 per entry.");
-  t.output("effectiveShrink", ValueType::DoubleArray).doc("S_eff per entry.");
+  t.output(Plugs::a).doc("Half-width a = S_eff a0 per entry.");
+  t.output(Plugs::h).doc("Depth h per entry (after the depth limit).");
+  t.output(Plugs::A).doc("Reach A = S_eff A0 per entry.");
+  t.output(Plugs::effectiveShrink).doc("S_eff per entry.");
   declareDiagnostics(t, "entry");
-  t.output("restArcLength", ValueType::Double).doc("C = G(h0, a0), the skin length kept.");
-  t.affects({"a0", "h0", "restReach", "shrink", "method", "gain", "depthLimit", "depthLimitKnee"},
-            {"a", "h", "A", "effectiveShrink", "stretched", "iterations", "depthLimited",
-             "depthRatio", "restArcLength"});
+  t.output(Plugs::restArcLength).doc("C = G(h0, a0), the skin length kept.");
+  t.affects({Plugs::a0, Plugs::h0, Plugs::restReach, Plugs::shrink, Plugs::method, Plugs::gain,
+             Plugs::depthLimit, Plugs::depthLimitKnee},
+            {Plugs::a, Plugs::h, Plugs::A, Plugs::effectiveShrink, SolvedDiagnostics::stretched,
+             SolvedDiagnostics::iterations, SolvedDiagnostics::depthLimited, SolvedDiagnostics::depthRatio,
+             Plugs::restArcLength});
 }
 
 void ProfileSolver::compute(graph::ComputeContext& c) const {
-  const double a0 = c.get<double>("a0"), h0 = c.get<double>("h0");
-  const auto& shrink = c.get<std::vector<double>>("shrink");
+  const double a0 = c.get(Plugs::a0), h0 = c.get(Plugs::h0);
+  const auto& shrink = c.get(Plugs::shrink);
   if (shrink.empty()) throw std::invalid_argument("input 'shrink' is empty; give one S or one per point");
   profile::ProfileSolveOptions options;
-  options.method = c.get<std::string>("method") == "approx" ? profile::SolveMethod::approximate
+  options.method = c.get(Plugs::method) == "approx" ? profile::SolveMethod::approximate
                                                             : profile::SolveMethod::exact;
-  if (const double reach = c.get<double>("restReach"); reach > 0) options.rest_reach = reach;
-  options.gain = c.get<double>("gain");
-  if (const double limit = c.get<double>("depthLimit"); limit > 0) {
-    options.depth_limit = profile::DepthLimit{limit, c.get<double>("depthLimitKnee")};
+  if (const double reach = c.get(Plugs::restReach); reach > 0) options.rest_reach = reach;
+  options.gain = c.get(Plugs::gain);
+  if (const double limit = c.get(Plugs::depthLimit); limit > 0) {
+    options.depth_limit = profile::DepthLimit{limit, c.get(Plugs::depthLimitKnee)};
   }
-  const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
+  const std::vector<double>* warm = c.previous(SolvedDiagnostics::depthRatio);
   const bool useWarm = warm && warm->size() == shrink.size();
 
   const size_t n = shrink.size();
@@ -66,12 +66,12 @@ void ProfileSolver::compute(graph::ComputeContext& c) const {
   if (solved.limitedCount > 0) {
     c.warn("depth limit active at " + std::to_string(solved.limitedCount) + " of " + std::to_string(n) + " entries");
   }
-  c.set("a", std::move(solved.halfWidth));
-  c.set("h", std::move(solved.depth));
-  c.set("A", std::move(solved.reach));
-  c.set("effectiveShrink", std::move(solved.effectiveShrink));
+  c.set(Plugs::a, std::move(solved.halfWidth));
+  c.set(Plugs::h, std::move(solved.depth));
+  c.set(Plugs::A, std::move(solved.reach));
+  c.set(Plugs::effectiveShrink, std::move(solved.effectiveShrink));
   solved.publishDiagnostics(c);
-  c.set("restArcLength", profile::restArcLength(a0, h0, options.rest_reach));
+  c.set(Plugs::restArcLength, profile::restArcLength(a0, h0, options.rest_reach));
 }
 
 FURROW_BUILTIN_NODE(ProfileSolver, "profileSolver", 1)

@@ -36,32 +36,30 @@ void checkVertexBudget(const RegionsObject& regions, const region::RemeshOptions
 void Remesh::declare(graph::NodeTypeBuilder& t) {
   t.doc("Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
         "(paper section 3.3, Fig. 4).");
-  t.objectInput("regions", std::string(RegionsObject::kTypeName)).doc("Regions (voronoiRegion.regions).");
-  t.input("spacing", 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2.");
-  t.input("growth", 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
-  t.input("maxSize", 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
-  t.input("angleBound", 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
-  t.objectOutput("regionMeshes", std::string(RegionMeshesObject::kTypeName)).doc("Mesh of every group's region.");
-  t.output("vertexCount", graph::ValueType::Int).doc("Vertices over all groups.");
-  t.output("triangleCount", graph::ValueType::Int).doc("Triangles over all groups.");
-  t.output("minAngle", graph::ValueType::Double).doc("Smallest triangle angle (degrees).");
-  t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups meshed anew by the last evaluation.");
-  t.affects({"regions", "spacing", "growth", "maxSize", "angleBound"},
-            {"regionMeshes", "vertexCount", "triangleCount", "minAngle", "rebuiltGroups"});
+  t.objectInput(Plugs::regions).doc("Regions (voronoiRegion.regions).");
+  t.input(Plugs::spacing, 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2.");
+  t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
+  t.input(Plugs::maxSize, 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
+  t.input(Plugs::angleBound, 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
+  t.objectOutput(Plugs::regionMeshes).doc("Mesh of every group's region.");
+  t.output(Plugs::vertexCount).doc("Vertices over all groups.");
+  t.output(Plugs::triangleCount).doc("Triangles over all groups.");
+  t.output(Plugs::minAngle).doc("Smallest triangle angle (degrees).");
+  t.output(Plugs::rebuiltGroups).doc("Groups meshed anew by the last evaluation.");
+  t.affects({Plugs::regions, Plugs::spacing, Plugs::growth, Plugs::maxSize, Plugs::angleBound},
+            {Plugs::regionMeshes, Plugs::vertexCount, Plugs::triangleCount, Plugs::minAngle,
+             Plugs::rebuiltGroups});
 }
 
 void Remesh::compute(graph::ComputeContext& c) const {
-  auto regions = c.getObject<RegionsObject>("regions");
+  auto regions = c.get(Plugs::regions);
   region::RemeshOptions options;
-  options.spacing = c.get<double>("spacing");
-  options.growth = c.get<double>("growth");
-  options.max_size = c.get<double>("maxSize");
-  options.angle_bound = c.get<double>("angleBound");
-  const RegionMeshesObject* previous = nullptr;
-  if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("regionMeshes")); p && *p) {
-    previous = static_cast<const RegionMeshesObject*>(p->get());
-    if (!sameOptions(previous->options, options)) previous = nullptr;
-  }
+  options.spacing = c.get(Plugs::spacing);
+  options.growth = c.get(Plugs::growth);
+  options.max_size = c.get(Plugs::maxSize);
+  options.angle_bound = c.get(Plugs::angleBound);
+  std::shared_ptr<const RegionMeshesObject> previous = c.previous(Plugs::regionMeshes);
+  if (previous && !sameOptions(previous->options, options)) previous = nullptr;
   auto result = std::make_shared<RegionMeshesObject>();
   result->regions = regions;
   result->options = options;
@@ -86,11 +84,11 @@ void Remesh::compute(graph::ComputeContext& c) const {
     minAngle = std::min(minAngle, mesh->min_angle_deg);
     result->meshes.push_back(std::move(mesh));
   }
-  c.set("vertexCount", vertices);
-  c.set("triangleCount", triangles);
-  c.set("minAngle", minAngle);
-  c.set("rebuiltGroups", std::move(rebuilt));
-  c.set("regionMeshes", graph::ObjectPtr(std::move(result)));
+  c.set(Plugs::vertexCount, vertices);
+  c.set(Plugs::triangleCount, triangles);
+  c.set(Plugs::minAngle, minAngle);
+  c.set(Plugs::rebuiltGroups, std::move(rebuilt));
+  c.set(Plugs::regionMeshes, std::move(result));
 }
 
 FURROW_BUILTIN_NODE(Remesh, "remesh", 1)

@@ -28,46 +28,46 @@ struct SkinEvaluatorCache {
 
 void Skin::declare(graph::NodeTypeBuilder& t) {
   t.doc("Skins the rest mesh by the pose, applying the frame's wrinkle displacement in the same pass.");
-  t.objectInput("restMesh", "").doc("The rest mesh: a Mesh or MergedMesh with skin weights and normals.");
-  t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton.");
-  t.objectInput("pose", std::string(PoseObject::kTypeName)).doc("The pose (pose.pose).");
-  t.objectInput("deformation", std::string(WrinkleDeformationObject::kTypeName))
+  t.objectInput(Plugs::restMesh).doc("The rest mesh: a Mesh or MergedMesh with skin weights and normals.");
+  t.objectInput(Plugs::skeleton).doc("The skeleton.");
+  t.objectInput(Plugs::pose).doc("The pose (pose.pose).");
+  t.objectInput(Plugs::deformation)
       .doc("The frame's wrinkle displacement (wrinkleDeformer.deformation); unconnected = none.");
-  t.input("method", "lbs").choices({"lbs", "dqs"}).doc("lbs: linear blend skinning (glTF's); dqs: dual quaternions.");
-  t.input("wrinkleNormals", true).doc("Tilt the normals with the wrinkle's slope (shading).");
-  t.input("foldGuard", true)
+  t.input(Plugs::method, "lbs").choices({"lbs", "dqs"}).doc("lbs: linear blend skinning (glTF's); dqs: dual quaternions.");
+  t.input(Plugs::wrinkleNormals, true).doc("Tilt the normals with the wrinkle's slope (shading).");
+  t.input(Plugs::foldGuard, true)
       .doc("Lower the depth where the wrinkle would turn over a triangle that bare skinning leaves the right way up.");
-  t.objectOutput("mesh", std::string(PosedMeshObject::kTypeName)).doc("The posed, wrinkled mesh.");
-  t.output("foldGuardCapped", graph::ValueType::Int).doc("Depth stations the fold guard lowered this frame.");
-  t.affects({"restMesh", "skeleton", "pose", "deformation", "method", "wrinkleNormals", "foldGuard"},
-            {"mesh", "foldGuardCapped"});
+  t.objectOutput(Plugs::mesh).doc("The posed, wrinkled mesh.");
+  t.output(Plugs::foldGuardCapped).doc("Depth stations the fold guard lowered this frame.");
+  t.affects({Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method,
+             Plugs::wrinkleNormals, Plugs::foldGuard},
+            {Plugs::mesh, Plugs::foldGuardCapped});
 }
 
 void Skin::compute(graph::ComputeContext& c) const {
-  const graph::ObjectPtr& rest = c.get<graph::ObjectPtr>("restMesh");
+  const graph::ObjectPtr rest = c.getOptional(Plugs::restMesh);
   if (!rest) throw std::invalid_argument("input 'restMesh': no mesh connected");
   const mesh::TriangleMesh* restMesh = restMeshOf(*rest);
   if (!restMesh || dynamic_cast<const PosedMeshObject*>(rest.get()))
     throw std::invalid_argument("input 'restMesh': expects a Mesh or MergedMesh object, got " + std::string(rest->typeName()));
-  auto skeleton = c.getObject<SkeletonObject>("skeleton");
-  auto pose = c.getObject<PoseObject>("pose");
-  std::shared_ptr<const WrinkleDeformationObject> deformation;
-  if (const auto& d = c.get<graph::ObjectPtr>("deformation")) {
-    deformation = std::static_pointer_cast<const WrinkleDeformationObject>(d);
-    if (deformation->binding->merged.get() != rest.get())
-      throw std::invalid_argument("input 'deformation' was bound to another mesh than input 'restMesh'");
-  }
+  auto skeleton = c.get(Plugs::skeleton);
+  auto pose = c.get(Plugs::pose);
+  const std::shared_ptr<const WrinkleDeformationObject> deformation = c.getOptional(Plugs::deformation);
+  if (deformation && deformation->binding->merged.get() != rest.get())
+    throw std::invalid_argument("input 'deformation' was bound to another mesh than input 'restMesh'");
   animation::FrameEvaluatorOptions options;
-  options.skinning = c.get<std::string>("method") == "dqs" ? animation::SkinningMethod::DualQuaternion
+  options.skinning = c.get(Plugs::method) == "dqs" ? animation::SkinningMethod::DualQuaternion
                                                            : animation::SkinningMethod::LinearBlend;
   options.wrinkle_mode = deformation ? deformation->mode : animation::WrinkleMode::RestSpace;
-  options.fold_guard = c.get<bool>("foldGuard");
-  options.wrinkle_normals = c.get<bool>("wrinkleNormals");
+  options.fold_guard = c.get(Plugs::foldGuard);
+  options.wrinkle_normals = c.get(Plugs::wrinkleNormals);
   const auto binding = deformation ? deformation->binding : nullptr;
 
   std::shared_ptr<SkinEvaluatorCache> cache;
   auto result = std::make_shared<PosedMeshObject>();
-  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("mesh")); previous && *previous) {
+  // The untyped previous value: its use count must be the graph's alone (a typed previous()
+  // would add an owner).
+  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous(Plugs::mesh.name)); previous && *previous) {
     const auto& old = static_cast<const PosedMeshObject&>(**previous);
     if (old.evaluatorCache && old.evaluatorCache->matches(rest, skeleton, binding, options)) cache = old.evaluatorCache;
     // The last frame's arrays, if nobody but the graph holds that frame any more: reusing them
@@ -101,10 +101,10 @@ void Skin::compute(graph::ComputeContext& c) const {
     cache->evaluator->evaluate(pose->pose, deformation ? deformation->depths : Eigen::VectorXd(), result->positions,
                                result->normals);
     if (deformation) result->appliedDepths = cache->evaluator->appliedDepths();
-    c.set("foldGuardCapped", graph::Int(cache->evaluator->lastFoldGuard().capped_entries));
+    c.set(Plugs::foldGuardCapped, graph::Int(cache->evaluator->lastFoldGuard().capped_entries));
   }
   result->evaluatorCache = std::move(cache);
-  c.set("mesh", graph::ObjectPtr(std::move(result)));
+  c.set(Plugs::mesh, std::move(result));
 }
 
 FURROW_BUILTIN_NODE(Skin, "skin", 1)

@@ -12,6 +12,14 @@
 
 namespace furrow::nodes {
 
+// The diagnostic outputs both solvers declare (declareDiagnostics) and set (publishDiagnostics).
+struct SolvedDiagnostics {
+  static constexpr graph::Output<std::vector<graph::Int>> stretched{"stretched"};
+  static constexpr graph::Output<std::vector<graph::Int>> iterations{"iterations"};
+  static constexpr graph::Output<std::vector<graph::Int>> depthLimited{"depthLimited"};
+  static constexpr graph::Output<std::vector<double>> depthRatio{"depthRatio"};
+};
+
 struct SolvedEntries {
   explicit SolvedEntries(size_t n)
       : halfWidth(n), depth(n), reach(n), effectiveShrink(n), depthRatio(n), stretched(n), iterations(n), depthLimited(n) {}
@@ -30,10 +38,10 @@ struct SolvedEntries {
 
   // Sets stretched, iterations, depthLimited and depthRatio (the plugs declareDiagnostics adds).
   void publishDiagnostics(graph::ComputeContext& c) {
-    c.set("stretched", std::move(stretched));
-    c.set("iterations", std::move(iterations));
-    c.set("depthLimited", std::move(depthLimited));
-    c.set("depthRatio", std::move(depthRatio));
+    c.set(SolvedDiagnostics::stretched, std::move(stretched));
+    c.set(SolvedDiagnostics::iterations, std::move(iterations));
+    c.set(SolvedDiagnostics::depthLimited, std::move(depthLimited));
+    c.set(SolvedDiagnostics::depthRatio, std::move(depthRatio));
   }
 
   std::vector<double> halfWidth, depth, reach, effectiveShrink, depthRatio;
@@ -43,10 +51,10 @@ struct SolvedEntries {
 
 // The diagnostic outputs both solvers have, per `entry` ("entry" or "line").
 inline void declareDiagnostics(graph::NodeTypeBuilder& t, const std::string& entry) {
-  t.output("stretched", graph::ValueType::IntArray).doc("1 where the skin is stretched past flat (h = 0), per " + entry + ".");
-  t.output("iterations", graph::ValueType::IntArray).doc("Newton steps per " + entry + " (0 for approx).");
-  t.output("depthLimited", graph::ValueType::IntArray).doc("1 where the depth limit changed h, per " + entry + ".");
-  t.output("depthRatio", graph::ValueType::DoubleArray).doc("Unlimited h / a per " + entry + ": the next frame's warm start.");
+  t.output(SolvedDiagnostics::stretched).doc("1 where the skin is stretched past flat (h = 0), per " + entry + ".");
+  t.output(SolvedDiagnostics::iterations).doc("Newton steps per " + entry + " (0 for approx).");
+  t.output(SolvedDiagnostics::depthLimited).doc("1 where the depth limit changed h, per " + entry + ".");
+  t.output(SolvedDiagnostics::depthRatio).doc("Unlimited h / a per " + entry + ": the next frame's warm start.");
 }
 
 }  // namespace furrow::nodes

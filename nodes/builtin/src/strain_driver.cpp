@@ -14,7 +14,6 @@
 namespace furrow::nodes {
 
 using graph::Int;
-using graph::ValueType;
 
 namespace {
 
@@ -22,6 +21,8 @@ namespace {
 // leave the skinned identity pose ~1e-8 model units off the rest mesh (per vertex, at random),
 // which moves S by up to ~1e-6 on the sample hand.
 constexpr double kUnchanged = 1e-5;
+
+}  // namespace
 
 // The kernel's binding and what it was made from (identity of the inputs, by object and value).
 struct StrainBindingObject final : graph::Object {
@@ -41,6 +42,8 @@ struct StrainBindingObject final : graph::Object {
            options.sample_spacing == o.sample_spacing && options.smoothing == o.smoothing;
   }
 };
+
+namespace {
 
 std::shared_ptr<const StrainBindingObject> bindLines(const graph::ObjectPtr& rest, const std::shared_ptr<const LineSetObject>& lines,
                                                      const mesh::StrainShrinkOptions& options) {
@@ -98,39 +101,37 @@ void appendStationShrink(const mesh::StrainLineBinding& samples, const mesh::Lin
 void StrainDriver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Skin shrink ratio S of every wrinkle line measured on the deformed base mesh: the stretch of the "
         "skin across the line, area-weighted around it and smoothed along it (same outputs as wrinkleDriver).");
-  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("Lines built on the base mesh (wrinkleLines.lineSet).");
-  t.objectInput("restMesh", std::string(MeshObject::kTypeName)).doc("The base mesh the lines were drawn on (meshSource.mesh).");
-  t.objectInput("deformedMesh", "").doc("The base mesh deformed (skin.mesh of a skin node on the base mesh, or a Mesh of its topology).");
+  t.objectInput(Plugs::lineSet).doc("Lines built on the base mesh (wrinkleLines.lineSet).");
+  t.objectInput(Plugs::restMesh).doc("The base mesh the lines were drawn on (meshSource.mesh).");
+  t.objectInput(Plugs::deformedMesh).doc("The base mesh deformed (skin.mesh of a skin node on the base mesh, or a Mesh of its topology).");
   const mesh::StrainShrinkOptions defaults;
-  t.input("neighbourhood", defaults.neighbourhood).minimum(1e-6).doc("Radius of the area average around a sample, in units of the line's reach.");
-  t.input("sampleSpacing", defaults.sample_spacing).minimum(1e-6).doc("Largest gap between samples along a line, in units of its reach.");
-  t.input("smoothing", defaults.smoothing).minimum(0.0).doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
-  t.output("shrink", ValueType::DoubleArray).doc("S per line (arc-length mean over its samples).");
-  t.output("stationShrink", ValueType::DoubleArray)
+  t.input(Plugs::neighbourhood, defaults.neighbourhood).minimum(1e-6).doc("Radius of the area average around a sample, in units of the line's reach.");
+  t.input(Plugs::sampleSpacing, defaults.sample_spacing).minimum(1e-6).doc("Largest gap between samples along a line, in units of its reach.");
+  t.input(Plugs::smoothing, defaults.smoothing).minimum(0.0).doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
+  t.output(Plugs::shrink).doc("S per line (arc-length mean over its samples).");
+  t.output(Plugs::stationShrink)
       .doc("S per depth station (the lineSet's stations, wrinkleLines.stationArc): S along the lines, for wrinkleSolver.shrink.");
-  t.output("angle", ValueType::DoubleArray).doc("Per line pi |1 - S| (radians): the joint driver's ratio-mode bend for that S.");
-  t.output("side", ValueType::IntArray).doc("Per line: 1 compressed (inner side), -1 stretched, 0 unchanged.");
-  t.objectOutput("binding", std::string(StrainBindingObject::kTypeName)).doc("Samples and neighbourhoods (reused while the rest data is the same).");
-  t.affects({"lineSet", "restMesh", "deformedMesh", "neighbourhood", "sampleSpacing", "smoothing"},
-            {"shrink", "stationShrink", "angle", "side", "binding"});
+  t.output(Plugs::angle).doc("Per line pi |1 - S| (radians): the joint driver's ratio-mode bend for that S.");
+  t.output(Plugs::side).doc("Per line: 1 compressed (inner side), -1 stretched, 0 unchanged.");
+  t.objectOutput(Plugs::binding).doc("Samples and neighbourhoods (reused while the rest data is the same).");
+  t.affects({Plugs::lineSet, Plugs::restMesh, Plugs::deformedMesh, Plugs::neighbourhood, Plugs::sampleSpacing,
+             Plugs::smoothing},
+            {Plugs::shrink, Plugs::stationShrink, Plugs::angle, Plugs::side, Plugs::binding});
 }
 
 void StrainDriver::compute(graph::ComputeContext& c) const {
-  auto lines = c.getObject<LineSetObject>("lineSet");
-  const graph::ObjectPtr& rest = c.get<graph::ObjectPtr>("restMesh");
-  const graph::ObjectPtr& deformed = c.get<graph::ObjectPtr>("deformedMesh");
+  auto lines = c.get(Plugs::lineSet);
+  const graph::ObjectPtr rest = c.getOptional(Plugs::restMesh);
+  const graph::ObjectPtr deformed = c.getOptional(Plugs::deformedMesh);
   if (!rest) throw std::invalid_argument("input 'restMesh': no mesh connected");
   if (!deformed) throw std::invalid_argument("input 'deformedMesh': no mesh connected");
   mesh::StrainShrinkOptions options;
-  options.neighbourhood = c.get<double>("neighbourhood");
-  options.sample_spacing = c.get<double>("sampleSpacing");
-  options.smoothing = c.get<double>("smoothing");
+  options.neighbourhood = c.get(Plugs::neighbourhood);
+  options.sample_spacing = c.get(Plugs::sampleSpacing);
+  options.smoothing = c.get(Plugs::smoothing);
 
   std::shared_ptr<const StrainBindingObject> binding;
-  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("binding")); previous && *previous) {
-    auto old = std::static_pointer_cast<const StrainBindingObject>(*previous);
-    if (old->matches(rest, lines, options)) binding = std::move(old);
-  }
+  if (auto old = c.previous(Plugs::binding); old && old->matches(rest, lines, options)) binding = std::move(old);
   if (!binding) binding = bindLines(rest, lines, options);
 
   std::vector<mesh::LineStrainShrink> measured;
@@ -151,11 +152,11 @@ void StrainDriver::compute(graph::ComputeContext& c) const {
   std::vector<double> stationShrink;
   for (size_t l = 0; l < n; ++l)
     appendStationShrink(binding->binding.lines[l], measured[l], lines->set.lines[l], lines->stations.arc.at(l), stationShrink);
-  c.set("shrink", std::move(shrink));
-  c.set("stationShrink", std::move(stationShrink));
-  c.set("angle", std::move(angle));
-  c.set("side", std::move(side));
-  c.set("binding", graph::ObjectPtr(std::move(binding)));
+  c.set(Plugs::shrink, std::move(shrink));
+  c.set(Plugs::stationShrink, std::move(stationShrink));
+  c.set(Plugs::angle, std::move(angle));
+  c.set(Plugs::side, std::move(side));
+  c.set(Plugs::binding, std::move(binding));
 }
 
 FURROW_BUILTIN_NODE(StrainDriver, "strainDriver", 1)

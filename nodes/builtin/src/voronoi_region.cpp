@@ -22,27 +22,25 @@ bool sameGroup(const region::LineSet& now, int group, const region::LineSet& bef
 
 void VoronoiRegion::declare(graph::NodeTypeBuilder& t) {
   t.doc("Deformation region of each line group from the segment Voronoi diagram (paper section 3.2).");
-  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated lines (wrinkleLines.lineSet).");
-  t.input("levels", region::RegionOptions{}.levels).minimum(1e-9)
+  t.objectInput(Plugs::lineSet).doc("Validated lines (wrinkleLines.lineSet).");
+  t.input(Plugs::levels, region::RegionOptions{}.levels).minimum(1e-9)
       .doc("Contour levels x / a; the reach is always added.");
-  t.input("arcTolerance", 0.01).minimum(1e-6).doc("Chord error of arcs, as a fraction of a.");
-  t.objectOutput("regions", std::string(RegionsObject::kTypeName)).doc("Region of every group.");
-  t.output("groupCount", graph::ValueType::Int).doc("Number of groups.");
-  t.output("rebuiltGroups", graph::ValueType::IntArray).doc("Groups computed anew by the last evaluation.");
-  t.affects({"lineSet", "levels", "arcTolerance"}, {"regions", "groupCount", "rebuiltGroups"});
+  t.input(Plugs::arcTolerance, 0.01).minimum(1e-6).doc("Chord error of arcs, as a fraction of a.");
+  t.objectOutput(Plugs::regions).doc("Region of every group.");
+  t.output(Plugs::groupCount).doc("Number of groups.");
+  t.output(Plugs::rebuiltGroups).doc("Groups computed anew by the last evaluation.");
+  t.affects({Plugs::lineSet, Plugs::levels, Plugs::arcTolerance},
+            {Plugs::regions, Plugs::groupCount, Plugs::rebuiltGroups});
 }
 
 void VoronoiRegion::compute(graph::ComputeContext& c) const {
-  auto lines = c.getObject<LineSetObject>("lineSet");
+  auto lines = c.get(Plugs::lineSet);
   region::RegionOptions options;
-  options.levels = c.get<std::vector<double>>("levels");
-  options.arc_tolerance = c.get<double>("arcTolerance");
-  const RegionsObject* previous = nullptr;
-  if (const auto* p = std::get_if<graph::ObjectPtr>(&c.previous("regions")); p && *p) {
-    previous = static_cast<const RegionsObject*>(p->get());
-    if (previous->options.levels != options.levels || previous->options.arc_tolerance != options.arc_tolerance) {
-      previous = nullptr;
-    }
+  options.levels = c.get(Plugs::levels);
+  options.arc_tolerance = c.get(Plugs::arcTolerance);
+  std::shared_ptr<const RegionsObject> previous = c.previous(Plugs::regions);
+  if (previous && (previous->options.levels != options.levels || previous->options.arc_tolerance != options.arc_tolerance)) {
+    previous = nullptr;
   }
   auto result = std::make_shared<RegionsObject>();
   result->options = options;
@@ -65,9 +63,9 @@ void VoronoiRegion::compute(graph::ComputeContext& c) const {
     }
     result->groups.push_back(std::move(group));
   }
-  c.set("groupCount", graph::Int(result->groups.size()));
-  c.set("rebuiltGroups", std::move(rebuilt));
-  c.set("regions", graph::ObjectPtr(std::move(result)));
+  c.set(Plugs::groupCount, graph::Int(result->groups.size()));
+  c.set(Plugs::rebuiltGroups, std::move(rebuilt));
+  c.set(Plugs::regions, std::move(result));
 }
 
 FURROW_BUILTIN_NODE(VoronoiRegion, "voronoiRegion", 1)

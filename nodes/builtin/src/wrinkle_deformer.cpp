@@ -11,8 +11,6 @@
 
 namespace furrow::nodes {
 
-using graph::ValueType;
-
 namespace {
 
 // Which ends of each line are free (not a shared end or T-junction with another line).
@@ -94,32 +92,29 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
 void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
   t.doc("The wrinkle displacement of the frame: each wrinkle vertex moves by h(t) phi(x0/a0) taper "
         "along its rest normal, in rest space before skinning or along the skinned normal after it.");
-  t.objectInput("merged", std::string(MergedMeshObject::kTypeName)).doc("The merged mesh (merge.merged).");
-  t.input("depth", std::vector<double>{})
+  t.objectInput(Plugs::merged).doc("The merged mesh (merge.merged).");
+  t.input(Plugs::depth, std::vector<double>{})
       .doc("h per depth station (wrinkleSolver.stationDepth) or per line (wrinkleSolver.depth); empty = all 0.");
-  t.input("mode", "restSpace").choices({"restSpace", "skinnedNormal"})
+  t.input(Plugs::mode, "restSpace").choices({"restSpace", "skinnedNormal"})
       .doc("restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal.");
-  t.objectOutput("binding", std::string(WrinkleBindingObject::kTypeName)).doc("Per-vertex weights and directions (bind time).");
-  t.objectOutput("deformation", std::string(WrinkleDeformationObject::kTypeName)).doc("This frame's displacement.");
-  t.output("maxDepth", ValueType::Double).doc("Deepest line this frame (model units).");
-  t.affects({"merged"}, {"binding", "deformation", "maxDepth"});
-  t.affects({"depth", "mode"}, {"deformation", "maxDepth"});
+  t.objectOutput(Plugs::binding).doc("Per-vertex weights and directions (bind time).");
+  t.objectOutput(Plugs::deformation).doc("This frame's displacement.");
+  t.output(Plugs::maxDepth).doc("Deepest line this frame (model units).");
+  t.affects({Plugs::merged}, {Plugs::binding, Plugs::deformation, Plugs::maxDepth});
+  t.affects({Plugs::depth, Plugs::mode}, {Plugs::deformation, Plugs::maxDepth});
 }
 
 void WrinkleDeformer::compute(graph::ComputeContext& c) const {
-  auto merged = c.getObject<MergedMeshObject>("merged");
-  std::shared_ptr<const WrinkleBindingObject> binding;
-  if (auto* previous = std::get_if<graph::ObjectPtr>(&c.previous("binding")); previous && *previous) {
-    auto old = std::static_pointer_cast<const WrinkleBindingObject>(*previous);
-    if (old->merged == merged) binding = old;
-  }
+  auto merged = c.get(Plugs::merged);
+  std::shared_ptr<const WrinkleBindingObject> binding = c.previous(Plugs::binding);
+  if (binding && binding->merged != merged) binding = nullptr;
   if (!binding) binding = bindMergedMesh(merged);
 
-  const auto& depth = c.get<std::vector<double>>("depth");
+  const auto& depth = c.get(Plugs::depth);
   const int lineCount = binding->binding.line_count;
   auto deformation = std::make_shared<WrinkleDeformationObject>();
   deformation->binding = binding;
-  deformation->mode = c.get<std::string>("mode") == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
+  deformation->mode = c.get(Plugs::mode) == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
                                                                     : animation::WrinkleMode::RestSpace;
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
   const std::vector<double> perStation =
@@ -136,9 +131,9 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string("input 'depth': ") + e.what());
   }
-  c.set("maxDepth", lineCount ? deformation->depths.maxCoeff() : 0.0);
-  c.set("binding", graph::ObjectPtr(binding));
-  c.set("deformation", graph::ObjectPtr(std::move(deformation)));
+  c.set(Plugs::maxDepth, lineCount ? deformation->depths.maxCoeff() : 0.0);
+  c.set(Plugs::binding, binding);
+  c.set(Plugs::deformation, std::move(deformation));
 }
 
 FURROW_BUILTIN_NODE(WrinkleDeformer, "wrinkleDeformer", 1)

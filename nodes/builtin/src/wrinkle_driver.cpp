@@ -10,7 +10,6 @@
 namespace furrow::nodes {
 
 using graph::Int;
-using graph::ValueType;
 
 namespace {
 
@@ -39,24 +38,25 @@ int parentOf(const region::WrinkleLine& line, int joint, const mesh::Skeleton& s
 void WrinkleDriver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Skin shrink ratio S of every wrinkle line from the bend of its joint against its parent "
         "joint at the current pose (the jointAngleDriver of each line, fed by skeleton and pose).");
-  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("Lines with their joints (wrinkleLines.lineSet).");
-  t.objectInput("skeleton", std::string(SkeletonObject::kTypeName)).doc("The skeleton.");
-  t.objectInput("pose", std::string(PoseObject::kTypeName)).doc("The current pose (pose.pose).");
-  t.input("mode", "ratio").choices({"ratio", "arcLength"})
+  t.objectInput(Plugs::lineSet).doc("Lines with their joints (wrinkleLines.lineSet).");
+  t.objectInput(Plugs::skeleton).doc("The skeleton.");
+  t.objectInput(Plugs::pose).doc("The current pose (pose.pose).");
+  t.input(Plugs::mode, "ratio").choices({"ratio", "arcLength"})
       .doc("ratio: S = beta'/beta on the point's side; arcLength: S = 1 -/+ d theta / width.");
-  t.input("measure", "swing").choices({"swing", "axisAngle"})
+  t.input(Plugs::measure, "swing").choices({"swing", "axisAngle"})
       .doc("swing: ignore twist about the bone; axisAngle: the whole relative rotation.");
-  t.input("width", 0.0).minimum(0.0).doc("arcLength mode: skin region width (model units); 0 = each line's 2 A.");
-  t.output("shrink", ValueType::DoubleArray).doc("S per line (mean over its points).");
-  t.output("angle", ValueType::DoubleArray).doc("Bend angle per line (radians).");
-  t.output("side", ValueType::IntArray).doc("Per line: 1 inner (flexion) side, -1 outer, 0 straight or undriven.");
-  t.affects({"lineSet", "skeleton", "pose", "mode", "measure", "width"}, {"shrink", "angle", "side"});
+  t.input(Plugs::width, 0.0).minimum(0.0).doc("arcLength mode: skin region width (model units); 0 = each line's 2 A.");
+  t.output(Plugs::shrink).doc("S per line (mean over its points).");
+  t.output(Plugs::angle).doc("Bend angle per line (radians).");
+  t.output(Plugs::side).doc("Per line: 1 inner (flexion) side, -1 outer, 0 straight or undriven.");
+  t.affects({Plugs::lineSet, Plugs::skeleton, Plugs::pose, Plugs::mode, Plugs::measure, Plugs::width},
+            {Plugs::shrink, Plugs::angle, Plugs::side});
 }
 
 void WrinkleDriver::compute(graph::ComputeContext& c) const {
-  auto lines = c.getObject<LineSetObject>("lineSet");
-  auto skeleton = c.getObject<SkeletonObject>("skeleton");
-  auto pose = c.getObject<PoseObject>("pose");
+  auto lines = c.get(Plugs::lineSet);
+  auto skeleton = c.get(Plugs::skeleton);
+  auto pose = c.get(Plugs::pose);
   const mesh::Skeleton& s = skeleton->skeleton;
   if (pose->pose.joints.size() != s.joints.size())
     throw std::invalid_argument("input 'pose' belongs to a skeleton of " + std::to_string(pose->pose.joints.size()) +
@@ -64,11 +64,11 @@ void WrinkleDriver::compute(graph::ComputeContext& c) const {
   const auto rest = mesh::jointGlobalRestTransforms(s);
   const auto current = animation::globalJointTransforms(s, pose->pose);
   profile::JointShrinkOptions options;
-  options.mode = c.get<std::string>("mode") == "arcLength" ? profile::ShrinkMode::arc_length
+  options.mode = c.get(Plugs::mode) == "arcLength" ? profile::ShrinkMode::arc_length
                                                           : profile::ShrinkMode::angle_ratio;
-  options.bend.measure = c.get<std::string>("measure") == "axisAngle" ? profile::BendMeasure::axis_angle
+  options.bend.measure = c.get(Plugs::measure) == "axisAngle" ? profile::BendMeasure::axis_angle
                                                                      : profile::BendMeasure::swing;
-  const double width = c.get<double>("width");
+  const double width = c.get(Plugs::width);
 
   const size_t n = lines->set.lines.size();
   std::vector<double> shrink(n, 1.0), angle(n, 0.0);
@@ -100,9 +100,9 @@ void WrinkleDriver::compute(graph::ComputeContext& c) const {
     angle[l] = result.bend.angle;
     side[l] = (sides > 0) - (sides < 0);
   }
-  c.set("shrink", std::move(shrink));
-  c.set("angle", std::move(angle));
-  c.set("side", std::move(side));
+  c.set(Plugs::shrink, std::move(shrink));
+  c.set(Plugs::angle, std::move(angle));
+  c.set(Plugs::side, std::move(side));
 }
 
 FURROW_BUILTIN_NODE(WrinkleDriver, "wrinkleDriver", 1)

@@ -21,37 +21,39 @@ using graph::Vec2;
 
 void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.doc("Wrinkle lines drawn in UV (paper section 3.1), validated, noded at junctions and grouped.");
-  t.input("lines", Json::array()).doc("Array of line records: " + region::lineFieldKeys() + " (furrow/region/line_fields.h).");
-  t.objectInput("mesh", std::string(MeshObject::kTypeName))
+  t.input(Plugs::lines, Json::array()).doc("Array of line records: " + region::lineFieldKeys() + " (furrow/region/line_fields.h).");
+  t.objectInput(Plugs::mesh)
       .doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
-  t.input("sigma", 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");
-  t.input("chartMin", Vec2(0, 0)).doc("UV chart lower corner (without a mesh).");
-  t.input("chartMax", Vec2(1, 1)).doc("UV chart upper corner (without a mesh).");
-  t.input("snapTolerance", 1e-4).minimum(0.0).doc("UV distance under which line ends snap.");
-  t.input("simplifyTolerance", region::LineValidationOptions{}.simplify_tolerance)
+  t.input(Plugs::sigma, 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");
+  t.input(Plugs::chartMin, Vec2(0, 0)).doc("UV chart lower corner (without a mesh).");
+  t.input(Plugs::chartMax, Vec2(1, 1)).doc("UV chart upper corner (without a mesh).");
+  t.input(Plugs::snapTolerance, 1e-4).minimum(0.0).doc("UV distance under which line ends snap.");
+  t.input(Plugs::simplifyTolerance, region::LineValidationOptions{}.simplify_tolerance)
       .range(0.0, 0.5)
       .doc("Stroke cleaning tolerance as a fraction of each line's a0 (model units): drawn points closer than it to the cleaned line are dropped.");
-  t.input("stationSpacing", region::LineStationOptions{}.spacing).minimum(1e-3)
+  t.input(Plugs::stationSpacing, region::LineStationOptions{}.spacing).minimum(1e-3)
       .doc("Largest gap between depth stations along a line, in multiples of its reach.");
-  t.input("junctionBlend", region::LineStationOptions{}.blend).minimum(1e-3)
+  t.input(Plugs::junctionBlend, region::LineStationOptions{}.blend).minimum(1e-3)
       .doc("Length over which lines that meet blend to one depth, either side of the meeting point, in multiples of a0.");
-  t.objectOutput("lineSet", std::string(LineSetObject::kTypeName)).doc("Validated, noded, grouped lines.");
-  t.output("groupCount", graph::ValueType::Int).doc("Number of line groups (one region each).");
-  t.output("lineNames", graph::ValueType::StringArray).doc("Line names, in line order.");
-  t.output("lineSigma", graph::ValueType::DoubleArray).doc("UV-to-model scale per line.");
-  t.output("anisotropy", graph::ValueType::DoubleArray).doc("UV layout anisotropy under each line.");
-  t.output("lineDeviation", graph::ValueType::DoubleArray)
+  t.objectOutput(Plugs::lineSet).doc("Validated, noded, grouped lines.");
+  t.output(Plugs::groupCount).doc("Number of line groups (one region each).");
+  t.output(Plugs::lineNames).doc("Line names, in line order.");
+  t.output(Plugs::lineSigma).doc("UV-to-model scale per line.");
+  t.output(Plugs::anisotropy).doc("UV layout anisotropy under each line.");
+  t.output(Plugs::lineDeviation)
       .doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
-  t.output("droppedPoints", graph::ValueType::IntArray).doc("Per line: drawn points removed by stroke cleaning.");
-  t.output("stationLine", graph::ValueType::IntArray).doc("Per depth station: its line.");
-  t.output("stationArc", graph::ValueType::DoubleArray).doc("Per depth station: its arc length along its line (model units).");
-  t.affects({"lines", "mesh", "sigma", "chartMin", "chartMax", "snapTolerance", "simplifyTolerance", "stationSpacing",
-             "junctionBlend"},
-            {"lineSet", "groupCount", "lineNames", "lineSigma", "anisotropy", "lineDeviation", "droppedPoints",
-             "stationLine", "stationArc"});
+  t.output(Plugs::droppedPoints).doc("Per line: drawn points removed by stroke cleaning.");
+  t.output(Plugs::stationLine).doc("Per depth station: its line.");
+  t.output(Plugs::stationArc).doc("Per depth station: its arc length along its line (model units).");
+  t.affects({Plugs::lines, Plugs::mesh, Plugs::sigma, Plugs::chartMin, Plugs::chartMax, Plugs::snapTolerance,
+             Plugs::simplifyTolerance, Plugs::stationSpacing, Plugs::junctionBlend},
+            {Plugs::lineSet, Plugs::groupCount, Plugs::lineNames, Plugs::lineSigma, Plugs::anisotropy,
+             Plugs::lineDeviation, Plugs::droppedPoints, Plugs::stationLine, Plugs::stationArc});
 }
 
 namespace {
+
+using Plugs = WrinkleLines::Plugs;
 
 struct BaseUv {
   explicit BaseUv(const mesh::TriangleMesh& m)
@@ -109,9 +111,9 @@ void checkLinesOnCharts(const region::LineSet& set, const BaseUv& uv, const std:
 
 // The node's line records with its sigma and chart inputs, parsed as a lines document.
 region::LinesDocument parseLineRecords(graph::ComputeContext& c, const Json& records) {
-  const Vec2 lo = c.get<Vec2>("chartMin"), hi = c.get<Vec2>("chartMax");
+  const Vec2 lo = c.get(Plugs::chartMin), hi = c.get(Plugs::chartMax);
   Json document = {{"lines", records},
-                   {"sigma", c.get<double>("sigma")},
+                   {"sigma", c.get(Plugs::sigma)},
                    {"chart", {{"min", {lo.x(), lo.y()}}, {"max", {hi.x(), hi.y()}}}}};
   return region::parseLinesJson(document, "node '" + c.nodeName() + "' lines");
 }
@@ -192,22 +194,22 @@ void setLineOutputs(graph::ComputeContext& c, const LineSetObject& object, std::
     names.push_back(line.name);
     sigma.push_back(line.sigma);
   }
-  c.set("groupCount", graph::Int(object.set.groups.size()));
-  c.set("lineNames", std::move(names));
-  c.set("lineSigma", std::move(sigma));
-  c.set("anisotropy", std::move(anisotropy));
-  c.set("lineDeviation", object.set.max_deviation);
-  c.set("droppedPoints", std::vector<graph::Int>(object.set.dropped_points.begin(), object.set.dropped_points.end()));
+  c.set(Plugs::groupCount, graph::Int(object.set.groups.size()));
+  c.set(Plugs::lineNames, std::move(names));
+  c.set(Plugs::lineSigma, std::move(sigma));
+  c.set(Plugs::anisotropy, std::move(anisotropy));
+  c.set(Plugs::lineDeviation, object.set.max_deviation);
+  c.set(Plugs::droppedPoints, std::vector<graph::Int>(object.set.dropped_points.begin(), object.set.dropped_points.end()));
   std::vector<double> stationArc;
   for (const auto& arcs : object.stations.arc) stationArc.insert(stationArc.end(), arcs.begin(), arcs.end());
-  c.set("stationLine", std::vector<graph::Int>(object.stations.line.begin(), object.stations.line.end()));
-  c.set("stationArc", std::move(stationArc));
+  c.set(Plugs::stationLine, std::vector<graph::Int>(object.stations.line.begin(), object.stations.line.end()));
+  c.set(Plugs::stationArc, std::move(stationArc));
 }
 
 }  // namespace
 
 void WrinkleLines::compute(graph::ComputeContext& c) const {
-  const Json& records = c.get<Json>("lines");
+  const Json& records = c.get(Plugs::lines);
   region::LinesDocument parsed = parseLineRecords(c, records);
 
   auto object = std::make_shared<LineSetObject>();
@@ -215,12 +217,11 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   std::vector<double> anisotropy(parsed.lines.size(), 1.0);
   region::LineValidationOptions options;
   options.chart = parsed.chart;
-  options.snap_tolerance = c.get<double>("snapTolerance");
-  options.simplify_tolerance = c.get<double>("simplifyTolerance");
+  options.snap_tolerance = c.get(Plugs::snapTolerance);
+  options.simplify_tolerance = c.get(Plugs::simplifyTolerance);
   // The base mesh's charts and UV locator, built once: they measure sigma and lift the points.
   std::unique_ptr<BaseUv> uv;
-  if (const auto& meshObject = c.get<graph::ObjectPtr>("mesh"))
-    uv = std::make_unique<BaseUv>(static_cast<const MeshObject&>(*meshObject).mesh);
+  if (const auto meshObject = c.getOptional(Plugs::mesh)) uv = std::make_unique<BaseUv>(meshObject->mesh);
   if (uv) measureLinesOnMesh(c, *uv, records, parsed, chart, anisotropy, options);
   object->set = region::validateLines(parsed.lines, options);
   if (uv && shareGroupSigma(object->set, records, parsed))
@@ -232,9 +233,9 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   // validateLines keeps line order, so the per-line data stays aligned.
   object->chart = std::move(chart);
   object->anisotropy = anisotropy;
-  object->stations = region::lineStations(object->set, {c.get<double>("stationSpacing"), c.get<double>("junctionBlend")});
+  object->stations = region::lineStations(object->set, {c.get(Plugs::stationSpacing), c.get(Plugs::junctionBlend)});
   setLineOutputs(c, *object, std::move(anisotropy));
-  c.set("lineSet", graph::ObjectPtr(std::move(object)));
+  c.set(Plugs::lineSet, std::move(object));
 }
 
 FURROW_BUILTIN_NODE(WrinkleLines, "wrinkleLines", 1)

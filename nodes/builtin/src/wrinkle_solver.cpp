@@ -11,30 +11,29 @@
 
 namespace furrow::nodes {
 
-using graph::ValueType;
-
 void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
   t.doc("Depth of every wrinkle line at the current pose from its rest profile and its skin shrink "
         "ratio (paper section 4.1), with each line's a0, h0, reach, gain and depth limit; per line or "
         "along the lines (per depth station), lines that meet sharing one depth at the meeting point.");
-  t.objectInput("lineSet", std::string(LineSetObject::kTypeName)).doc("The lines (wrinkleLines.lineSet).");
-  t.input("shrink", std::vector<double>{})
+  t.objectInput(Plugs::lineSet).doc("The lines (wrinkleLines.lineSet).");
+  t.input(Plugs::shrink, std::vector<double>{})
       .doc("S per line (wrinkleDriver.shrink, strainDriver.shrink) or per depth station (strainDriver.stationShrink).");
-  t.input("method", "exact").choices({"exact", "approx"})
+  t.input(Plugs::method, "exact").choices({"exact", "approx"})
       .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
-  t.input("depthLimitKnee", 0.5).range(0.0, 0.999)
+  t.input(Plugs::depthLimitKnee, 0.5).range(0.0, 0.999)
       .doc("For lines with a depthLimit L: depths up to knee * L pass unchanged, above they saturate towards L.");
-  t.input("warmStart", false)
+  t.input(Plugs::warmStart, false)
       .doc("No effect (kept for older rig files): the exact solve starts from a precomputed inverse of the arc "
            "length and takes 0 Newton steps.");
-  t.output("depth", ValueType::DoubleArray)
+  t.output(Plugs::depth)
       .doc("h per line (model units); with S per station, the arc-length mean of the line's station depths.");
-  t.output("stationDepth", ValueType::DoubleArray)
+  t.output(Plugs::stationDepth)
       .doc("h per depth station (model units), equal at the stations where lines meet (their mean): wrinkleDeformer.depth.");
-  t.output("halfWidth", ValueType::DoubleArray).doc("a per entry of shrink (model units).");
+  t.output(Plugs::halfWidth).doc("a per entry of shrink (model units).");
   declareDiagnostics(t, "entry of shrink");
-  t.affects({"lineSet", "shrink", "method", "depthLimitKnee", "warmStart"},
-            {"depth", "stationDepth", "halfWidth", "stretched", "iterations", "depthLimited", "depthRatio"});
+  t.affects({Plugs::lineSet, Plugs::shrink, Plugs::method, Plugs::depthLimitKnee, Plugs::warmStart},
+            {Plugs::depth, Plugs::stationDepth, Plugs::halfWidth, SolvedDiagnostics::stretched,
+             SolvedDiagnostics::iterations, SolvedDiagnostics::depthLimited, SolvedDiagnostics::depthRatio});
 }
 
 namespace {
@@ -50,8 +49,8 @@ double lineMean(const std::vector<double>& arcs, const double* values) {
 }  // namespace
 
 void WrinkleSolver::compute(graph::ComputeContext& c) const {
-  auto lines = c.getObject<LineSetObject>("lineSet");
-  const auto& shrink = c.get<std::vector<double>>("shrink");
+  auto lines = c.get(Plugs::lineSet);
+  const auto& shrink = c.get(Plugs::shrink);
   const region::LineStations& stations = lines->stations;
   const size_t n = lines->set.lines.size();
   const size_t stationCount = static_cast<size_t>(stations.count());
@@ -59,11 +58,11 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
   if (shrink.size() != n && !perStation)
     throw std::invalid_argument("input 'shrink' has " + std::to_string(shrink.size()) + " entries; the line set has " +
                                 std::to_string(n) + " lines and " + std::to_string(stationCount) + " depth stations");
-  const auto method = c.get<std::string>("method") == "approx" ? profile::SolveMethod::approximate
+  const auto method = c.get(Plugs::method) == "approx" ? profile::SolveMethod::approximate
                                                                : profile::SolveMethod::exact;
-  const double knee = c.get<double>("depthLimitKnee");
-  const auto* warm = std::get_if<std::vector<double>>(&c.previous("depthRatio"));
-  const bool useWarm = c.get<bool>("warmStart") && warm && warm->size() == shrink.size();
+  const double knee = c.get(Plugs::depthLimitKnee);
+  const std::vector<double>* warm = c.previous(SolvedDiagnostics::depthRatio);
+  const bool useWarm = c.get(Plugs::warmStart) && warm && warm->size() == shrink.size();
 
   SolvedEntries solved(shrink.size());
   std::vector<char> limitedLine(n, 0);
@@ -99,9 +98,9 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
     stationDepth = region::stationsFromLines(stations, solved.depth);
   }
   region::blendAtMeetings(stations, stationDepth);
-  c.set("depth", std::move(lineDepth));
-  c.set("stationDepth", std::move(stationDepth));
-  c.set("halfWidth", std::move(solved.halfWidth));
+  c.set(Plugs::depth, std::move(lineDepth));
+  c.set(Plugs::stationDepth, std::move(stationDepth));
+  c.set(Plugs::halfWidth, std::move(solved.halfWidth));
   solved.publishDiagnostics(c);
 }
 

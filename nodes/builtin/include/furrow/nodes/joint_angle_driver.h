@@ -23,6 +23,22 @@ namespace furrow::nodes {
 
 class JointAngleDriver final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::Input<graph::Mat4> parentRest{"parentRest"};
+    static constexpr graph::Input<graph::Mat4> jointRest{"jointRest"};
+    static constexpr graph::Input<graph::Mat4> parentCurrent{"parentCurrent"};
+    static constexpr graph::Input<graph::Mat4> jointCurrent{"jointCurrent"};
+    static constexpr graph::Input<std::vector<graph::Vec3>> points{"points"};
+    static constexpr graph::Input<std::string> mode{"mode"};
+    static constexpr graph::Input<double> width{"width"};
+    static constexpr graph::Input<std::string> measure{"measure"};
+    static constexpr graph::Input<graph::Vec3> childBoneAxis{"childBoneAxis"};
+    static constexpr graph::Output<std::vector<double>> shrink{"shrink"};
+    static constexpr graph::Output<std::vector<graph::Int>> side{"side"};
+    static constexpr graph::Output<double> angle{"angle"};
+    static constexpr graph::Output<graph::Vec3> axis{"axis"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

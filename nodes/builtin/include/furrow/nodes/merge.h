@@ -25,8 +25,28 @@
 
 namespace furrow::nodes {
 
+struct MeshObject;
+struct RegionMeshesObject;
+struct MergedMeshObject;
+
 class Merge final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<MeshObject> mesh{"mesh"};
+    static constexpr graph::ObjectInput<RegionMeshesObject> regionMeshes{"regionMeshes"};
+    static constexpr graph::Input<std::string> lift{"lift"};
+    static constexpr graph::Input<std::string> distance{"distance"};
+    static constexpr graph::Input<double> cutMargin{"cutMargin"};
+    static constexpr graph::Input<double> clipMargin{"clipMargin"};
+    static constexpr graph::Input<double> clipFadeLength{"clipFadeLength"};
+    static constexpr graph::ObjectOutput<MergedMeshObject> merged{"merged"};
+    static constexpr graph::Output<graph::Int> vertexCount{"vertexCount"};
+    static constexpr graph::Output<graph::Int> addedVertices{"addedVertices"};
+    static constexpr graph::Output<graph::Int> removedVertices{"removedVertices"};
+    static constexpr graph::Output<std::vector<graph::Int>> clippedGroups{"clippedGroups"};
+    static constexpr graph::Output<std::vector<graph::Int>> rebuiltGroups{"rebuiltGroups"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

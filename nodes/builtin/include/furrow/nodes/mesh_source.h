@@ -17,8 +17,19 @@
 
 namespace furrow::nodes {
 
+struct MeshObject;
+struct SkeletonObject;
+
 class MeshSource final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::Input<std::string> file{"file"};
+    static constexpr graph::Input<bool> requireSkin{"requireSkin"};
+    static constexpr graph::Input<bool> separateUvTiles{"separateUvTiles"};
+    static constexpr graph::ObjectOutput<MeshObject> mesh{"mesh"};
+    static constexpr graph::ObjectOutput<SkeletonObject> skeleton{"skeleton"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -24,8 +24,23 @@
 
 namespace furrow::nodes {
 
+struct SkeletonObject;
+struct PoseObject;
+
 class PoseNode final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<SkeletonObject> skeleton{"skeleton"};
+    static constexpr graph::Input<std::string> file{"file"};
+    static constexpr graph::Input<std::string> animation{"animation"};
+    static constexpr graph::Input<graph::Json> joints{"joints"};
+    static constexpr graph::Input<std::string> space{"space"};
+    static constexpr graph::ObjectOutput<PoseObject> pose{"pose"};
+    static constexpr graph::Output<graph::Int> keyCount{"keyCount"};
+    static constexpr graph::Output<double> firstFrame{"firstFrame"};
+    static constexpr graph::Output<double> lastFrame{"lastFrame"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -24,6 +24,23 @@ namespace furrow::nodes {
 
 class ProfileSolver final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h); the diagnostic outputs (stretched, iterations,
+  // depthLimited, depthRatio) are SolvedDiagnostics' (src/solved_entries.h), shared by both solvers.
+  struct Plugs {
+    static constexpr graph::Input<double> a0{"a0"};
+    static constexpr graph::Input<double> h0{"h0"};
+    static constexpr graph::Input<double> restReach{"restReach"};
+    static constexpr graph::Input<std::vector<double>> shrink{"shrink"};
+    static constexpr graph::Input<std::string> method{"method"};
+    static constexpr graph::Input<double> gain{"gain"};
+    static constexpr graph::Input<double> depthLimit{"depthLimit"};
+    static constexpr graph::Input<double> depthLimitKnee{"depthLimitKnee"};
+    static constexpr graph::Output<std::vector<double>> a{"a"};
+    static constexpr graph::Output<std::vector<double>> h{"h"};
+    static constexpr graph::Output<std::vector<double>> A{"A"};
+    static constexpr graph::Output<std::vector<double>> effectiveShrink{"effectiveShrink"};
+    static constexpr graph::Output<double> restArcLength{"restArcLength"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -19,10 +19,26 @@
 
 namespace furrow::nodes {
 
+struct RegionsObject;
+struct RegionMeshesObject;
+
 class Remesh final : public graph::Node {
  public:
   // Vertices of all region meshes of one rig together.
   static constexpr long kVertexBudget = 2'000'000;
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<RegionsObject> regions{"regions"};
+    static constexpr graph::Input<double> spacing{"spacing"};
+    static constexpr graph::Input<double> growth{"growth"};
+    static constexpr graph::Input<double> maxSize{"maxSize"};
+    static constexpr graph::Input<double> angleBound{"angleBound"};
+    static constexpr graph::ObjectOutput<RegionMeshesObject> regionMeshes{"regionMeshes"};
+    static constexpr graph::Output<graph::Int> vertexCount{"vertexCount"};
+    static constexpr graph::Output<graph::Int> triangleCount{"triangleCount"};
+    static constexpr graph::Output<double> minAngle{"minAngle"};
+    static constexpr graph::Output<std::vector<graph::Int>> rebuiltGroups{"rebuiltGroups"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -27,8 +27,25 @@
 
 namespace furrow::nodes {
 
+struct SkeletonObject;
+struct PoseObject;
+struct WrinkleDeformationObject;
+struct PosedMeshObject;
+
 class Skin final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<graph::Object> restMesh{"restMesh"};
+    static constexpr graph::ObjectInput<SkeletonObject> skeleton{"skeleton"};
+    static constexpr graph::ObjectInput<PoseObject> pose{"pose"};
+    static constexpr graph::ObjectInput<WrinkleDeformationObject> deformation{"deformation"};
+    static constexpr graph::Input<std::string> method{"method"};
+    static constexpr graph::Input<bool> wrinkleNormals{"wrinkleNormals"};
+    static constexpr graph::Input<bool> foldGuard{"foldGuard"};
+    static constexpr graph::ObjectOutput<PosedMeshObject> mesh{"mesh"};
+    static constexpr graph::Output<graph::Int> foldGuardCapped{"foldGuardCapped"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

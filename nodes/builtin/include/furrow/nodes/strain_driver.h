@@ -30,8 +30,26 @@
 
 namespace furrow::nodes {
 
+struct LineSetObject;
+struct MeshObject;
+struct StrainBindingObject;  // strain_driver.cpp: what output binding holds
+
 class StrainDriver final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<LineSetObject> lineSet{"lineSet"};
+    static constexpr graph::ObjectInput<MeshObject> restMesh{"restMesh"};
+    static constexpr graph::ObjectInput<graph::Object> deformedMesh{"deformedMesh"};
+    static constexpr graph::Input<double> neighbourhood{"neighbourhood"};
+    static constexpr graph::Input<double> sampleSpacing{"sampleSpacing"};
+    static constexpr graph::Input<double> smoothing{"smoothing"};
+    static constexpr graph::Output<std::vector<double>> shrink{"shrink"};
+    static constexpr graph::Output<std::vector<double>> stationShrink{"stationShrink"};
+    static constexpr graph::Output<std::vector<double>> angle{"angle"};
+    static constexpr graph::Output<std::vector<graph::Int>> side{"side"};
+    static constexpr graph::ObjectOutput<StrainBindingObject> binding{"binding"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

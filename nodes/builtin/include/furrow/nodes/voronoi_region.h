@@ -20,8 +20,20 @@
 
 namespace furrow::nodes {
 
+struct LineSetObject;
+struct RegionsObject;
+
 class VoronoiRegion final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<LineSetObject> lineSet{"lineSet"};
+    static constexpr graph::Input<std::vector<double>> levels{"levels"};
+    static constexpr graph::Input<double> arcTolerance{"arcTolerance"};
+    static constexpr graph::ObjectOutput<RegionsObject> regions{"regions"};
+    static constexpr graph::Output<graph::Int> groupCount{"groupCount"};
+    static constexpr graph::Output<std::vector<graph::Int>> rebuiltGroups{"rebuiltGroups"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

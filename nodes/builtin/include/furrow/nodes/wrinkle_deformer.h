@@ -26,8 +26,21 @@
 
 namespace furrow::nodes {
 
+struct MergedMeshObject;
+struct WrinkleBindingObject;
+struct WrinkleDeformationObject;
+
 class WrinkleDeformer final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<MergedMeshObject> merged{"merged"};
+    static constexpr graph::Input<std::vector<double>> depth{"depth"};
+    static constexpr graph::Input<std::string> mode{"mode"};
+    static constexpr graph::ObjectOutput<WrinkleBindingObject> binding{"binding"};
+    static constexpr graph::ObjectOutput<WrinkleDeformationObject> deformation{"deformation"};
+    static constexpr graph::Output<double> maxDepth{"maxDepth"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

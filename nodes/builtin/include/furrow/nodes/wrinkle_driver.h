@@ -19,8 +19,24 @@
 
 namespace furrow::nodes {
 
+struct LineSetObject;
+struct SkeletonObject;
+struct PoseObject;
+
 class WrinkleDriver final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::ObjectInput<LineSetObject> lineSet{"lineSet"};
+    static constexpr graph::ObjectInput<SkeletonObject> skeleton{"skeleton"};
+    static constexpr graph::ObjectInput<PoseObject> pose{"pose"};
+    static constexpr graph::Input<std::string> mode{"mode"};
+    static constexpr graph::Input<std::string> measure{"measure"};
+    static constexpr graph::Input<double> width{"width"};
+    static constexpr graph::Output<std::vector<double>> shrink{"shrink"};
+    static constexpr graph::Output<std::vector<double>> angle{"angle"};
+    static constexpr graph::Output<std::vector<graph::Int>> side{"side"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -35,8 +35,32 @@
 
 namespace furrow::nodes {
 
+struct MeshObject;
+struct LineSetObject;
+
 class WrinkleLines final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h).
+  struct Plugs {
+    static constexpr graph::Input<graph::Json> lines{"lines"};
+    static constexpr graph::ObjectInput<MeshObject> mesh{"mesh"};
+    static constexpr graph::Input<double> sigma{"sigma"};
+    static constexpr graph::Input<graph::Vec2> chartMin{"chartMin"};
+    static constexpr graph::Input<graph::Vec2> chartMax{"chartMax"};
+    static constexpr graph::Input<double> snapTolerance{"snapTolerance"};
+    static constexpr graph::Input<double> simplifyTolerance{"simplifyTolerance"};
+    static constexpr graph::Input<double> stationSpacing{"stationSpacing"};
+    static constexpr graph::Input<double> junctionBlend{"junctionBlend"};
+    static constexpr graph::ObjectOutput<LineSetObject> lineSet{"lineSet"};
+    static constexpr graph::Output<graph::Int> groupCount{"groupCount"};
+    static constexpr graph::Output<std::vector<std::string>> lineNames{"lineNames"};
+    static constexpr graph::Output<std::vector<double>> lineSigma{"lineSigma"};
+    static constexpr graph::Output<std::vector<double>> anisotropy{"anisotropy"};
+    static constexpr graph::Output<std::vector<double>> lineDeviation{"lineDeviation"};
+    static constexpr graph::Output<std::vector<graph::Int>> droppedPoints{"droppedPoints"};
+    static constexpr graph::Output<std::vector<graph::Int>> stationLine{"stationLine"};
+    static constexpr graph::Output<std::vector<double>> stationArc{"stationArc"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };

@@ -30,8 +30,22 @@
 
 namespace furrow::nodes {
 
+struct LineSetObject;
+
 class WrinkleSolver final : public graph::Node {
  public:
+  // The plugs, in declaration order (graph/plug.h); the diagnostic outputs (stretched, iterations,
+  // depthLimited, depthRatio) are SolvedDiagnostics' (src/solved_entries.h), shared by both solvers.
+  struct Plugs {
+    static constexpr graph::ObjectInput<LineSetObject> lineSet{"lineSet"};
+    static constexpr graph::Input<std::vector<double>> shrink{"shrink"};
+    static constexpr graph::Input<std::string> method{"method"};
+    static constexpr graph::Input<double> depthLimitKnee{"depthLimitKnee"};
+    static constexpr graph::Input<bool> warmStart{"warmStart"};
+    static constexpr graph::Output<std::vector<double>> depth{"depth"};
+    static constexpr graph::Output<std::vector<double>> stationDepth{"stationDepth"};
+    static constexpr graph::Output<std::vector<double>> halfWidth{"halfWidth"};
+  };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
 };
