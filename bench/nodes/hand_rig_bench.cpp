@@ -4,6 +4,11 @@
 // output buffers reused), interleaved in one loop and timed in thread CPU time. Two rigs:
 // samples/hand_rig.json (the fist, frames 0-48) and samples/body_rig.json (body_bend, frames 0-24).
 // Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard). Skips without the asset.
+//
+// BM_SampleRigBind: the bind of the sample hand rig (lines -> voronoiRegion -> remesh -> merge, the
+// mesh already read) from a freshly loaded graph, with merge.distance = skin (the default, region
+// vertices placed on the skin) and = uv (the model before it), interleaved; counters bind_s,
+// bind_uv_s and skin_over_uv (the regions issue asked for the bind within 1.5x of its 0.25 s).
 #include <furrow/animation/forward_kinematics.h>
 #include <furrow/animation/linear_blend_skinning.h>
 #include <furrow/graph/furrow_graph.h>
@@ -69,8 +74,36 @@ void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, cons
   state.counters["rig_over_lbs"] = rigTime / lbs;
 }
 
+// Seconds (thread CPU) to bind a freshly loaded sample hand rig with merge.distance = `distance`.
+double bindSeconds(const std::filesystem::path& rig, const char* distance) {
+  auto g = graph::loadRig(rig, nodes::builtinRegistry());
+  g->setValue("merge.distance", std::string(distance));
+  benchmark::DoNotOptimize(g->getObject<nodes::MeshObject>(meshSourceOf(*g) + ".mesh").get());  // the read is not the bind
+  const double t0 = threadNanoseconds();
+  benchmark::DoNotOptimize(g->getObject<nodes::MergedMeshObject>("merge.merged").get());
+  return (threadNanoseconds() - t0) / 1e9;
+}
+
+void BM_SampleRigBind(benchmark::State& state) {
+  if (!std::filesystem::exists(FURROW_SOURCE_DIR "/samples/assets/left.glb")) {
+    state.SkipWithError("samples/assets/left.glb missing: run samples/fetch_sample.sh");
+    return;
+  }
+  const std::filesystem::path rig = FURROW_SOURCE_DIR "/samples/hand_rig.json";
+  double skin = 0, uv = 0;
+  for (auto _ : state) {
+    skin += bindSeconds(rig, "skin");
+    uv += bindSeconds(rig, "uv");
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["bind_s"] = skin / n;
+  state.counters["bind_uv_s"] = uv / n;
+  state.counters["skin_over_uv"] = skin / uv;
+}
+
 }  // namespace
 
+BENCHMARK(BM_SampleRigBind)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, hand, "hand_rig.json", "left.glb", 48)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, body, "body_rig.json", "body.glb", 24)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK_MAIN();
