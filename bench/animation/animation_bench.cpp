@@ -9,8 +9,8 @@
 // every finger MCP / PIP / DIP joint (12 lines), the vertices within the reach A = k a0 of the
 // joint's plane (a fixed width in metres, so the same fraction of any density). The whole rig
 // through the graph is bench/nodes/hand_rig_bench.cpp.
-#include "furrow/animation/frame_evaluator.h"
 #include "furrow/animation/dual_quaternion_skinning.h"
+#include "furrow/animation/frame_evaluator.h"
 #include "furrow/animation/linear_blend_skinning.h"
 #include "furrow/animation/pose_file.h"
 #include "furrow/mesh/loop_subdivision.h"
@@ -199,12 +199,12 @@ void BM_Growth(benchmark::State& state) {
     dense_evaluator.evaluate(dense.poses[f], dense.depths[f], dense_p, dense_n);
     benchmark::DoNotOptimize(dense_p.data());
     const double t2 = threadNanoseconds();
-    linearBlendSkinning(base.mesh.positions, base.mesh.normals, base.mesh.joints, base.mesh.weights,
-                        base.skinning[f], base_p, base_n);
+    linearBlendSkinning(base.mesh.positions, base.mesh.normals, base.mesh.joints, base.mesh.weights, base.skinning[f], base_p,
+                        base_n);
     benchmark::DoNotOptimize(base_p.data());
     const double t3 = threadNanoseconds();
-    linearBlendSkinning(dense.mesh.positions, dense.mesh.normals, dense.mesh.joints, dense.mesh.weights,
-                        dense.skinning[f], dense_p, dense_n);
+    linearBlendSkinning(dense.mesh.positions, dense.mesh.normals, dense.mesh.joints, dense.mesh.weights, dense.skinning[f],
+                        dense_p, dense_n);
     benchmark::DoNotOptimize(dense_p.data());
     const double t4 = threadNanoseconds();
     base_frame += t1 - t0;

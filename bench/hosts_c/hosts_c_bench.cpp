@@ -32,12 +32,21 @@ std::filesystem::path sourceDir() {
   return env ? env : FURROW_DEFAULT_SOURCE_DIR;
 }
 
-const std::vector<const char*> kJoints = {
-    "thumb-metacarpal", "thumb-phalanx-proximal", "thumb-phalanx-distal",
-    "index-finger-phalanx-proximal", "index-finger-phalanx-intermediate", "index-finger-phalanx-distal",
-    "middle-finger-phalanx-proximal", "middle-finger-phalanx-intermediate", "middle-finger-phalanx-distal",
-    "ring-finger-phalanx-proximal", "ring-finger-phalanx-intermediate", "ring-finger-phalanx-distal",
-    "pinky-finger-phalanx-proximal", "pinky-finger-phalanx-intermediate", "pinky-finger-phalanx-distal"};
+const std::vector<const char*> kJoints = {"thumb-metacarpal",
+                                          "thumb-phalanx-proximal",
+                                          "thumb-phalanx-distal",
+                                          "index-finger-phalanx-proximal",
+                                          "index-finger-phalanx-intermediate",
+                                          "index-finger-phalanx-distal",
+                                          "middle-finger-phalanx-proximal",
+                                          "middle-finger-phalanx-intermediate",
+                                          "middle-finger-phalanx-distal",
+                                          "ring-finger-phalanx-proximal",
+                                          "ring-finger-phalanx-intermediate",
+                                          "ring-finger-phalanx-distal",
+                                          "pinky-finger-phalanx-proximal",
+                                          "pinky-finger-phalanx-intermediate",
+                                          "pinky-finger-phalanx-distal"};
 
 // Frame f's pose: every joint bent about x by an angle that changes with f (quats x y z w).
 void poseAt(double frame, std::vector<double>& quats) {
@@ -66,9 +75,11 @@ template <class A, class B>
 void timePair(double frame, A&& viaC, B&& viaCpp, double& cSeconds, double& cppSeconds) {
   const bool cFirst = static_cast<long long>(frame) % 2 == 0;
   const auto t0 = Clock::now();
-  if (cFirst) viaC(); else viaCpp();
+  if (cFirst) viaC();
+  else viaCpp();
   const auto t1 = Clock::now();
-  if (cFirst) viaCpp(); else viaC();
+  if (cFirst) viaCpp();
+  else viaC();
   const auto t2 = Clock::now();
   const double first = std::chrono::duration<double>(t1 - t0).count();
   const double second = std::chrono::duration<double>(t2 - t1).count();
@@ -162,8 +173,8 @@ constexpr const char* kDriverRig = R"({"format": 1,
 
 void jointAt(double frame, double m[16]) {
   const double angle = 0.6 + 0.5 * std::sin(0.1 * frame);
-  const double rows[16] = {1, 0, 0, 0, 0, std::cos(angle), -std::sin(angle), 1, 0, std::sin(angle), std::cos(angle), 0,
-                           0, 0, 0, 1};
+  const double rows[16] = {1, 0, 0, 0, 0, std::cos(angle), -std::sin(angle), 1, 0, std::sin(angle), std::cos(angle),
+                           0, 0, 0, 0, 1};
   std::memcpy(m, rows, sizeof rows);
 }
 

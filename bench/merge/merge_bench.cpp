@@ -27,7 +27,8 @@ void reportCounters(benchmark::State& state, const Case& c, const merge::MergedM
   for (int f = 0; f < c.base.triangleCount(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = c.base.triangles(f, k), b = c.base.triangles(f, (k + 1) % 3);
-      if (edges.insert({std::min(a, b), std::max(a, b)}).second) base_len += (c.base.positions.row(a) - c.base.positions.row(b)).norm();
+      if (edges.insert({std::min(a, b), std::max(a, b)}).second)
+        base_len += (c.base.positions.row(a) - c.base.positions.row(b)).norm();
     }
   base_len /= static_cast<double>(edges.size());
   double region_len = 0;
@@ -35,7 +36,8 @@ void reportCounters(benchmark::State& state, const Case& c, const merge::MergedM
   for (int f = 0; f < m.mesh.triangleCount(); ++f) {
     if (m.triangle_origin[static_cast<size_t>(f)].kind != merge::TriangleOrigin::Kind::Region) continue;
     for (int k = 0; k < 3; ++k)
-      region_len += (m.mesh.positions.row(m.mesh.triangles(f, k)) - m.mesh.positions.row(m.mesh.triangles(f, (k + 1) % 3))).norm();
+      region_len +=
+          (m.mesh.positions.row(m.mesh.triangles(f, k)) - m.mesh.positions.row(m.mesh.triangles(f, (k + 1) % 3))).norm();
     region_edges += 3;
   }
   region_len /= region_edges;

@@ -50,8 +50,7 @@ void BM_RegionAndRemesh(benchmark::State& state) {
   state.SetComplexityN(n);
   state.counters["triangles"] = static_cast<double>(triangles);
 }
-BENCHMARK(BM_RegionAndRemesh)->RangeMultiplier(2)->Range(16, 512)->Unit(benchmark::kMillisecond)
-    ->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_RegionAndRemesh)->RangeMultiplier(2)->Range(16, 512)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
 
 // Region + remesh of one long line (one group): the Voronoi diagram and mesher alone.
 void BM_OneLineRegionAndRemesh(benchmark::State& state) {
@@ -71,7 +70,10 @@ void BM_OneLineRegionAndRemesh(benchmark::State& state) {
   }
   state.SetComplexityN(n);
 }
-BENCHMARK(BM_OneLineRegionAndRemesh)->RangeMultiplier(2)->Range(64, 1024)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_OneLineRegionAndRemesh)
+    ->RangeMultiplier(2)
+    ->Range(64, 1024)
+    ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
 
 // After moving one line, only its group is rebuilt: cost relative to a full build of N groups.

@@ -25,7 +25,9 @@ namespace {
 
 void setFrame(graph::Graph& g, int frame) { g.setContext(graph::EvaluationContext::atFrame(frame)); }
 
-std::unique_ptr<graph::Graph> jointRig() { return graph::loadRig(FURROW_SOURCE_DIR "/samples/hand_rig.json", nodes::builtinRegistry()); }
+std::unique_ptr<graph::Graph> jointRig() {
+  return graph::loadRig(FURROW_SOURCE_DIR "/samples/hand_rig.json", nodes::builtinRegistry());
+}
 
 std::unique_ptr<graph::Graph> strainRig() {
   return graph::loadRig(FURROW_SOURCE_DIR "/samples/hand_rig_strain.json", nodes::builtinRegistry());

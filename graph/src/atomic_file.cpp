@@ -63,8 +63,7 @@ fs::path AtomicFileSet::stage(const fs::path& target) {
   checkTarget(target);
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(target, ec);
-  if (!canonical_.insert(ec ? target.lexically_normal() : canonical).second)
-    fail(target, "is written twice by the same command");
+  if (!canonical_.insert(ec ? target.lexically_normal() : canonical).second) fail(target, "is written twice by the same command");
   temporaries_.push_back(createTemporary(target));
   targets_.push_back(target);
   // A replaced file keeps its permissions (the temporary has the default ones).

@@ -11,10 +11,10 @@ struct Graph::NodeState {
     std::optional<PlugAddress> source;  // inputs: the connection feeding it
     Value cached;                       // outputs: last computed value, stale while dirty
     bool dirty = true;
-    bool failed = false;                // outputs: the last compute of this output failed
+    bool failed = false;  // outputs: the last compute of this output failed
     std::string error, errorNode, errorPlug;
-    std::vector<PlugAddress> readers;   // outputs: inputs connected to it
-    std::uint64_t epoch = 0;            // last dirty propagation that visited this plug
+    std::vector<PlugAddress> readers;  // outputs: inputs connected to it
+    std::uint64_t epoch = 0;           // last dirty propagation that visited this plug
   };
 
   std::string name;
@@ -27,9 +27,7 @@ struct Graph::NodeState {
 
   const PlugSpec& spec(int plug) const { return type->plugs()[plug]; }
   bool isOutput(int plug) const { return spec(plug).direction == Direction::Out; }
-  std::string where(int plug) const {
-    return "node '" + name + "' plug '" + spec(plug).name + "'";
-  }
+  std::string where(int plug) const { return "node '" + name + "' plug '" + spec(plug).name + "'"; }
 };
 
 namespace {
@@ -37,9 +35,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 bool validNodeName(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-  });
+  return !name.empty() && std::all_of(name.begin(), name.end(),
+                                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
 }  // namespace
@@ -47,8 +44,7 @@ bool validNodeName(const std::string& name) {
 // The ComputeContext the graph hands to one compute call.
 class Graph::Context final : public ComputeContext {
  public:
-  Context(Graph& graph, NodeState& node, int requested)
-      : graph_(graph), node_(node), requested_(requested) {}
+  Context(Graph& graph, NodeState& node, int requested) : graph_(graph), node_(node), requested_(requested) {}
 
   const std::string& nodeName() const override { return node_.name; }
   const std::string& requested() const override { return node_.spec(requested_).name; }
@@ -73,14 +69,14 @@ class Graph::Context final : public ComputeContext {
     const int plug = findPlug(name, Direction::Out);
     const PlugSpec& spec = node_.spec(plug);
     if (!valueHasType(value, spec.type)) {
-      throw GraphError(node_.where(plug) + ": compute set " + describeValueType(value) +
-                       ", the plug is " + std::string(valueTypeName(spec.type)));
+      throw GraphError(node_.where(plug) + ": compute set " + describeValueType(value) + ", the plug is " +
+                       std::string(valueTypeName(spec.type)));
     }
     if (spec.type == ValueType::Object) {
       const auto& object = std::get<ObjectPtr>(value);
       if (!object || (!spec.objectType.empty() && object->typeName() != spec.objectType)) {
-        throw GraphError(node_.where(plug) + ": compute set " + describeValueType(value) +
-                         ", the plug is object " + spec.objectType);
+        throw GraphError(node_.where(plug) + ": compute set " + describeValueType(value) + ", the plug is object " +
+                         spec.objectType);
       }
     }
     for (auto& [p, v] : results) {
@@ -92,9 +88,7 @@ class Graph::Context final : public ComputeContext {
     results.emplace_back(plug, std::move(value));
   }
 
-  const Value& previous(std::string_view name) const override {
-    return node_.plugs[findPlug(name, Direction::Out)].cached;
-  }
+  const Value& previous(std::string_view name) const override { return node_.plugs[findPlug(name, Direction::Out)].cached; }
   const EvaluationContext& context() const override { return graph_.context_; }
   std::filesystem::path resolvePath(const std::string& path) const override {
     std::filesystem::path p(path);
@@ -112,8 +106,7 @@ class Graph::Context final : public ComputeContext {
     const int plug = node_.type->findPlug(name);
     if (plug < 0 || node_.spec(plug).direction != direction) {
       throw GraphError("node '" + node_.name + "': compute used unknown " +
-                       (direction == Direction::In ? "input '" : "output '") + std::string(name) +
-                       "'");
+                       (direction == Direction::In ? "input '" : "output '") + std::string(name) + "'");
     }
     return plug;
   }
@@ -143,16 +136,14 @@ Graph::PlugAddress Graph::resolve(const std::string& plug) const {
   if (index < 0) {
     std::string known;
     for (const auto& p : node.type->plugs()) known += (known.empty() ? "" : ", ") + p.name;
-    throw GraphError("node '" + node.name + "' (" + node.type->name() + ") has no plug '" +
-                     plugName + "' (plugs: " + known + ")");
+    throw GraphError("node '" + node.name + "' (" + node.type->name() + ") has no plug '" + plugName + "' (plugs: " + known +
+                     ")");
   }
   return {&node, index};
 }
 
 void Graph::addNode(const std::string& type, const std::string& name) {
-  if (!validNodeName(name)) {
-    throw GraphError("invalid node name '" + name + "': use letters, digits, '_' and '-'");
-  }
+  if (!validNodeName(name)) { throw GraphError("invalid node name '" + name + "': use letters, digits, '_' and '-'"); }
   if (byName_.count(name)) throw GraphError("a node named '" + name + "' already exists");
   const NodeType& nodeType = registry_.require(type);
   auto node = std::make_unique<NodeState>();
@@ -193,9 +184,8 @@ void Graph::setValue(const std::string& plug, Value value) {
   }
   auto& state = node.plugs[address.plug];
   if (state.source) {
-    throw GraphError(node.where(address.plug) + " is connected from '" + state.source->node->name +
-                     "." + state.source->node->spec(state.source->plug).name +
-                     "'; disconnect it before setting a value");
+    throw GraphError(node.where(address.plug) + " is connected from '" + state.source->node->name + "." +
+                     state.source->node->spec(state.source->plug).name + "'; disconnect it before setting a value");
   }
   Value checked = validatePlugValue(node.spec(address.plug), std::move(value), node.where(address.plug));
   state.authored = std::move(checked);
@@ -241,27 +231,24 @@ void Graph::connect(const std::string& source, const std::string& destination) {
   }
   const PlugSpec& from = src.node->spec(src.plug);
   const PlugSpec& to = dst.node->spec(dst.plug);
-  const bool objectsMatch = from.type != ValueType::Object || to.objectType.empty() ||
-                            from.objectType == to.objectType;
+  const bool objectsMatch = from.type != ValueType::Object || to.objectType.empty() || from.objectType == to.objectType;
   if (from.type != to.type || !objectsMatch) {
     auto typeText = [](const PlugSpec& s) {
       return std::string(valueTypeName(s.type)) + (s.objectType.empty() ? "" : " " + s.objectType);
     };
-    throw GraphError("cannot connect '" + source + "' (" + typeText(from) + ") to '" + destination +
-                     "' (" + typeText(to) + "): types differ");
+    throw GraphError("cannot connect '" + source + "' (" + typeText(from) + ") to '" + destination + "' (" + typeText(to) +
+                     "): types differ");
   }
   auto& state = dst.node->plugs[dst.plug];
   if (state.source) {
-    throw GraphError(dst.node->where(dst.plug) + " is already connected from '" +
-                     state.source->node->name + "." + state.source->node->spec(state.source->plug).name +
-                     "'; disconnect it first");
+    throw GraphError(dst.node->where(dst.plug) + " is already connected from '" + state.source->node->name + "." +
+                     state.source->node->spec(state.source->plug).name + "'; disconnect it first");
   }
   const auto cycle = pathBetween(*dst.node, *src.node);
   if (!cycle.empty()) {
     std::string text;
     for (const auto& n : cycle) text += n + " -> ";
-    throw GraphError("connecting '" + source + "' to '" + destination +
-                     "' would close a cycle: " + text + dst.node->name);
+    throw GraphError("connecting '" + source + "' to '" + destination + "' would close a cycle: " + text + dst.node->name);
   }
   state.source = src;
   src.node->plugs[src.plug].readers.push_back(dst);
@@ -281,8 +268,7 @@ void Graph::disconnect(const std::string& destination) {
 }
 
 void Graph::setContext(const EvaluationContext& context) {
-  const bool changed = context.time != context_.time || context.frame != context_.frame ||
-                       context.fps != context_.fps;
+  const bool changed = context.time != context_.time || context.frame != context_.frame || context.fps != context_.fps;
   context_ = context;
   if (!changed) return;
   ++dirtyEpoch_;
@@ -321,8 +307,7 @@ const Value& Graph::pull(NodeState& node, int output) {
     return plug.cached;
   }
   if (node.computing) {
-    throw ComputeError(node.where(output) + ": re-entered while computing", node.name,
-                       node.spec(output).name);
+    throw ComputeError(node.where(output) + ": re-entered while computing", node.name, node.spec(output).name);
   }
   Context context(*this, node, output);
   std::optional<ComputeError> failure;
@@ -330,19 +315,15 @@ const Value& Graph::pull(NodeState& node, int output) {
   const auto start = Clock::now();
   try {
     node.impl->compute(context);
-    const bool setRequested = std::any_of(context.results.begin(), context.results.end(),
-                                          [&](const auto& r) { return r.first == output; });
+    const bool setRequested =
+        std::any_of(context.results.begin(), context.results.end(), [&](const auto& r) { return r.first == output; });
     if (!setRequested) throw GraphError("compute did not set this output");
-  } catch (const ComputeError& upstream) {
-    failure.emplace(upstream);
-  } catch (const std::exception& e) {
+  } catch (const ComputeError& upstream) { failure.emplace(upstream); } catch (const std::exception& e) {
     const std::string what = e.what();
     const std::string prefix = node.where(output);
-    failure.emplace(what.rfind("node '" + node.name + "'", 0) == 0 ? what : prefix + ": " + what,
-                    node.name, node.spec(output).name);
-  } catch (...) {
-    failure.emplace(node.where(output) + ": unknown exception", node.name, node.spec(output).name);
-  }
+    failure.emplace(what.rfind("node '" + node.name + "'", 0) == 0 ? what : prefix + ": " + what, node.name,
+                    node.spec(output).name);
+  } catch (...) { failure.emplace(node.where(output) + ": unknown exception", node.name, node.spec(output).name); }
   node.computing = false;
   const double inclusiveSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   node.stats.computes += 1;
@@ -427,9 +408,7 @@ std::string Graph::nodeError(const std::string& name) const {
   return {};
 }
 
-std::vector<std::string> Graph::nodeWarnings(const std::string& node) const {
-  return requireNode(node).warnings;
-}
+std::vector<std::string> Graph::nodeWarnings(const std::string& node) const { return requireNode(node).warnings; }
 
 NodeStatistics Graph::statistics(const std::string& node) const { return requireNode(node).stats; }
 

@@ -11,8 +11,7 @@ namespace furrow::graph {
 namespace {
 
 bool isNumeric(ValueType t) {
-  return t == ValueType::Int || t == ValueType::Double || t == ValueType::IntArray ||
-         t == ValueType::DoubleArray;
+  return t == ValueType::Int || t == ValueType::Double || t == ValueType::IntArray || t == ValueType::DoubleArray;
 }
 
 std::string formatNumber(double v) {
@@ -31,20 +30,20 @@ void forEachScalar(const Value& value, F check) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, Int> || std::is_same_v<T, double>) {
           check(static_cast<double>(v));
-        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> ||
-                             std::is_same_v<T, Vec4> || std::is_same_v<T, Mat4>) {
+        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> || std::is_same_v<T, Vec4> ||
+                             std::is_same_v<T, Mat4>) {
           for (Eigen::Index i = 0; i < v.size(); ++i) check(v.data()[i]);
         } else if constexpr (std::is_same_v<T, Quat>) {
           for (int i = 0; i < 4; ++i) check(v.coeffs()[i]);
-        } else if constexpr (std::is_same_v<T, std::vector<Int>> ||
-                             std::is_same_v<T, std::vector<double>>) {
+        } else if constexpr (std::is_same_v<T, std::vector<Int>> || std::is_same_v<T, std::vector<double>>) {
           for (auto e : v) check(static_cast<double>(e));
-        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> ||
-                             std::is_same_v<T, std::vector<Vec3>> ||
+        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> || std::is_same_v<T, std::vector<Vec3>> ||
                              std::is_same_v<T, std::vector<Mat4>>) {
-          for (const auto& e : v) for (Eigen::Index i = 0; i < e.size(); ++i) check(e.data()[i]);
+          for (const auto& e : v)
+            for (Eigen::Index i = 0; i < e.size(); ++i) check(e.data()[i]);
         } else if constexpr (std::is_same_v<T, std::vector<Quat>>) {
-          for (const auto& e : v) for (int i = 0; i < 4; ++i) check(e.coeffs()[i]);
+          for (const auto& e : v)
+            for (int i = 0; i < 4; ++i) check(e.coeffs()[i]);
         }
       },
       value);
@@ -62,28 +61,22 @@ Value validatePlugValue(const PlugSpec& spec, Value value, const std::string& wh
   }
   if (!valueHasType(value, spec.type)) {
     throw GraphError(where + ": expects " + std::string(valueTypeName(spec.type)) +
-                     (spec.objectType.empty() ? "" : " " + spec.objectType) + ", got " +
-                     describeValueType(value));
+                     (spec.objectType.empty() ? "" : " " + spec.objectType) + ", got " + describeValueType(value));
   }
   if (spec.type == ValueType::Object) {
     const auto& object = std::get<ObjectPtr>(value);
     if (object && !spec.objectType.empty() && object->typeName() != spec.objectType) {
-      throw GraphError(where + ": expects a " + spec.objectType + " object, got " +
-                       std::string(object->typeName()));
+      throw GraphError(where + ": expects a " + spec.objectType + " object, got " + std::string(object->typeName()));
     }
     return value;
   }
   forEachScalar(value, [&](double x) {
-    if (!std::isfinite(x) && !spec.allowNonFinite) {
-      throw GraphError(where + ": value " + formatNumber(x) + " is not finite");
-    }
+    if (!std::isfinite(x) && !spec.allowNonFinite) { throw GraphError(where + ": value " + formatNumber(x) + " is not finite"); }
     if (spec.minimum && x < *spec.minimum) {
-      throw GraphError(where + ": value " + formatNumber(x) + " is below the minimum " +
-                       formatNumber(*spec.minimum));
+      throw GraphError(where + ": value " + formatNumber(x) + " is below the minimum " + formatNumber(*spec.minimum));
     }
     if (spec.maximum && x > *spec.maximum) {
-      throw GraphError(where + ": value " + formatNumber(x) + " is above the maximum " +
-                       formatNumber(*spec.maximum));
+      throw GraphError(where + ": value " + formatNumber(x) + " is above the maximum " + formatNumber(*spec.maximum));
     }
   });
   if (!spec.choices.empty()) {
@@ -127,8 +120,7 @@ Json NodeType::describe() const {
   }
   Json time = Json::array();
   for (int out : timeDependent_) time.push_back(plugs_[out].name);
-  Json described = {{"name", name_}, {"version", version_}, {"doc", doc_}, {"plugs", plugs},
-                    {"timeDependent", time}};
+  Json described = {{"name", name_}, {"version", version_}, {"doc", doc_}, {"plugs", plugs}, {"timeDependent", time}};
   if (!constant_.empty()) {
     Json constant = Json::array();
     for (int out : constant_) constant.push_back(plugs_[out].name);
@@ -184,8 +176,7 @@ NodeTypeBuilder::PlugBuilder NodeTypeBuilder::add(PlugSpec spec) {
   return PlugBuilder(*this, type_.plugs_.size() - 1);
 }
 
-NodeTypeBuilder::PlugBuilder NodeTypeBuilder::input(std::string name, ValueType type,
-                                                    Value defaultValue) {
+NodeTypeBuilder::PlugBuilder NodeTypeBuilder::input(std::string name, ValueType type, Value defaultValue) {
   PlugSpec spec;
   spec.name = std::move(name);
   spec.type = type;
@@ -223,14 +214,12 @@ std::string NodeTypeBuilder::where(const std::string& plug) const {
 int NodeTypeBuilder::requirePlug(const std::string& name, Direction direction) const {
   const int index = type_.findPlug(name);
   if (index < 0 || type_.plugs_[index].direction != direction) {
-    throw GraphError(where(name) + ": no such " +
-                     (direction == Direction::In ? "input" : "output"));
+    throw GraphError(where(name) + ": no such " + (direction == Direction::In ? "input" : "output"));
   }
   return index;
 }
 
-void NodeTypeBuilder::affects(const std::vector<std::string>& inputs,
-                              const std::vector<std::string>& outputs) {
+void NodeTypeBuilder::affects(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
   for (const auto& in : inputs) {
     const int i = requirePlug(in, Direction::In);
     for (const auto& out : outputs) {
@@ -251,9 +240,7 @@ void NodeTypeBuilder::constant(const std::vector<std::string>& outputs) {
 
 void NodeTypeBuilder::migration(Migration migrate) { type_.migration_ = std::move(migrate); }
 
-void NodeTypeBuilder::factory(std::function<std::unique_ptr<Node>()> make) {
-  type_.factory_ = std::move(make);
-}
+void NodeTypeBuilder::factory(std::function<std::unique_ptr<Node>()> make) { type_.factory_ = std::move(make); }
 
 // Every output is affected by an input, time-dependent, or declared constant (and a constant one
 // is neither of the others): a forgotten affects() would otherwise leave a cache never dirtied.
@@ -291,9 +278,7 @@ std::shared_ptr<const NodeType> NodeTypeBuilder::build() {
     if (!plug.choices.empty() && plug.type != ValueType::String) {
       throw GraphError(where(plug.name) + ": choices need a string plug");
     }
-    if (plug.minimum && !isNumeric(plug.type)) {
-      throw GraphError(where(plug.name) + ": a range needs a numeric plug");
-    }
+    if (plug.minimum && !isNumeric(plug.type)) { throw GraphError(where(plug.name) + ": a range needs a numeric plug"); }
   }
   for (auto& list : type_.affects_) std::sort(list.begin(), list.end());
   std::sort(type_.timeDependent_.begin(), type_.timeDependent_.end());

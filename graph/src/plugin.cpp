@@ -17,26 +17,21 @@ LoadedPlugin loadPlugin(const std::filesystem::path& file, Registry& registry) {
   auto entry = reinterpret_cast<EntryPoint>(dlsym(handle, kPluginEntryPoint));
   if (!entry) {
     dlclose(handle);
-    throw PluginError(where + ": not a Furrow plugin (no " + kPluginEntryPoint +
-                      " entry point; define one with FURROW_PLUGIN)");
+    throw PluginError(where + ": not a Furrow plugin (no " + kPluginEntryPoint + " entry point; define one with FURROW_PLUGIN)");
   }
   const PluginInfo* info = entry();
   const SdkVersion sdk = sdkVersion();
   if (!info || info->sdkVersionMajor != sdk.major) {
-    const std::string built = info ? std::to_string(info->sdkVersionMajor) + "." +
-                                         std::to_string(info->sdkVersionMinor)
-                                   : "unknown";
+    const std::string built =
+        info ? std::to_string(info->sdkVersionMajor) + "." + std::to_string(info->sdkVersionMinor) : "unknown";
     dlclose(handle);
-    throw PluginError(where + ": built for Furrow SDK " + built + ", this is SDK " +
-                      std::to_string(sdk.major) + "." + std::to_string(sdk.minor) +
-                      "; rebuild the plugin against this SDK");
+    throw PluginError(where + ": built for Furrow SDK " + built + ", this is SDK " + std::to_string(sdk.major) + "." +
+                      std::to_string(sdk.minor) + "; rebuild the plugin against this SDK");
   }
   const auto before = registry.typeNames();
   try {
     info->initialize(registry);
-  } catch (const std::exception& e) {
-    throw PluginError(where + ": initialize failed: " + e.what());
-  }
+  } catch (const std::exception& e) { throw PluginError(where + ": initialize failed: " + e.what()); }
   // The handle is deliberately kept open: the registered types' code lives in the library.
   LoadedPlugin loaded{info->name, info->version, file, {}};
   for (const auto& name : registry.typeNames()) {
@@ -70,9 +65,7 @@ std::vector<LoadedPlugin> loadPluginsFromSearchPath(Registry& registry, std::vec
     for (const auto& file : files) {
       try {
         loaded.push_back(loadPlugin(file, registry));
-      } catch (const PluginError& e) {
-        errors.push_back(e.what());
-      }
+      } catch (const PluginError& e) { errors.push_back(e.what()); }
     }
   }
   return loaded;

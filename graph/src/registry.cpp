@@ -8,9 +8,7 @@ Registry& Registry::global() {
 }
 
 void Registry::add(std::shared_ptr<const NodeType> type) {
-  if (types_.count(type->name())) {
-    throw GraphError("node type '" + type->name() + "' is already registered");
-  }
+  if (types_.count(type->name())) { throw GraphError("node type '" + type->name() + "' is already registered"); }
   types_.emplace(type->name(), std::move(type));
 }
 
@@ -23,8 +21,7 @@ const NodeType& Registry::require(std::string_view name) const {
   if (const NodeType* type = find(name)) return *type;
   std::string known;
   for (const auto& [n, t] : types_) known += (known.empty() ? "" : ", ") + n;
-  throw GraphError("unknown node type '" + std::string(name) + "' (known types: " +
-                   (known.empty() ? "none" : known) + ")");
+  throw GraphError("unknown node type '" + std::string(name) + "' (known types: " + (known.empty() ? "none" : known) + ")");
 }
 
 std::vector<std::string> Registry::typeNames() const {

@@ -110,9 +110,7 @@ class Loader {
       throw RigLoadError(problems_);
     }
     for (const auto& [key, value] : rig.items()) {
-      if (key != "format" && key != "nodes" && key != "connections") {
-        problem("unknown top-level key \"" + key + "\"");
-      }
+      if (key != "format" && key != "nodes" && key != "connections") { problem("unknown top-level key \"" + key + "\""); }
     }
     if (!rig.contains("format") || rig["format"] != kRigFormat) {
       problem("\"format\" must be " + std::to_string(kRigFormat) + ", found " +
@@ -153,9 +151,7 @@ class Loader {
     if (!type) {
       try {
         registry_.require(typeName);
-      } catch (const GraphError& e) {
-        problem(where + ": " + e.what());
-      }
+      } catch (const GraphError& e) { problem(where + ": " + e.what()); }
       return;
     }
     int version = type->version();
@@ -165,13 +161,13 @@ class Loader {
       // Compared before narrowing: 4294967297 must not wrap to 1.
       if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
                                  : (v.get<std::int64_t>() > std::numeric_limits<int>::max() || v.get<std::int64_t>() < 1))
-        return problem(where + ": \"typeVersion\" " + v.dump() + " is out of range (node type '" + typeName +
-                       "' has version " + std::to_string(type->version()) + ")");
+        return problem(where + ": \"typeVersion\" " + v.dump() + " is out of range (node type '" + typeName + "' has version " +
+                       std::to_string(type->version()) + ")");
       version = v.get<int>();
     }
     if (version > type->version()) {
-      return problem(where + ": saved by version " + std::to_string(version) + " of node type '" +
-                     typeName + "', this SDK has version " + std::to_string(type->version()));
+      return problem(where + ": saved by version " + std::to_string(version) + " of node type '" + typeName +
+                     "', this SDK has version " + std::to_string(type->version()));
     }
     if (version < 1) return problem(where + ": \"typeVersion\" must be >= 1");
     Json values = entry.value("values", Json::object());
@@ -185,9 +181,7 @@ class Loader {
     }
     try {
       graph.addNode(typeName, name);
-    } catch (const GraphError& e) {
-      return problem(where + ": " + e.what());
-    }
+    } catch (const GraphError& e) { return problem(where + ": " + e.what()); }
     for (const auto& [plugName, json] : values.items()) {
       const int plug = type->findPlug(plugName);
       if (plug < 0) {
@@ -221,16 +215,14 @@ class Loader {
     for (size_t i = 0; i < connections.size(); ++i) {
       const std::string where = "connections[" + std::to_string(i) + "]";
       const Json& c = connections[i];
-      if (!c.is_object() || !c.contains("from") || !c.contains("to") || !c["from"].is_string() ||
-          !c["to"].is_string() || c.size() != 2) {
+      if (!c.is_object() || !c.contains("from") || !c.contains("to") || !c["from"].is_string() || !c["to"].is_string() ||
+          c.size() != 2) {
         problem(where + ": must be {\"from\": \"node.plug\", \"to\": \"node.plug\"}");
         continue;
       }
       try {
         graph.connect(c["from"], c["to"]);
-      } catch (const GraphError& e) {
-        problem(where + ": " + e.what());
-      }
+      } catch (const GraphError& e) { problem(where + ": " + e.what()); }
     }
   }
 
@@ -242,8 +234,7 @@ class Loader {
 }  // namespace
 
 std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& sourceName,
-                                   const std::filesystem::path& baseDirectory,
-                                   const Registry& registry) {
+                                   const std::filesystem::path& baseDirectory, const Registry& registry) {
   return Loader(sourceName, registry).load(text, baseDirectory);
 }
 
@@ -296,9 +287,7 @@ void saveRig(const Graph& graph, const std::filesystem::path& file) {
   const std::string text = saveRigText(graph);
   try {
     writeFileAtomically(file, text);
-  } catch (const FileError& e) {
-    throw GraphError(std::string(e.what()) + " (the rig file)");
-  }
+  } catch (const FileError& e) { throw GraphError(std::string(e.what()) + " (the rig file)"); }
 }
 
 }  // namespace furrow::graph

@@ -8,16 +8,14 @@
 namespace furrow::graph {
 namespace {
 
-constexpr std::array<std::string_view, 18> kTypeNames = {
-    "bool",   "int",    "double",   "string",  "vec2",    "vec3",
-    "vec4",   "quat",   "mat4",     "int[]",   "double[]", "string[]",
-    "vec2[]", "vec3[]", "quat[]",   "mat4[]",  "json",    "object"};
+constexpr std::array<std::string_view, 18> kTypeNames = {"bool",   "int",    "double", "string", "vec2",     "vec3",
+                                                         "vec4",   "quat",   "mat4",   "int[]",  "double[]", "string[]",
+                                                         "vec2[]", "vec3[]", "quat[]", "mat4[]", "json",     "object"};
 
 std::string jsonKind(const Json& json) { return json.type_name(); }
 
 [[noreturn]] void expected(std::string_view what, const Json& json) {
-  throw GraphError("expected " + std::string(what) + ", found " + jsonKind(json) + " " +
-                   json.dump().substr(0, 60));
+  throw GraphError("expected " + std::string(what) + ", found " + jsonKind(json) + " " + json.dump().substr(0, 60));
 }
 
 double numberFromJson(const Json& json) {
@@ -53,9 +51,7 @@ std::vector<T> arrayFromJson(const Json& json, Parse parse) {
   for (size_t i = 0; i < json.size(); ++i) {
     try {
       out.push_back(parse(json[i]));
-    } catch (const GraphError& e) {
-      throw GraphError("element " + std::to_string(i) + ": " + e.what());
-    }
+    } catch (const GraphError& e) { throw GraphError("element " + std::to_string(i) + ": " + e.what()); }
   }
   return out;
 }
@@ -116,9 +112,7 @@ ValueType valueTypeFromName(std::string_view name) {
 
 bool isEmpty(const Value& value) { return value.index() == 0; }
 
-bool valueHasType(const Value& value, ValueType type) {
-  return value.index() == static_cast<size_t>(type) + 1;
-}
+bool valueHasType(const Value& value, ValueType type) { return value.index() == static_cast<size_t>(type) + 1; }
 
 std::string describeValueType(const Value& value) {
   if (isEmpty(value)) return "no value";
@@ -136,22 +130,18 @@ Json valueToJson(const Value& value) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, std::monostate>) {
           return nullptr;
-        } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, Int> ||
-                             std::is_same_v<T, double> || std::is_same_v<T, std::string> ||
-                             std::is_same_v<T, std::vector<Int>> ||
-                             std::is_same_v<T, std::vector<double>> ||
-                             std::is_same_v<T, std::vector<std::string>> ||
+        } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, Int> || std::is_same_v<T, double> ||
+                             std::is_same_v<T, std::string> || std::is_same_v<T, std::vector<Int>> ||
+                             std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>> ||
                              std::is_same_v<T, Json>) {
           return Json(v);
-        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> ||
-                             std::is_same_v<T, Vec4>) {
+        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> || std::is_same_v<T, Vec4>) {
           return vectorToJson(v);
         } else if constexpr (std::is_same_v<T, Quat>) {
           return quatToJson(v);
         } else if constexpr (std::is_same_v<T, Mat4>) {
           return matrixToJson(v);
-        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> ||
-                             std::is_same_v<T, std::vector<Vec3>>) {
+        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> || std::is_same_v<T, std::vector<Vec3>>) {
           return arrayToJson(v, [](const auto& e) { return vectorToJson(e); });
         } else if constexpr (std::is_same_v<T, std::vector<Quat>>) {
           return arrayToJson(v, quatToJson);
@@ -169,25 +159,40 @@ Value valueFromJson(const Json& json, ValueType type) {
     case ValueType::Bool:
       if (!json.is_boolean()) expected("true or false", json);
       return json.get<bool>();
-    case ValueType::Int: return intFromJson(json);
-    case ValueType::Double: return numberFromJson(json);
-    case ValueType::String: return stringFromJson(json);
-    case ValueType::Vec2: return Vec2(vectorFromJson<2>(json));
-    case ValueType::Vec3: return Vec3(vectorFromJson<3>(json));
-    case ValueType::Vec4: return Vec4(vectorFromJson<4>(json));
-    case ValueType::Quat: return quatFromJson(json);
-    case ValueType::Mat4: return matrixFromJson(json);
-    case ValueType::IntArray: return arrayFromJson<Int>(json, intFromJson);
-    case ValueType::DoubleArray: return arrayFromJson<double>(json, numberFromJson);
-    case ValueType::StringArray: return arrayFromJson<std::string>(json, stringFromJson);
+    case ValueType::Int:
+      return intFromJson(json);
+    case ValueType::Double:
+      return numberFromJson(json);
+    case ValueType::String:
+      return stringFromJson(json);
+    case ValueType::Vec2:
+      return Vec2(vectorFromJson<2>(json));
+    case ValueType::Vec3:
+      return Vec3(vectorFromJson<3>(json));
+    case ValueType::Vec4:
+      return Vec4(vectorFromJson<4>(json));
+    case ValueType::Quat:
+      return quatFromJson(json);
+    case ValueType::Mat4:
+      return matrixFromJson(json);
+    case ValueType::IntArray:
+      return arrayFromJson<Int>(json, intFromJson);
+    case ValueType::DoubleArray:
+      return arrayFromJson<double>(json, numberFromJson);
+    case ValueType::StringArray:
+      return arrayFromJson<std::string>(json, stringFromJson);
     case ValueType::Vec2Array:
       return arrayFromJson<Vec2>(json, [](const Json& j) { return Vec2(vectorFromJson<2>(j)); });
     case ValueType::Vec3Array:
       return arrayFromJson<Vec3>(json, [](const Json& j) { return Vec3(vectorFromJson<3>(j)); });
-    case ValueType::QuatArray: return arrayFromJson<Quat>(json, quatFromJson);
-    case ValueType::Mat4Array: return arrayFromJson<Mat4>(json, matrixFromJson);
-    case ValueType::Json: return json;
-    case ValueType::Object: break;
+    case ValueType::QuatArray:
+      return arrayFromJson<Quat>(json, quatFromJson);
+    case ValueType::Mat4Array:
+      return arrayFromJson<Mat4>(json, matrixFromJson);
+    case ValueType::Json:
+      return json;
+    case ValueType::Object:
+      break;
   }
   throw GraphError("object plugs cannot be given values in a rig file; connect them");
 }
@@ -202,19 +207,18 @@ bool valuesEqual(const Value& a, const Value& b) {
           return true;
         } else if constexpr (std::is_same_v<T, double>) {
           return std::memcmp(&x, &y, sizeof(double)) == 0;
-        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> ||
-                             std::is_same_v<T, Vec4> || std::is_same_v<T, Mat4>) {
+        } else if constexpr (std::is_same_v<T, Vec2> || std::is_same_v<T, Vec3> || std::is_same_v<T, Vec4> ||
+                             std::is_same_v<T, Mat4>) {
           return bitsEqual(x, y);
         } else if constexpr (std::is_same_v<T, Quat>) {
           return bitsEqual(x.coeffs(), y.coeffs());
         } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-          return x.size() == y.size() &&
-                 (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
-        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> ||
-                             std::is_same_v<T, std::vector<Vec3>> ||
+          return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
+        } else if constexpr (std::is_same_v<T, std::vector<Vec2>> || std::is_same_v<T, std::vector<Vec3>> ||
                              std::is_same_v<T, std::vector<Mat4>>) {
           if (x.size() != y.size()) return false;
-          for (size_t i = 0; i < x.size(); ++i) if (!bitsEqual(x[i], y[i])) return false;
+          for (size_t i = 0; i < x.size(); ++i)
+            if (!bitsEqual(x[i], y[i])) return false;
           return true;
         } else if constexpr (std::is_same_v<T, std::vector<Quat>>) {
           if (x.size() != y.size()) return false;

@@ -51,12 +51,10 @@ long long parseInteger(const std::string& text, const std::string& option, long 
   if (text.empty()) throw UsageError(option + ": an integer is needed, got an empty value");
   long long value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error == std::errc::result_out_of_range || (error == std::errc() && end == text.data() + text.size() &&
-                                                  (value < minimum || value > maximum)))
-    throw UsageError(option + " '" + text + "': out of range [" + std::to_string(minimum) + ", " +
-                     std::to_string(maximum) + "]");
-  if (error != std::errc() || end != text.data() + text.size())
-    throw UsageError(option + " '" + text + "': not an integer");
+  if (error == std::errc::result_out_of_range ||
+      (error == std::errc() && end == text.data() + text.size() && (value < minimum || value > maximum)))
+    throw UsageError(option + " '" + text + "': out of range [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "]");
+  if (error != std::errc() || end != text.data() + text.size()) throw UsageError(option + " '" + text + "': not an integer");
   return value;
 }
 
@@ -65,9 +63,7 @@ CLI::Validator decimalNumber() {
       [](std::string& text) -> std::string {
         try {
           parseDecimal(text, "value");
-        } catch (const UsageError& e) {
-          return e.what();
-        }
+        } catch (const UsageError& e) { return e.what(); }
         return {};
       },
       "NUMBER", "decimal number");
@@ -78,9 +74,7 @@ CLI::Validator integerNumber() {
       [](std::string& text) -> std::string {
         try {
           parseInteger(text, "value", std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-        } catch (const UsageError& e) {
-          return e.what();
-        }
+        } catch (const UsageError& e) { return e.what(); }
         return {};
       },
       "INT", "integer");
@@ -101,8 +95,8 @@ FrameRange parseFrameRange(const std::string& text, const std::string& option) {
   if (last < first) throw UsageError(option + " " + text + ": the last frame is before the first");
   const long long count = last - first + 1;
   if (count > kMaxFramesPerCommand)
-    throw UsageError(option + " " + text + ": would evaluate " + std::to_string(count) + " frames; one command evaluates at most " +
-                     std::to_string(kMaxFramesPerCommand));
+    throw UsageError(option + " " + text + ": would evaluate " + std::to_string(count) +
+                     " frames; one command evaluates at most " + std::to_string(kMaxFramesPerCommand));
   return {static_cast<int>(first), static_cast<int>(last)};
 }
 

@@ -28,5 +28,4 @@ void addRegisteredCommands(CLI::App& app);
 
 }  // namespace furrow::cli
 
-#define FURROW_CLI_COMMAND(fn) \
-  static const bool furrow_cli_registered_##fn = ::furrow::cli::registerCommand(#fn, &fn);
+#define FURROW_CLI_COMMAND(fn) static const bool furrow_cli_registered_##fn = ::furrow::cli::registerCommand(#fn, &fn);

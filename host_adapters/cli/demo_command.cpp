@@ -48,8 +48,7 @@ struct DemoFileNames {
 
 DemoFileNames demoFileNames(const std::string& rigFile, const std::string& poseFile) {
   std::string rig = fs::path(rigFile).stem().string();
-  if (const size_t at = rig.find("_rig"); at != std::string::npos && at > 0 &&
-                                          (at + 4 == rig.size() || rig[at + 4] == '_'))
+  if (const size_t at = rig.find("_rig"); at != std::string::npos && at > 0 && (at + 4 == rig.size() || rig[at + 4] == '_'))
     rig.erase(at, 4);
   std::string pose = fs::path(poseFile).stem().string();
   if (pose.rfind(rig + "_", 0) == 0 && pose.size() > rig.size() + 1) pose.erase(0, rig.size() + 1);
@@ -67,25 +66,24 @@ std::string onlyFinalSkinNode(const graph::Graph& graph, const std::string& rigF
   const std::vector<std::string> skins = finalSkinNodes(graph);
   if (skins.size() == 1) return skins.front();
   if (skins.empty()) return onlyNodeOfType(graph, "skin", rigFile);  // its error: no node of that type
-  throw UsageError(rigFile + ": the rig has " + std::to_string(skins.size()) + " nodes of type 'skin' whose mesh no node reads (" +
-                   joinedNames(skins) + "); which one is the output is ambiguous");
+  throw UsageError(rigFile + ": the rig has " + std::to_string(skins.size()) +
+                   " nodes of type 'skin' whose mesh no node reads (" + joinedNames(skins) +
+                   "); which one is the output is ambiguous");
 }
 
 // Each node the demo reads: the rig's only one of its type, and its output skin (UsageError naming
 // the rig and type).
 DemoNodes findDemoNodes(const graph::Graph& graph, const std::string& rigFile) {
   return {onlyNodeOfType(graph, "meshSource", rigFile), onlyNodeOfType(graph, "remesh", rigFile),
-          onlyNodeOfType(graph, "merge", rigFile), onlyNodeOfType(graph, "pose", rigFile),
-          onlyFinalSkinNode(graph, rigFile)};
+          onlyNodeOfType(graph, "merge", rigFile), onlyNodeOfType(graph, "pose", rigFile), onlyFinalSkinNode(graph, rigFile)};
 }
 
 // What the rest pose evaluated to: the rig's objects, the time per node, every node's warnings.
 void printEvaluation(const graph::Graph& graph, const nodes::MeshObject& base, const nodes::RegionMeshesObject& meshes,
                      const nodes::MergedMeshObject& merged, double seconds) {
   std::cout << "  base mesh: " << base.summary() << "\n  " << meshes.regions->lines->summary() << "\n  "
-            << meshes.regions->summary() << "\n  " << meshes.summary() << "\n  " << merged.summary()
-            << "\n  evaluated in " << std::fixed
-            << std::setprecision(3) << seconds << " s:";
+            << meshes.regions->summary() << "\n  " << meshes.summary() << "\n  " << merged.summary() << "\n  evaluated in "
+            << std::fixed << std::setprecision(3) << seconds << " s:";
   for (const auto& node : graph.nodeNames()) {
     std::cout << " " << node << " " << std::setprecision(3) << graph.statistics(node).seconds << " s;";
   }
@@ -97,9 +95,8 @@ void printEvaluation(const graph::Graph& graph, const nodes::MeshObject& base, c
 
 // Stages region.svg (over the base mesh's UV layout), the merged mesh and region.json.
 void stageRestOutputs(mesh::AtomicFileSet& files, const fs::path& outDir, const std::string& mergedFile,
-                      const nodes::MeshObject& base,
-                      const nodes::RegionMeshesObject& meshes, const nodes::MergedMeshObject& merged,
-                      const nodes::SkeletonObject* skeleton) {
+                      const nodes::MeshObject& base, const nodes::RegionMeshesObject& meshes,
+                      const nodes::MergedMeshObject& merged, const nodes::SkeletonObject* skeleton) {
   const auto& lines = meshes.regions->lines->set;
   std::vector<region::Region> regions;
   std::vector<region::RegionMesh> regionMeshes;
@@ -128,15 +125,16 @@ std::vector<PosedMeshPtr> poseFrames(graph::Graph& graph, const DemoNodes& n) {
   const double lastFrame = std::ceil(graph.get<double>(n.pose + ".lastFrame"));
   if (!(lastFrame - firstFrame + 1 <= static_cast<double>(kMaxFramesPerCommand)) || std::abs(firstFrame) > 1e9)
     throw UsageError("the pose file's frames " + std::to_string(firstFrame) + " .. " + std::to_string(lastFrame) +
-                     " are out of range or more than one command evaluates (" + std::to_string(kMaxFramesPerCommand) + " frames)");
+                     " are out of range or more than one command evaluates (" + std::to_string(kMaxFramesPerCommand) +
+                     " frames)");
   const int first = static_cast<int>(firstFrame), last = static_cast<int>(lastFrame);
   std::cout << "  posing frames " << first << ".." << last << " (" << graph.get<std::string>(n.pose + ".file") << "):\n";
   std::vector<PosedMeshPtr> frames;
   const auto poseStart = Clock::now();
   forEachFrame(graph, plug, {first, last, graph.context().fps, true}, [&](int, const PosedMeshPtr& f) { frames.push_back(f); });
   const double poseSeconds = std::chrono::duration<double>(Clock::now() - poseStart).count();
-  std::cout << "  " << frames.size() << " frames in " << std::setprecision(3) << poseSeconds << " s ("
-            << std::setprecision(2) << 1000 * poseSeconds / static_cast<double>(frames.size()) << " ms per frame)\n";
+  std::cout << "  " << frames.size() << " frames in " << std::setprecision(3) << poseSeconds << " s (" << std::setprecision(2)
+            << 1000 * poseSeconds / static_cast<double>(frames.size()) << " ms per frame)\n";
   return frames;
 }
 
@@ -144,8 +142,7 @@ std::vector<PosedMeshPtr> poseFrames(graph::Graph& graph, const DemoNodes& n) {
 graph::Json depthsJson(double fps, const region::LineStations& stations, const std::vector<PosedMeshPtr>& frames) {
   const auto& names = frames.front()->deformation->binding->lineNames;
   const auto& binding = frames.front()->deformation->binding->binding;
-  graph::Json depths = {{"fps", fps}, {"lines", names}, {"stationArc", stations.arc},
-                        {"frames", graph::Json::array()}};
+  graph::Json depths = {{"fps", fps}, {"lines", names}, {"stationArc", stations.arc}, {"frames", graph::Json::array()}};
   for (const auto& f : frames) {
     graph::Json row = graph::Json::array();
     for (size_t l = 0; l < names.size(); ++l) {

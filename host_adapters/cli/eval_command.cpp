@@ -3,8 +3,8 @@
 // animation + one morph target per line with weights h(t)) or to one OBJ / static glTF per frame
 // with a %04d pattern in the name.
 #include "cli_common.h"
-#include "cli_registry.h"
 #include "cli_inputs.h"
+#include "cli_registry.h"
 #include "frame_loop.h"
 
 #include <furrow/mesh/atomic_file.h>
@@ -12,12 +12,12 @@
 #include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/objects.h>
 
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
-#include <functional>
 #include <map>
 #include <optional>
 
@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 struct EvalOptions {
   std::string rig, pose, out, output, mode, skinning;
   std::optional<std::string> frames;  // given (possibly empty: refused) or not (frame 0)
-  std::optional<double> fps;  // unset: the rig's
+  std::optional<double> fps;          // unset: the rig's
   bool stats = false, quiet = false;
 };
 
@@ -47,7 +47,8 @@ std::string framePath(const std::string& pattern, int frame) {
   size_t end = percent + 1;
   const bool zeros = end < pattern.size() && pattern[end] == '0';
   size_t width = 0;
-  while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end]))) width = width * 10 + static_cast<size_t>(pattern[end++] - '0');
+  while (end < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[end])))
+    width = width * 10 + static_cast<size_t>(pattern[end++] - '0');
   if (end >= pattern.size() || pattern[end] != 'd' || width > 16 || pattern.find('%', end) != std::string::npos)
     throw UsageError("--out " + pattern + ": the frame pattern must be one %d or %0Nd (e.g. hand_%04d.obj)");
   std::string number = std::to_string(frame);
@@ -136,19 +137,22 @@ void runEval(const EvalOptions& o) {
   std::vector<std::string> lineNames;
   std::map<std::string, double> seconds;
   const auto start = Clock::now();
-  forEachFrame(*graph, plug, loop, [&](int f, const PosedMeshPtr& frame) {
-    if (o.stats && frame->deformation) {
-      if (lineNames.empty()) lineNames = frame->deformation->binding->lineNames;
-      depths.push_back(animation::deepestPerLine(frame->deformation->binding->binding, frame->shownDepths()));
-    }
-    if (animated) {
-      frames.push_back(slimFrame(frame));
-      return;
-    }
-    const fs::path file = framePath(o.out, f);
-    writeStaged(files, file, [&](const fs::path& staged) { nodes::writePosedMesh(staged, *frame); });
-    if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
-  }, &seconds);
+  forEachFrame(
+      *graph, plug, loop,
+      [&](int f, const PosedMeshPtr& frame) {
+        if (o.stats && frame->deformation) {
+          if (lineNames.empty()) lineNames = frame->deformation->binding->lineNames;
+          depths.push_back(animation::deepestPerLine(frame->deformation->binding->binding, frame->shownDepths()));
+        }
+        if (animated) {
+          frames.push_back(slimFrame(frame));
+          return;
+        }
+        const fs::path file = framePath(o.out, f);
+        writeStaged(files, file, [&](const fs::path& staged) { nodes::writePosedMesh(staged, *frame); });
+        if (count == 1 && !o.quiet) std::cout << "wrote " << file.string() << " (" << frame->positions.rows() << " vertices)\n";
+      },
+      &seconds);
   const double evalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (animated) {
     const auto& d = frames.front()->deformation;
@@ -158,8 +162,8 @@ void runEval(const EvalOptions& o) {
     writeStaged(files, o.out, [&](const fs::path& staged) { targets = nodes::writeAnimatedGltf(staged, frames, {loop.fps}); });
     files.commit();
     if (!o.quiet)
-      std::cout << "wrote " << o.out << " (" << frames.front()->restMesh->vertexCount() << " vertices, " << count
-                << " frames at " << loop.fps << " fps, " << targets << " morph targets)\n";
+      std::cout << "wrote " << o.out << " (" << frames.front()->restMesh->vertexCount() << " vertices, " << count << " frames at "
+                << loop.fps << " fps, " << targets << " morph targets)\n";
   } else {
     files.commit();
     if (count > 1 && !o.quiet) std::cout << "wrote " << count << " files " << o.out << "\n";
@@ -186,8 +190,8 @@ void runEval(const EvalOptions& o) {
               << " s; compute time per node (all frames):\n";
     for (const auto& node : graph->nodeNames())
       std::cout << "  " << std::left << std::setw(12) << node << std::right << std::setw(10) << std::setprecision(3)
-                << 1000 * seconds[node] << " ms" << std::setw(10) << std::setprecision(3)
-                << 1000 * seconds[node] / count << " ms/frame\n";
+                << 1000 * seconds[node] << " ms" << std::setw(10) << std::setprecision(3) << 1000 * seconds[node] / count
+                << " ms/frame\n";
   }
 }
 
@@ -204,7 +208,8 @@ void addEvalCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output .glb/.gltf (a range: one animated file) or .obj (a range: pattern with %04d)")
       ->required();
   cmd->add_option("--output", o->output, "Plug to evaluate (default: the skin node's mesh)");
-  cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")->check(CLI::IsMember({"restSpace", "skinnedNormal"}));
+  cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")
+      ->check(CLI::IsMember({"restSpace", "skinnedNormal"}));
   cmd->add_option("--skinning", o->skinning, "Skinning method on every skin node")->check(CLI::IsMember({"lbs", "dqs"}));
   cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(decimalNumber());
   cmd->add_flag("--stats", o->stats, "Print compute time per node");

@@ -21,9 +21,8 @@ namespace {
 
 void drawProgress(int done, int total) {
   const int width = 40, filled = total ? done * width / total : width;
-  std::cerr << "\r  [" << std::string(static_cast<size_t>(filled), '#')
-            << std::string(static_cast<size_t>(width - filled), '.') << "] " << done << "/" << total << " frames"
-            << std::flush;
+  std::cerr << "\r  [" << std::string(static_cast<size_t>(filled), '#') << std::string(static_cast<size_t>(width - filled), '.')
+            << "] " << done << "/" << total << " frames" << std::flush;
   if (done == total) std::cerr << "\n";
 }
 

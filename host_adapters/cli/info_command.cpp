@@ -56,8 +56,8 @@ void addInfoCommand(CLI::App& app) {
         }
         outputs[plug.name] = text;
       }
-      nodes.push_back({{"name", name}, {"type", type.name()}, {"typeVersion", type.version()},
-                       {"inputs", inputs}, {"outputs", outputs}});
+      nodes.push_back(
+          {{"name", name}, {"type", type.name()}, {"typeVersion", type.version()}, {"inputs", inputs}, {"outputs", outputs}});
     }
     graph::Json connections = graph::Json::array();
     for (const auto& c : g->connections()) connections.push_back(c.source + " -> " + c.destination);
@@ -74,8 +74,8 @@ namespace {
 void printText(const std::string& file, const graph::Json& nodes, const graph::Json& connections) {
   std::cout << file << ": " << nodes.size() << " nodes, " << connections.size() << " connections\n";
   for (const auto& n : nodes) {
-    std::cout << "\n" << n["name"].get<std::string>() << " (" << n["type"].get<std::string>() << " v"
-              << n["typeVersion"] << ")\n";
+    std::cout << "\n"
+              << n["name"].get<std::string>() << " (" << n["type"].get<std::string>() << " v" << n["typeVersion"] << ")\n";
     for (const auto& [k, v] : n["inputs"].items()) {
       const std::string text = v.is_string() ? v.get<std::string>() : v.dump();
       std::cout << "  in  " << k << " = " << (text.size() > 100 ? text.substr(0, 97) + "..." : text) << "\n";

@@ -11,9 +11,9 @@
 // the rig's meshSource) is the surface strokes are mapped onto (furrow/mesh/surface_strokes.h).
 // Every edit is checked as `furrow validate` checks a rig (the rig is loaded from the new text and
 // every output evaluated: validateLines, the UV-scale measurement and chart checks, the drivers'
-// joints, region, remesh, merge) and the rig file is then rewritten atomically (furrow/mesh/atomic_file.h), keeping its key order; nothing is
-// written when anything fails. Bad input: UsageError (exit code 2) naming the file, the stroke or
-// line and the point.
+// joints, region, remesh, merge) and the rig file is then rewritten atomically (furrow/mesh/atomic_file.h), keeping its key
+// order; nothing is written when anything fails. Bad input: UsageError (exit code 2) naming the file, the stroke or line and the
+// point.
 #include "cli_common.h"
 #include "cli_inputs.h"
 #include "cli_registry.h"
@@ -69,9 +69,7 @@ RigFile readRigFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   try {
     rig.doc = Json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UsageError(path + ": not JSON: " + e.what());
-  }
+  } catch (const nlohmann::json::parse_error& e) { throw UsageError(path + ": not JSON: " + e.what()); }
   if (!rig.doc.is_object() || !rig.doc.contains("nodes") || !rig.doc["nodes"].is_array())
     throw UsageError(path + ": not a node-graph rig ({\"format\": 1, \"nodes\": [...]})");
   std::vector<size_t> found;
@@ -148,13 +146,12 @@ BaseMesh baseMeshOf(furrow::graph::Graph& g, const std::string& rig, const std::
   BaseMesh base;
   const auto source = g.sourceOf(lines_node + ".mesh");
   if (!source)
-    throw UsageError(rig + ": node '" + lines_node + "' has no base mesh connected to its 'mesh' input; strokes are mapped onto it");
+    throw UsageError(rig + ": node '" + lines_node +
+                     "' has no base mesh connected to its 'mesh' input; strokes are mapped onto it");
   base.source_node = source->substr(0, source->find('.'));
   try {
     base.mesh = g.getObject<nodes::MeshObject>(*source);
-  } catch (const furrow::graph::ComputeError& e) {
-    throw UsageError(rig + ": the base mesh: " + e.what());
-  }
+  } catch (const furrow::graph::ComputeError& e) { throw UsageError(rig + ": the base mesh: " + e.what()); }
   if (g.nodeType(base.source_node).findPlug("skeleton") >= 0) {
     try {
       base.skeleton = g.getObject<nodes::SkeletonObject>(base.source_node + ".skeleton");
@@ -168,18 +165,14 @@ BaseMesh baseMeshOf(furrow::graph::Graph& g, const std::string& rig, const std::
 void writeRig(const Json& doc, const std::string& target) {
   try {
     furrow::mesh::writeFileAtomically(target, rigText(doc));
-  } catch (const furrow::mesh::MeshFileError& e) {
-    throw UsageError(e.what());
-  }
+  } catch (const furrow::mesh::MeshFileError& e) { throw UsageError(e.what()); }
 }
 
 // Refuses an output that cannot be written before any work.
 void checkOutput(const std::string& target) {
   try {
     furrow::mesh::checkWritableTarget(target);
-  } catch (const furrow::mesh::MeshFileError& e) {
-    throw UsageError(e.what());
-  }
+  } catch (const furrow::mesh::MeshFileError& e) { throw UsageError(e.what()); }
 }
 
 std::string formatLength(double x) {
@@ -198,9 +191,11 @@ std::vector<std::string> lineNames(RigFile& rig) {
 void checkJoint(const BaseMesh& base, const std::string& joint, const std::string& where) {
   if (joint.empty()) return;
   if (!base.skeleton)
-    throw UsageError(where + ": joint '" + joint + "' given, but the base mesh (node '" + base.source_node + "') has no skeleton");
+    throw UsageError(where + ": joint '" + joint + "' given, but the base mesh (node '" + base.source_node +
+                     "') has no skeleton");
   if (base.skeleton->skeleton.findJoint(joint) < 0)
-    throw UsageError(where + ": joint '" + joint + "' is not a joint of the base mesh's skeleton (node '" + base.source_node + "')");
+    throw UsageError(where + ": joint '" + joint + "' is not a joint of the base mesh's skeleton (node '" + base.source_node +
+                     "')");
 }
 
 Json uvPoints(const furrow::mesh::StrokeOnSurface& mapped) {
@@ -237,8 +232,13 @@ std::vector<AddedLine> appendStrokes(RigFile& rig, const AddArgs& a, const std::
   std::vector<AddedLine> added;
   for (size_t i = 0; i < strokes.size(); ++i) {
     const auto& s = strokes[i];
-    AddedLine line{a.prefix + s.name, s.points.size(), s.a0.value_or(default_a0), 0, 0,
-                   s.joint.value_or(a.joint), s.parent_joint.value_or(a.parent_joint)};
+    AddedLine line{a.prefix + s.name,
+                   s.points.size(),
+                   s.a0.value_or(default_a0),
+                   0,
+                   0,
+                   s.joint.value_or(a.joint),
+                   s.parent_joint.value_or(a.parent_joint)};
     line.h0 = s.h0.value_or(a.h0.value_or(0.4 * line.a0));
     if (std::find(names.begin(), names.end(), line.name) != names.end())
       throw UsageError(s.origin + ": a line named '" + line.name + "' is already in node '" + rig.lines_name +
@@ -248,9 +248,7 @@ std::vector<AddedLine> appendStrokes(RigFile& rig, const AddArgs& a, const std::
     furrow::mesh::StrokeOnSurface mapped;
     try {
       mapped = projector.map({line.name, s.points}, static_cast<int>(i), options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(s.origin + ": " + e.what());
-    }
+    } catch (const std::invalid_argument& e) { throw UsageError(s.origin + ": " + e.what()); }
     line.max_distance = mapped.max_distance;
     line.stroke_scale = mapped.scale();
     furrow::region::WrinkleLine record;  // written by the table (line_fields.h): unset fields left out
@@ -301,8 +299,8 @@ void runList(const std::string& path) {
               << (r.contains("points") && r["points"].is_array() ? r["points"].size() : 0) << " points";
     for (const char* key : {"a0", "h0"})
       if (r.contains(key) && r[key].is_number()) std::cout << ", " << key << " " << formatLength(r[key].get<double>());
-    std::cout << ", joint " << (r.contains("joint") && r["joint"].is_string() ? "'" + r["joint"].get<std::string>() + "'" : "(none)")
-              << "\n";
+    std::cout << ", joint "
+              << (r.contains("joint") && r["joint"].is_string() ? "'" + r["joint"].get<std::string>() + "'" : "(none)") << "\n";
   }
 }
 
@@ -315,8 +313,8 @@ void runRemove(const std::string& path, const std::string& name, const std::stri
   if (it == names.end()) {
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw UsageError(path + ": node '" + rig.lines_name + "' has no line '" + name + "' (lines: " +
-                     (known.empty() ? "none" : known) + ")");
+    throw UsageError(path + ": node '" + rig.lines_name + "' has no line '" + name +
+                     "' (lines: " + (known.empty() ? "none" : known) + ")");
   }
   rig.lineRecords().erase(static_cast<size_t>(it - names.begin()));
   const EvaluatedLines check = evaluateLines(rigText(rig.doc), out, rig.lines_name);
@@ -342,8 +340,7 @@ std::vector<Rename> parseRenames(const std::vector<std::string>& rules) {
   std::vector<Rename> out;
   for (const auto& rule : rules) {
     const size_t eq = rule.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw UsageError("lines mirror: --rename '" + rule + "' is not FROM=TO (e.g. l_=r_)");
+    if (eq == std::string::npos || eq == 0) throw UsageError("lines mirror: --rename '" + rule + "' is not FROM=TO (e.g. l_=r_)");
     out.push_back({rule.substr(0, eq), rule.substr(eq + 1)});
   }
   return out;
@@ -368,8 +365,8 @@ std::vector<std::vector<Eigen::Vector3d>> liftedLines(RigFile& rig, const nodes:
     std::vector<Eigen::Vector3d> points;
     const Json& pts = records[i]["points"];
     for (size_t k = 0; k < pts.size(); ++k)
-      points.push_back(furrow::mesh::liftUvPoint(mesh, locator, {pts[k][0].get<double>(), pts[k][1].get<double>()},
-                                                 set.chart[i], "line '" + records[i].value("name", "") + "' point " + std::to_string(k)));
+      points.push_back(furrow::mesh::liftUvPoint(mesh, locator, {pts[k][0].get<double>(), pts[k][1].get<double>()}, set.chart[i],
+                                                 "line '" + records[i].value("name", "") + "' point " + std::to_string(k)));
     out.push_back(std::move(points));
   }
   return out;
@@ -397,9 +394,7 @@ void runMirror(const MirrorArgs& a) {
   furrow::mesh::LoadedMesh other;
   try {
     other = furrow::mesh::readMesh(a.to);
-  } catch (const furrow::mesh::MeshFileError& e) {
-    throw UsageError(std::string("lines mirror: --to: ") + e.what());
-  }
+  } catch (const furrow::mesh::MeshFileError& e) { throw UsageError(std::string("lines mirror: --to: ") + e.what()); }
   const auto lifted = liftedLines(rig, *source.set, base.mesh->mesh);
   const furrow::mesh::SurfaceProjector projector(other.mesh);
   furrow::mesh::SurfaceStrokeOptions options;
@@ -420,9 +415,7 @@ void runMirror(const MirrorArgs& a) {
     furrow::mesh::StrokeOnSurface mapped;
     try {
       mapped = projector.map(stroke, static_cast<int>(i), options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(a.to + ": the mirrored line: " + e.what());
-    }
+    } catch (const std::invalid_argument& e) { throw UsageError(a.to + ": the mirrored line: " + e.what()); }
     distances.push_back(mapped.max_distance);
     records[i]["points"] = uvPoints(mapped);
     for (const auto& field : furrow::region::kLineFields) {  // names: the line's and its joints'
@@ -447,8 +440,7 @@ void runMirror(const MirrorArgs& a) {
             << (a.align_centers ? " (moved by (" + formatLength(shift.x()) + ", " + formatLength(shift.y()) + ", " +
                                       formatLength(shift.z()) + ") to align the meshes' centres)"
                                 : std::string())
-            << " onto " << a.to << ", wrote " << a.out
-            << ":\n";
+            << " onto " << a.to << ", wrote " << a.out << ":\n";
   for (size_t i = 0; i < records.size(); ++i)
     std::cout << "  " << records[i].value("name", "") << ": " << records[i]["points"].size()
               << " points, max distance of the reflected points to the surface " << formatLength(distances[i]) << "\n";
@@ -461,15 +453,11 @@ template <class F>
 void asUsage(const char* what, F&& body) {
   try {
     body();
-  } catch (const UsageError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError&) { throw; } catch (const std::invalid_argument& e) {
     throw UsageError(std::string(what) + ": " + e.what());
   } catch (const furrow::graph::GraphError& e) {
     throw UsageError(std::string(what) + ": " + e.what());
-  } catch (const furrow::graph::ComputeError& e) {
-    throw UsageError(std::string(what) + ": " + e.what());
-  }
+  } catch (const furrow::graph::ComputeError& e) { throw UsageError(std::string(what) + ": " + e.what()); }
 }
 
 void addAdd(CLI::App& lines) {
@@ -478,15 +466,19 @@ void addAdd(CLI::App& lines) {
   CLI::App* cmd = lines.add_subcommand("add", "Add lines drawn on the surface (3-D polylines) to a rig");
   cmd->add_option("rig", a->rig, "Rig JSON with one wrinkleLines node whose mesh input is connected")->required();
   cmd->add_option("--from-obj", a->from_obj, "OBJ polylines: 'v' vertices and 'l' elements, model space of the base mesh");
-  cmd->add_option("--from-json", a->from_json, "JSON [{\"name\", \"points\": [[x, y, z], ...], \"a0\"?, \"h0\"?, \"joint\"?, \"parentJoint\"?}]");
-  cmd->add_option("--a0", a->a0, "Half-width, model units (default: 1/200 of the base mesh's bounding-box diagonal)")->check(decimalNumber());
+  cmd->add_option("--from-json", a->from_json,
+                  "JSON [{\"name\", \"points\": [[x, y, z], ...], \"a0\"?, \"h0\"?, \"joint\"?, \"parentJoint\"?}]");
+  cmd->add_option("--a0", a->a0, "Half-width, model units (default: 1/200 of the base mesh's bounding-box diagonal)")
+      ->check(decimalNumber());
   cmd->add_option("--h0", a->h0, "Rest depth, model units (default: 0.4 a0)")->check(decimalNumber());
   cmd->add_option("--joint", a->joint, "Driving joint of every new line (default: none)");
   cmd->add_option("--parent-joint", a->parent_joint,
-                  "The joint the new lines' joint bends against (default: its parent in the skeleton; the sample hand's is flat, so give one)");
+                  "The joint the new lines' joint bends against (default: its parent in the skeleton; the sample hand's is flat, "
+                  "so give one)");
   cmd->add_option("--name-prefix", a->prefix, "Prefix of the new lines' names");
-  cmd->add_option("--max-distance", a->max_distance,
-                  "Largest distance of a stroke point from the surface, model units (default: 1/100 of the mesh's bounding-box diagonal)")
+  cmd->add_option(
+         "--max-distance", a->max_distance,
+         "Largest distance of a stroke point from the surface, model units (default: 1/100 of the mesh's bounding-box diagonal)")
       ->check(decimalNumber());
   cmd->add_option("--out", a->out, "Write the edited rig here instead of over RIG.json");
   cmd->callback([a] { asUsage("lines add", [&] { runAdd(*a); }); });
@@ -514,12 +506,14 @@ void addMirror(CLI::App& lines) {
   cmd->add_option("--plane", a->plane, "Mirror plane through the origin of model space: x, y or z (x = 0, ...)")->required();
   cmd->add_option("--to", a->to, "The other mesh (.glb, .gltf, .obj), in the mirrored model space")->required();
   cmd->add_option("--out", a->out, "The mirrored rig: RIG.json with the other mesh and the mirrored lines")->required();
-  cmd->add_flag("--align-centers", a->align_centers,
-                "After reflecting, move the lines by the offset between the reflected base mesh's bounding-box centre and the other "
-                "mesh's (the WebXR hands are mirror images up to such an offset, 2 mm)");
+  cmd->add_flag(
+      "--align-centers", a->align_centers,
+      "After reflecting, move the lines by the offset between the reflected base mesh's bounding-box centre and the other "
+      "mesh's (the WebXR hands are mirror images up to such an offset, 2 mm)");
   cmd->add_option("--rename", a->renames, "FROM=TO, applied to line and joint names (repeatable; e.g. l_=r_)");
   cmd->add_option("--max-distance", a->max_distance,
-                  "Largest distance of a reflected point from the other surface, model units (default: 1/100 of its bounding-box diagonal)")
+                  "Largest distance of a reflected point from the other surface, model units (default: 1/100 of its bounding-box "
+                  "diagonal)")
       ->check(decimalNumber());
   cmd->callback([a] { asUsage("lines mirror", [&] { runMirror(*a); }); });
 }

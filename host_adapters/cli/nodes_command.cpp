@@ -17,7 +17,8 @@ void addNodesCommand(CLI::App& app) {
     if (!type->empty()) {
       registry().require(*type);  // a clear error listing the known types
       graph::Json only = graph::Json::array();
-      for (const auto& t : types) if (t["name"] == *type) only.push_back(t);
+      for (const auto& t : types)
+        if (t["name"] == *type) only.push_back(t);
       types = only;
     }
     if (*json) {
@@ -28,8 +29,8 @@ void addNodesCommand(CLI::App& app) {
       std::cout << t["name"].get<std::string>() << " (version " << t["version"] << ")\n";
       if (!t["doc"].get<std::string>().empty()) std::cout << "  " << t["doc"].get<std::string>() << "\n";
       for (const auto& p : t["plugs"]) {
-        std::cout << "  " << (p["direction"] == "in" ? "in  " : "out ") << p["name"].get<std::string>()
-                  << " : " << p["type"].get<std::string>();
+        std::cout << "  " << (p["direction"] == "in" ? "in  " : "out ") << p["name"].get<std::string>() << " : "
+                  << p["type"].get<std::string>();
         if (p.contains("objectType")) std::cout << " " << p["objectType"].get<std::string>();
         if (p.contains("default")) std::cout << " = " << p["default"].dump();
         if (p.contains("minimum") || p.contains("maximum")) {

@@ -36,9 +36,7 @@ struct ProfileArguments {
   int samples = 0;
 };
 
-double parseNumber(const std::string& text, const std::string& what) {
-  return furrow::cli::parseDecimal(text, "--s: " + what);
-}
+double parseNumber(const std::string& text, const std::string& what) { return furrow::cli::parseDecimal(text, "--s: " + what); }
 
 // "S" or "START:STOP:N".
 std::vector<double> parseShrinkValues(const std::string& text, bool& is_range) {
@@ -107,9 +105,7 @@ void runProfile(const ProfileArguments& args) {
     profile::ProfileSolution solution;
     try {
       solution = profile::solveProfile(args.a0, args.h0, shrink, options);
-    } catch (const profile::InvalidProfileInput& e) {
-      throw UsageError(e.what());
-    }
+    } catch (const profile::InvalidProfileInput& e) { throw UsageError(e.what()); }
     results.push_back(toJson(shrink, solution, args.samples));
   }
   std::cout << (is_range ? results : results.front()).dump(2) << "\n";
@@ -117,18 +113,16 @@ void runProfile(const ProfileArguments& args) {
 
 void addProfileCommand(CLI::App& app) {
   auto args = std::make_shared<ProfileArguments>();
-  CLI::App* command = app.add_subcommand(
-      "profile", "Solve a wrinkle cross-section at shrink ratio S and print it as JSON");
-  command->add_option("--a0", args->a0, "Rest half-width a0 > 0 (model units)")->required()
-      ->check(furrow::cli::decimalNumber());
-  command->add_option("--h0", args->h0, "Rest depth h0 >= 0 (model units)")->required()
-      ->check(furrow::cli::decimalNumber());
+  CLI::App* command = app.add_subcommand("profile", "Solve a wrinkle cross-section at shrink ratio S and print it as JSON");
+  command->add_option("--a0", args->a0, "Rest half-width a0 > 0 (model units)")->required()->check(furrow::cli::decimalNumber());
+  command->add_option("--h0", args->h0, "Rest depth h0 >= 0 (model units)")->required()->check(furrow::cli::decimalNumber());
   command->add_option("--s", args->shrink, "Shrink ratio S > 0, or a range START:STOP:N")->required();
   command->add_option("--reach", args->reach, "Rest reach A0 > 2 a0 (default 20 a0 / 3, volume preserving)")
       ->check(furrow::cli::decimalNumber());
   command->add_option("--method", args->method, "exact (Eq. 6, safeguarded Newton-Halley) or approx (Eq. 9)")
       ->capture_default_str();
-  command->add_option("--gain", args->gain, "Driver gain g >= 0: S_eff = 1 - g (1 - S)")->capture_default_str()
+  command->add_option("--gain", args->gain, "Driver gain g >= 0: S_eff = 1 - g (1 - S)")
+      ->capture_default_str()
       ->check(furrow::cli::decimalNumber());
   command->add_option("--depth-limit", args->depth_limit, "Smooth depth limit L > 0 (model units)")
       ->check(furrow::cli::decimalNumber());

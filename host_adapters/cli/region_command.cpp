@@ -66,8 +66,7 @@ std::string atMostOneNodeOfType(const furrow::graph::Graph& g, const std::string
   return found.empty() ? "" : found.front();
 }
 
-void overridePlug(furrow::graph::Graph& g, const std::string& node, const std::string& plug,
-                  const furrow::graph::Value& value) {
+void overridePlug(furrow::graph::Graph& g, const std::string& node, const std::string& plug, const furrow::graph::Value& value) {
   if (!node.empty()) g.setValue(node + "." + plug, value);
 }
 
@@ -176,9 +175,7 @@ void runRegion(const RegionArgs& a) {
     throw UsageError(std::string("region: ") + e.what());
   } catch (const furrow::graph::ComputeError& e) {
     throw UsageError(std::string("region: ") + e.what());
-  } catch (const furrow::graph::GraphError& e) {
-    throw UsageError(std::string("region: ") + e.what());
-  }
+  } catch (const furrow::graph::GraphError& e) { throw UsageError(std::string("region: ") + e.what()); }
   if (!json.empty()) furrow::mesh::writeBytes(json, regionResultJson(r.set, r.regions, r.meshes).dump(1) + "\n", a.json);
   if (!svg.empty()) {
     std::ostringstream out;
@@ -188,8 +185,7 @@ void runRegion(const RegionArgs& a) {
   files.commit();
   long v = 0, f = 0;
   for (const auto& m : r.meshes) v += m.uv.rows(), f += m.triangles.rows();
-  std::cout << r.set.lines.size() << " lines, " << r.regions.size() << " groups, " << v << " vertices, " << f
-            << " triangles\n";
+  std::cout << r.set.lines.size() << " lines, " << r.regions.size() << " groups, " << v << " vertices, " << f << " triangles\n";
 }
 
 }  // namespace

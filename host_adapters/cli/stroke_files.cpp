@@ -45,9 +45,7 @@ double objNumber(const std::string& token, const std::string& where) {
   double value = 0;
   try {
     value = std::stod(token, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
+  } catch (const std::exception&) { used = 0; }
   if (used != token.size() || !std::isfinite(value)) throw UsageError(where + ": '" + token + "' is not a finite number");
   return value;
 }
@@ -59,9 +57,7 @@ int objIndex(const std::string& token, int vertex_count, const std::string& wher
   size_t used = 0;
   try {
     value = std::stoll(index, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
+  } catch (const std::exception&) { used = 0; }
   if (used == 0 || used != index.size()) throw UsageError(where + ": '" + token + "' is not a vertex index");
   const long long resolved = value < 0 ? vertex_count + value : value - 1;
   if (value == 0 || resolved < 0 || resolved >= vertex_count)
@@ -80,8 +76,8 @@ std::vector<ObjElement> chainElements(const std::vector<ObjElement>& elements, c
   }
   for (const auto& [vertex, at] : ends)
     if (at.size() > 2)
-      throw UsageError(path + ":" + std::to_string(elements[at[2]].line) + ": object '" + object + "': " +
-                       std::to_string(at.size()) + " line ends meet at vertex " + std::to_string(vertex + 1) +
+      throw UsageError(path + ":" + std::to_string(elements[at[2]].line) + ": object '" + object +
+                       "': " + std::to_string(at.size()) + " line ends meet at vertex " + std::to_string(vertex + 1) +
                        "; a stroke cannot branch");
   std::vector<bool> used(elements.size(), false);
   std::vector<ObjElement> chains;
@@ -217,9 +213,7 @@ std::vector<StrokeRecord> readStrokesJson(const std::string& path) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw UsageError(path + ": not JSON: " + e.what());
-  }
+  } catch (const nlohmann::json::parse_error& e) { throw UsageError(path + ": not JSON: " + e.what()); }
   if (!doc.is_array()) throw UsageError(path + ": must be a JSON array of strokes [{\"name\", \"points\": [[x, y, z], ...]}]");
   std::vector<StrokeRecord> strokes;
   for (size_t i = 0; i < doc.size(); ++i) {

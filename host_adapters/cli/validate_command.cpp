@@ -8,7 +8,6 @@
 #include <iostream>
 #include <set>
 
-
 namespace furrow::cli {
 
 void addValidateCommand(CLI::App& app) {
@@ -38,11 +37,9 @@ void addValidateCommand(CLI::App& app) {
         ++warnings;
       }
     }
-    if (!errors.empty()) {
-      throw std::runtime_error(*file + ": " + std::to_string(errors.size()) + " error(s)");
-    }
-    std::cout << *file << ": OK (" << g->nodeNames().size() << " nodes, " << g->connections().size()
-              << " connections, " << warnings << " warning(s))\n";
+    if (!errors.empty()) { throw std::runtime_error(*file + ": " + std::to_string(errors.size()) + " error(s)"); }
+    std::cout << *file << ": OK (" << g->nodeNames().size() << " nodes, " << g->connections().size() << " connections, "
+              << warnings << " warning(s))\n";
   });
 }
 FURROW_CLI_COMMAND(addValidateCommand)

@@ -34,9 +34,11 @@ TEST(FrameEvaluator, WithoutWrinklesItIsPlainSkinningBitForBit) {
     mesh::Normals n, expected_n;
     evaluator.evaluate(pose, Eigen::VectorXd(), p, n);
     if (method == SkinningMethod::LinearBlend)
-      linearBlendSkinning(finger.mesh.positions, finger.mesh.normals, finger.mesh.joints, finger.mesh.weights, k, expected, expected_n);
+      linearBlendSkinning(finger.mesh.positions, finger.mesh.normals, finger.mesh.joints, finger.mesh.weights, k, expected,
+                          expected_n);
     else
-      dualQuaternionSkinning(finger.mesh.positions, finger.mesh.normals, finger.mesh.joints, finger.mesh.weights, k, expected, expected_n);
+      dualQuaternionSkinning(finger.mesh.positions, finger.mesh.normals, finger.mesh.joints, finger.mesh.weights, k, expected,
+                             expected_n);
     EXPECT_EQ(p, expected);
     EXPECT_EQ(n, expected_n);
     EXPECT_EQ(evaluator.skinningMatrices(), k);

@@ -48,7 +48,9 @@ TEST(ForwardKinematics, ThreeJointChainMatchesClosedForm) {
   pose.joints[1].translation = Eigen::Vector3d(3, 0, 0);
   const JointTransforms g2 = globalJointTransforms(s, pose);
   EXPECT_LT((g2[2].topRightCorner<3, 1>() - (base + 3.0 * Eigen::Vector3d(std::cos(a), std::sin(a), 0) +
-                                              1.5 * Eigen::Vector3d(std::cos(a + b), std::sin(a + b), 0))).norm(), 1e-14);
+                                             1.5 * Eigen::Vector3d(std::cos(a + b), std::sin(a + b), 0)))
+                .norm(),
+            1e-14);
 }
 
 TEST(ForwardKinematics, RestPoseReproducesRestTransformsAndIdentitySkinning) {
@@ -70,7 +72,8 @@ TEST(ForwardKinematics, FloatInverseBindMatricesAreRefinedToTheRestPoseOthersKep
   other_pose(0, 3) += 1e-3;  // bound 1 mm off along x: a real bind pose, not a rounding
   s.joints[2].inverse_bind = other_pose;
   double before = 0;
-  for (const auto& k : skinningMatrices(s, restPose(s))) before = std::max(before, (k - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff());
+  for (const auto& k : skinningMatrices(s, restPose(s)))
+    before = std::max(before, (k - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff());
   EXPECT_GT(before, 1e-9);
   EXPECT_EQ(mesh::refineInverseBindMatrices(s), 2);
   const auto k = skinningMatrices(s, restPose(s));
@@ -110,8 +113,8 @@ TEST(LinearBlendSkinning, BindPoseGivesRestPositions) {
   const mesh::TriangleMesh skinned = skinMesh(finger.mesh, skinningMatrices(finger.skeleton, restPose(finger.skeleton)));
   EXPECT_LT((skinned.positions - finger.mesh.positions).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((skinned.normals - finger.mesh.normals).cwiseAbs().maxCoeff(), 1e-12);
-  const mesh::TriangleMesh dq = skinMesh(finger.mesh, skinningMatrices(finger.skeleton, restPose(finger.skeleton)),
-                                         {SkinningMethod::DualQuaternion});
+  const mesh::TriangleMesh dq =
+      skinMesh(finger.mesh, skinningMatrices(finger.skeleton, restPose(finger.skeleton)), {SkinningMethod::DualQuaternion});
   EXPECT_LT((dq.positions - finger.mesh.positions).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -148,8 +151,8 @@ TEST(LinearBlendSkinning, NinetyDegreeBendShortensBlendedOffsetDqsKeepsIt) {
   const JointTransforms k = skinningMatrices(s, pose);
   const double delta = 1e-3;
   mesh::Positions p(4, 3);
-  p << 0, 1, 0, delta, 1, 0,   // the joint and an offset in the bend plane
-      0, 1, 0, 0, 1, delta;    // an offset along the bend axis
+  p << 0, 1, 0, delta, 1, 0,  // the joint and an offset in the bend plane
+      0, 1, 0, 0, 1, delta;   // an offset along the bend axis
   mesh::Normals no_normals;
   mesh::JointIndices j = mesh::JointIndices::Zero(4, 4);
   j.col(1).setOnes();
@@ -165,8 +168,8 @@ TEST(LinearBlendSkinning, NinetyDegreeBendShortensBlendedOffsetDqsKeepsIt) {
   EXPECT_NEAR(lbs_ratio, std::cos(kPi / 4), 1e-12);  // 29.3% shorter
   EXPECT_NEAR(dqs_ratio, 1.0, 1e-12);
   EXPECT_NEAR((lbs.row(3) - lbs.row(2)).norm() / delta, 1.0, 1e-12);  // along the axis: no loss
-  std::cout << "[ measured ] 90 degree bend, 50/50 weights: LBS keeps " << lbs_ratio << " of a rest offset, DQS "
-            << dqs_ratio << "\n";
+  std::cout << "[ measured ] 90 degree bend, 50/50 weights: LBS keeps " << lbs_ratio << " of a rest offset, DQS " << dqs_ratio
+            << "\n";
 }
 
 TEST(LinearBlendSkinning, NormalsUseTheInverseTranspose) {
@@ -183,9 +186,9 @@ TEST(LinearBlendSkinning, NormalsUseTheInverseTranspose) {
   linearBlendSkinning(p, n, mesh::JointIndices::Zero(1, 4), mesh::JointWeights::Constant(1, 4, 0.25), k, out_p, out_n);
   EXPECT_NEAR(out_n.row(0).norm(), 1.0, 1e-15);
   EXPECT_NEAR(out_n.row(0).dot(k[0].topLeftCorner<3, 3>() * tangent), 0.0, 1e-15);
-  EXPECT_THROW_WITH(dualQuaternionSkinning(p, n, mesh::JointIndices::Zero(1, 4), mesh::JointWeights::Constant(1, 4, 0.25),
-                                           k, out_p, out_n),
-                    InvalidPoseInput, "joint 0", "not rigid");
+  EXPECT_THROW_WITH(
+      dualQuaternionSkinning(p, n, mesh::JointIndices::Zero(1, 4), mesh::JointWeights::Constant(1, 4, 0.25), k, out_p, out_n),
+      InvalidPoseInput, "joint 0", "not rigid");
 }
 
 TEST(LinearBlendSkinning, RejectsBadShapesAndIndices) {

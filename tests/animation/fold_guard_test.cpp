@@ -99,7 +99,8 @@ int turnedOver(const Sheet& s, const FoldGuard& guard, const Frame& f, const Eig
 
 // A 20 x 20 sheet, its guard and a frame whose walls lean by `lean`.
 struct Guarded {
-  explicit Guarded(double lean) : sheet(makeSheet(20)), guard(sheet.binding, sheet.triangles), frame(frameOf(sheet, guard, lean)) {}
+  explicit Guarded(double lean)
+      : sheet(makeSheet(20)), guard(sheet.binding, sheet.triangles), frame(frameOf(sheet, guard, lean)) {}
   FoldGuardResult cap(Eigen::VectorXd& depths) const {
     return guard.cap(frame.bare.data(), frame.unit.data(), frame.normals.data(), depths);
   }

@@ -23,8 +23,8 @@ using namespace furrow;
 namespace {
 
 struct Chain {
-  std::vector<std::string> joints;   // proximal to tip; flexion at every joint but the last
-  std::vector<double> angles_deg;    // full-fist flexion per joint (one fewer than joints)
+  std::vector<std::string> joints;  // proximal to tip; flexion at every joint but the last
+  std::vector<double> angles_deg;   // full-fist flexion per joint (one fewer than joints)
 };
 
 Eigen::Vector3d origin(const animation::JointTransforms& g, int j) { return g[static_cast<size_t>(j)].topRightCorner<3, 1>(); }
@@ -41,7 +41,8 @@ void flex(animation::Pose& pose, const mesh::Skeleton& s, const Chain& chain, do
     const Eigen::Vector3d bone = origin(g, ids[k + 1]) - origin(g, j);
     const double sign = x.cross(bone).dot(palm_side) > 0 ? 1.0 : -1.0;
     const double angle = sign * progress * chain.angles_deg[k] * std::numbers::pi / 180.0;
-    animation::rotateJointsRigidly(pose, s, std::vector<int>(ids.begin() + static_cast<long>(k), ids.end()), origin(g, j), x, angle);
+    animation::rotateJointsRigidly(pose, s, std::vector<int>(ids.begin() + static_cast<long>(k), ids.end()), origin(g, j), x,
+                                   angle);
   }
 }
 
@@ -61,8 +62,7 @@ int main(int argc, char** argv) {
   const double mcp[] = {80, 85, 88, 90};
   for (int f = 0; f < 4; ++f) {
     const std::string p = std::string(fingers[f]) + "-finger-";
-    chains.push_back({{p + "phalanx-proximal", p + "phalanx-intermediate", p + "phalanx-distal", p + "tip"},
-                      {mcp[f], 100, 65}});
+    chains.push_back({{p + "phalanx-proximal", p + "phalanx-intermediate", p + "phalanx-distal", p + "tip"}, {mcp[f], 100, 65}});
   }
   chains.push_back({{"thumb-metacarpal", "thumb-phalanx-proximal", "thumb-phalanx-distal", "thumb-tip"}, {20, 40, 45}});
 

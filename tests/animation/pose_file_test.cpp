@@ -1,8 +1,8 @@
 // Pose JSON files: round trips, every error, and sampling (slerp between keys, clamped ends).
+#include "furrow/animation/pose_file.h"
 #include "furrow/animation/errors.h"
 #include "furrow/animation/forward_kinematics.h"
 #include "furrow/animation/pose_animation.h"
-#include "furrow/animation/pose_file.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -79,9 +79,7 @@ TEST(PoseFile, AnimationRoundTripIsExactAndDeterministic) {
     EXPECT_EQ(b.keys[k].frame, a.keys[k].frame);
     EXPECT_EQ(b.keys[k].pose.joints[1].rotation->coeffs(), a.keys[k].pose.joints[1].rotation->coeffs());
     EXPECT_EQ(b.keys[k].pose.joints[2].translation.has_value(), k != 1);
-    if (k != 1) {
-      EXPECT_EQ(*b.keys[k].pose.joints[2].translation, *a.keys[k].pose.joints[2].translation);
-    }
+    if (k != 1) { EXPECT_EQ(*b.keys[k].pose.joints[2].translation, *a.keys[k].pose.joints[2].translation); }
   }
   writePoseAnimation(dir / "b.json", b, skeleton());
   std::ifstream f1(dir / "a.json"), f2(dir / "b.json");
@@ -91,7 +89,8 @@ TEST(PoseFile, AnimationRoundTripIsExactAndDeterministic) {
 }
 
 TEST(PoseFile, EveryErrorNamesTheFileKeyAndJoint) {
-  EXPECT_THROW_WITH(readPoseAnimation("/nonexistent/pose.json", skeleton()), PoseFileError, "/nonexistent/pose.json", "cannot open");
+  EXPECT_THROW_WITH(readPoseAnimation("/nonexistent/pose.json", skeleton()), PoseFileError, "/nonexistent/pose.json",
+                    "cannot open");
   EXPECT_NE(errorOf("{\"format\": 1, \"joints\": {").find("malformed JSON"), std::string::npos);
   EXPECT_NE(errorOf("[1, 2]").find("JSON object"), std::string::npos);
   EXPECT_NE(errorOf("{\"joints\": {}}").find("missing field \"format\""), std::string::npos);
@@ -101,16 +100,21 @@ TEST(PoseFile, EveryErrorNamesTheFileKeyAndJoint) {
   EXPECT_NE(errorOf("{\"format\": 1, \"joints\": {}, \"extra\": 1}").find("unknown field 'extra'"), std::string::npos);
   const std::string unknown = errorOf(R"({"format": 1, "fps": 24, "keys": [{"frame": 0, "joints": {}},
       {"frame": 12, "joints": {"finger_9": {"rotation": [0, 0, 0, 1]}}}]})");
-  for (const char* part : {"keys[1]", "frame 12", "unknown joint 'finger_9'"}) EXPECT_NE(unknown.find(part), std::string::npos) << unknown;
-  const std::string non_unit = errorOf(R"({"format": 1, "keys": [{"frame": 3, "joints": {"finger_1": {"rotation": [0, 0, 0, 2]}}}]})");
-  for (const char* part : {"keys[0]", "joint 'finger_1'", "rotation", "unit", "|q| = 2"}) EXPECT_NE(non_unit.find(part), std::string::npos) << non_unit;
+  for (const char* part : {"keys[1]", "frame 12", "unknown joint 'finger_9'"})
+    EXPECT_NE(unknown.find(part), std::string::npos) << unknown;
+  const std::string non_unit =
+      errorOf(R"({"format": 1, "keys": [{"frame": 3, "joints": {"finger_1": {"rotation": [0, 0, 0, 2]}}}]})");
+  for (const char* part : {"keys[0]", "joint 'finger_1'", "rotation", "unit", "|q| = 2"})
+    EXPECT_NE(non_unit.find(part), std::string::npos) << non_unit;
   const std::string nan = errorOf(R"({"format": 1, "joints": {"finger_2": {"rotation": [0, null, 0, 1]}}})");
   for (const char* part : {"joint 'finger_2'", "rotation[1]", "number"}) EXPECT_NE(nan.find(part), std::string::npos) << nan;
   const std::string inf = errorOf(R"({"format": 1, "joints": {"finger_2": {"translation": [0, 1e999, 0]}}})");
   EXPECT_NE(inf.find("number overflow"), std::string::npos) << inf;  // out of double range
   const std::string short_t = errorOf(R"({"format": 1, "joints": {"finger_0": {"translation": [0, 1]}}})");
-  for (const char* part : {"joint 'finger_0'", "translation", "3 numbers"}) EXPECT_NE(short_t.find(part), std::string::npos) << short_t;
-  EXPECT_NE(errorOf(R"({"format": 1, "joints": {"finger_0": {"rotaton": [0, 0, 0, 1]}}})").find("unknown field 'rotaton'"), std::string::npos);
+  for (const char* part : {"joint 'finger_0'", "translation", "3 numbers"})
+    EXPECT_NE(short_t.find(part), std::string::npos) << short_t;
+  EXPECT_NE(errorOf(R"({"format": 1, "joints": {"finger_0": {"rotaton": [0, 0, 0, 1]}}})").find("unknown field 'rotaton'"),
+            std::string::npos);
   EXPECT_NE(errorOf(R"({"format": 1, "joints": {"finger_0": 5}})").find("joint 'finger_0'"), std::string::npos);
   EXPECT_NE(errorOf(R"({"format": 1, "fps": 0, "keys": [{"frame": 0, "joints": {}}]})").find("fps"), std::string::npos);
   EXPECT_NE(errorOf(R"({"format": 1, "keys": []})").find("non-empty"), std::string::npos);
@@ -183,8 +187,7 @@ TEST(PoseAnimation, GltfFormSamplesLikeThePoseAnimation) {
   EXPECT_THROW_WITH(sampleGltfAnimation(bad, skeleton(), 0), InvalidPoseInput, "track 1", "joint index 7");
   bad = gltf;
   bad.joint_tracks[0].interpolation = mesh::Interpolation::Step;
-  EXPECT_EQ(sampleGltfAnimation(bad, skeleton(), 0.5).joints[1].rotation->coeffs(),
-            a.keys[1].pose.joints[1].rotation->coeffs());
+  EXPECT_EQ(sampleGltfAnimation(bad, skeleton(), 0.5).joints[1].rotation->coeffs(), a.keys[1].pose.joints[1].rotation->coeffs());
 }
 
 TEST(PoseAnimation, ValidationNamesKeyAndJoint) {

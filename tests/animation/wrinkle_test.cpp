@@ -3,9 +3,9 @@
 #include "furrow/animation/errors.h"
 #include "furrow/animation/frame_evaluator.h"
 #include "furrow/animation/linear_blend_skinning.h"
+#include "furrow/animation/pose_animation.h"
 #include "furrow/animation/wrinkle_displacement.h"
 #include "furrow/animation/wrinkle_morph_targets.h"
-#include "furrow/animation/pose_animation.h"
 #include "furrow/profile/shape_function.h"
 #include "test_support.h"
 #include "wrinkled_finger.h"
@@ -38,9 +38,9 @@ TEST(WrinkleDisplacement, BindingIsPhiTimesTaperAlongTheRestNormal) {
       continue;
     }
     const auto& shape = w.lines[static_cast<size_t>(l)];
-    const double expected = profile::shapeValue(w.attributes.rest_distance[v],
-                                                {shape.half_width, 1.0, shape.half_width * shape.reach_ratio}) *
-                            w.attributes.taper[v];
+    const double expected =
+        profile::shapeValue(w.attributes.rest_distance[v], {shape.half_width, 1.0, shape.half_width * shape.reach_ratio}) *
+        w.attributes.taper[v];
     EXPECT_NEAR(b.weight[v], expected, 1e-14) << v;
     EXPECT_LT((b.unit_displacement.row(v) - b.weight[v] * w.finger.mesh.normals.row(v)).norm(), 1e-15);
     if (w.attributes.rest_distance[v] < 1e-12 && w.attributes.taper[v] == 1.0) {
@@ -102,8 +102,8 @@ TEST(WrinkleDisplacement, AtRestACreaseVertexSitsExactlyHBelowAlongItsNormal) {
   mesh::Normals n;
   evaluator.evaluate(restPose(w.finger.skeleton), depths, p, n);
   for (int v : b.vertices) {
-    const Eigen::RowVector3d expected = w.finger.mesh.positions.row(v) +
-                                        depths[w.attributes.line[v]] * b.weight[v] * w.finger.mesh.normals.row(v);
+    const Eigen::RowVector3d expected =
+        w.finger.mesh.positions.row(v) + depths[w.attributes.line[v]] * b.weight[v] * w.finger.mesh.normals.row(v);
     EXPECT_LT((p.row(v) - expected).norm(), 1e-15) << v;
   }
 }
@@ -171,8 +171,8 @@ TEST(WrinkleDisplacement, LbsShortensTheRestSpaceCreaseAtABentJoint) {
   EXPECT_NEAR(dqs_hi, 1.0, 1e-9);
   EXPECT_NEAR(post_lo, 1.0, 1e-12);
   EXPECT_NEAR(post_hi, 1.0, 1e-12);
-  std::cout << "[ measured ] crease depth kept at a 90 degree bend, 50/50 ring: LBS rest-space " << lbs_lo << ".."
-            << lbs_hi << ", DQS rest-space " << dqs_lo << ".." << dqs_hi << ", LBS skinned-normal " << post_lo << "\n";
+  std::cout << "[ measured ] crease depth kept at a 90 degree bend, 50/50 ring: LBS rest-space " << lbs_lo << ".." << lbs_hi
+            << ", DQS rest-space " << dqs_lo << ".." << dqs_hi << ", LBS skinned-normal " << post_lo << "\n";
 }
 
 TEST(WrinkleDisplacement, NormalDeltasMatchTheHeightFieldGradientOnAPlane) {
@@ -236,7 +236,10 @@ TEST(WrinkleDisplacement, TaperFadesSmoothlyToZeroAtFreeEnds) {
 
 TEST(WrinkleDisplacement, BadAttributesNameTheVertexOrLine) {
   const auto w = test::makeWrinkledFinger();
-  const int v = w.attributes.line.size() > 0 ? static_cast<int>(std::find(w.attributes.line.begin(), w.attributes.line.end(), 0) - w.attributes.line.begin()) : 0;
+  const int v =
+      w.attributes.line.size() > 0
+          ? static_cast<int>(std::find(w.attributes.line.begin(), w.attributes.line.end(), 0) - w.attributes.line.begin())
+          : 0;
   auto attr = w.attributes;
   attr.line[v] = 2;
   EXPECT_THROW_WITH(bindWrinkles(attr, w.lines), InvalidPoseInput, "vertex " + std::to_string(v), "line id");
@@ -282,8 +285,8 @@ TEST(WrinkleMorphTargets, OneTargetPerLineAndWeightsAreTheDepths) {
   EXPECT_EQ(targets[0].normals.rows(), 0);  // no normal deltas computed
   for (int v = 0; v < w.finger.mesh.vertexCount(); ++v)
     for (int l = 0; l < 2; ++l) {
-      const Eigen::RowVector3d expected = w.attributes.line[v] == l ? Eigen::RowVector3d(b.unit_displacement.row(v))
-                                                                    : Eigen::RowVector3d::Zero();
+      const Eigen::RowVector3d expected =
+          w.attributes.line[v] == l ? Eigen::RowVector3d(b.unit_displacement.row(v)) : Eigen::RowVector3d::Zero();
       EXPECT_EQ(targets[static_cast<size_t>(l)].positions.row(v), expected);
     }
   Eigen::VectorXd d0(2), d1(2);

@@ -23,8 +23,8 @@ struct PosedBody {
 
   PosedBody(const std::filesystem::path& path)
       : body(mesh::readMesh(path)),
-        bend(animation::readPoseAnimation(std::filesystem::path(std::getenv("FURROW_SOURCE_DIR")) / "samples/poses/body_bend.json",
-                                          *body.skeleton)) {}
+        bend(animation::readPoseAnimation(
+            std::filesystem::path(std::getenv("FURROW_SOURCE_DIR")) / "samples/poses/body_bend.json", *body.skeleton)) {}
   const mesh::Skeleton& skeleton() const { return *body.skeleton; }
   Eigen::Vector3d origin(const animation::JointTransforms& g, const char* joint) const {
     return g[static_cast<size_t>(skeleton().findJoint(joint))].topRightCorner<3, 1>();
@@ -69,8 +69,8 @@ TEST(BodyPose, ElbowsAndKneesBendAndBrowsRiseThroughTheHierarchy) {
     const Eigen::Vector3d after = b.origin(bent, ("B_Hand_" + s).c_str()) - elbow;
     const Eigen::AngleAxisd forward(100 * EIGEN_PI / 180, -Eigen::Vector3d::UnitX());
     EXPECT_LT((after - forward * before).norm(), 1e-12) << side;
-    EXPECT_GT(after.z(), 0.2) << side;   // forward
-    EXPECT_GT(after.y(), 0.0) << side;   // above the elbow
+    EXPECT_GT(after.z(), 0.2) << side;  // forward
+    EXPECT_GT(after.y(), 0.0) << side;  // above the elbow
     // The ankle swings 90 degrees back about the knee; the toe follows it.
     const Eigen::Vector3d knee = b.origin(rest, ("B_Knee_" + s).c_str());
     const Eigen::Vector3d ankle = b.origin(bent, ("B_Ankle_" + s).c_str()) - knee;
@@ -90,9 +90,7 @@ TEST(BodyPose, ElbowsAndKneesBendAndBrowsRiseThroughTheHierarchy) {
     bool neck_only = true;
     for (int k = 0; k < 4; ++k)
       neck_only = neck_only && (b.body.mesh.weights(v, k) == 0 || b.body.mesh.joints(v, k) == b.skeleton().findJoint("B_Neck"));
-    if (neck_only) {
-      EXPECT_LT((posed.row(v) - rest_skin.row(v)).norm(), 1e-12) << "vertex " << v;
-    }
+    if (neck_only) { EXPECT_LT((posed.row(v) - rest_skin.row(v)).norm(), 1e-12) << "vertex " << v; }
   }
 }
 
@@ -107,8 +105,8 @@ TEST(BodyPose, LocalModelSpaceAndRotateFormsGiveTheSamePose) {
   nlohmann::json model = {{"format", 1}, {"joints", nlohmann::json::object()}};
   for (int j = 0; j < b.skeleton().jointCount(); ++j) {
     const Eigen::Matrix4d& g = bent[static_cast<size_t>(j)];
-    const Eigen::Quaterniond q(Eigen::Matrix3d(g.topLeftCorner<3, 3>() *
-                                               b.skeleton().joints[static_cast<size_t>(j)].rest_local.scale.cwiseInverse().asDiagonal()));
+    const Eigen::Quaterniond q(Eigen::Matrix3d(
+        g.topLeftCorner<3, 3>() * b.skeleton().joints[static_cast<size_t>(j)].rest_local.scale.cwiseInverse().asDiagonal()));
     model["joints"][b.skeleton().joints[static_cast<size_t>(j)].name] = {
         {"space", "model"}, {"rotation", {q.x(), q.y(), q.z(), q.w()}}, {"translation", {g(0, 3), g(1, 3), g(2, 3)}}};
   }
@@ -123,10 +121,13 @@ TEST(BodyPose, LocalModelSpaceAndRotateFormsGiveTheSamePose) {
   animation::Pose by_code = animation::restPose(b.skeleton());
   const Eigen::Vector3d axis_parent(0.3, -0.2, 0.9);
   animation::rotateJoint(by_code, b.skeleton(), elbow, axis_parent, 40 * EIGEN_PI / 180);
-  std::ofstream(dir / "rotate.json") << nlohmann::json{
-      {"format", 1}, {"joints", {{"B_ForeArm_Left", {{"rotate", {{"axis", {0.3, -0.2, 0.9}}, {"degrees", 40}}}}}}}}.dump();
+  std::ofstream(dir / "rotate.json")
+      << nlohmann::json{{"format", 1},
+                        {"joints", {{"B_ForeArm_Left", {{"rotate", {{"axis", {0.3, -0.2, 0.9}}, {"degrees", 40}}}}}}}}
+             .dump();
   const animation::Pose by_file = animation::readPose(dir / "rotate.json", b.skeleton());
-  EXPECT_TRUE(by_file.joints[static_cast<size_t>(elbow)].rotation->isApprox(*by_code.joints[static_cast<size_t>(elbow)].rotation, 1e-15));
+  EXPECT_TRUE(
+      by_file.joints[static_cast<size_t>(elbow)].rotation->isApprox(*by_code.joints[static_cast<size_t>(elbow)].rotation, 1e-15));
 }
 
 TEST(BodyPose, BadEntriesNameTheKeyJointAndField) {
@@ -134,7 +135,8 @@ TEST(BodyPose, BadEntriesNameTheKeyJointAndField) {
   const mesh::LoadedMesh body = mesh::readMesh(path);
   test_support::TempDir dir;
   const auto attempt = [&](const std::string& joint_entry) {
-    std::ofstream(dir / "bad.json") << R"({"format": 1, "keys": [{"frame": 3, "joints": {"B_Knee_Left": )" << joint_entry << "}}]}";
+    std::ofstream(dir / "bad.json") << R"({"format": 1, "keys": [{"frame": 3, "joints": {"B_Knee_Left": )" << joint_entry
+                                    << "}}]}";
     return dir / "bad.json";
   };
   EXPECT_THROW_WITH(animation::readPoseAnimation(attempt(R"({"space": "world"})"), *body.skeleton), animation::PoseFileError,
@@ -143,12 +145,14 @@ TEST(BodyPose, BadEntriesNameTheKeyJointAndField) {
                     animation::PoseFileError, "B_Knee_Left", "rotate: axis", "zero");
   EXPECT_THROW_WITH(animation::readPoseAnimation(attempt(R"({"rotate": {"axis": [1, 0, 0]}})"), *body.skeleton),
                     animation::PoseFileError, "rotate", "\"degrees\"");
-  EXPECT_THROW_WITH(animation::readPoseAnimation(attempt(R"({"rotate": {"axis": [1, 0, 0], "degrees": 5, "deg": 1}})"), *body.skeleton),
-                    animation::PoseFileError, "unknown field 'deg'");
-  EXPECT_THROW_WITH(animation::readPoseAnimation(attempt(R"({"rotation": [0, 0, 0, 1], "rotate": {"axis": [1, 0, 0], "degrees": 5}})"),
-                                                 *body.skeleton),
+  EXPECT_THROW_WITH(
+      animation::readPoseAnimation(attempt(R"({"rotate": {"axis": [1, 0, 0], "degrees": 5, "deg": 1}})"), *body.skeleton),
+      animation::PoseFileError, "unknown field 'deg'");
+  EXPECT_THROW_WITH(animation::readPoseAnimation(
+                        attempt(R"({"rotation": [0, 0, 0, 1], "rotate": {"axis": [1, 0, 0], "degrees": 5}})"), *body.skeleton),
                     animation::PoseFileError, "B_Knee_Left", "not both");
   // A host's overrides (the pose node's 'joints' input) take the space from the node, not per joint.
-  EXPECT_THROW_WITH(animation::parsePoseJoints(nlohmann::json::parse(R"({"B_Knee_Left": {"space": "model"}})"), *body.skeleton, "node 'pose'"),
-                    animation::PoseFileError, "node 'pose'", "unknown field 'space'");
+  EXPECT_THROW_WITH(
+      animation::parsePoseJoints(nlohmann::json::parse(R"({"B_Knee_Left": {"space": "model"}})"), *body.skeleton, "node 'pose'"),
+      animation::PoseFileError, "node 'pose'", "unknown field 'space'");
 }

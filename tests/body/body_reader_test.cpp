@@ -39,15 +39,13 @@ void expectOneUvPointOnePlace(const mesh::TriangleMesh& file, const mesh::Triang
     const mesh::UvOverlap before = mesh::measureUvOverlap(file.uvs, file.triangles, {resolution});
     const mesh::UvOverlap after = mesh::measureUvOverlap(tiled.uvs, tiled.triangles, {resolution});
     std::cout << "  UV covered twice at " << resolution << "^2: " << before.overlapped_cells << " of " << before.covered_cells
-              << " cells before (" << 100 * before.fraction() << "%), " << after.overlapped_cells << " of "
-              << after.covered_cells << " after (" << 100 * after.fraction() << "%)\n";
+              << " cells before (" << 100 * before.fraction() << "%), " << after.overlapped_cells << " of " << after.covered_cells
+              << " after (" << 100 * after.fraction() << "%)\n";
     // Measured: 0 cells at 256 and 512, 9 of 596233 (1.5e-5) at 1024, all inside the head's
     // large chart, whose outline folds over itself by a sliver (no triangle flips, so it is one
     // piece): moving whole charts cannot separate that, and no triangle centre falls there.
     EXPECT_LT(after.fraction(), 1e-4) << resolution;
-    if (resolution <= 512) {
-      EXPECT_EQ(after.overlapped_cells, 0) << resolution;
-    }
+    if (resolution <= 512) { EXPECT_EQ(after.overlapped_cells, 0) << resolution; }
   }
   const mesh::UvLocator locator(tiled.uvs, tiled.triangles);
   int same = 0, coincident = 0, elsewhere = 0;
@@ -106,9 +104,9 @@ TEST(BodySample, ThreeMeshesShareOneSkinWithTheDocumentedWarnings) {
   EXPECT_EQ(body.mesh.vertexCount(), total + 36);
   EXPECT_EQ(body.mesh_name, "Torso+Head+Legs");
   // One note on the concatenation with each mesh's vertex range, in file order.
-  EXPECT_EQ(countWarnings(body.warnings, {"3 meshes sharing skin 0 concatenated", "mesh 0 ('Torso') of node 1: vertices 0..1169",
-                                          "mesh 1 ('Head') of node 56: vertices 1170..2365",
-                                          "mesh 2 ('Legs') of node 57: vertices 2366..3013"}),
+  EXPECT_EQ(countWarnings(body.warnings,
+                          {"3 meshes sharing skin 0 concatenated", "mesh 0 ('Torso') of node 1: vertices 0..1169",
+                           "mesh 1 ('Head') of node 56: vertices 1170..2365", "mesh 2 ('Legs') of node 57: vertices 2366..3013"}),
             1);
   // The exporter's weight sums (off by ~1e-6, the validator's 12 errors) are renormalised, named
   // per mesh with how far off they were; the legs' are within float precision.
@@ -116,13 +114,16 @@ TEST(BodySample, ThreeMeshesShareOneSkinWithTheDocumentedWarnings) {
   EXPECT_EQ(countWarnings(body.warnings, {"mesh 1 ('Head')", "summed to 1 only within 1.0", "renormalised"}), 1);
   EXPECT_EQ(countWarnings(body.warnings, {"mesh 2 ('Legs')", "summed to 1"}), 0);
   // The animation's channels on the three mesh nodes (not joints) are skipped in one warning.
-  EXPECT_EQ(countWarnings(body.warnings, {"9 channel(s) target nodes that are not joints", "1 ('Torso')", "56 ('Head')", "57 ('Legs')"}), 1);
+  EXPECT_EQ(countWarnings(body.warnings,
+                          {"9 channel(s) target nodes that are not joints", "1 ('Torso')", "56 ('Head')", "57 ('Legs')"}),
+            1);
   // The legs share one mirrored UV layout (left on right), the arms too, and the three meshes
   // are laid out in the same unit square: the reader moves the overlapping charts into UV tiles
   // (uv_tiles.h) and says so per mesh; nothing is covered twice afterwards.
   EXPECT_EQ(countWarnings(body.warnings, {"mesh 0 ('Torso'): 1 of its 4 UV charts overlapped other charts", "(u + 1)"}), 1);
-  EXPECT_EQ(countWarnings(body.warnings, {"mesh 1 ('Head'): 9 of its 11 UV charts overlapped other charts", "(u + 1 .. u + 3)",
-                                          "; 22 vertices shared by charts in different tiles were duplicated (appended after vertex 3013)"}),
+  EXPECT_EQ(countWarnings(body.warnings,
+                          {"mesh 1 ('Head'): 9 of its 11 UV charts overlapped other charts", "(u + 1 .. u + 3)",
+                           "; 22 vertices shared by charts in different tiles were duplicated (appended after vertex 3013)"}),
             1);
   EXPECT_EQ(countWarnings(body.warnings, {"mesh 2 ('Legs'): 4 of its 4 UV charts overlapped other charts", "(u + 3 .. u + 5)",
                                           "; 14 vertices shared by charts in different tiles were duplicated"}),
@@ -179,7 +180,9 @@ TEST(BodySample, RealHierarchyOfFiftyFourJoints) {
   const auto parent = [&](const char* joint) {
     const int j = s.findJoint(joint);
     EXPECT_GE(j, 0) << joint;
-    return j < 0 || s.joints[static_cast<size_t>(j)].parent < 0 ? std::string("-") : s.joints[static_cast<size_t>(s.joints[static_cast<size_t>(j)].parent)].name;
+    return j < 0 || s.joints[static_cast<size_t>(j)].parent < 0
+               ? std::string("-")
+               : s.joints[static_cast<size_t>(s.joints[static_cast<size_t>(j)].parent)].name;
   };
   EXPECT_EQ(parent("B_ForeArm_Left"), "B_UpperArm_Left");
   EXPECT_EQ(parent("B_ForeArm_Right"), "B_UpperArm_Right");
@@ -224,8 +227,8 @@ TEST(BodySample, EveryMeshIsSkinnedAndTheRestPoseGivesTheBindPositions) {
   const auto skinning = animation::skinningMatrices(s, animation::restPose(s));
   mesh::Positions posed;
   mesh::Normals normals;
-  animation::linearBlendSkinning(body.mesh.positions, body.mesh.normals, body.mesh.joints, body.mesh.weights, skinning,
-                                 posed, normals);
+  animation::linearBlendSkinning(body.mesh.positions, body.mesh.normals, body.mesh.joints, body.mesh.weights, skinning, posed,
+                                 normals);
   const double size = diagonal(body.mesh.positions);
   const double off = (posed - body.mesh.positions).rowwise().norm().maxCoeff();
   std::cout << "  rest pose: max offset " << off << " of size " << size << " (" << off / size << ")\n";

@@ -36,6 +36,6 @@ inline std::pair<int, std::string> validateGltf(const std::vector<std::filesyste
 
 }  // namespace furrow::body_test
 
-#define FURROW_REQUIRE_SAMPLE_BODY(var)                                                            \
-  const std::filesystem::path var = ::furrow::body_test::sampleBody();                             \
+#define FURROW_REQUIRE_SAMPLE_BODY(var)                                \
+  const std::filesystem::path var = ::furrow::body_test::sampleBody(); \
   if (var.empty()) GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh"

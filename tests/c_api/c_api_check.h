@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-extern int failures;         /* checks failed so far */
+extern int failures;            /* checks failed so far */
 extern const char* plugin_path; /* the probe plugin (cProbe, cFail node types) */
 
 #define CHECK(cond)                                                            \
@@ -17,19 +17,17 @@ extern const char* plugin_path; /* the probe plugin (cProbe, cFail node types) *
     }                                                                          \
   } while (0)
 
-#define CHECK_OK(call)                                                                          \
-  do {                                                                                          \
-    FurrowStatus s_ = (call);                                                                   \
-    if (s_ != FURROW_OK) {                                                                      \
-      fprintf(stderr, "%s:%d: %s -> %s: %s\n", __FILE__, __LINE__, #call, furrow_status_name(s_), \
-              furrow_last_error());                                                             \
-      ++failures;                                                                               \
-    }                                                                                           \
+#define CHECK_OK(call)                                                                                                  \
+  do {                                                                                                                  \
+    FurrowStatus s_ = (call);                                                                                           \
+    if (s_ != FURROW_OK) {                                                                                              \
+      fprintf(stderr, "%s:%d: %s -> %s: %s\n", __FILE__, __LINE__, #call, furrow_status_name(s_), furrow_last_error()); \
+      ++failures;                                                                                                       \
+    }                                                                                                                   \
   } while (0)
 
 /* The call must fail with `want`, and the message must contain both needles (NULL = any). */
-void expect_error(FurrowStatus got, FurrowStatus want, const char* needle1, const char* needle2, const char* call,
-                  int line);
+void expect_error(FurrowStatus got, FurrowStatus want, const char* needle1, const char* needle2, const char* call, int line);
 #define EXPECT_ERROR(call, want, n1, n2) expect_error((call), (want), (n1), (n2), #call, __LINE__)
 
 /* A new graph with the probe plugin loaded and one cProbe node called "probe". */

@@ -1,6 +1,6 @@
 /* Errors: codes, messages naming the culprit, and a graph that stays usable. */
-#include "c_api_check.h"
 #include <math.h>
+#include "c_api_check.h"
 
 static void check_still_usable(FurrowGraph* graph) {
   double y = 0;
@@ -21,8 +21,7 @@ void test_errors(void) {
   CHECK_OK(furrow_graph_add_node(graph, "cProbe", "first"));
   CHECK_OK(furrow_graph_add_node(graph, "cProbe", "second"));
 
-  EXPECT_ERROR(furrow_graph_add_node(graph, "noSuchType", "mystery"), FURROW_ERROR_UNKNOWN_NODE_TYPE,
-               "noSuchType", "mystery");
+  EXPECT_ERROR(furrow_graph_add_node(graph, "noSuchType", "mystery"), FURROW_ERROR_UNKNOWN_NODE_TYPE, "noSuchType", "mystery");
   check_still_usable(graph);
   EXPECT_ERROR(furrow_graph_add_node(graph, "cProbe", "first"), FURROW_ERROR_INVALID_EDIT, "first", NULL);
   EXPECT_ERROR(furrow_graph_add_node(graph, "cProbe", "bad name"), FURROW_ERROR_INVALID_EDIT, "bad name", NULL);
@@ -36,10 +35,9 @@ void test_errors(void) {
   EXPECT_ERROR(furrow_graph_set_double(graph, "first.x", NAN), FURROW_ERROR_INVALID_VALUE, "x", NULL);
   EXPECT_ERROR(furrow_graph_set_string(graph, "first.mode", "cubic"), FURROW_ERROR_INVALID_VALUE, "cubic", NULL);
   EXPECT_ERROR(furrow_graph_set_int(graph, "first.label", 1), FURROW_ERROR_WRONG_TYPE, "first.label", "string");
-  EXPECT_ERROR(furrow_graph_set_double(graph, "first.xOut", 1.0), FURROW_ERROR_INVALID_VALUE, "first.xOut",
-               "output");
-  EXPECT_ERROR(furrow_graph_set_json(graph, "first.record", "{\"a\": [1, 2}"), FURROW_ERROR_INVALID_VALUE,
-               "first.record", "malformed JSON");
+  EXPECT_ERROR(furrow_graph_set_double(graph, "first.xOut", 1.0), FURROW_ERROR_INVALID_VALUE, "first.xOut", "output");
+  EXPECT_ERROR(furrow_graph_set_json(graph, "first.record", "{\"a\": [1, 2}"), FURROW_ERROR_INVALID_VALUE, "first.record",
+               "malformed JSON");
   EXPECT_ERROR(furrow_graph_set_json(graph, "first.point", "[1, 2]"), FURROW_ERROR_INVALID_VALUE, NULL, NULL);
   EXPECT_ERROR(furrow_graph_set_context(graph, 0, 0, 0), FURROW_ERROR_INVALID_VALUE, "fps", NULL);
   EXPECT_ERROR(furrow_graph_set_double(NULL, "first.x", 1.0), FURROW_ERROR_INVALID_ARGUMENT, "graph", NULL);
@@ -99,8 +97,7 @@ void test_errors(void) {
     fputs("{\"format\": 1,\n \"nodes\": [\n", file);
     fclose(file);
   }
-  EXPECT_ERROR(furrow_graph_load_rig("c_api_malformed_rig.json", &none), FURROW_ERROR_RIG_LOAD,
-               "c_api_malformed_rig.json", NULL);
+  EXPECT_ERROR(furrow_graph_load_rig("c_api_malformed_rig.json", &none), FURROW_ERROR_RIG_LOAD, "c_api_malformed_rig.json", NULL);
   EXPECT_ERROR(furrow_graph_load_rig_text("{\"format\": 1, \"nodes\": [{\"type\": \"noSuchType\", "
                                           "\"typeVersion\": 1, \"name\": \"n\"}], \"connections\": []}",
                                           "inline.json", NULL, &none),
@@ -111,4 +108,3 @@ void test_errors(void) {
   check_still_usable(graph);
   furrow_graph_destroy(graph);
 }
-

@@ -9,23 +9,21 @@
 int failures = 0;
 const char* plugin_path = NULL;
 
-void expect_error(FurrowStatus got, FurrowStatus want, const char* needle1, const char* needle2,
-                         const char* call, int line) {
+void expect_error(FurrowStatus got, FurrowStatus want, const char* needle1, const char* needle2, const char* call, int line) {
   const char* message = furrow_last_error();
   if (got != want) {
-    fprintf(stderr, "line %d: %s -> %s, expected %s (%s)\n", line, call, furrow_status_name(got),
-            furrow_status_name(want), message);
+    fprintf(stderr, "line %d: %s -> %s, expected %s (%s)\n", line, call, furrow_status_name(got), furrow_status_name(want),
+            message);
     ++failures;
     return;
   }
   if ((needle1 && !strstr(message, needle1)) || (needle2 && !strstr(message, needle2))) {
-    fprintf(stderr, "line %d: %s: message '%s' lacks '%s' / '%s'\n", line, call, message,
-            needle1 ? needle1 : "", needle2 ? needle2 : "");
+    fprintf(stderr, "line %d: %s: message '%s' lacks '%s' / '%s'\n", line, call, message, needle1 ? needle1 : "",
+            needle2 ? needle2 : "");
     ++failures;
   }
 }
 #define EXPECT_ERROR(call, want, n1, n2) expect_error((call), (want), (n1), (n2), #call, __LINE__)
-
 
 FurrowGraph* probe_graph(void) {
   FurrowGraph* graph = NULL;
@@ -59,8 +57,7 @@ void test_types(void) {
     previous = info.name;
   }
   EXPECT_ERROR(furrow_node_type_at(count, &info), FURROW_ERROR_INVALID_ARGUMENT, "out of range", NULL);
-  EXPECT_ERROR(furrow_node_type_find("noSuchType", &info), FURROW_ERROR_UNKNOWN_NODE_TYPE, "noSuchType",
-               "meshSource");
+  EXPECT_ERROR(furrow_node_type_find("noSuchType", &info), FURROW_ERROR_UNKNOWN_NODE_TYPE, "noSuchType", "meshSource");
 
   CHECK_OK(furrow_node_type_find("meshSource", &info));
   CHECK(info.doc && strlen(info.doc) > 0);
@@ -79,8 +76,7 @@ void test_types(void) {
     }
   }
   CHECK(saw_file && saw_mesh_output);
-  EXPECT_ERROR(furrow_node_type_plug("meshSource", info.plug_count, &plug), FURROW_ERROR_INVALID_ARGUMENT,
-               "meshSource", NULL);
+  EXPECT_ERROR(furrow_node_type_plug("meshSource", info.plug_count, &plug), FURROW_ERROR_INVALID_ARGUMENT, "meshSource", NULL);
 
   /* Ranges and choices, on the probe plugin's node. */
   graph = probe_graph();
@@ -96,13 +92,12 @@ void test_types(void) {
       const char* choice = NULL;
       CHECK_OK(furrow_node_type_plug_choice("cProbe", i, 1, &choice));
       CHECK(choice && strcmp(choice, "square") == 0);
-      EXPECT_ERROR(furrow_node_type_plug_choice("cProbe", i, 2, &choice), FURROW_ERROR_INVALID_ARGUMENT,
-                   "mode", NULL);
+      EXPECT_ERROR(furrow_node_type_plug_choice("cProbe", i, 2, &choice), FURROW_ERROR_INVALID_ARGUMENT, "mode", NULL);
     }
   }
   CHECK_OK(furrow_graph_plug_info(graph, "probe.pointsOut", &plug));
-  CHECK(plug.direction == FURROW_OUTPUT && plug.type == FURROW_TYPE_VEC3_ARRAY &&
-        plug.type_name && strcmp(plug.type_name, "vec3[]") == 0);
+  CHECK(plug.direction == FURROW_OUTPUT && plug.type == FURROW_TYPE_VEC3_ARRAY && plug.type_name &&
+        strcmp(plug.type_name, "vec3[]") == 0);
 
   /* Nodes of a graph, in the order they were added. */
   CHECK_OK(furrow_graph_add_node(graph, "meshSource", "hand"));

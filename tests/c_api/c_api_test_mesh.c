@@ -1,9 +1,9 @@
 /* Meshes: a meshSource on a generated OBJ grid, zero-copy views; the sample hand rig at two frames. */
 #define _POSIX_C_SOURCE 200809L
-#include "c_api_check.h"
 #include <math.h>
 #include <stdlib.h>
 #include <unistd.h>
+#include "c_api_check.h"
 
 enum { NX = 5, NY = 4 };
 
@@ -44,10 +44,10 @@ static void check_mesh_view(const FurrowMeshView* view) {
     const int32_t* tri = view->triangles + 3 * t;
     const double *a, *b, *c;
     double cross;
-    CHECK(tri[0] >= 0 && tri[0] < view->vertex_count && tri[1] >= 0 && tri[1] < view->vertex_count &&
-          tri[2] >= 0 && tri[2] < view->vertex_count);
-    if (tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= view->vertex_count ||
-        tri[1] >= view->vertex_count || tri[2] >= view->vertex_count)
+    CHECK(tri[0] >= 0 && tri[0] < view->vertex_count && tri[1] >= 0 && tri[1] < view->vertex_count && tri[2] >= 0 &&
+          tri[2] < view->vertex_count);
+    if (tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= view->vertex_count || tri[1] >= view->vertex_count ||
+        tri[2] >= view->vertex_count)
       continue;
     a = view->positions + 3 * tri[0];
     b = view->positions + 3 * tri[1];
@@ -186,12 +186,11 @@ void test_rig(void) {
       moved = fmax(moved, fabs(second_view.positions[k] - first_view.positions[k]));
     }
     CHECK(moved > 1e-4); /* bending a finger by 60 degrees moves it by more than 0.1 mm */
-    printf("rig: %d vertices, %d triangles; bending the index finger moved vertices by up to %g m\n",
-           merged_view.vertex_count, merged_view.triangle_count, moved);
+    printf("rig: %d vertices, %d triangles; bending the index finger moved vertices by up to %g m\n", merged_view.vertex_count,
+           merged_view.triangle_count, moved);
   }
   furrow_object_release(merged);
   furrow_object_release(first);
   furrow_object_release(second);
   furrow_graph_destroy(graph);
 }
-

@@ -1,8 +1,8 @@
 /* Values: every kind round-trips through set/get, outputs echo, JSON forms agree. */
 #define _POSIX_C_SOURCE 200809L /* strdup */
-#include "c_api_check.h"
 #include <math.h>
 #include <stdlib.h>
+#include "c_api_check.h"
 
 void test_values(void) {
   FurrowGraph* graph = probe_graph();
@@ -47,24 +47,33 @@ void test_values(void) {
   CHECK_OK(furrow_graph_get_string(graph, "probe.labelOut", &text));
   CHECK(text && strcmp(text, "h\xc3\xa9llo world") == 0);
 
-  v[0] = 0.5; v[1] = -0.25;
+  v[0] = 0.5;
+  v[1] = -0.25;
   CHECK_OK(furrow_graph_set_vec2(graph, "probe.uv", v));
   memset(v, 0, sizeof v);
   CHECK_OK(furrow_graph_get_vec2(graph, "probe.uvOut", v));
   CHECK(v[0] == 0.5 && v[1] == -0.25);
-  v[0] = 1; v[1] = 2; v[2] = 3.25;
+  v[0] = 1;
+  v[1] = 2;
+  v[2] = 3.25;
   CHECK_OK(furrow_graph_set_vec3(graph, "probe.point", v));
   memset(v, 0, sizeof v);
   CHECK_OK(furrow_graph_get_vec3(graph, "probe.pointOut", v));
   CHECK(v[0] == 1 && v[1] == 2 && v[2] == 3.25);
-  v[0] = 0.1; v[1] = 0.2; v[2] = 0.3; v[3] = 0.4;
+  v[0] = 0.1;
+  v[1] = 0.2;
+  v[2] = 0.3;
+  v[3] = 0.4;
   CHECK_OK(furrow_graph_set_vec4(graph, "probe.color", v));
   memset(v, 0, sizeof v);
   CHECK_OK(furrow_graph_get_vec4(graph, "probe.colorOut", v));
   CHECK(v[0] == 0.1 && v[1] == 0.2 && v[2] == 0.3 && v[3] == 0.4);
 
   /* Quaternions are x y z w, as in rig files. */
-  v[0] = 0.5; v[1] = -0.5; v[2] = 0.5; v[3] = 0.5;
+  v[0] = 0.5;
+  v[1] = -0.5;
+  v[2] = 0.5;
+  v[3] = 0.5;
   CHECK_OK(furrow_graph_set_quat(graph, "probe.orientation", v));
   memset(v, 0, sizeof v);
   CHECK_OK(furrow_graph_get_quat(graph, "probe.orientationOut", v));
@@ -100,8 +109,8 @@ void test_values(void) {
   CHECK(n == 2);
   CHECK_OK(furrow_graph_get_string_array_item(graph, "probe.names", 1, &text));
   CHECK(text && strcmp(text, "linear") == 0);
-  EXPECT_ERROR(furrow_graph_get_string_array_item(graph, "probe.names", 2, &text),
-               FURROW_ERROR_INVALID_ARGUMENT, "probe.names", NULL);
+  EXPECT_ERROR(furrow_graph_get_string_array_item(graph, "probe.names", 2, &text), FURROW_ERROR_INVALID_ARGUMENT, "probe.names",
+               NULL);
 
   /* JSON: json plugs take records; other plugs their rig-file form. */
   CHECK_OK(furrow_graph_set_json(graph, "probe.record", "{\"b\": [1, 2], \"a\": \"x\"}"));
@@ -117,17 +126,17 @@ void test_values(void) {
   /* A pose: joints with rotations and optional translations. */
   CHECK_OK(furrow_graph_set_pose(graph, "probe", 2, joint_names, quats, translations));
   CHECK_OK(furrow_graph_get_json(graph, "probe.jointsOut", &text));
-  CHECK(text && strcmp(text, "{\"index-finger-phalanx-proximal\":{\"rotation\":[0.5,0.5,0.5,0.5],"
-                             "\"translation\":[1.0,2.0,3.0]},\"wrist\":{\"rotation\":[0.0,0.0,0.0,1.0],"
-                             "\"translation\":[0.0,0.1,0.2]}}") == 0);
+  CHECK(text && strcmp(text,
+                       "{\"index-finger-phalanx-proximal\":{\"rotation\":[0.5,0.5,0.5,0.5],"
+                       "\"translation\":[1.0,2.0,3.0]},\"wrist\":{\"rotation\":[0.0,0.0,0.0,1.0],"
+                       "\"translation\":[0.0,0.1,0.2]}}") == 0);
   CHECK_OK(furrow_graph_set_pose(graph, "probe", 1, joint_names, quats, NULL));
   CHECK_OK(furrow_graph_get_json(graph, "probe.joints", &text));
   CHECK(text && strcmp(text, "{\"wrist\":{\"rotation\":[0.0,0.0,0.0,1.0]}}") == 0);
   {
     const char* twice[] = {"wrist", "wrist"};
     double bad[8] = {0, 0, 0, 1, 0, 0, 0, 1};
-    EXPECT_ERROR(furrow_graph_set_pose(graph, "probe", 2, twice, quats, NULL), FURROW_ERROR_INVALID_ARGUMENT,
-                 "wrist", "twice");
+    EXPECT_ERROR(furrow_graph_set_pose(graph, "probe", 2, twice, quats, NULL), FURROW_ERROR_INVALID_ARGUMENT, "wrist", "twice");
     bad[4] = NAN;
     EXPECT_ERROR(furrow_graph_set_pose(graph, "probe", 2, joint_names, bad, NULL), FURROW_ERROR_INVALID_VALUE,
                  "index-finger-phalanx-proximal", "non-finite");
@@ -180,4 +189,3 @@ void test_values(void) {
   furrow_graph_destroy(copy);
   furrow_graph_destroy(graph);
 }
-

@@ -9,9 +9,8 @@ namespace {
 
 // Echoes every input to the output of the same name + "Out"; y = 2 x (for chains and cycles).
 struct ProbeNode final : Node {
-  static constexpr const char* kEchoed[] = {"flag", "count", "x", "label", "uv", "point", "color",
-                                            "orientation", "transform", "weights", "ids", "points",
-                                            "record", "joints", "mode", "unit"};
+  static constexpr const char* kEchoed[] = {"flag",      "count",   "x",   "label",  "uv",     "point",  "color", "orientation",
+                                            "transform", "weights", "ids", "points", "record", "joints", "mode",  "unit"};
   static void declare(NodeTypeBuilder& t) {
     t.doc("Echoes its inputs (C API test).");
     t.input("flag", false).doc("a bool");

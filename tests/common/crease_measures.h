@@ -67,19 +67,19 @@ std::vector<SectionSample> planeSection(const mesh::Positions& x, const mesh::Tr
 
 /// What crossSectionDeviation reads. All arrays over the output mesh's vertices.
 struct CreaseSurface {
-  const merge::MergedMesh* merged = nullptr;        // topology, UVs, wrinkle attributes
-  const mesh::Positions* flat = nullptr;            // the surface without the wrinkle (same pose)
-  const mesh::Positions* displaced = nullptr;       // the surface with it
-  const mesh::Normals* normals = nullptr;           // normals of `flat`
-  const Eigen::VectorXd* weight = nullptr;          // the deformer's w per vertex (taper filter)
+  const merge::MergedMesh* merged = nullptr;   // topology, UVs, wrinkle attributes
+  const mesh::Positions* flat = nullptr;       // the surface without the wrinkle (same pose)
+  const mesh::Positions* displaced = nullptr;  // the surface with it
+  const mesh::Normals* normals = nullptr;      // normals of `flat`
+  const Eigen::VectorXd* weight = nullptr;     // the deformer's w per vertex (taper filter)
   const region::LineSet* lines = nullptr;
   std::vector<const region::Region*> group_region;  // per group of `lines`
   std::vector<double> depth;                        // h per line, model units
 };
 
 struct SectionDeviation {
-  double worst = 0;        // max |displacement - h phi(x/a0)| / h over every sample
-  int sections = 0;        // planes that crossed at least one accepted triangle
+  double worst = 0;  // max |displacement - h phi(x/a0)| / h over every sample
+  int sections = 0;  // planes that crossed at least one accepted triangle
   long samples = 0;
   int worst_line = -1;
   double worst_x_over_a = 0;
@@ -106,7 +106,7 @@ inline void measureSection(const CreaseSurface& c, const mesh::UvLocator& locato
   const Eigen::Vector3d normal = (barycentricPoint(*c.flat, t, {ahead->triangle, ahead->barycentric}) - origin).normalized();
   const auto fullTaper = [&](int v) {
     return m.wrinkle.line[static_cast<size_t>(v)] == l &&
-           std::abs((*c.weight)(v) - profile::normalizedShape(m.wrinkle.distance(v) / a0, k)) <= 1e-12;
+           std::abs((*c.weight)(v)-profile::normalizedShape(m.wrinkle.distance(v) / a0, k)) <= 1e-12;
   };
   const auto keep = [&](int f) {
     if (m.triangle_origin[static_cast<size_t>(f)].kind != merge::TriangleOrigin::Kind::Region) return false;
@@ -156,9 +156,9 @@ inline SectionDeviation crossSectionDeviation(const CreaseSurface& c, double ste
 struct BoundaryDihedrals {
   // Against the same two triangles on the base surface itself (`reference`: the merge with the
   // flat lift, no wrinkle): what the lift and the displacement add to the base's own bend there.
-  double worst_excess_deg = -180;  // max over region | band edges
+  double worst_excess_deg = -180;                          // max over region | band edges
   double worst_dihedral_deg = 0, worst_reference_deg = 0;  // at that edge
-  double cut_worst_excess_deg = -180;  // the same over band | base edges
+  double cut_worst_excess_deg = -180;                      // the same over band | base edges
   // Against the base facets under the two triangles' UV footprint (largest angle between their
   // face normals; 0 when both lie on one facet). Band triangles are chords between points on the
   // facets, and nearly collinear ones (slivers of the band triangulation) have any normal, so this

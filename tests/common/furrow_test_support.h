@@ -24,9 +24,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("furrow_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(static_cast<long long>(::getpid())));
+    path_ = std::filesystem::temp_directory_path() / ("furrow_" + std::string(info->test_suite_name()) + "_" + info->name() +
+                                                      "_" + std::to_string(static_cast<long long>(::getpid())));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -45,19 +44,19 @@ class TempDir {
 
 }  // namespace furrow::test_support
 
-#define FURROW_REQUIRE_SAMPLE_HAND(var)                                                            \
-  const std::filesystem::path var = ::furrow::test_support::sampleHand();                                 \
+#define FURROW_REQUIRE_SAMPLE_HAND(var)                                   \
+  const std::filesystem::path var = ::furrow::test_support::sampleHand(); \
   if (var.empty()) GTEST_SKIP() << "samples/assets/left.glb missing: run samples/fetch_sample.sh"
 
 /// Expects `statement` to throw E whose what() contains every fragment.
-#define EXPECT_THROW_WITH(statement, E, ...)                                                       \
-  do {                                                                                             \
-    try {                                                                                          \
-      statement;                                                                                   \
-      ADD_FAILURE() << "expected " #E " from " #statement;                                         \
-    } catch (const E& e) {                                                                         \
-      for (const std::string& fragment : std::vector<std::string>{__VA_ARGS__})                    \
-        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)                         \
-            << "message '" << e.what() << "' lacks '" << fragment << "'";                         \
-    }                                                                                              \
+#define EXPECT_THROW_WITH(statement, E, ...)                                    \
+  do {                                                                          \
+    try {                                                                       \
+      statement;                                                                \
+      ADD_FAILURE() << "expected " #E " from " #statement;                      \
+    } catch (const E& e) {                                                      \
+      for (const std::string& fragment : std::vector<std::string>{__VA_ARGS__}) \
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)      \
+            << "message '" << e.what() << "' lacks '" << fragment << "'";       \
+    }                                                                           \
   } while (0)

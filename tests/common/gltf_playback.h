@@ -45,14 +45,24 @@ inline RowMatrix readGltfFloats(const tinygltf::Model& m, int index, int width) 
   if (a.sparse.isSparse) {
     const auto& iv = m.bufferViews.at(static_cast<size_t>(a.sparse.indices.bufferView));
     const auto& vv = m.bufferViews.at(static_cast<size_t>(a.sparse.values.bufferView));
-    const unsigned char* indices = m.buffers.at(static_cast<size_t>(iv.buffer)).data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
-    const unsigned char* values = m.buffers.at(static_cast<size_t>(vv.buffer)).data.data() + vv.byteOffset + a.sparse.values.byteOffset;
+    const unsigned char* indices =
+        m.buffers.at(static_cast<size_t>(iv.buffer)).data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
+    const unsigned char* values =
+        m.buffers.at(static_cast<size_t>(vv.buffer)).data.data() + vv.byteOffset + a.sparse.values.byteOffset;
     for (int k = 0; k < a.sparse.count; ++k) {
       std::uint32_t row = 0;
       switch (a.sparse.indices.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: row = indices[k]; break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t r16; std::memcpy(&r16, indices + 2 * k, 2); row = r16; break; }
-        default: std::memcpy(&row, indices + 4 * static_cast<size_t>(k), 4);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+          row = indices[k];
+          break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t r16;
+          std::memcpy(&r16, indices + 2 * k, 2);
+          row = r16;
+          break;
+        }
+        default:
+          std::memcpy(&row, indices + 4 * static_cast<size_t>(k), 4);
       }
       for (int c = 0; c < width; ++c)
         out(static_cast<Eigen::Index>(row), c) = floatAt(values + sizeof(float) * (static_cast<size_t>(k) * width + c));
@@ -87,7 +97,8 @@ class GltfPlayback {
         continue;
       }
       mesh::JointTrack track;
-      track.joint = static_cast<int>(std::find(skin.joints.begin(), skin.joints.end(), channel.target_node) - skin.joints.begin());
+      track.joint =
+          static_cast<int>(std::find(skin.joints.begin(), skin.joints.end(), channel.target_node) - skin.joints.begin());
       track.path = channel.target_path == "rotation" ? mesh::JointTrack::Path::Rotation : mesh::JointTrack::Path::Translation;
       track.times = t;
       track.values = readGltfFloats(model_, sampler.output, channel.target_path == "rotation" ? 4 : 3);

@@ -50,8 +50,9 @@ inline std::uint64_t digestOf(const MergedMesh& m) {
   for (const auto& lv : m.line_vertices) d.vector(lv);
   d.vector(m.group_chart), d.vector(m.removed_triangles), d.vector(m.stats.group_clipped);
   const MergeStats& s = m.stats;
-  const int stats[] = {s.removed_base_vertices, s.removed_base_triangles, s.added_vertices, s.band_triangles,
-                       s.region_triangles, s.clipped_region_triangles, s.base_indices_preserved ? 1 : 0};
+  const int stats[] = {
+      s.removed_base_vertices,    s.removed_base_triangles,        s.added_vertices, s.band_triangles, s.region_triangles,
+      s.clipped_region_triangles, s.base_indices_preserved ? 1 : 0};
   d.bytes(stats, sizeof stats);
   return d.value();
 }

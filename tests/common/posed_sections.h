@@ -189,8 +189,8 @@ inline SectionCurve sampleSection(const Chain& chain, const mesh::Positions& x, 
                                   const region::Region& region, const region::LineSet& lines, int l, int subdivisions) {
   SectionCurve c;
   const auto add = [&](const EdgePoint& e0, const EdgePoint& e1, double u, int f) {
-    const std::array<std::pair<int, double>, 4> w{{{e0.a, (1 - u) * (1 - e0.t)}, {e0.b, (1 - u) * e0.t},
-                                                   {e1.a, u * (1 - e1.t)}, {e1.b, u * e1.t}}};
+    const std::array<std::pair<int, double>, 4> w{
+        {{e0.a, (1 - u) * (1 - e0.t)}, {e0.b, (1 - u) * e0.t}, {e1.a, u * (1 - e1.t)}, {e1.b, u * e1.t}}};
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     Eigen::Vector2d uv = Eigen::Vector2d::Zero();
     for (const auto& [v, k] : w) p += k * x.row(v).transpose(), uv += k * m.mesh.uvs.row(v).transpose();
@@ -201,7 +201,8 @@ inline SectionCurve sampleSection(const Chain& chain, const mesh::Positions& x, 
   for (size_t i = 0; i + 1 < chain.points.size(); ++i)
     for (int k = 0; k < subdivisions; ++k)
       add(chain.points[i], chain.points[i + 1], static_cast<double>(k) / subdivisions, chain.triangles[i]);
-  if (!chain.points.empty()) add(chain.points.back(), chain.points.back(), 0.0, chain.triangles.empty() ? -1 : chain.triangles.back());
+  if (!chain.points.empty())
+    add(chain.points.back(), chain.points.back(), 0.0, chain.triangles.empty() ? -1 : chain.triangles.back());
   // Keep the run of samples on this line's side of the Voronoi split around the line itself.
   size_t mid = 0;
   for (size_t i = 0; i < c.x0.size(); ++i)
@@ -210,7 +211,9 @@ inline SectionCurve sampleSection(const Chain& chain, const mesh::Positions& x, 
   while (lo > 0 && std::isfinite(c.x0[lo - 1])) --lo;
   while (hi < c.x0.size() && std::isfinite(c.x0[hi])) ++hi;
   c.trimmed = lo > 0 || hi < c.x0.size();
-  const auto keep = [&](auto& v) { v = std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin() + lo, v.begin() + hi); };
+  const auto keep = [&](auto& v) {
+    v = std::vector<typename std::decay_t<decltype(v)>::value_type>(v.begin() + lo, v.begin() + hi);
+  };
   if (!c.x0.empty()) keep(c.weights), keep(c.p), keep(c.x0), keep(c.arc), keep(c.triangle);
   if (c.x0.size() > 1 && c.x0.front() > c.x0.back()) {
     std::reverse(c.weights.begin(), c.weights.end()), std::reverse(c.p.begin(), c.p.end());
@@ -230,7 +233,8 @@ struct RayHit {
   int segment = -1;
   double u = 0;
 };
-inline RayHit rayHit(const SectionCurve& c, const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& plane_normal) {
+inline RayHit rayHit(const SectionCurve& c, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                     const Eigen::Vector3d& plane_normal) {
   const Eigen::Vector3d across = plane_normal.cross(d).normalized();
   RayHit hit;
   for (size_t i = 0; i + 1 < c.p.size(); ++i) {

@@ -24,12 +24,13 @@ inline std::filesystem::path sampleFile(const std::string& name) {
 /// samples/<rig> plus a skin node `skin` of merge.merged posed by the pose node `pose` (the rig's,
 /// or a new one at the rest pose if the rig has no node of that name) and, when `deformation` is
 /// non-empty, deformed by that plug.
-inline std::unique_ptr<graph::Graph> loadWithExtraSkin(const std::string& rig, const std::string& skin,
-                                                       const std::string& pose, const std::string& deformation = "") {
+inline std::unique_ptr<graph::Graph> loadWithExtraSkin(const std::string& rig, const std::string& skin, const std::string& pose,
+                                                       const std::string& deformation = "") {
   auto g = graph::loadRig(sampleFile(rig), nodes::builtinRegistry());
   const auto names = g->nodeNames();
   // The mesh source by type: the hand rigs call it `hand`, the body rig `body`.
-  const auto source = std::find_if(names.begin(), names.end(), [&](const std::string& n) { return g->nodeType(n).name() == "meshSource"; });
+  const auto source =
+      std::find_if(names.begin(), names.end(), [&](const std::string& n) { return g->nodeType(n).name() == "meshSource"; });
   if (source == names.end()) throw std::runtime_error(rig + ": no meshSource node");
   const std::string skeleton = *source + ".skeleton";
   if (std::find(names.begin(), names.end(), pose) == names.end()) {

@@ -25,11 +25,9 @@ namespace furrow::fuzz {
 inline std::filesystem::path inputAsFile(const uint8_t* data, size_t size, const std::string& extension) {
   static const std::filesystem::path folder = [] {
     const char* shm = "/dev/shm";  // tmpfs when present: no disk traffic per execution
-    return std::filesystem::is_directory(shm) ? std::filesystem::path(shm)
-                                              : std::filesystem::temp_directory_path();
+    return std::filesystem::is_directory(shm) ? std::filesystem::path(shm) : std::filesystem::temp_directory_path();
   }();
-  const std::filesystem::path path =
-      folder / ("furrow_fuzz_" + std::to_string(static_cast<long long>(::getpid())) + extension);
+  const std::filesystem::path path = folder / ("furrow_fuzz_" + std::to_string(static_cast<long long>(::getpid())) + extension);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   out.close();

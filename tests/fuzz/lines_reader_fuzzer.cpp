@@ -90,7 +90,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 #else
     (void)set;
 #endif
-  } catch (const region::LineError&) {
-  }
+  } catch (const region::LineError&) {}
   return 0;
 }

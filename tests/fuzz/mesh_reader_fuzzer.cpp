@@ -21,9 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   mesh::LoadedMesh loaded;
   try {
     loaded = mesh::readMesh(path);
-  } catch (const mesh::MeshFileError&) {
-    return 0;
-  }
+  } catch (const mesh::MeshFileError&) { return 0; }
   try {
     mesh::validateMesh(loaded.mesh, loaded.skeleton ? &*loaded.skeleton : nullptr, "read");
     if (loaded.skeleton) mesh::validateSkeleton(*loaded.skeleton);

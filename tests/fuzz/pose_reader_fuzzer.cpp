@@ -29,9 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   animation::PoseAnimation animation;
   try {
     animation = animation::readPoseAnimation(path, skeleton);
-  } catch (const animation::PoseFileError&) {
-    return 0;
-  }
+  } catch (const animation::PoseFileError&) { return 0; }
   const std::filesystem::path written = path.string() + ".written.json";
   try {
     animation::writePoseAnimation(written, animation, skeleton);

@@ -16,9 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::unique_ptr<graph::Graph> loaded;
   try {
     loaded = graph::loadRigText(text, "fuzz.json", "/nonexistent-furrow-fuzz", registry);
-  } catch (const graph::RigLoadError&) {
-    return 0;
-  }
+  } catch (const graph::RigLoadError&) { return 0; }
   const std::string saved = graph::saveRigText(*loaded);
   std::unique_ptr<graph::Graph> reloaded;
   try {
@@ -26,8 +24,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const graph::RigLoadError& e) {
     fuzz::contractViolated(std::string("a saved rig does not load again: ") + e.what() + "\n" + saved);
   }
-  if (graph::saveRigText(*reloaded) != saved) {
-    fuzz::contractViolated("save -> load -> save changed the text:\n" + saved);
-  }
+  if (graph::saveRigText(*reloaded) != saved) { fuzz::contractViolated("save -> load -> save changed the text:\n" + saved); }
   return 0;
 }

@@ -11,9 +11,7 @@ using testing::testRegistry;
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
+  } catch (const std::exception& e) { return e.what(); }
   return "";
 }
 
@@ -38,14 +36,12 @@ TEST(Errors, RefusedEditsNameTheNodeAndPlug) {
   EXPECT_NE(errorOf([&] { g.addNode("add", "m"); }).find("already exists"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.addNode("add", "bad.name"); }).find("invalid node name"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.setValue("m.nope", 1.0); }).find("has no plug 'nope'"), std::string::npos);
-  EXPECT_NE(errorOf([&] { g.setValue("m.factor", std::string("x")); })
-                .find("node 'm' plug 'factor': expects double, got string"),
+  EXPECT_NE(errorOf([&] { g.setValue("m.factor", std::string("x")); }).find("node 'm' plug 'factor': expects double, got string"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { g.setValue("m.factor", 1000.0); }).find("above the maximum 100"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.setValue("m.x", std::nan("")); }).find("not finite"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.setValue("m.product", 1.0); }).find("is an output"), std::string::npos);
-  EXPECT_NE(errorOf([&] { g.setValue("s.mode", std::string("cubic")); }).find("not one of: linear, square"),
-            std::string::npos);
+  EXPECT_NE(errorOf([&] { g.setValue("s.mode", std::string("cubic")); }).find("not one of: linear, square"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.connect("s.samples", "m.x"); }).find("types differ"), std::string::npos);
   EXPECT_NE(errorOf([&] { g.connect("m.x", "a.a"); }).find("it is an input"), std::string::npos);
   g.connect("m.product", "a.a");
@@ -99,8 +95,7 @@ TEST(Errors, DeclarationMistakesAreRefusedAtRegistration) {
   };
   Registry r;
   EXPECT_NE(errorOf([&] { r.add<BadRange>("badRange", 1); }).find("above the maximum"), std::string::npos);
-  EXPECT_NE(errorOf([&] { r.add<BadAffects>("badAffects", 1); }).find("'missing': no such output"),
-            std::string::npos);
+  EXPECT_NE(errorOf([&] { r.add<BadAffects>("badAffects", 1); }).find("'missing': no such output"), std::string::npos);
   r.add<testing::AddNode>("add", 1);
   EXPECT_NE(errorOf([&] { r.add<testing::AddNode>("add", 1); }).find("already registered"), std::string::npos);
 }

@@ -12,9 +12,7 @@ std::string registrationError(const std::function<void(Registry&)>& add) {
   Registry registry;
   try {
     add(registry);
-  } catch (const GraphError& e) {
-    return e.what();
-  }
+  } catch (const GraphError& e) { return e.what(); }
   return "";
 }
 
@@ -119,11 +117,11 @@ TEST(NodeTypeContract, ConstantOutputIsComputedOnceAndEditsDoNotDirtyIt) {
 
 TEST(NodeTypeContract, ConstantMayNotAlsoBeAffectedOrTimeDependent) {
   const std::string affected = registrationError([](Registry& r) { r.add<ConstantButAffected>("both", 1); });
-  EXPECT_NE(affected.find("node type 'both' output 'y' is declared constant but an input affects it"),
-            std::string::npos) << affected;
+  EXPECT_NE(affected.find("node type 'both' output 'y' is declared constant but an input affects it"), std::string::npos)
+      << affected;
   const std::string timed = registrationError([](Registry& r) { r.add<ConstantButTimed>("timed", 1); });
-  EXPECT_NE(timed.find("node type 'timed' output 'y' is declared constant but is also time-dependent"),
-            std::string::npos) << timed;
+  EXPECT_NE(timed.find("node type 'timed' output 'y' is declared constant but is also time-dependent"), std::string::npos)
+      << timed;
 }
 
 TEST(NodeTypeContract, ConstantNamingAnInputIsRefused) {

@@ -21,8 +21,7 @@ TEST(Plugins, SamplePluginRegistersAWorkingNodeType) {
 TEST(Plugins, SearchPathLoadsEveryPluginAndReportsFailures) {
   Registry registry;
   std::vector<std::string> errors;
-  const std::string folders = std::filesystem::path(FURROW_SAMPLE_PLUGIN).parent_path().string() +
-                              ":/nonexistent/furrow/plugins";
+  const std::string folders = std::filesystem::path(FURROW_SAMPLE_PLUGIN).parent_path().string() + ":/nonexistent/furrow/plugins";
   const auto loaded = loadPluginsFromSearchPath(registry, errors, folders);
   ASSERT_EQ(loaded.size(), 1u);
   EXPECT_NE(registry.find("smoothstep"), nullptr);
@@ -36,8 +35,7 @@ TEST(Plugins, IncompatibleSdkVersionIsRefused) {
     loadPlugin(FURROW_OLD_SDK_PLUGIN, registry);
     FAIL();
   } catch (const PluginError& e) {
-    EXPECT_NE(std::string(e.what()).find("built for Furrow SDK 99.0, this is SDK 0."), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("built for Furrow SDK 99.0, this is SDK 0."), std::string::npos) << e.what();
   }
   EXPECT_TRUE(registry.typeNames().empty());
 }
@@ -48,9 +46,7 @@ TEST(Plugins, MissingFileAndNonPluginAreClearErrors) {
   try {
     loadPlugin(FURROW_NOT_A_PLUGIN, registry);
     FAIL();
-  } catch (const PluginError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a Furrow plugin"), std::string::npos) << e.what();
-  }
+  } catch (const PluginError& e) { EXPECT_NE(std::string(e.what()).find("not a Furrow plugin"), std::string::npos) << e.what(); }
 }
 
 }  // namespace

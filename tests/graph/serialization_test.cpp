@@ -12,14 +12,13 @@ using testing::testRegistry;
 std::vector<std::string> problemsOf(const std::string& text) {
   try {
     loadRigText(text, "rig.json", "/rigs", testRegistry());
-  } catch (const RigLoadError& e) {
-    return e.problems;
-  }
+  } catch (const RigLoadError& e) { return e.problems; }
   return {};
 }
 
 bool anyContains(const std::vector<std::string>& problems, const std::string& needle) {
-  for (const auto& p : problems) if (p.find(needle) != std::string::npos) return true;
+  for (const auto& p : problems)
+    if (p.find(needle) != std::string::npos) return true;
   return false;
 }
 
@@ -77,9 +76,7 @@ TEST(Serialization, SaveRigIsAtomic) {
   try {
     saveRig(g, dir / "missing" / "rig.json");
     ADD_FAILURE() << "saving into a missing folder must fail";
-  } catch (const GraphError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
-  }
+  } catch (const GraphError& e) { EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what(); }
   EXPECT_THROW(saveRig(g, dir), GraphError);  // a folder is not a rig file
   int files = 0;
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
@@ -121,7 +118,8 @@ TEST(Serialization, EveryBadFileErrorHasItsLocation) {
   EXPECT_TRUE(anyContains(problems, "nodes[1] 'a': unknown plug 'c' on node type 'add'"));
   EXPECT_TRUE(anyContains(problems, "nodes[2] 'a': a node named 'a' already exists"));
   EXPECT_TRUE(anyContains(problems, "nodes[3] 'm': plug 'factor': expected a number, found string"));
-  EXPECT_TRUE(anyContains(problems, "nodes[4] 'm2': plug 'factor': node 'm2' plug 'factor': value 1000 is above the maximum 100"));
+  EXPECT_TRUE(
+      anyContains(problems, "nodes[4] 'm2': plug 'factor': node 'm2' plug 'factor': value 1000 is above the maximum 100"));
   EXPECT_TRUE(anyContains(problems, "nodes[5] 's': saved by version 3 of node type 'scale', this SDK has version 2"));
   EXPECT_TRUE(anyContains(problems, "nodes[6] 'o': plug 'sum' is an output"));
   EXPECT_TRUE(anyContains(problems, "nodes[7]: needs a \"type\" string") ||
@@ -136,18 +134,27 @@ TEST(Serialization, MissingFileIsAClearError) {
   try {
     loadRig("/nonexistent/rig.json", testRegistry());
     FAIL();
-  } catch (const RigLoadError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/rig.json: cannot open the rig file");
-  }
+  } catch (const RigLoadError& e) { EXPECT_EQ(std::string(e.what()), "/nonexistent/rig.json: cannot open the rig file"); }
 }
 
 TEST(Serialization, ValuesOfEveryTypeRoundTripThroughJson) {
-  const std::vector<Value> values = {
-      true, Int(-7), 0.1, std::string("x"), Vec2(1, 2), Vec3(1, 2, 3), Vec4(1, 2, 3, 4),
-      Quat(0.5, 0.5, 0.5, 0.5), Mat4(Mat4::Identity() * 2.5), std::vector<Int>{1, 2},
-      std::vector<double>{0.5, 1e-9}, std::vector<std::string>{"a", "b"},
-      std::vector<Vec2>{Vec2(1, 2)}, std::vector<Vec3>{Vec3(1, 2, 3)},
-      std::vector<Quat>{Quat(1, 0, 0, 0)}, std::vector<Mat4>{Mat4::Identity()}, Json{{"k", 1}}};
+  const std::vector<Value> values = {true,
+                                     Int(-7),
+                                     0.1,
+                                     std::string("x"),
+                                     Vec2(1, 2),
+                                     Vec3(1, 2, 3),
+                                     Vec4(1, 2, 3, 4),
+                                     Quat(0.5, 0.5, 0.5, 0.5),
+                                     Mat4(Mat4::Identity() * 2.5),
+                                     std::vector<Int>{1, 2},
+                                     std::vector<double>{0.5, 1e-9},
+                                     std::vector<std::string>{"a", "b"},
+                                     std::vector<Vec2>{Vec2(1, 2)},
+                                     std::vector<Vec3>{Vec3(1, 2, 3)},
+                                     std::vector<Quat>{Quat(1, 0, 0, 0)},
+                                     std::vector<Mat4>{Mat4::Identity()},
+                                     Json{{"k", 1}}};
   for (const Value& v : values) {
     const auto type = static_cast<ValueType>(v.index() - 1);
     EXPECT_TRUE(valuesEqual(valueFromJson(valueToJson(v), type), v)) << valueTypeName(type);

@@ -25,9 +25,7 @@ struct MultiplyNode final : Node {
     t.output("product", ValueType::Double);
     t.affects({"x", "factor"}, {"product"});
   }
-  void compute(ComputeContext& c) const override {
-    c.set("product", c.get<double>("x") * c.get<double>("factor"));
-  }
+  void compute(ComputeContext& c) const override { c.set("product", c.get<double>("x") * c.get<double>("factor")); }
 };
 
 // Throws on a zero divisor, so tests can put a node in an error state and recover.

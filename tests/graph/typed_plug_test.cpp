@@ -84,8 +84,8 @@ struct ByHandle final : Node {
     t.output(Plugs::names);
     t.output(Plugs::clock);
     t.output(Plugs::version);
-    t.affects({Plugs::count, Plugs::gain, Plugs::enabled, Plugs::mode, Plugs::weights, Plugs::orientation,
-               Plugs::record, Plugs::noise, Plugs::tally, Plugs::anything},
+    t.affects({Plugs::count, Plugs::gain, Plugs::enabled, Plugs::mode, Plugs::weights, Plugs::orientation, Plugs::record,
+               Plugs::noise, Plugs::tally, Plugs::anything},
               {Plugs::result, Plugs::total, Plugs::names});
     t.affects({Plugs::file, Plugs::gain}, {Plugs::clock});
     t.timeDependent({Plugs::clock});
@@ -198,13 +198,21 @@ TEST(TypedPlugs, AnUnconnectedRequiredObjectInputIsAnError) {
 
 // What the handles' types forbid, as requires-expressions: each would be a compile error.
 template <class Plug, class V>
-concept CanSet = requires(ComputeContext& c, const Plug& plug, V v) { c.set(plug, std::move(v)); };
+concept CanSet = requires(ComputeContext& c, const Plug& plug, V v) {
+  c.set(plug, std::move(v));
+};
 template <class Plug>
-concept CanGet = requires(ComputeContext& c, const Plug& plug) { c.get(plug); };
+concept CanGet = requires(ComputeContext& c, const Plug& plug) {
+  c.get(plug);
+};
 template <class In, class Out>
-concept CanAffect = requires(NodeTypeBuilder& t, const In& in, const Out& out) { t.affects({in}, {out}); };
+concept CanAffect = requires(NodeTypeBuilder& t, const In& in, const Out& out) {
+  t.affects({in}, {out});
+};
 template <class Plug, class V>
-concept CanDeclareInput = requires(NodeTypeBuilder& t, const Plug& plug, V v) { t.input(plug, v); };
+concept CanDeclareInput = requires(NodeTypeBuilder& t, const Plug& plug, V v) {
+  t.input(plug, v);
+};
 
 static_assert(CanSet<Output<double>, double>);
 static_assert(!CanSet<Output<double>, std::string>, "an output takes its own type only");
@@ -214,8 +222,7 @@ static_assert(CanSet<ObjectOutput<Tally>, std::shared_ptr<Tally>>);
 static_assert(!CanSet<ObjectOutput<Tally>, ObjectPtr>, "an object output takes its object type");
 static_assert(!CanGet<Output<double>>, "outputs are not read through get");
 static_assert(std::same_as<decltype(std::declval<ComputeContext&>().get(Input<double>{"x"})), const double&>);
-static_assert(std::same_as<decltype(std::declval<ComputeContext&>().get(ObjectInput<Tally>{"t"})),
-                           std::shared_ptr<const Tally>>);
+static_assert(std::same_as<decltype(std::declval<ComputeContext&>().get(ObjectInput<Tally>{"t"})), std::shared_ptr<const Tally>>);
 static_assert(CanAffect<Input<double>, Output<double>>);
 static_assert(CanAffect<ObjectInput<Tally>, ObjectOutput<Tally>>);
 static_assert(!CanAffect<Output<double>, Input<double>>, "affects takes inputs, then outputs");

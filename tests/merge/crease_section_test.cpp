@@ -111,10 +111,11 @@ TEST(CreaseSection, FingerRegionMeetsBandAndBaseWithoutACreaseOfItsOwn) {
     const mesh::Positions on_base = mergeRegions(base, p->groups(), flat).mesh.positions;
     for (const mesh::Positions* x : {&d.merged.mesh.positions, &d.displaced}) {
       const test_support::BoundaryDihedrals b = test_support::regionBoundaryDihedrals(base, d.merged, *x, on_base);
-      std::printf("finger %s%s: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
-                  "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
-                  lines[0].name.c_str(), x == &d.displaced ? " displaced" : "", b.edges, b.worst_excess_deg, b.worst_dihedral_deg,
-                  b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges, b.cut_worst_excess_deg);
+      std::printf(
+          "finger %s%s: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
+          "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
+          lines[0].name.c_str(), x == &d.displaced ? " displaced" : "", b.edges, b.worst_excess_deg, b.worst_dihedral_deg,
+          b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges, b.cut_worst_excess_deg);
       EXPECT_GT(b.edges, 20);
       EXPECT_LE(b.worst_excess_deg, 1.0);
       EXPECT_LE(b.cut_worst_excess_deg, 1.0);

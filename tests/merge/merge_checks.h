@@ -13,8 +13,7 @@ inline bool sameBits(const double* a, const double* b, size_t n) { return std::m
 // Watertight (welded boundary and non-manifold edge counts as the input's), every chart free of
 // flipped and zero-area triangles, the cut tiled exactly, base vertices bit-identical, skin
 // weights normalised, attributes consistent.
-inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMesh& m,
-                                  const region::LineSet& lines) {
+inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMesh& m, const region::LineSet& lines) {
   const mesh::TriangleMesh& out = m.mesh;
   const int n = out.vertexCount();
   ASSERT_EQ(out.normals.rows(), n);
@@ -92,7 +91,8 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
     EXPECT_NEAR(m.wrinkle.rest_normal.row(v).norm(), 1.0, 1e-12);
     EXPECT_GE(m.wrinkle.clip_fade(v), 0.0);
     EXPECT_LE(m.wrinkle.clip_fade(v), 1.0);
-    EXPECT_TRUE(std::binary_search(m.line_vertices[static_cast<size_t>(l)].begin(), m.line_vertices[static_cast<size_t>(l)].end(), v));
+    EXPECT_TRUE(
+        std::binary_search(m.line_vertices[static_cast<size_t>(l)].begin(), m.line_vertices[static_cast<size_t>(l)].end(), v));
   }
 
   // The band is never displaced: each vertex of a band triangle is a base vertex, on the
@@ -106,8 +106,8 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
       const region::WrinkleLine& line = lines.lines[static_cast<size_t>(l)];
       const bool at_reach = m.wrinkle.distance(v) >= region::reachModel(line) - 0.011 * line.a0;
       EXPECT_TRUE(at_reach || m.wrinkle.clip_fade(v) == 0.0)
-          << "band vertex " << v << " x0 = " << m.wrinkle.distance(v) << " reach " << region::reachModel(line)
-          << " fade " << m.wrinkle.clip_fade(v);
+          << "band vertex " << v << " x0 = " << m.wrinkle.distance(v) << " reach " << region::reachModel(line) << " fade "
+          << m.wrinkle.clip_fade(v);
     }
   }
 }

@@ -10,9 +10,7 @@ template <class F>
 std::string messageOf(F&& f) {
   try {
     f();
-  } catch (const MergeError& e) {
-    return e.what();
-  }
+  } catch (const MergeError& e) { return e.what(); }
   return "";
 }
 
@@ -110,7 +108,7 @@ TEST(SurfaceLift, SkinBlendKeepsFourLargestAndSumsToOne) {
       1, 4, 5, 0,          //
       6, 1, 0, 0;
   m.weights << 0.4, 0.3, 0.2, 0.1,  //
-      0.5, 0.3, 0.2, 0.0,            //
+      0.5, 0.3, 0.2, 0.0,           //
       0.6, 0.4, 0.0, 0.0;
   const Eigen::Vector3d b(0.5, 0.25, 0.25);
   // Per joint: 0: 0.2; 1: 0.15 + 0.125 + 0.1 = 0.375; 2: 0.1; 3: 0.05; 4: 0.075; 5: 0.05; 6: 0.15.

@@ -22,7 +22,8 @@ TEST(MergeFinger, CreaseAtJointIsWatertightAndTilesTheCut) {
   for (const region::BoundaryPolygon& b : p->regions[0].boundary) {
     const auto ring = [](const std::vector<Vector2d>& r) {
       double a = 0;
-      for (size_t i = 0; i < r.size(); ++i) a += 0.5 * (r[i].x() * r[(i + 1) % r.size()].y() - r[(i + 1) % r.size()].x() * r[i].y());
+      for (size_t i = 0; i < r.size(); ++i)
+        a += 0.5 * (r[i].x() * r[(i + 1) % r.size()].y() - r[(i + 1) % r.size()].x() * r[i].y());
       return a;
     };
     polygon += ring(b.outer);
@@ -125,8 +126,8 @@ TEST(MergeFinger, AreaChangeOfTheCutShrinksWithTheEdgeLength) {
     const MergedMesh m = mergeRegions(base, p->groups(), flat);
     const CutAreas a = cutAreas(base, m);
     change[i] = std::abs(a.area3_added - a.area3_removed) / a.area3_removed;
-    std::printf("finger, flat lift, spacing %.5f m: %d vertices added, relative 3-D area change of the cut %.3e\n",
-                spacing[i], m.stats.added_vertices, change[i]);
+    std::printf("finger, flat lift, spacing %.5f m: %d vertices added, relative 3-D area change of the cut %.3e\n", spacing[i],
+                m.stats.added_vertices, change[i]);
     RecordProperty(i == 0 ? "area_change_spacing_a0_over_2" : "area_change_spacing_a0_over_4", std::to_string(change[i]));
   }
   EXPECT_LT(change[0], 5e-3);
@@ -162,8 +163,10 @@ TEST(MergeFinger, ProfileDistanceIsTheDistanceOnTheCylinder) {
     double worst = 0;
     checked = 0;
     for (int v = 0; v < mm.mesh.vertexCount(); ++v) {
-      if (mm.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region || !(mm.wrinkle.distance(v) <= 2 * line.a0)) continue;
-      if (mm.wrinkle.endpoint[static_cast<size_t>(v)] == 0 || mm.wrinkle.endpoint[static_cast<size_t>(v)] == 2) continue;  // round ends
+      if (mm.origin[static_cast<size_t>(v)].kind != VertexOrigin::Kind::Region || !(mm.wrinkle.distance(v) <= 2 * line.a0))
+        continue;
+      if (mm.wrinkle.endpoint[static_cast<size_t>(v)] == 0 || mm.wrinkle.endpoint[static_cast<size_t>(v)] == 2)
+        continue;  // round ends
       const Eigen::Vector2d x = unrolled(mm.mesh.positions.row(v).transpose());
       double on_skin = 1e9;
       for (size_t i = 0; i + 1 < on_line.size(); ++i) {
@@ -177,7 +180,8 @@ TEST(MergeFinger, ProfileDistanceIsTheDistanceOnTheCylinder) {
     return worst;
   };
   const double worst_uv = worstOf(uv), worst = worstOf(m);
-  std::printf("finger: %d vertices within 2 a0, |x0 - distance on the cylinder| max %.3f a0 (UV * sigma: %.3f a0)\n", checked, worst, worst_uv);
+  std::printf("finger: %d vertices within 2 a0, |x0 - distance on the cylinder| max %.3f a0 (UV * sigma: %.3f a0)\n", checked,
+              worst, worst_uv);
   // Measured 0.020 a0 (the PN surface of the 16-gon is not quite the cylinder); UV * sigma 1.49 a0.
   EXPECT_GE(checked, 50);
   EXPECT_LE(worst, 0.03);

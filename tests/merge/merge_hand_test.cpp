@@ -72,8 +72,8 @@ TEST_F(MergeHand, DistalCreaseIsClippedAtTheUlnarSeam) {
 }
 
 TEST_F(MergeHand, FingerJointCreasesHaveVerticesOnTheirLines) {
-  for (const char* name : {"index_pip", "index_dip", "middle_pip", "middle_dip", "ring_pip", "ring_dip", "pinky_pip",
-                           "pinky_dip", "thumb_ip"}) {
+  for (const char* name :
+       {"index_pip", "index_dip", "middle_pip", "middle_dip", "ring_pip", "ring_dip", "pinky_pip", "pinky_dip", "thumb_ip"}) {
     const int l = lineId(name);
     ASSERT_GE(l, 0) << name;
     int on_line = 0;

@@ -28,8 +28,8 @@ struct Stage {
 
 // The stage of `raw`; a group whose lines are the same (region::sameRegionInputs, same ids) as
 // in `previous` shares previous's region and mesh, like VoronoiRegion and Remesh.
-std::unique_ptr<Stage> stageOf(const mesh::TriangleMesh& base, const std::vector<region::WrinkleLine>& raw,
-                               const Stage* previous, std::vector<int>* changed) {
+std::unique_ptr<Stage> stageOf(const mesh::TriangleMesh& base, const std::vector<region::WrinkleLine>& raw, const Stage* previous,
+                               std::vector<int>* changed) {
   auto s = std::make_unique<Stage>();
   s->set = std::make_shared<const region::LineSet>(region::validateLines(withMeshScale(base, raw)));
   const region::LineSet& lines = *s->set;
@@ -37,7 +37,8 @@ std::unique_ptr<Stage> stageOf(const mesh::TriangleMesh& base, const std::vector
     const size_t k = static_cast<size_t>(g);
     bool same = previous && k < previous->lines().groups.size() && previous->lines().groups[k] == lines.groups[k];
     for (int l : lines.groups[k])
-      same = same && region::sameRegionInputs(lines.lines[static_cast<size_t>(l)], previous->lines().lines[static_cast<size_t>(l)]);
+      same =
+          same && region::sameRegionInputs(lines.lines[static_cast<size_t>(l)], previous->lines().lines[static_cast<size_t>(l)]);
     if (same) {
       s->built_from.push_back(previous->built_from[k]);
       s->regions.push_back(previous->regions[k]);
@@ -80,7 +81,8 @@ void expectEditsMatchFreshMerges(const mesh::TriangleMesh& base, std::vector<reg
     IncrementalMerge now = mergeRegionsReusing(base, next->groups(), options, &last.reuse);
     EXPECT_EQ(now.merged_groups, changed) << "edit " << e << " of line '" << line.name << "'";
     const auto fresh = stageOf(base, edited, nullptr, nullptr);
-    EXPECT_EQ(digestOf(now.merged), digestOf(mergeRegions(base, fresh->groups()))) << "edit " << e << " of line '" << line.name << "'";
+    EXPECT_EQ(digestOf(now.merged), digestOf(mergeRegions(base, fresh->groups())))
+        << "edit " << e << " of line '" << line.name << "'";
     raw = std::move(edited), stage = std::move(next), last = std::move(now);
   }
   EXPECT_GE(tested, edits / 2) << "most edits should keep the groups";

@@ -2,7 +2,6 @@
 // Shared fixtures and checks for the merge tests (and the merge benchmark): line sets on the
 // procedural finger and on the sample hand, the region pipeline in front of the merge, and the
 // invariants the merge must keep.
-#include "furrow/rig/line_scale.h"
 #include "furrow/merge/merge_regions.h"
 #include "furrow/mesh/edge_topology.h"
 #include "furrow/mesh/procedural_finger.h"
@@ -13,6 +12,7 @@
 #include "furrow/region/remesh_region.h"
 #include "furrow/region/voronoi_region.h"
 #include "furrow/region/wrinkle_lines.h"
+#include "furrow/rig/line_scale.h"
 
 #include <Eigen/Geometry>
 
@@ -124,12 +124,11 @@ inline std::vector<region::WrinkleLine> handLines() {
     const char* name;
     Vector2d at, towards_tip;
   };
-  const Joint joints[] = {
-      {"index_pip", {0.7940, 0.1866}, {0.8156, 0.1184}}, {"index_dip", {0.8156, 0.1184}, {0.8239, 0.0889}},
-      {"middle_pip", {0.6959, 0.1625}, {0.7030, 0.0788}}, {"middle_dip", {0.7030, 0.0788}, {0.7066, 0.0466}},
-      {"ring_pip", {0.5841, 0.2226}, {0.5320, 0.1683}}, {"ring_dip", {0.5320, 0.1683}, {0.5109, 0.1461}},
-      {"pinky_pip", {0.5364, 0.3103}, {0.4818, 0.2937}}, {"pinky_dip", {0.4818, 0.2937}, {0.4533, 0.2828}},
-      {"thumb_ip", {0.9164, 0.3744}, {0.9516, 0.3725}}};
+  const Joint joints[] = {{"index_pip", {0.7940, 0.1866}, {0.8156, 0.1184}},  {"index_dip", {0.8156, 0.1184}, {0.8239, 0.0889}},
+                          {"middle_pip", {0.6959, 0.1625}, {0.7030, 0.0788}}, {"middle_dip", {0.7030, 0.0788}, {0.7066, 0.0466}},
+                          {"ring_pip", {0.5841, 0.2226}, {0.5320, 0.1683}},   {"ring_dip", {0.5320, 0.1683}, {0.5109, 0.1461}},
+                          {"pinky_pip", {0.5364, 0.3103}, {0.4818, 0.2937}},  {"pinky_dip", {0.4818, 0.2937}, {0.4533, 0.2828}},
+                          {"thumb_ip", {0.9164, 0.3744}, {0.9516, 0.3725}}};
   for (const Joint& j : joints) {
     const Vector2d d = (j.towards_tip - j.at).normalized(), across(-d.y(), d.x());
     l.push_back(makeLine(j.name, {j.at - 0.016 * across, j.at, j.at + 0.016 * across}, 0.0007));

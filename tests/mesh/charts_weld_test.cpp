@@ -13,8 +13,8 @@ using namespace furrow::mesh;
 
 TEST(MeshWeld, ClassesAreTransitiveAndNumberedBySmallestMember) {
   Positions p(5, 3);
-  p << 0, 0, 0,  //
-      5, 5, 5,   //
+  p << 0, 0, 0,   //
+      5, 5, 5,    //
       0.6, 0, 0,  //
       1.2, 0, 0,  //
       5, 5, 5.5;

@@ -29,7 +29,8 @@ struct Hit {
 };
 
 /// Nearest ray hit (Moller-Trumbore) among the given triangles.
-std::optional<Hit> castRay(const TriangleMesh& m, const std::vector<int>& tris, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+std::optional<Hit> castRay(const TriangleMesh& m, const std::vector<int>& tris, const Eigen::Vector3d& o,
+                           const Eigen::Vector3d& d) {
   std::optional<Hit> best;
   for (int f : tris) {
     const Eigen::Vector3d a = m.positions.row(m.triangles(f, 0)), b = m.positions.row(m.triangles(f, 1)),
@@ -67,8 +68,10 @@ class Canvas {
     };
     const double area = edge(a, b, c);
     if (area == 0) return;
-    const int x0 = static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))), x1 = static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()})));
-    const int y0 = static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))), y1 = static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()})));
+    const int x0 = static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))),
+              x1 = static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()})));
+    const int y0 = static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))),
+              y1 = static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()})));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const Eigen::Vector2d p(x + 0.5, y + 0.5);
@@ -159,8 +162,8 @@ int main(int argc, char** argv) {
   std::printf("file %s\nvertices %d, triangles %d, joints %d, welded positions %d\n", in.c_str(), m.vertexCount(),
               m.triangleCount(), s.jointCount(), charts.weld.class_count);
   const Eigen::RowVector3d lo = m.positions.colwise().minCoeff(), hi = m.positions.colwise().maxCoeff();
-  std::printf("bbox min (%.4f, %.4f, %.4f) max (%.4f, %.4f, %.4f) size (%.4f, %.4f, %.4f) m\n", lo.x(), lo.y(), lo.z(),
-              hi.x(), hi.y(), hi.z(), hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z());
+  std::printf("bbox min (%.4f, %.4f, %.4f) max (%.4f, %.4f, %.4f) size (%.4f, %.4f, %.4f) m\n", lo.x(), lo.y(), lo.z(), hi.x(),
+              hi.y(), hi.z(), hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z());
   std::printf("uv range u [%.4f, %.4f] v [%.4f, %.4f]\n", m.uvs.col(0).minCoeff(), m.uvs.col(0).maxCoeff(),
               m.uvs.col(1).minCoeff(), m.uvs.col(1).maxCoeff());
   std::printf("welded edges %d: boundary %d, non-manifold %d; unwelded boundary edges %d\n", welded.edge_count,
@@ -176,11 +179,12 @@ int main(int argc, char** argv) {
     for (int v : ch.vertices) n += m.normals.row(v).transpose();
     n.normalize();
     const double sigma = std::sqrt(ch.area_3d / ch.uv_area);
-    std::printf("chart %zu: %zu triangles, %zu vertices, uv [%.3f, %.3f] x [%.3f, %.3f], uv area %.4f, 3-D area %.5f m^2, "
-                "scale %.4f m per uv unit, mean normal (%.2f, %.2f, %.2f), orientation %+d, loops %zu (outer %zu vertices)\n",
-                c, ch.triangles.size(), ch.vertices.size(), ch.uv_min.x(), ch.uv_max.x(), ch.uv_min.y(), ch.uv_max.y(),
-                ch.uv_area, ch.area_3d, sigma, n.x(), n.y(), n.z(), ch.orientation, ch.boundary_loops.size(),
-                ch.boundary_loops.empty() ? 0 : ch.boundary_loops[0].vertices.size());
+    std::printf(
+        "chart %zu: %zu triangles, %zu vertices, uv [%.3f, %.3f] x [%.3f, %.3f], uv area %.4f, 3-D area %.5f m^2, "
+        "scale %.4f m per uv unit, mean normal (%.2f, %.2f, %.2f), orientation %+d, loops %zu (outer %zu vertices)\n",
+        c, ch.triangles.size(), ch.vertices.size(), ch.uv_min.x(), ch.uv_max.x(), ch.uv_min.y(), ch.uv_max.y(), ch.uv_area,
+        ch.area_3d, sigma, n.x(), n.y(), n.z(), ch.orientation, ch.boundary_loops.size(),
+        ch.boundary_loops.empty() ? 0 : ch.boundary_loops[0].vertices.size());
     if (n.dot(-wrist_y) > 0.8) palm = static_cast<int>(c);
     if (n.dot(wrist_y) > 0.8) back = static_cast<int>(c);
   }
@@ -197,7 +201,8 @@ int main(int argc, char** argv) {
   const char* fills[] = {"#f6c89f", "#a9c8ee", "#c8c8c8", "#d6f0b0"};
   for (int f = 0; f < m.triangleCount(); ++f) {
     const int c = charts.triangle_chart[f];
-    canvas.triangle(P(m.uvs(m.triangles(f, 0), 0), m.uvs(m.triangles(f, 0), 1)), P(m.uvs(m.triangles(f, 1), 0), m.uvs(m.triangles(f, 1), 1)),
+    canvas.triangle(P(m.uvs(m.triangles(f, 0), 0), m.uvs(m.triangles(f, 0), 1)),
+                    P(m.uvs(m.triangles(f, 1), 0), m.uvs(m.triangles(f, 1), 1)),
                     P(m.uvs(m.triangles(f, 2), 0), m.uvs(m.triangles(f, 2), 1)), png_fills[c % 4]);
     svg << "<polygon fill='" << fills[c % 4] << "' stroke='#666' stroke-width='0.3' points='";
     for (int k = 0; k < 3; ++k) svg << X(m.uvs(m.triangles(f, k), 0)) << ',' << Y(m.uvs(m.triangles(f, k), 1)) << ' ';
@@ -237,8 +242,8 @@ int main(int argc, char** argv) {
       svg << "<circle cx='" << X(uv.x()) << "' cy='" << Y(uv.y()) << "' r='4' fill='#0040c0'/>\n<text x='" << X(uv.x()) + 5
           << "' y='" << Y(uv.y()) - 3 << "' fill='#002080'>" << s.joints[static_cast<size_t>(j)].name << "</text>\n";
     }
-    std::printf("%-36s (%7.4f, %7.4f, %7.4f)  %-20s %-8s %-20s %-8s\n", s.joints[static_cast<size_t>(j)].name.c_str(),
-                o.x(), o.y(), o.z(), palm_text, pd, back_text, bd);
+    std::printf("%-36s (%7.4f, %7.4f, %7.4f)  %-20s %-8s %-20s %-8s\n", s.joints[static_cast<size_t>(j)].name.c_str(), o.x(),
+                o.y(), o.z(), palm_text, pd, back_text, bd);
   }
   svg << "<text x='24' y='36' font-size='14'>furrow: " << in << " UV layout (palm = orange, back = blue, wrist cap = grey; "
       << "red = joints projected onto the palm, blue = onto the back)</text>\n</svg>\n";

@@ -193,7 +193,7 @@ TEST(MeshReadGltf, TriangleStripAndFanAreTriangulated) {
     const LoadedMesh read = readGltf(file.gltf, keep_uvs);
     const Eigen::Map<const Eigen::VectorXi> idx(as_list.mesh.triangles.data(), index_count);
     int expected = index_count - 2;  // fan: every triangle kept
-    if (mode == 5) {                   // strip: triangles with a repeated index are dropped
+    if (mode == 5) {                 // strip: triangles with a repeated index are dropped
       expected = 0;
       for (int i = 0; i + 2 < index_count; ++i)
         expected += idx(i) != idx(i + 1) && idx(i + 1) != idx(i + 2) && idx(i) != idx(i + 2) ? 1 : 0;
@@ -395,8 +395,8 @@ TEST(AtomicOutput, WritersRefuseTargetsTheyCannotReplaceAndLeaveNothing) {
   EXPECT_THROW_WITH(writeObj(dir / "folder.obj", finger.mesh), MeshFileError, "folder.obj", "is a directory");
   EXPECT_THROW_WITH(writeGltf(dir / "missing" / "x.glb", finger.mesh, &finger.skeleton), MeshFileError, "x.glb",
                     "does not exist");
-  EXPECT_THROW_WITH(writeGltf("/dev/full", finger.mesh, &finger.skeleton, {}, {.binary = true}), MeshFileError,
-                    "/dev/full", "not a regular file");
+  EXPECT_THROW_WITH(writeGltf("/dev/full", finger.mesh, &finger.skeleton, {}, {.binary = true}), MeshFileError, "/dev/full",
+                    "not a regular file");
   EXPECT_EQ(entries(dir.path()), std::vector<std::string>{"folder.obj"});
 }
 
@@ -459,12 +459,11 @@ TEST(MeshReadGltf, MeshesSharingTheSkinAreConcatenatedOthersIgnored) {
   EXPECT_EQ(both.mesh_name, "Mesh+Second");
   EXPECT_EQ(both.skeleton->mesh_node, mesh_node);
   const auto has = [&](const std::string& a, const std::string& b) {
-    return std::any_of(both.warnings.begin(), both.warnings.end(), [&](const std::string& w) {
-      return w.find(a) != std::string::npos && w.find(b) != std::string::npos;
-    });
+    return std::any_of(both.warnings.begin(), both.warnings.end(),
+                       [&](const std::string& w) { return w.find(a) != std::string::npos && w.find(b) != std::string::npos; });
   };
   EXPECT_TRUE(has("2 meshes sharing skin 0 concatenated", "mesh 1 ('Second') of node " + std::to_string(nodes) + ": vertices " +
-                                                             std::to_string(n) + ".." + std::to_string(2 * n - 1)));
+                                                              std::to_string(n) + ".." + std::to_string(2 * n - 1)));
   EXPECT_TRUE(has("node " + std::to_string(nodes + 1) + " ('again') instantiates mesh 0", "read once"));
   EXPECT_TRUE(has("ignored (not bound to skin 0)", "of node " + std::to_string(nodes + 2) + " ('static')"));
   // The copy lies on the same UV layout, which the reader says. It also lies at the same 3-D place
@@ -509,7 +508,8 @@ TEST(MeshReadGltf, WeightSumsOffBeyondFloatAreRenormalisedAndNamed) {
   dup.save();
   const LoadedMesh merged = readGltf(dup.gltf);
   ASSERT_EQ(merged.warnings.size(), 1u);
-  EXPECT_NE(merged.warnings[0].find("1 of " + std::to_string(clean.mesh.vertexCount()) + " vertices named one joint in two influence slots"),
+  EXPECT_NE(merged.warnings[0].find("1 of " + std::to_string(clean.mesh.vertexCount()) +
+                                    " vertices named one joint in two influence slots"),
             std::string::npos)
       << merged.warnings[0];
   EXPECT_EQ(merged.mesh.weights(v5, 0), 1.0);

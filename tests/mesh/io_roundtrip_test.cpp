@@ -32,9 +32,7 @@ void expectSameMeshAtFloatPrecision(const TriangleMesh& original, const Triangle
   EXPECT_EQ(read.weights, toFloatPrecision(original.weights));
   for (int v = 0; v < original.vertexCount(); ++v)
     for (int k = 0; k < 4; ++k)
-      if (original.weights(v, k) > 0) {
-        EXPECT_EQ(read.joints(v, k), original.joints(v, k)) << "vertex " << v;
-      }
+      if (original.weights(v, k) > 0) { EXPECT_EQ(read.joints(v, k), original.joints(v, k)) << "vertex " << v; }
 }
 
 void expectSameSkeleton(const Skeleton& a, const Skeleton& b) {
@@ -88,9 +86,7 @@ TEST(MeshProceduralFinger, SkeletonBindPoseAndWeightsAreConsistent) {
     const double y = finger.mesh.positions(v, 1);
     double nearest_joint = 1e9;
     for (int j = 1; j < o.bones; ++j) nearest_joint = std::min(nearest_joint, std::abs(y - j * o.length / o.bones));
-    if (nearest_joint > o.blend_width / 2) {
-      EXPECT_EQ(finger.mesh.weights(v, 0), 1.0) << "vertex " << v;
-    }
+    if (nearest_joint > o.blend_width / 2) { EXPECT_EQ(finger.mesh.weights(v, 0), 1.0) << "vertex " << v; }
   }
 }
 
@@ -158,8 +154,8 @@ TEST(MeshGltfWrite, MorphTargetsAndAnimationsAreEmitted) {
   rotation.times = {0.0, 0.5, 1.0};
   rotation.values.resize(3, 4);
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Quaterniond q = finger.skeleton.joints[1].rest_local.rotation *
-                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.7 * k, Eigen::Vector3d::UnitX()));
+    const Eigen::Quaterniond q =
+        finger.skeleton.joints[1].rest_local.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(0.7 * k, Eigen::Vector3d::UnitX()));
     rotation.values.row(k) << q.x(), q.y(), q.z(), q.w();
   }
   anim.joint_tracks.push_back(rotation);
@@ -200,7 +196,8 @@ TEST(MeshGltfWrite, MorphTargetsAndAnimationsAreEmitted) {
   ASSERT_EQ(track.values.rows(), extras.animations[0].joint_tracks[0].values.rows());
   EXPECT_LT((track.values - extras.animations[0].joint_tracks[0].values).cwiseAbs().maxCoeff(), 1e-7);
   ASSERT_TRUE(read.animations[0].morph_weights);
-  EXPECT_LT((read.animations[0].morph_weights->weights - extras.animations[0].morph_weights->weights).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((read.animations[0].morph_weights->weights - extras.animations[0].morph_weights->weights).cwiseAbs().maxCoeff(),
+            1e-7);
 }
 
 // A target that moves a few vertices is written sparse: its rows only, zeros implicit, and the

@@ -1,8 +1,8 @@
 // Loop subdivision: counts (V' = V + E, F' = 4F), topology, the attributes' vertex order (affine
 // attributes must stay the same affine function of the subdivided positions, since Loop's stencils
 // are affine), limit-point invariance (Loop's closed-form limit stencil), skin weights, errors.
-#include "furrow/mesh/edge_topology.h"
 #include "furrow/mesh/loop_subdivision.h"
+#include "furrow/mesh/edge_topology.h"
 #include "furrow/mesh/read_mesh.h"
 #include "furrow/mesh/weld.h"
 #include "test_support.h"
@@ -21,12 +21,12 @@ TriangleMesh icosahedron() {
   const double t = (1 + std::sqrt(5.0)) / 2;
   TriangleMesh m;
   m.positions.resize(12, 3);
-  m.positions << -1, t, 0, 1, t, 0, -1, -t, 0, 1, -t, 0, 0, -1, t, 0, 1, t, 0, -1, -t, 0, 1, -t, t, 0, -1, t, 0, 1,
-      -t, 0, -1, -t, 0, 1;
+  m.positions << -1, t, 0, 1, t, 0, -1, -t, 0, 1, -t, 0, 0, -1, t, 0, 1, t, 0, -1, -t, 0, 1, -t, t, 0, -1, t, 0, 1, -t, 0, -1, -t,
+      0, 1;
   m.positions.rowwise().normalize();
   m.triangles.resize(20, 3);
-  m.triangles << 0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9,
-      4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1;
+  m.triangles << 0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4,
+      2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1;
   return m;
 }
 
@@ -144,9 +144,7 @@ TEST(MeshLoopSubdivision, AffineAttributesFollowThePositionsVertexForVertex) {
       const auto slot = std::find(joint_ids.begin(), joint_ids.end(), out.joints(v, c)) - joint_ids.begin();
       ASSERT_LT(slot, 4) << "vertex " << v;
       worst_weight = std::max(worst_weight, std::abs(out.weights(v, c) - (1 + s.row(slot).dot(p)) / 4));
-      if (c > 0) {
-        EXPECT_GE(out.weights(v, c - 1), out.weights(v, c));
-      }
+      if (c > 0) { EXPECT_GE(out.weights(v, c - 1), out.weights(v, c)); }
     }
   }
   EXPECT_LT(worst_normal, 1e-12);
@@ -179,9 +177,7 @@ TEST(MeshLoopSubdivision, SkinKeepsTheFourLargestDenseWeightsRenormalised) {
     EXPECT_TRUE((out.weights.row(v).array() >= 0).all());
     std::set<int> distinct;
     for (int c = 0; c < 4; ++c)
-      if (out.weights(v, c) > 0) {
-        EXPECT_TRUE(distinct.insert(out.joints(v, c)).second) << "vertex " << v;
-      }
+      if (out.weights(v, c) > 0) { EXPECT_TRUE(distinct.insert(out.joints(v, c)).second) << "vertex " << v; }
   }
   // The original vertices' dense weights are Loop averages of input rows (each a sum-1 top-4 row).
   const std::vector<std::vector<int>> ring = neighbours(m);

@@ -1,7 +1,7 @@
 // The UV locator against brute force over all triangles.
+#include "furrow/mesh/uv_locator.h"
 #include "furrow/mesh/procedural_finger.h"
 #include "furrow/mesh/uv_charts.h"
-#include "furrow/mesh/uv_locator.h"
 #include "furrow/mesh/uv_overlap.h"
 #include "test_support.h"
 
@@ -28,7 +28,8 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 double bruteDistance(const TriangleMesh& m, int f, const Eigen::Vector2d& p) {
   if (bruteBarycentric(m, f, p).minCoeff() >= 0) return 0;
   double d = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) d = std::min(d, segmentDistance(p, m.uvs.row(m.triangles(f, k)), m.uvs.row(m.triangles(f, (k + 1) % 3))));
+  for (int k = 0; k < 3; ++k)
+    d = std::min(d, segmentDistance(p, m.uvs.row(m.triangles(f, k)), m.uvs.row(m.triangles(f, (k + 1) % 3))));
   return d;
 }
 
@@ -103,9 +104,7 @@ TEST(MeshUvLocator, NearestAgreesWithBruteForceAndRespectsLabels) {
         if (label < 0 || charts.triangle_chart[f] == label) best = std::min(best, bruteDistance(mesh, f, p));
       const auto hit = locator.nearest(p, label);
       ASSERT_TRUE(hit);
-      if (label >= 0) {
-        EXPECT_EQ(charts.triangle_chart[hit->triangle], label);
-      }
+      if (label >= 0) { EXPECT_EQ(charts.triangle_chart[hit->triangle], label); }
       EXPECT_NEAR(hit->distance, best, 1e-12) << p.transpose() << " label " << label;
       EXPECT_NEAR((reconstruct(mesh, *hit) - p).norm(), hit->distance, 1e-12);
     }

@@ -1,10 +1,10 @@
 // Overlapping UV charts moved into UV tiles (furrow/mesh/uv_tiles.h) on synthetic mirrored
 // layouts: two charts on the same UV square, and one chart folded onto itself at its mirror line.
+#include "furrow/mesh/uv_tiles.h"
 #include "furrow/mesh/read_mesh.h"
 #include "furrow/mesh/uv_charts.h"
 #include "furrow/mesh/uv_locator.h"
 #include "furrow/mesh/uv_overlap.h"
-#include "furrow/mesh/uv_tiles.h"
 #include "furrow/mesh/write_mesh.h"
 #include "test_support.h"
 
@@ -38,7 +38,8 @@ TriangleMesh mirroredStrip(int n, bool shared_midline) {
       }
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        int a = id[j * (n + 1) + i], b = id[j * (n + 1) + i + 1], c = id[(j + 1) * (n + 1) + i + 1], d = id[(j + 1) * (n + 1) + i];
+        int a = id[j * (n + 1) + i], b = id[j * (n + 1) + i + 1], c = id[(j + 1) * (n + 1) + i + 1],
+            d = id[(j + 1) * (n + 1) + i];
         if (side < 0) std::swap(b, d);  // keep the 3-D winding facing +z
         tris.push_back({a, b, c});
         tris.push_back({a, c, d});
@@ -166,9 +167,11 @@ TEST(UvTiles, ReadersSeparateByDefaultAndKeepTheFileUvsWhenAsked) {
   writeObj(dir / "strip.obj", original, "Strip");
   const LoadedMesh tiled = readObj(dir / "strip.obj");
   EXPECT_EQ(measureUvOverlap(tiled.mesh.uvs, tiled.mesh.triangles).overlapped_cells, 0);
-  EXPECT_EQ(std::count_if(tiled.warnings.begin(), tiled.warnings.end(), [](const std::string& w) {
-              return w.find("strip.obj: the mesh: 1 of its 2 UV charts overlapped other charts") != std::string::npos;
-            }),
+  EXPECT_EQ(std::count_if(tiled.warnings.begin(), tiled.warnings.end(),
+                          [](const std::string& w) {
+                            return w.find("strip.obj: the mesh: 1 of its 2 UV charts overlapped other charts") !=
+                                   std::string::npos;
+                          }),
             1);
   ReadOptions keep;
   keep.uv_tiles.enabled = false;
@@ -183,13 +186,14 @@ TEST(UvTiles, ReadersSeparateByDefaultAndKeepTheFileUvsWhenAsked) {
   writeGltf(dir / "strip.glb", original, nullptr);
   const LoadedMesh g = readGltf(dir / "strip.glb");
   EXPECT_EQ(measureUvOverlap(g.mesh.uvs, g.mesh.triangles).overlapped_cells, 0);
-  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(), [](const std::string& w) {
-              return w.find("strip.glb: mesh 0 (") != std::string::npos && w.find("1 of its 2 UV charts") != std::string::npos;
-            }),
+  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(),
+                          [](const std::string& w) {
+                            return w.find("strip.glb: mesh 0 (") != std::string::npos &&
+                                   w.find("1 of its 2 UV charts") != std::string::npos;
+                          }),
             1);
-  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(), [](const std::string& w) {
-              return w.find("covered more than once") != std::string::npos;
-            }),
+  EXPECT_EQ(std::count_if(g.warnings.begin(), g.warnings.end(),
+                          [](const std::string& w) { return w.find("covered more than once") != std::string::npos; }),
             0);
   EXPECT_THROW(readGltf(dir / "strip.glb", bad), MeshFileError);
 }

@@ -14,7 +14,8 @@ namespace {
 /// Runs the validator script; returns its exit code and output.
 std::pair<int, std::string> validate(const std::vector<std::filesystem::path>& files, const test::TempDir& dir) {
   const char* src = std::getenv("FURROW_SOURCE_DIR");
-  std::string cmd = "FURROW_NO_NPX=${FURROW_NO_NPX:-1} '" + (std::filesystem::path(src ? src : ".") / "tools" / "validate_gltf.sh").string() + "'";
+  std::string cmd = "FURROW_NO_NPX=${FURROW_NO_NPX:-1} '" +
+                    (std::filesystem::path(src ? src : ".") / "tools" / "validate_gltf.sh").string() + "'";
   for (const auto& f : files) cmd += " '" + f.string() + "'";
   const auto log = dir / "validator.log";
   cmd += " > '" + log.string() + "' 2>&1";

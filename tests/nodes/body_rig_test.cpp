@@ -22,7 +22,8 @@ double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, co
 }
 
 TEST(BodyRig, MergedMeshAndAPosedFrameReadBackWithinFloatPrecision) {
-  if (test_support::sampleHand("body.glb").empty()) GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  if (test_support::sampleHand("body.glb").empty())
+    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
   test_support::TempDir dir;
   auto g = loadWithBareSkin("body_rig.json");
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");

@@ -19,7 +19,6 @@
 namespace furrow::nodes {
 namespace {
 
-
 struct FlipCounts {
   int bareFolded = 0;       // region triangles bare skinning turns against its own normals
   int wrinkledFolded = 0;   // the same count on the wrinkled mesh
@@ -60,26 +59,29 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
       int capped = 0;
       for (int frame = 0; frame <= 48; frame += 4) {
         g->setContext(graph::EvaluationContext::atFrame(frame));
-        last = countFlips(merged->merged, *g->getObject<PosedMeshObject>("skin.mesh"), *g->getObject<PosedMeshObject>("bare.mesh"));
+        last =
+            countFlips(merged->merged, *g->getObject<PosedMeshObject>("skin.mesh"), *g->getObject<PosedMeshObject>("bare.mesh"));
         capped = std::max<int>(capped, static_cast<int>(g->get<graph::Int>("skin.foldGuardCapped")));
         total.bareFolded += last.bareFolded;
         total.wrinkledFolded += last.wrinkledFolded;
         total.turnedByWrinkle += last.turnedByWrinkle;
         if (guard) EXPECT_EQ(last.turnedByWrinkle, 0) << mode << " frame " << frame;
       }
-      std::printf("%s %s, fold guard %s: over frames 0..48 (every 4th) region triangles folded by bare skinning %d, "
-                  "by the wrinkled mesh %d, turned over by the wrinkle alone %d (frame 48: %d); depth stations capped "
-                  "at one frame <= %d\n",
-                  GetParam().c_str(), mode.c_str(), guard ? "on" : "off", total.bareFolded, total.wrinkledFolded,
-                  total.turnedByWrinkle, last.turnedByWrinkle, capped);
+      std::printf(
+          "%s %s, fold guard %s: over frames 0..48 (every 4th) region triangles folded by bare skinning %d, "
+          "by the wrinkled mesh %d, turned over by the wrinkle alone %d (frame 48: %d); depth stations capped "
+          "at one frame <= %d\n",
+          GetParam().c_str(), mode.c_str(), guard ? "on" : "off", total.bareFolded, total.wrinkledFolded, total.turnedByWrinkle,
+          last.turnedByWrinkle, capped);
       // Not vacuous: unguarded, the fist's creases turn triangles over.
       if (!guard) EXPECT_GT(total.turnedByWrinkle, 100) << mode;
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SampleRigs, FoldOver, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),
-                         [](const auto& info) { return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver"); });
+INSTANTIATE_TEST_SUITE_P(SampleRigs, FoldOver, ::testing::Values("hand_rig.json", "hand_rig_strain.json"), [](const auto& info) {
+  return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver");
+});
 
 }  // namespace
 }  // namespace furrow::nodes

@@ -105,19 +105,11 @@ TEST_F(HandRig, PalmCreasesDeepenAndKnuckleWrinklesFlattenAsTheHandCloses) {
     for (size_t l = 0; l < depth.size(); ++l) {
       const double h0 = lines->set.lines[l].h0;
       // Frame 0 of fist.json keys the rest transforms recomputed (to ~1e-12), so S = 1 - O(1e-9).
-      if (frame == 0) {
-        EXPECT_NEAR(depth[l], h0, 1e-6 * h0) << names[l] << ": the rest pose gives h0";
-      }
+      if (frame == 0) { EXPECT_NEAR(depth[l], h0, 1e-6 * h0) << names[l] << ": the rest pose gives h0"; }
       const bool knuckle = isKnuckle(names[l]);
-      if (!previous.empty() && knuckle) {
-        EXPECT_LE(depth[l], previous[l] + 1e-15) << names[l] << " at frame " << frame;
-      }
-      if (!previous.empty() && !knuckle) {
-        EXPECT_GE(depth[l], previous[l] - 1e-15) << names[l] << " at frame " << frame;
-      }
-      if (frame == 48 && knuckle) {
-        EXPECT_LT(depth[l], 0.05 * h0) << names[l] << " flattens in the fist";
-      }
+      if (!previous.empty() && knuckle) { EXPECT_LE(depth[l], previous[l] + 1e-15) << names[l] << " at frame " << frame; }
+      if (!previous.empty() && !knuckle) { EXPECT_GE(depth[l], previous[l] - 1e-15) << names[l] << " at frame " << frame; }
+      if (frame == 48 && knuckle) { EXPECT_LT(depth[l], 0.05 * h0) << names[l] << " flattens in the fist"; }
       if (frame == 48 && !knuckle) {
         EXPECT_GT(depth[l], 1.5 * h0) << names[l] << " deepens in the fist";
         EXPECT_LE(depth[l], lines->set.lines[l].depthLimit) << names[l];
@@ -225,7 +217,8 @@ TEST_F(HandRig, ExportedGltfReplaysTheEvaluationAtEveryFrame) {
   for (int f = 0; f <= 48; ++f) {
     const double t = f / 24.0;
     worst = std::max(worst, (viewer.play(t) - frames[static_cast<size_t>(f)]->positions).rowwise().norm().maxCoeff());
-    withoutTargets = std::max(withoutTargets, (viewer.play(t, false) - frames[static_cast<size_t>(f)]->positions).rowwise().norm().maxCoeff());
+    withoutTargets =
+        std::max(withoutTargets, (viewer.play(t, false) - frames[static_cast<size_t>(f)]->positions).rowwise().norm().maxCoeff());
   }
   EXPECT_LT(worst, 1e-5 * size);
   EXPECT_GT(withoutTargets, 1e-4);  // not vacuous: the targets carry the creases (~0.4-1 mm)

@@ -51,8 +51,7 @@ std::vector<FloorStep> floorSteps(graph::Graph* g) {
   // depth measured on the mesh.
   std::vector<double> floor(static_cast<size_t>(m.mesh.vertexCount()), -1.0);
   for (int v : b.vertices)
-    if (b.weight[v] == -1.0)
-      floor[static_cast<size_t>(v)] = (posed->positions.row(v) - m.mesh.positions.row(v)).norm();
+    if (b.weight[v] == -1.0) floor[static_cast<size_t>(v)] = (posed->positions.row(v) - m.mesh.positions.row(v)).norm();
 
   const double margin = 1.5;  // 3-D distances stand in for arc lengths; the floor is curved
   for (const std::vector<int>& meeting : stations.meetings) {
@@ -82,7 +81,9 @@ std::vector<FloorStep> floorSteps(graph::Graph* g) {
       const int l = m.wrinkle.line[static_cast<size_t>(v)];
       for (int k : meeting)
         if (stations.line[static_cast<size_t>(k)] == l) {
-          const double s = std::abs(m.wrinkle.arc_length[v] - stations.arc[static_cast<size_t>(l)][static_cast<size_t>(k - stations.offset[static_cast<size_t>(l)])]);
+          const double s =
+              std::abs(m.wrinkle.arc_length[v] -
+                       stations.arc[static_cast<size_t>(l)][static_cast<size_t>(k - stations.offset[static_cast<size_t>(l)])]);
           if (s < bestArc) bestArc = s, at = m.mesh.positions.row(v).transpose();
         }
     }
@@ -128,10 +129,11 @@ TEST_P(JunctionDepth, CreaseFloorHasNoStepWhereLinesMeet) {
   for (const std::vector<int>& meeting : stations.meetings)
     for (int k : meeting) EXPECT_EQ(solver[static_cast<size_t>(k)], solver[static_cast<size_t>(meeting.front())]);
   for (const FloorStep& step : floorSteps(g.get())) {
-    std::printf("%s: meeting of %d lines: depth difference %.4f mm before the blend; on the mesh the floor "
-                "steps by at most %.4f mm across an edge at the meeting point, %.2f of the blend's bound over %d "
-                "floor edges\n",
-                GetParam().c_str(), step.lines, 1e3 * step.unblendedStep, 1e3 * step.atMeeting, step.worstRatio, step.edges);
+    std::printf(
+        "%s: meeting of %d lines: depth difference %.4f mm before the blend; on the mesh the floor "
+        "steps by at most %.4f mm across an edge at the meeting point, %.2f of the blend's bound over %d "
+        "floor edges\n",
+        GetParam().c_str(), step.lines, 1e3 * step.unblendedStep, 1e3 * step.atMeeting, step.worstRatio, step.edges);
     EXPECT_GT(step.edges, 3);
     EXPECT_LE(step.worstRatio, 1.0);
     EXPECT_LT(step.atMeeting, 0.25 * step.unblendedStep);
@@ -149,7 +151,9 @@ TEST_P(JunctionDepth, CreaseFloorHasNoStepWhereLinesMeet) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, JunctionDepth, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),
-                         [](const auto& info) { return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver"); });
+                         [](const auto& info) {
+                           return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver");
+                         });
 
 }  // namespace
 }  // namespace furrow::nodes

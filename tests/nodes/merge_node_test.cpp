@@ -22,8 +22,8 @@ int boundaryEdgesAfterWeld(const mesh::TriangleMesh& m) {
 TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
   const auto finger = mesh::makeProceduralFinger();
   graph::Graph g(builtinRegistry());
-  for (auto [type, name] : {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"},
-                            {"merge", "merge"}}) {
+  for (auto [type, name] :
+       {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"}, {"merge", "merge"}}) {
     g.addNode(type, name);
   }
   g.setValue("lines.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
@@ -32,8 +32,9 @@ TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
   g.connect("region.regions", "remesh.regions");
   g.connect("remesh.regionMeshes", "merge.regionMeshes");
   // A crease across the middle of the finger's side chart (u around, v along; v in [0, 0.5]).
-  g.setValue("lines.lines", Json::array({{{"name", "crease"}, {"points", {{0.3, 0.25}, {0.5, 0.26}, {0.7, 0.25}}},
-                                          {"a0", 0.0008}, {"h0", 0.0003}}}));
+  g.setValue(
+      "lines.lines",
+      Json::array({{{"name", "crease"}, {"points", {{0.3, 0.25}, {0.5, 0.26}, {0.7, 0.25}}}, {"a0", 0.0008}, {"h0", 0.0003}}}));
   const auto merged = g.getObject<MergedMeshObject>("merge.merged");
   ASSERT_TRUE(merged);
   const auto& m = merged->merged.mesh;

@@ -18,9 +18,9 @@
 // where the cut is not monotone in x0, where the line is flat (stretched, h = 0), or where too few
 // bare normals meet the wrinkled section (the Skip enum below).
 #include <furrow/graph/furrow_graph.h>
+#include <furrow/mesh/uv_locator.h>
 #include <furrow/nodes/builtin.h>
 #include <furrow/nodes/objects.h>
-#include <furrow/mesh/uv_locator.h>
 #include <furrow/profile/arc_length.h>
 #include <furrow/region/line_stations.h>
 
@@ -47,7 +47,8 @@ using test_support::loadWithBareSkin;
 // skinning folds one of its triangles; the fold guard capped a depth its vertices interpolate;
 // fewer than 16 bare normals meet the wrinkled section.
 enum Skip { kMeasured, kNoCut, kTruncated, kNotMonotone, kFlat, kBareFold, kCapped, kMissed, kSkipCount };
-const char* const kSkipName[kSkipCount] = {"measured", "no cut", "truncated", "not monotone", "flat", "bare fold", "capped", "missed"};
+const char* const kSkipName[kSkipCount] = {"measured", "no cut",    "truncated", "not monotone",
+                                           "flat",     "bare fold", "capped",    "missed"};
 
 // What does not change with the frame: the mesh, lines, binding, the section sites and their
 // rest sections.
@@ -83,12 +84,14 @@ Eigen::Vector3d planeNormalAt(const Rig& r, const Rig::Site& s, const mesh::Posi
   return (at(plane_mesh, t, s.ahead) - at(plane_mesh, t, s.here)).normalized();
 }
 
-SectionCurve cut(const Rig& r, const Rig::Site& s, const mesh::Positions& plane_mesh, const mesh::Positions& x, int subdivisions) {
+SectionCurve cut(const Rig& r, const Rig::Site& s, const mesh::Positions& plane_mesh, const mesh::Positions& x,
+                 int subdivisions) {
   const mesh::Triangles& t = r.m->mesh.triangles;
   const Eigen::Vector3d origin = at(plane_mesh, t, s.here);
   const Eigen::Vector3d normal = planeNormalAt(r, s, plane_mesh);
   const double reach = reachOf(r.lines->lines[static_cast<size_t>(s.line)]);
-  const test_support::Chain chain = test_support::chainedCut(x, t, r.triangles[static_cast<size_t>(s.line)], origin, normal, 1.5 * reach);
+  const test_support::Chain chain =
+      test_support::chainedCut(x, t, r.triangles[static_cast<size_t>(s.line)], origin, normal, 1.5 * reach);
   return test_support::sampleSection(chain, x, *r.m, *r.region[static_cast<size_t>(s.line)], *r.lines, s.line, subdivisions);
 }
 
@@ -115,14 +118,14 @@ Rig bindRig(graph::Graph& g) {
   r.m = &merged->merged, r.lines = &lineSet->set, r.b = &binding->binding;
   const mesh::Triangles& t = r.m->mesh.triangles;
   const size_t L = r.lines->lines.size();
-  for (size_t l = 0; l < L; ++l)
-    r.region.push_back(regions->groups[static_cast<size_t>(r.lines->group_of_line[l])].region.get());
+  for (size_t l = 0; l < L; ++l) r.region.push_back(regions->groups[static_cast<size_t>(r.lines->group_of_line[l])].region.get());
   r.triangles.resize(L);
   const auto fullTaper = [&](int v) {
     const int l = r.m->wrinkle.line[static_cast<size_t>(v)];
     if (l < 0) return false;
     const region::WrinkleLine& line = r.lines->lines[static_cast<size_t>(l)];
-    return std::abs(r.b->weight(v) - profile::normalizedShape(r.m->wrinkle.distance(v) / line.a0, reachOf(line) / line.a0)) <= 1e-12;
+    return std::abs(r.b->weight(v) - profile::normalizedShape(r.m->wrinkle.distance(v) / line.a0, reachOf(line) / line.a0)) <=
+           1e-12;
   };
   for (int f = 0; f < r.m->mesh.triangleCount(); ++f) {
     if (r.m->triangle_origin[static_cast<size_t>(f)].kind != merge::TriangleOrigin::Kind::Region) continue;
@@ -140,7 +143,8 @@ Rig bindRig(graph::Graph& g) {
   r.restDepths = Eigen::Map<const Eigen::VectorXd>(rest.data(), static_cast<Eigen::Index>(rest.size()));
   const Eigen::VectorXd& restDepths = r.restDepths;
   r.restWrinkled = r.m->mesh.positions;
-  for (int v : r.b->vertices) r.restWrinkled.row(v) += animation::vertexDepth(*r.b, restDepths.data(), v) * r.b->unit_displacement.row(v);
+  for (int v : r.b->vertices)
+    r.restWrinkled.row(v) += animation::vertexDepth(*r.b, restDepths.data(), v) * r.b->unit_displacement.row(v);
   // Sites every a0 along every line, from a0 / 2.
   const mesh::UvLocator locator(r.m->mesh.uvs, t);
   for (size_t l = 0; l < L; ++l) {
@@ -178,15 +182,15 @@ struct Frame {
 
 struct SectionResult {
   Skip skip = kMeasured;
-  double deviation = 0;              // max over samples |offset - h phi(x / (S a0))| / h
-  double uncompressedDeviation = 0;  // the same against h phi(x / a0) (the compression ignored)
-  double shrink = NAN;               // S_mesh
-  double arcError = NAN;             // posed / rest arc length - 1 over [-A0, A0] of material
-  double modelArcError = NAN;        // the same for h phi(x / (S a0)) at the mesh's S over the reach
-  double materialDeviation = 0;      // max |(W - B) . n - h phi(x0 / a0)| / h at the same material point
-  double sideShrink[2] = {NAN, NAN}; // S over [-a0, 0] and [0, a0]
-  double sidedDeviation = 0;         // the profile deviation with a = S_side a0 on each side
-  int samples = 0;                   // bare samples whose normal meets the wrinkled section
+  double deviation = 0;               // max over samples |offset - h phi(x / (S a0))| / h
+  double uncompressedDeviation = 0;   // the same against h phi(x / a0) (the compression ignored)
+  double shrink = NAN;                // S_mesh
+  double arcError = NAN;              // posed / rest arc length - 1 over [-A0, A0] of material
+  double modelArcError = NAN;         // the same for h phi(x / (S a0)) at the mesh's S over the reach
+  double materialDeviation = 0;       // max |(W - B) . n - h phi(x0 / a0)| / h at the same material point
+  double sideShrink[2] = {NAN, NAN};  // S over [-a0, 0] and [0, a0]
+  double sidedDeviation = 0;          // the profile deviation with a = S_side a0 on each side
+  int samples = 0;                    // bare samples whose normal meets the wrinkled section
 };
 
 // Triangles of the curves within |x0| <= window: a bare fold, or a capped depth entry.
@@ -197,7 +201,8 @@ Skip foldOrCap(const Rig& r, const Frame& fr, const SectionCurve& bare, const Se
       if (std::abs(c->x0[i]) > window || c->triangle[i] < 0) continue;
       const int f = c->triangle[i];
       const Eigen::Vector3d p = fr.bare->row(t(f, 0)), q = fr.bare->row(t(f, 1)), s = fr.bare->row(t(f, 2));
-      const Eigen::Vector3d n = (fr.bareNormals->row(t(f, 0)) + fr.bareNormals->row(t(f, 1)) + fr.bareNormals->row(t(f, 2))).transpose();
+      const Eigen::Vector3d n =
+          (fr.bareNormals->row(t(f, 0)) + fr.bareNormals->row(t(f, 1)) + fr.bareNormals->row(t(f, 2))).transpose();
       if ((q - p).cross(s - p).dot(n) < 0) return kBareFold;
     }
   for (size_t i = 0; i < wrinkled.x0.size(); ++i) {
@@ -241,9 +246,11 @@ void compareProfile(const Rig& r, const Rig::Site& s, const Frame& fr, const Sec
   for (size_t i = 0; i < wrinkled.p.size(); ++i) {
     if (std::abs(wrinkled.x0[i]) > window) continue;
     Eigen::Vector3d B = Eigen::Vector3d::Zero(), nb = Eigen::Vector3d::Zero();
-    for (const auto& [v, w] : wrinkled.weights[i]) B += w * fr.bare->row(v).transpose(), nb += w * fr.bareNormals->row(v).transpose();
-    out.materialDeviation = std::max(out.materialDeviation, deviation((wrinkled.p[i] - B).dot(nb.normalized()),
-                                                                      depthAt(r, wrinkled, fr.applied, i), std::abs(wrinkled.x0[i]), a0));
+    for (const auto& [v, w] : wrinkled.weights[i])
+      B += w * fr.bare->row(v).transpose(), nb += w * fr.bareNormals->row(v).transpose();
+    out.materialDeviation = std::max(
+        out.materialDeviation,
+        deviation((wrinkled.p[i] - B).dot(nb.normalized()), depthAt(r, wrinkled, fr.applied, i), std::abs(wrinkled.x0[i]), a0));
   }
 }
 
@@ -269,7 +276,8 @@ SectionResult measure(const Rig& r, const Rig::Site& s, const Frame& fr) {
   if (covers(bare, A0) && std::isfinite(s.rho)) {
     const double SA = (bare.arcAt(A0) - bare.arcAt(-A0)) / (2 * A0);
     out.modelArcError = SA * profile::normalizedArcLength(h / (SA * a0), k) /
-                            (s.rho * profile::normalizedArcLength(s.restDepth / (s.rho * a0), k)) - 1;
+                            (s.rho * profile::normalizedArcLength(s.restDepth / (s.rho * a0), k)) -
+                        1;
   }
   return out;
 }
@@ -284,7 +292,8 @@ struct Stats {
     material.push_back(s.materialDeviation), shrink.push_back(s.shrink);
     if (std::isfinite(s.arcError)) arcError.push_back(std::abs(s.arcError));
     if (std::isfinite(s.modelArcError)) modelArcError.push_back(std::abs(s.modelArcError));
-    if (std::isfinite(s.arcError) && std::isfinite(s.modelArcError)) realisedArc.push_back(std::abs((1 + s.arcError) / (1 + s.modelArcError) - 1));
+    if (std::isfinite(s.arcError) && std::isfinite(s.modelArcError))
+      realisedArc.push_back(std::abs((1 + s.arcError) / (1 + s.modelArcError) - 1));
   }
 };
 
@@ -305,11 +314,13 @@ std::string summary(const Stats& s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, " | S_mesh median %.3f [%.3f, %.3f] | arc over %zu sections: ", quantile(s.shrink, 0.5),
                 quantile(s.shrink, 0), quantile(s.shrink, 1), s.arcError.size());
-  std::string out = "% of h, median / p95 / max: profile " + percentiles(s.deviation) + " (a = a0: " + percentiles(s.uncompressed) +
-                    "; a per side: " + percentiles(s.sided) + "; per material point: " + percentiles(s.material) + ")" + buf +
-                    "vs rest " + percentiles(s.arcError) + " %, ideal profile vs rest " + percentiles(s.modelArcError) +
-                    " %, measured vs ideal " + percentiles(s.realisedArc) + " % | sections: ";
-  for (int k = 0; k < kSkipCount; ++k) out += std::string(kSkipName[k]) + " " + std::to_string(s.count[k]) + (k + 1 < kSkipCount ? ", " : "");
+  std::string out = "% of h, median / p95 / max: profile " + percentiles(s.deviation) +
+                    " (a = a0: " + percentiles(s.uncompressed) + "; a per side: " + percentiles(s.sided) +
+                    "; per material point: " + percentiles(s.material) + ")" + buf + "vs rest " + percentiles(s.arcError) +
+                    " %, ideal profile vs rest " + percentiles(s.modelArcError) + " %, measured vs ideal " +
+                    percentiles(s.realisedArc) + " % | sections: ";
+  for (int k = 0; k < kSkipCount; ++k)
+    out += std::string(kSkipName[k]) + " " + std::to_string(s.count[k]) + (k + 1 < kSkipCount ? ", " : "");
   return out;
 }
 
@@ -392,7 +403,9 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),
-                         [](const auto& info) { return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver"); });
+                         [](const auto& info) {
+                           return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver");
+                         });
 
 // Issue 12 item 1: the crease is a0 wide on the skin, however the UV map stretches. At rest,
 // every a0 along every line, the crease's edge (phi(1) = 0: where the rest wrinkled surface's
@@ -407,7 +420,8 @@ std::vector<Eigen::Vector3d> liftedLine(const Rig& r, const mesh::UvLocator& loc
     const Eigen::Vector2d a = line.points[i], d = line.points[i + 1] - a;
     const int steps = std::max(1, static_cast<int>(std::ceil(16 * d.norm() / region::halfWidthUv(line))));
     for (int k = 0; k <= steps; ++k)
-      if (const auto loc = locator.locate(a + static_cast<double>(k) / steps * d)) points.push_back(at(r.m->mesh.positions, t, *loc));
+      if (const auto loc = locator.locate(a + static_cast<double>(k) / steps * d))
+        points.push_back(at(r.m->mesh.positions, t, *loc));
   }
   return points;
 }
@@ -433,7 +447,8 @@ std::vector<double> restWidthErrors(const Rig& r) {
     std::vector<double> offset(bare.p.size());
     for (size_t i = 0; i < bare.p.size(); ++i) {
       Eigen::Vector3d w = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-      for (const auto& [v, k] : bare.weights[i]) w += k * r.restWrinkled.row(v).transpose(), n += k * r.m->mesh.normals.row(v).transpose();
+      for (const auto& [v, k] : bare.weights[i])
+        w += k * r.restWrinkled.row(v).transpose(), n += k * r.m->mesh.normals.row(v).transpose();
       offset[i] = (w - bare.p[i]).dot(n.normalized());
     }
     const size_t on_line = nearestZero(bare);
@@ -469,9 +484,10 @@ WidthErrors restWidthErrorsBothWays(graph::Graph& g, const char* rig) {
   const auto report = [rig](const char* what, const std::vector<double>& errors) {
     std::vector<double> wider, narrower;
     for (double x : errors) (x >= 0 ? wider : narrower).push_back(std::abs(x));
-    std::printf("%s: rest crease width, x0 %s: %zu edges, |width / a0 - 1| median / p95 / max %s %% (widest +%.1f %%, narrowest -%.1f %%)\n",
-                rig, what, errors.size(), percentiles(magnitudes(errors)).c_str(), 100 * quantile(wider, 1),
-                100 * quantile(narrower, 1));
+    std::printf(
+        "%s: rest crease width, x0 %s: %zu edges, |width / a0 - 1| median / p95 / max %s %% (widest +%.1f %%, narrowest -%.1f "
+        "%%)\n",
+        rig, what, errors.size(), percentiles(magnitudes(errors)).c_str(), 100 * quantile(wider, 1), 100 * quantile(narrower, 1));
   };
   report("on the skin", e.skin);
   report("UV * sigma", e.uv);
@@ -494,7 +510,8 @@ TEST(RestCreaseWidth, TheCreaseIsA0WideOnTheSkinEverywhereAlongEveryLine) {
 // anisotropic under the limb lines, in UV tiles the reader made.
 TEST(RestCreaseWidth, OnTheSampleBodyToo) {
   FURROW_REQUIRE_SAMPLE_HAND(hand);
-  if (test_support::sampleHand("body.glb").empty()) GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  if (test_support::sampleHand("body.glb").empty())
+    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
   auto g = loadWithBareSkin("body_rig.json");
   const WidthErrors e = restWidthErrorsBothWays(*g, "body_rig.json");
   // Measured: median 0.1 %, p95 2.3 %, max 3.8 % over 108 edges (x0 = UV * sigma: 16.5 / 116 /

@@ -22,8 +22,7 @@ Mat4 translation(const Vec3& t) {
 }
 
 Mat4 rotationAbout(const Vec3& centre, const Vec3& axis, double angle) {
-  Eigen::Affine3d a = Eigen::Translation3d(centre) * Eigen::AngleAxisd(angle, axis.normalized()) *
-                      Eigen::Translation3d(-centre);
+  Eigen::Affine3d a = Eigen::Translation3d(centre) * Eigen::AngleAxisd(angle, axis.normalized()) * Eigen::Translation3d(-centre);
   return a.matrix();
 }
 
@@ -43,8 +42,7 @@ struct DriverRig : ::testing::Test {
     g.connect("driver.shrink", "solver.shrink");
     g.setValue("driver.jointRest", translation(jointCentre));
     g.setValue("driver.jointCurrent", translation(jointCentre));
-    g.setValue("driver.points", std::vector<Vec3>{jointCentre + 0.1 * swingTowards,
-                                                   jointCentre - 0.1 * swingTowards});
+    g.setValue("driver.points", std::vector<Vec3>{jointCentre + 0.1 * swingTowards, jointCentre - 0.1 * swingTowards});
     g.setValue("solver.a0", 0.002);
     g.setValue("solver.h0", 0.0004);
     g.setValue("solver.gain", 0.2);
@@ -103,9 +101,9 @@ TEST_F(DriverRig, AnimationWarmStartsNewtonAndKeepsTheSkinLength) {
     const auto& a = g.get<std::vector<double>>("solver.a");
     const auto& h = g.get<std::vector<double>>("solver.h");
     // The skin length is kept: the posed profile's arc length equals the rest one.
-    const double G = profile::solveProfile(a[0] / g.get<std::vector<double>>("solver.effectiveShrink")[0],
-                                           0.0004, g.get<std::vector<double>>("driver.shrink")[0],
-                                           {.gain = 0.3}).arc_length;
+    const double G = profile::solveProfile(a[0] / g.get<std::vector<double>>("solver.effectiveShrink")[0], 0.0004,
+                                           g.get<std::vector<double>>("driver.shrink")[0], {.gain = 0.3})
+                         .arc_length;
     EXPECT_NEAR(G, g.get<double>("solver.restArcLength"), 1e-12 * G);
     EXPECT_NEAR(A[0], a[0] * 20.0 / 3.0, 1e-15);
     EXPECT_GT(h[0], 0.0004);

@@ -20,8 +20,7 @@ Json line(const std::string& name, std::vector<std::array<double, 2>> points, do
 
 struct RegionRig : ::testing::Test {
   graph::Graph g{builtinRegistry()};
-  Json lines = Json::array({line("left", {{0.1, 0.2}, {0.2, 0.3}, {0.3, 0.3}}),
-                            line("right", {{0.7, 0.6}, {0.8, 0.7}})});
+  Json lines = Json::array({line("left", {{0.1, 0.2}, {0.2, 0.3}, {0.3, 0.3}}), line("right", {{0.7, 0.6}, {0.8, 0.7}})});
   void SetUp() override {
     g.addNode("wrinkleLines", "lines");
     g.addNode("voronoiRegion", "region");

@@ -58,8 +58,8 @@ TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePerce
   for (const auto& group : regions->groups) c.group_region.push_back(group.region.get());
   c.depth = g().get<std::vector<double>>("solver.depth");
   const test_support::SectionDeviation dev = test_support::crossSectionDeviation(c, 0.5);
-  std::printf("sample rig at rest: %d sections, %ld samples, worst deviation %.3f %% of h (line %s, x = %.3f a0)\n",
-              dev.sections, dev.samples, 100 * dev.worst,
+  std::printf("sample rig at rest: %d sections, %ld samples, worst deviation %.3f %% of h (line %s, x = %.3f a0)\n", dev.sections,
+              dev.samples, 100 * dev.worst,
               dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
   EXPECT_GE(dev.sections, 10 * static_cast<int>(lines->set.lines.size()));
   // Measured 0.77 % (0.73 % with x0 = UV * sigma, the metric the region placed its levels in;
@@ -79,10 +79,11 @@ TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBa
   ASSERT_EQ(on_base.rows(), wrinkled->positions.rows());
   const test_support::BoundaryDihedrals b =
       test_support::regionBoundaryDihedrals(base->mesh, merged->merged, wrinkled->positions, on_base);
-  std::printf("sample rig at rest: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
-              "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
-              b.edges, b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
-              b.cut_worst_excess_deg);
+  std::printf(
+      "sample rig at rest: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
+      "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
+      b.edges, b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
+      b.cut_worst_excess_deg);
   EXPECT_GT(b.edges, 1000);
   EXPECT_LE(b.worst_excess_deg, 1.0);
   EXPECT_LE(b.cut_worst_excess_deg, 1.0);

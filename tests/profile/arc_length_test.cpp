@@ -67,8 +67,7 @@ TEST(ArcLength, FlatAndBounds) {
   // M = integral |phi'| by the reference quadrature (independent of the closed form 2 max phi + 1).
   auto abs_slope = [](test::Real t) { return std::fabs(test::slopeLD(t, 20.0L / 3)); };
   const long double M_ref = test::integrateGradedLD(0, 28.0L / 15, abs_slope) +
-                            test::integrateGradedLD(28.0L / 15, 2, abs_slope) +
-                            test::integrateGradedLD(2, 20.0L / 3, abs_slope);
+                            test::integrateGradedLD(28.0L / 15, 2, abs_slope) + test::integrateGradedLD(2, 20.0L / 3, abs_slope);
   EXPECT_NEAR(M, static_cast<double>(M_ref), 1e-14);
   for (double k : kReachRatios) {
     EXPECT_EQ(normalizedArcLength(0.0, k), k);
@@ -79,9 +78,7 @@ TEST(ArcLength, FlatAndBounds) {
       EXPECT_GE(g, std::sqrt(k * k + r * r * M * M) * (1 - 1e-15)) << r;
       EXPECT_LE(g, k + r * M) << r;
       EXPECT_GE(g, previous) << r;  // increasing (Gamma(1e-8) - k ~ 1e-16 rounds away)
-      if (r >= 1e-3) {
-        EXPECT_GT(g, previous) << r;
-      }
+      if (r >= 1e-3) { EXPECT_GT(g, previous) << r; }
       previous = g;
     }
   }

@@ -1,7 +1,7 @@
 // Driver gain and smooth depth limit (docs/method.md#gain-and-depth-limit): formulas, continuity,
 // monotonicity, bound, and how solveProfile reports them.
-#include "furrow/profile/arc_length.h"
 #include "furrow/profile/depth_controls.h"
+#include "furrow/profile/arc_length.h"
 #include "furrow/profile/errors.h"
 #include "furrow/profile/solve_profile.h"
 
@@ -68,9 +68,7 @@ TEST(DepthLimit, ContinuousMonotoneAndBounded) {
     // C1 and C2 at the knee: one-sided difference quotients match.
     const double K = knee * limit.limit, e = 1e-5;
     const double above = (limitDepth(K + e, limit) - limitDepth(K, limit)) / e;
-    if (K > e) {
-      EXPECT_NEAR((limitDepth(K, limit) - limitDepth(K - e, limit)) / e, 1.0, 1e-9);
-    }
+    if (K > e) { EXPECT_NEAR((limitDepth(K, limit) - limitDepth(K - e, limit)) / e, 1.0, 1e-9); }
     EXPECT_NEAR(above, 1.0, 1e-6);
     const double curvature = (limitDepth(K + 2 * e, limit) - 2 * limitDepth(K + e, limit) + limitDepth(K, limit)) / (e * e);
     const double span = limit.limit - K;  // |f''(K + e)| ~ 2 e / span^2 -> 0 at the knee
@@ -87,7 +85,7 @@ TEST(DepthLimit, SolverReportsBothDepths) {
   EXPECT_DOUBLE_EQ(deep.depth, limitDepth(deep.unlimited_depth, *options.depth_limit));
   EXPECT_LT(deep.depth, 0.5);
   EXPECT_NEAR(deep.arc_length, arcLength({deep.half_width, deep.depth, deep.reach}), 1e-15 * deep.arc_length);
-  EXPECT_LT(deep.arc_length, deep.rest_arc_length);  // the limit gives up incompressibility, visibly
+  EXPECT_LT(deep.arc_length, deep.rest_arc_length);                              // the limit gives up incompressibility, visibly
   EXPECT_NEAR(deep.depth_ratio * deep.half_width, deep.unlimited_depth, 1e-15);  // warm start unaffected
   const ProfileSolution rest = solveProfile(1.0, 0.1, 1.0, options);
   EXPECT_FALSE(rest.depth_limit_active);  // rest depth 0.1 below the knee 0.25: untouched

@@ -1,9 +1,9 @@
 // The depth-ratio table (depth_ratio_table.h): accuracy against a long double reference and
 // against solveDepthRatio over seeded samples of T for several k, the 0-step exact solve it gives
 // solveProfile, RestProfile, the shared cache (depth_ratio_tables.h) and bad input.
+#include "furrow/profile/depth_ratio_table.h"
 #include "furrow/profile/arc_length.h"
 #include "furrow/profile/depth_ratio_solve.h"
-#include "furrow/profile/depth_ratio_table.h"
 #include "furrow/profile/depth_ratio_tables.h"
 #include "furrow/profile/errors.h"
 #include "furrow/profile/solve_profile.h"

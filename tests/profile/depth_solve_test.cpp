@@ -109,9 +109,7 @@ TEST(ExactSolve, SmallerShrinkGivesDeeperCrease) {
       for (double S = 1.3; S >= 0.02; S -= 0.01) {
         const double h = solveProfile(1.0, rest, S, options).depth;
         EXPECT_GE(h, previous) << "S = " << S;
-        if (previous > 0.0) {
-          EXPECT_GT(h, previous) << "S = " << S;
-        }
+        if (previous > 0.0) { EXPECT_GT(h, previous) << "S = " << S; }
         previous = h;
       }
     }

@@ -50,15 +50,15 @@ Vector3d bendAxis(const Vector3d& u) { return u.cross(Vector3d(0.3, -1.0, 0.5)).
 TEST(JointDriver, TwoBoneChainSideAndAngle) {
   const Chain chain;
   const Vector3d n = bendAxis(chain.u), m = n.cross(chain.u);
-  const Isometry3d world = makeTransform(AngleAxisd(2.1, Vector3d(1, -1, 3).normalized()).toRotationMatrix(),
-                                         Vector3d(5, -3, 0.5));
+  const Isometry3d world =
+      makeTransform(AngleAxisd(2.1, Vector3d(1, -1, 3).normalized()).toRotationMatrix(), Vector3d(5, -3, 0.5));
   for (double theta : {0.05, 0.6, std::numbers::pi / 2, 2.5}) {
     const Matrix3d bend = AngleAxisd(theta, n).toRotationMatrix();
     const JointTransforms pose = chain.pose(bend, world);
     const std::vector<Vector3d> points = {
         chain.c + 0.3 * m + 0.1 * chain.u + 0.2 * n,  // inner, slightly along the child bone
-        chain.c - 0.3 * m - 0.05 * chain.u,          // outer
-        chain.c + 0.25 * m - 0.2 * n,                // inner
+        chain.c - 0.3 * m - 0.05 * chain.u,           // outer
+        chain.c + 0.25 * m - 0.2 * n,                 // inner
     };
     for (const BendMeasure measure : {BendMeasure::swing, BendMeasure::axis_angle}) {
       JointShrinkOptions options;
@@ -95,8 +95,7 @@ TEST(JointDriver, TwoBoneChainSideAndAngle) {
 
 TEST(JointDriver, RestPoseGivesOne) {
   const Chain chain;
-  const Isometry3d world = makeTransform(AngleAxisd(0.4, Vector3d(0, 1, 1).normalized()).toRotationMatrix(),
-                                         Vector3d(1, 2, 3));
+  const Isometry3d world = makeTransform(AngleAxisd(0.4, Vector3d(0, 1, 1).normalized()).toRotationMatrix(), Vector3d(1, 2, 3));
   const std::vector<Vector3d> points = {chain.c + Vector3d(0.1, 0.2, 0.3), chain.c - Vector3d(0.3, 0.0, 0.1)};
   const JointShrink ratio = jointShrinkRatios(chain.pose(Matrix3d::Identity(), world), points);
   EXPECT_NEAR(ratio.bend.angle, 0.0, 1e-7);
@@ -111,8 +110,8 @@ TEST(JointDriver, RestPoseGivesOne) {
 TEST(JointDriver, BallJointMatchesEquivalentSingleAxisBend) {
   const Chain chain;
   // A ball-joint pose: two rotations about unrelated axes, then a twist about the bone.
-  const Matrix3d ball = AngleAxisd(0.5, Vector3d(1, 0, 0)).toRotationMatrix() *
-                        AngleAxisd(-0.8, Vector3d(0, 0.6, 0.8)).toRotationMatrix();
+  const Matrix3d ball =
+      AngleAxisd(0.5, Vector3d(1, 0, 0)).toRotationMatrix() * AngleAxisd(-0.8, Vector3d(0, 0.6, 0.8)).toRotationMatrix();
   const Matrix3d twisted = ball * AngleAxisd(0.9, chain.u).toRotationMatrix();
   // Its single-axis equivalent: the shortest rotation taking u to ball * u.
   const Vector3d target = ball * chain.u;
@@ -138,7 +137,8 @@ TEST(JointDriver, BallJointMatchesEquivalentSingleAxisBend) {
   options.bend.measure = BendMeasure::axis_angle;
   const AngleAxisd own(twisted);
   const JointShrink direct = jointShrinkRatios(chain.pose(twisted), points, options);
-  const JointShrink rebuilt = jointShrinkRatios(chain.pose(AngleAxisd(own.angle(), own.axis()).toRotationMatrix()), points, options);
+  const JointShrink rebuilt =
+      jointShrinkRatios(chain.pose(AngleAxisd(own.angle(), own.axis()).toRotationMatrix()), points, options);
   EXPECT_NEAR(direct.bend.angle, own.angle(), 1e-12);
   for (std::size_t i = 0; i < points.size(); ++i) EXPECT_NEAR(direct.shrink[i], rebuilt.shrink[i], 1e-12);
 }
@@ -200,16 +200,13 @@ TEST(JointDriver, InvalidInput) {
   try {
     jointShrinkRatios(pose, points, arc);
     ADD_FAILURE() << "no exception";
-  } catch (const InvalidProfileInput& e) {
-    EXPECT_NE(std::string(e.what()).find("point 0"), std::string::npos) << e.what();
-  }
+  } catch (const InvalidProfileInput& e) { EXPECT_NE(std::string(e.what()).find("point 0"), std::string::npos) << e.what(); }
   EXPECT_THROW(jointShrinkRatios(pose, {Vector3d(nan, 0, 0)}), InvalidProfileInput);
   JointShrinkOptions axis;
   axis.bend.child_bone_axis = Vector3d::Zero();
   EXPECT_THROW(jointShrinkRatios(pose, points, axis), InvalidProfileInput);
   // Folded back by 180 degrees: bend axis undefined.
-  EXPECT_THROW(jointShrinkRatios(chain.pose(AngleAxisd(std::numbers::pi, n).toRotationMatrix()), points),
-               InvalidProfileInput);
+  EXPECT_THROW(jointShrinkRatios(chain.pose(AngleAxisd(std::numbers::pi, n).toRotationMatrix()), points), InvalidProfileInput);
 }
 
 }  // namespace

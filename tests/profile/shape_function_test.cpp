@@ -1,6 +1,6 @@
 // Shape function f(x; a, h, A): closed-form values, C1 join, f = h phi(x/a), net area, bad input.
-#include "furrow/profile/errors.h"
 #include "furrow/profile/shape_function.h"
+#include "furrow/profile/errors.h"
 #include "reference.h"
 
 #include <gtest/gtest.h>
@@ -124,9 +124,7 @@ void expectInvalid(const ShapeParameters& s, const std::string& name) {
   try {
     shapeValue(0.5, s);
     ADD_FAILURE() << "no exception for " << name;
-  } catch (const InvalidProfileInput& e) {
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
+  } catch (const InvalidProfileInput& e) { EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what(); }
 }
 
 TEST(ShapeFunction, InvalidInput) {

@@ -52,10 +52,9 @@ struct Rng {
 };
 
 // A drawn stroke from `start` heading `angle`, at least `min_length` long: a gently bending path
-// (<= 25 degrees per control step, only towards `bend_sign` if not 0) sampled every `step`, with jitter, exact collinear runs, near-duplicate points and
-// tiny segments mixed in.
-Polyline drawStroke(Rng& rng, Vector2d start, double angle, double step, double jitter, double min_length,
-                    int bend_sign = 0) {
+// (<= 25 degrees per control step, only towards `bend_sign` if not 0) sampled every `step`, with jitter, exact collinear runs,
+// near-duplicate points and tiny segments mixed in.
+Polyline drawStroke(Rng& rng, Vector2d start, double angle, double step, double jitter, double min_length, int bend_sign = 0) {
   Polyline out{start};
   Vector2d p = start;
   const int controls = rng.integer(1, 4);
@@ -70,8 +69,8 @@ Polyline drawStroke(Rng& rng, Vector2d start, double angle, double step, double 
       Vector2d q = collinear_run ? on_path : Vector2d(on_path + Vector2d(rng.uniform(-1, 1), rng.uniform(-1, 1)) * jitter);
       out.push_back(q);
       const double r = rng.uniform();
-      if (r < 0.05) out.push_back(q);                                            // exact duplicate
-      else if (r < 0.10) out.push_back(q + Vector2d(1e-13, -1e-13));            // near-duplicate
+      if (r < 0.05) out.push_back(q);                                              // exact duplicate
+      else if (r < 0.10) out.push_back(q + Vector2d(1e-13, -1e-13));               // near-duplicate
       else if (r < 0.15) out.push_back(q + Vector2d(1e-7 * rng.uniform(), 1e-7));  // tiny segment
     }
     p += dir * (step * samples);
@@ -98,8 +97,8 @@ std::vector<WrinkleLine> drawSet(uint64_t seed) {
   const double sigma = rng.uniform(0.2, 5.0), a_uv = rng.uniform(0.004, 0.02), tol = a_uv / 20;
   const double step = tol * rng.uniform(0.3, 3.0), jitter = tol * rng.uniform(0.0, 1.0), length = a_uv * rng.uniform(6, 8);
   const double angle = rng.uniform(0, 2 * M_PI);
-  Polyline first = drawStroke(rng, Vector2d(0.5, 0.5) + Vector2d(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)), angle,
-                              step, jitter, length);
+  Polyline first = drawStroke(rng, Vector2d(0.5, 0.5) + Vector2d(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)), angle, step,
+                              jitter, length);
   const Vector2d end = first.back();
   Vector2d before = first.front();  // a point one half-width back along the stroke: its end direction
   for (size_t k = first.size(); k-- > 0;)
@@ -114,8 +113,9 @@ std::vector<WrinkleLine> drawSet(uint64_t seed) {
     const int side = rng.uniform() < 0.5 ? 1 : -1;  // it leaves to one side and bends away from the stroke
     const double turn = side * rng.uniform(M_PI / 3, M_PI * 0.9);
     const double a_branch = rng.uniform(0.004, 0.02);
-    make("branch", drawStroke(rng, near_end, end_angle + M_PI + turn, a_branch / 20 * rng.uniform(0.3, 3.0),
-                              a_branch / 20 * rng.uniform(0.0, 1.0), a_branch * rng.uniform(6, 8), side),
+    make("branch",
+         drawStroke(rng, near_end, end_angle + M_PI + turn, a_branch / 20 * rng.uniform(0.3, 3.0),
+                    a_branch / 20 * rng.uniform(0.0, 1.0), a_branch * rng.uniform(6, 8), side),
          a_branch, sigma);
   }
   if (rng.uniform() < 0.3) {  // a short stroke in a corner no other stroke reaches
@@ -235,7 +235,8 @@ bool tinySegmentIsForced(const LineSet& s, int line, size_t k, const Polyline& d
     const int from = src[v - 1], to = src[v + 1];
     if (from < 0 || to < 0) continue;  // a neighbour inserted at a junction: its range is not drawn
     double worst = 0.0;
-    for (int d = from; d <= to; ++d) worst = std::max(worst, pointSegmentDistance(drawn[static_cast<size_t>(d)], pts[v - 1], pts[v + 1]));
+    for (int d = from; d <= to; ++d)
+      worst = std::max(worst, pointSegmentDistance(drawn[static_cast<size_t>(d)], pts[v - 1], pts[v + 1]));
     if (worst <= tol) return false;
   }
   return true;
@@ -256,7 +257,8 @@ TEST(CleanStroke, ThousandDrawnSetsStayWithinToleranceOfTheDrawnStrokes) {
     for (int i = 0; i < static_cast<int>(drawn.size()); ++i) {
       const Polyline& in = drawn[static_cast<size_t>(i)].points;
       const Polyline& out = s.lines[static_cast<size_t>(i)].points;
-      const double sigma = drawn[static_cast<size_t>(i)].sigma, tol = options.simplify_tolerance * drawn[static_cast<size_t>(i)].a0 / sigma;
+      const double sigma = drawn[static_cast<size_t>(i)].sigma,
+                   tol = options.simplify_tolerance * drawn[static_cast<size_t>(i)].a0 / sigma;
       const std::string at = "seed " + std::to_string(seed) + " line " + std::to_string(i);
       // Ends kept (moved at most by snapping).
       ASSERT_EQ(s.source_index[static_cast<size_t>(i)].front(), 0) << at;

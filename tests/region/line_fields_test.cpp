@@ -29,8 +29,8 @@ void expectGenerated(const std::string& file, const std::string& found, const st
   if (found == expected) return;
   const std::string out = "generated_" + file.substr(file.find_last_of('/') + 1);
   std::ofstream(out) << expected;
-  ADD_FAILURE() << file << " is out of date with kLineFields (line_fields.h); the generated text is in "
-                << out << ":\n" << expected;
+  ADD_FAILURE() << file << " is out of date with kLineFields (line_fields.h); the generated text is in " << out << ":\n"
+                << expected;
 }
 
 // The members in which two lines differ, in table order ("" = none). Written out member by member,
@@ -90,23 +90,18 @@ TEST(LineFields, EveryMemberOfWrinkleLineIsInTheTable) {
 TEST(LineFields, DefaultsAreWrinkleLinesDefaults) {
   const WrinkleLine d;
   for (const LineField& f : kLineFields) {
-    if (f.number) {
-      EXPECT_EQ(d.*f.number, f.default_value) << f.key;
-    }
+    if (f.number) { EXPECT_EQ(d.*f.number, f.default_value) << f.key; }
     if (f.optional_number) {
       EXPECT_FALSE(d.*f.optional_number) << f.key;
       EXPECT_TRUE(std::isnan(f.default_value)) << f.key;
     }
-    if (f.text) {
-      EXPECT_EQ(d.*f.text, "") << f.key;
-    }
+    if (f.text) { EXPECT_EQ(d.*f.text, "") << f.key; }
   }
 }
 
 TEST(LineFields, TheWriterWritesWhatTheReaderReadsBack) {
   const WrinkleLine minimal = test::line("crease", {{0.1, 0.2}, {0.4, 0.25}}, 0.01);
-  EXPECT_EQ(lineRecordJson(minimal).dump(),
-            R"({"name":"crease","points":[[0.1,0.2],[0.4,0.25]],"a0":0.01,"h0":0.005})");
+  EXPECT_EQ(lineRecordJson(minimal).dump(), R"({"name":"crease","points":[[0.1,0.2],[0.4,0.25]],"a0":0.01,"h0":0.005})");
   WrinkleLine full = minimal;
   full.reach = 0.07;
   full.taper = 0.02;

@@ -19,11 +19,22 @@
 
 namespace furrow::region::test {
 
-enum class SetKind { Stroke, Crossing, TJunction, Star, SharedEndBranch, CloseParallel, NearCollinear, TinySegments, NearCoincidentEnds };
+enum class SetKind {
+  Stroke,
+  Crossing,
+  TJunction,
+  Star,
+  SharedEndBranch,
+  CloseParallel,
+  NearCollinear,
+  TinySegments,
+  NearCoincidentEnds
+};
 inline constexpr int kSetKinds = 9;
 inline const char* kindName(SetKind k) {
-  static const std::array<const char*, kSetKinds> names{"stroke", "crossing", "t-junction", "star", "shared-end-branch",
-                                                        "close-parallel", "near-collinear", "tiny-segments", "near-coincident-ends"};
+  static const std::array<const char*, kSetKinds> names{"stroke",         "crossing",          "t-junction",
+                                                        "star",           "shared-end-branch", "close-parallel",
+                                                        "near-collinear", "tiny-segments",     "near-coincident-ends"};
   return names[static_cast<size_t>(k)];
 }
 
@@ -66,15 +77,33 @@ class LineSetGenerator {
     sigma_ = uniform(0.3, 2.0);
     centre_ = {uniform(0.3, 0.7), uniform(0.3, 0.7)};
     switch (set.kind) {
-      case SetKind::Stroke: set.lines.push_back(make(walk(centre_, 2 + rng_() % 10, 0.0))); break;
-      case SetKind::Crossing: crossing(set); break;
-      case SetKind::TJunction: tJunction(set); break;
-      case SetKind::Star: star(set, 3 + rng_() % 4, false); break;
-      case SetKind::SharedEndBranch: star(set, 2 + rng_() % 2, true); break;
-      case SetKind::CloseParallel: parallels(set); break;
-      case SetKind::NearCollinear: set.lines.push_back(make(nearCollinear())); break;
-      case SetKind::TinySegments: set.lines.push_back(make(tinySegments())); break;
-      case SetKind::NearCoincidentEnds: nearCoincidentEnds(set); break;
+      case SetKind::Stroke:
+        set.lines.push_back(make(walk(centre_, 2 + rng_() % 10, 0.0)));
+        break;
+      case SetKind::Crossing:
+        crossing(set);
+        break;
+      case SetKind::TJunction:
+        tJunction(set);
+        break;
+      case SetKind::Star:
+        star(set, 3 + rng_() % 4, false);
+        break;
+      case SetKind::SharedEndBranch:
+        star(set, 2 + rng_() % 2, true);
+        break;
+      case SetKind::CloseParallel:
+        parallels(set);
+        break;
+      case SetKind::NearCollinear:
+        set.lines.push_back(make(nearCollinear()));
+        break;
+      case SetKind::TinySegments:
+        set.lines.push_back(make(tinySegments()));
+        break;
+      case SetKind::NearCoincidentEnds:
+        nearCoincidentEnds(set);
+        break;
     }
     fitIntoChart(set);
     for (size_t i = 0; i < set.lines.size(); ++i) set.lines[i].name = "l" + std::to_string(i);
@@ -84,9 +113,7 @@ class LineSetGenerator {
   static bool refusedAsOverlap(const GeneratedSet& set) {
     try {
       validateLines(set.lines);
-    } catch (const LineError& e) {
-      return std::string(e.what()).find("overlap") != std::string::npos;
-    }
+    } catch (const LineError& e) { return std::string(e.what()).find("overlap") != std::string::npos; }
     return false;
   }
 
@@ -102,8 +129,8 @@ class LineSetGenerator {
     const auto& ls = set.lines;
     for (size_t i = 0; i < ls.size(); ++i)
       for (size_t j = i + 1; j < ls.size(); ++j) {
-        if (set.kind == SetKind::Crossing && !apart(ls[i].points.back() - ls[i].points.front(),
-                                                    ls[j].points.back() - ls[j].points.front(), true))
+        if (set.kind == SetKind::Crossing &&
+            !apart(ls[i].points.back() - ls[i].points.front(), ls[j].points.back() - ls[j].points.front(), true))
           return false;
         for (const bool fi : {true, false})
           for (const bool fj : {true, false}) {

@@ -48,7 +48,8 @@ void expectStationRules(const LineSet& set, const LineStations& st, const LineSt
     for (int k = st.offset[l]; k < st.offset[l + 1]; ++k) EXPECT_EQ(st.line[static_cast<size_t>(k)], static_cast<int>(l));
     // A station at every meeting point of the line.
     for (double m : meetingArcs(set, l)) {
-      const bool found = std::any_of(arcs.begin(), arcs.end(), [&](double s) { return std::abs(s - m) <= 1e-9 * std::max(1.0, length); });
+      const bool found =
+          std::any_of(arcs.begin(), arcs.end(), [&](double s) { return std::abs(s - m) <= 1e-9 * std::max(1.0, length); });
       EXPECT_TRUE(found) << what << " line " << l << ": no station at the meeting arc " << m;
     }
   }
@@ -110,7 +111,8 @@ TEST(LineStations, StarAndCrossingShareOneDepthPerMeetingPoint) {
     blendAtMeetings(st, h);
     for (const auto& meeting : st.meetings)
       for (int k : meeting) EXPECT_EQ(h[static_cast<size_t>(k)], h[static_cast<size_t>(meeting.front())]) << c.name;
-    if (c.name == "y_bifurcation" || c.name == "x_crossing" || c.name == "t_junction") EXPECT_FALSE(st.meetings.empty()) << c.name;
+    if (c.name == "y_bifurcation" || c.name == "x_crossing" || c.name == "t_junction")
+      EXPECT_FALSE(st.meetings.empty()) << c.name;
   }
 }
 

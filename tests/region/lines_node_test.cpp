@@ -19,8 +19,8 @@ struct FingerChain : ::testing::Test {
   mesh::ProceduralFinger finger = mesh::makeProceduralFinger();
   graph::Graph g{builtinRegistry()};
   void SetUp() override {
-    for (auto [type, name] : {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"},
-                              {"merge", "merge"}})
+    for (auto [type, name] :
+         {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"}, {"merge", "merge"}})
       g.addNode(type, name);
     const auto mesh = graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh));
     g.setValue("lines.mesh", mesh);
@@ -31,14 +31,13 @@ struct FingerChain : ::testing::Test {
   }
   // A crease on the finger's side chart (u around in [0, 1], v along in [0, 0.5]) ending at v_end.
   static Json crease(double v_end) {
-    return Json::array({{{"name", "crease"}, {"points", {{0.3, 0.25}, {0.4, 0.4}, {0.45, v_end}}}, {"a0", 0.0008}, {"h0", 0.0003}}});
+    return Json::array(
+        {{{"name", "crease"}, {"points", {{0.3, 0.25}, {0.4, 0.4}, {0.45, v_end}}}, {"a0", 0.0008}, {"h0", 0.0003}}});
   }
   std::string errorOf(const std::string& plug) {
     try {
       g.get<graph::Int>(plug);
-    } catch (const graph::ComputeError& e) {
-      return e.node + ": " + e.what();
-    }
+    } catch (const graph::ComputeError& e) { return e.node + ": " + e.what(); }
     return "";
   }
 };
@@ -67,8 +66,9 @@ TEST_F(FingerChain, CleaningIsReportedPerLine) {
     const double t = k / 400.0;
     pts.push_back({0.3 + 0.4 * t + 2e-6 * std::sin(41.0 * k), 0.25 + 0.01 * std::sin(3 * t) + 2e-6 * std::cos(29.0 * k)});
   }
-  g.setValue("lines.lines", Json::array({{{"name", "drawn"}, {"points", pts}, {"a0", 0.0008}, {"h0", 0.0003}},
-                                         {{"name", "two"}, {"points", {{0.3, 0.1}, {0.7, 0.1}}}, {"a0", 0.0008}, {"h0", 0.0003}}}));
+  g.setValue("lines.lines",
+             Json::array({{{"name", "drawn"}, {"points", pts}, {"a0", 0.0008}, {"h0", 0.0003}},
+                          {{"name", "two"}, {"points", {{0.3, 0.1}, {0.7, 0.1}}}, {"a0", 0.0008}, {"h0", 0.0003}}}));
   const auto dropped = g.get<std::vector<graph::Int>>("lines.droppedPoints");
   const auto deviation = g.get<std::vector<double>>("lines.lineDeviation");
   ASSERT_EQ(dropped.size(), 2u);
@@ -85,7 +85,8 @@ TEST_F(FingerChain, CleaningIsReportedPerLine) {
 }
 
 TEST_F(FingerChain, AbsurdMagnitudesAreRefusedNamingLineAndField) {
-  for (auto [field, value] : {std::pair{"a0", 1e308}, {"reach", 1e308}, {"gain", 1e308}, {"h0", 1e308}, {"sigma", 1e-300}, {"sigma", 1e300}}) {
+  for (auto [field, value] :
+       {std::pair{"a0", 1e308}, {"reach", 1e308}, {"gain", 1e308}, {"h0", 1e308}, {"sigma", 1e-300}, {"sigma", 1e300}}) {
     Json lines = crease(0.45);
     lines[0][field] = value;
     g.setValue("lines.lines", lines);

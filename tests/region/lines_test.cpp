@@ -6,17 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <algorithm>
 #include <limits>
 
 namespace furrow::region {
 namespace {
 
-using test::line;
 using Eigen::Vector2d;
+using test::line;
 
 // Expects validateLines to throw a LineError whose message contains every fragment.
 void expectLineError(std::vector<WrinkleLine> lines, const std::vector<std::string>& fragments,
@@ -29,9 +29,7 @@ void expectLineError(std::vector<WrinkleLine> lines, const std::vector<std::stri
   }
 }
 
-std::vector<WrinkleLine> okPlus(WrinkleLine bad) {
-  return {line("ok", {{0.1, 0.1}, {0.2, 0.1}}), std::move(bad)};
-}
+std::vector<WrinkleLine> okPlus(WrinkleLine bad) { return {line("ok", {{0.1, 0.1}, {0.2, 0.1}}), std::move(bad)}; }
 
 TEST(WrinkleLines, FewerThanTwoPoints) {
   expectLineError(okPlus(line("lonely", {{0.5, 0.5}})), {"\"lonely\"", "#1", "at least 2 points"});
@@ -78,8 +76,8 @@ TEST(WrinkleLines, JunctionsSurviveCleaning) {
   // both stay junctions (vertices of the bar) after the bar is cleaned to a few points.
   std::vector<Vector2d> bar;
   for (int k = 0; k <= 200; ++k) bar.push_back({0.2 + 0.003 * k, 0.5});
-  const LineSet s = validateLines({line("bar", bar), line("leg", {{0.5, 0.3}, bar[100]}),
-                                   line("leg2", {{0.65, 0.3}, {0.6505, 0.49996}})});
+  const LineSet s =
+      validateLines({line("bar", bar), line("leg", {{0.5, 0.3}, bar[100]}), line("leg2", {{0.65, 0.3}, {0.6505, 0.49996}})});
   const auto& cleaned = s.lines[0].points;
   EXPECT_LE(cleaned.size(), 4u);
   EXPECT_NE(std::find(cleaned.begin(), cleaned.end(), s.lines[1].points.back()), cleaned.end());
@@ -162,12 +160,13 @@ TEST(WrinkleLines, RandomInputsGiveALineSetOrALineError) {
       const int n = 1 + static_cast<int>(next() * 8);
       for (int k = 0; k < n; ++k) {
         const double r = next();
-        if (r < 0.2 && !pts.empty()) pts.push_back(pts.back());                          // duplicate
-        else if (r < 0.3 && !pts.empty()) pts.push_back(pts.front());                    // loop
-        else if (r < 0.4 && !lines.empty()) pts.push_back(lines[0].points[0]);           // shared
+        if (r < 0.2 && !pts.empty()) pts.push_back(pts.back());                 // duplicate
+        else if (r < 0.3 && !pts.empty()) pts.push_back(pts.front());           // loop
+        else if (r < 0.4 && !lines.empty()) pts.push_back(lines[0].points[0]);  // shared
         else pts.push_back({0.3 + 0.4 * next(), 0.3 + 0.4 * next()});
       }
-      WrinkleLine l = line("l" + std::to_string(i), pts, next() < 0.8 ? 0.002 + 0.02 * next() : magnitudes[static_cast<int>(next() * 9)]);
+      WrinkleLine l =
+          line("l" + std::to_string(i), pts, next() < 0.8 ? 0.002 + 0.02 * next() : magnitudes[static_cast<int>(next() * 9)]);
       if (next() < 0.1) l.sigma = magnitudes[static_cast<int>(next() * 9)];
       if (next() < 0.1) l.gain = magnitudes[static_cast<int>(next() * 9)];
       if (next() < 0.1) l.reach = magnitudes[static_cast<int>(next() * 9)];
@@ -233,23 +232,26 @@ TEST(WrinkleLines, NearParallelOverlapNamesBothLines) {
   for (int k = 0; k < 50; ++k) lines.push_back(line("p" + std::to_string(k), {{0.2, 0.5 + 1e-4 * k}, {0.6, 0.5 + 1e-4 * k}}));
   expectLineError(lines, {"line \"p0\" (#0)", "line \"p1\" (#1)", "overlap"});
   // A near-collinear overlap along part of both lines.
-  expectLineError({line("a", {{0.2, 0.5}, {0.5, 0.5}}), line("b", {{0.4, 0.5003}, {0.7, 0.5003}})}, {"\"a\"", "\"b\"", "overlap"});
+  expectLineError({line("a", {{0.2, 0.5}, {0.5, 0.5}}), line("b", {{0.4, 0.5003}, {0.7, 0.5003}})},
+                  {"\"a\"", "\"b\"", "overlap"});
   // Lines at 2 a apart, lines crossing at 30 degrees and branches sharing an end at 30 degrees
   // are not overlaps.
   EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.2, 0.52}, {0.6, 0.52}})}));
-  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
-                                 line("b", {{0.4 - 0.1 * std::cos(M_PI / 6), 0.5 - 0.1 * std::sin(M_PI / 6)},
-                                            {0.4 + 0.1 * std::cos(M_PI / 6), 0.5 + 0.1 * std::sin(M_PI / 6)}})}));
+  EXPECT_NO_THROW(validateLines(
+      {line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.4 - 0.1 * std::cos(M_PI / 6), 0.5 - 0.1 * std::sin(M_PI / 6)},
+                                                       {0.4 + 0.1 * std::cos(M_PI / 6), 0.5 + 0.1 * std::sin(M_PI / 6)}})}));
   EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
                                  line("b", {{0.6, 0.5}, {0.6 - 0.2 * std::cos(M_PI / 6), 0.5 + 0.2 * std::sin(M_PI / 6)}})}));
   // Shallow angles are creases too (a palm's branches): a crossing at 3 degrees, a branch at 2.
   const double c3 = std::cos(3.0 * M_PI / 180.0), s3 = std::sin(3.0 * M_PI / 180.0);
-  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}),
-                                 line("b", {{0.4 - 0.2 * c3, 0.5 - 0.2 * s3}, {0.4 + 0.2 * c3, 0.5 + 0.2 * s3}})}));
+  EXPECT_NO_THROW(validateLines(
+      {line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.4 - 0.2 * c3, 0.5 - 0.2 * s3}, {0.4 + 0.2 * c3, 0.5 + 0.2 * s3}})}));
   const double c2 = std::cos(2.0 * M_PI / 180.0), s2 = std::sin(2.0 * M_PI / 180.0);
-  EXPECT_NO_THROW(validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.6, 0.5}, {0.6 - 0.3 * c2, 0.5 + 0.3 * s2}})}));
+  EXPECT_NO_THROW(
+      validateLines({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.6, 0.5}, {0.6 - 0.3 * c2, 0.5 + 0.3 * s2}})}));
   // ... but not the same stroke drawn twice at a twentieth of a apart.
-  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.2, 0.5004}, {0.6, 0.5004}})}, {"\"a\"", "\"b\"", "overlap"});
+  expectLineError({line("a", {{0.2, 0.5}, {0.6, 0.5}}), line("b", {{0.2, 0.5004}, {0.6, 0.5004}})},
+                  {"\"a\"", "\"b\"", "overlap"});
 }
 
 TEST(WrinkleLines, CollinearOverlapIsAnError) {
@@ -345,7 +347,8 @@ TEST(LinesJson, ParsesLinesFileAndRig) {
     parseLinesBlock(values, "rig.json.nodes[2].values", r, chart_seen);
     FAIL() << "a second chart was accepted";
   } catch (const LineError& e) {
-    EXPECT_NE(std::string(e.what()).find("rig.json.nodes[2].values.chart: a second chart is not supported"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rig.json.nodes[2].values.chart: a second chart is not supported"), std::string::npos)
+        << e.what();
   }
   const std::string rig = R"({"format": 1, "nodes": [{"type": "wrinkleLines", "values": )" + block + "}]}";
   EXPECT_THROW(parseLinesJson(nlohmann::json::parse(rig)), LineError);

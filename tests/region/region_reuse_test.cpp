@@ -33,7 +33,10 @@ TEST(SameRegionInputs, ComparesWhatARegionReadsAndNothingElse) {
   const std::vector<std::pair<const char*, std::function<void(region::WrinkleLine&)>>> read{
       {"name", [](auto& l) { l.name = "other"; }},
       {"points", [](auto& l) { l.points[1].x() += 1e-12; }},
-      {"point count", [](auto& l) { l.points.push_back({0.5, 0.4}); }},
+      {"point count",
+       [](auto& l) {
+         l.points.push_back({0.5, 0.4});
+       }},
       {"a0", [](auto& l) { l.a0 *= 1.5; }},
       {"reach", [](auto& l) { l.reach = 0.01; }},
       {"sigma", [](auto& l) { l.sigma = 2.0; }}};
@@ -44,12 +47,9 @@ TEST(SameRegionInputs, ComparesWhatARegionReadsAndNothingElse) {
     EXPECT_FALSE(region::sameRegionInputs(base, l)) << field;
   }
   const std::vector<std::pair<const char*, std::function<void(region::WrinkleLine&)>>> notRead{
-      {"h0", [](auto& l) { l.h0 = 0.0005; }},
-      {"taper", [](auto& l) { l.taper = 0.002; }},
-      {"joint", [](auto& l) { l.joint = "j1"; }},
-      {"parentJoint", [](auto& l) { l.parentJoint = "j0"; }},
-      {"gain", [](auto& l) { l.gain = 2.0; }},
-      {"depthLimit", [](auto& l) { l.depthLimit = 0.0002; }}};
+      {"h0", [](auto& l) { l.h0 = 0.0005; }},     {"taper", [](auto& l) { l.taper = 0.002; }},
+      {"joint", [](auto& l) { l.joint = "j1"; }}, {"parentJoint", [](auto& l) { l.parentJoint = "j0"; }},
+      {"gain", [](auto& l) { l.gain = 2.0; }},    {"depthLimit", [](auto& l) { l.depthLimit = 0.0002; }}};
   for (const auto& [field, edit] : notRead) {
     region::WrinkleLine l = base;
     edit(l);
@@ -62,8 +62,8 @@ struct ReuseChain {
   mesh::ProceduralFinger finger = mesh::makeProceduralFinger();
   graph::Graph g{builtinRegistry()};
   ReuseChain() {
-    for (auto [type, name] : {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"},
-                              {"merge", "merge"}})
+    for (auto [type, name] :
+         {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"}, {"merge", "merge"}})
       g.addNode(type, name);
     const auto mesh = graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh));
     g.setValue("lines.mesh", mesh);
@@ -91,8 +91,8 @@ void expectSameMerge(const merge::MergedMesh& a, const merge::MergedMesh& b) {
 }
 
 TEST(RegionReuse, AnEditOfAFieldTheRegionDoesNotReadKeepsItAndMergesAsAFreshGraph) {
-  const std::vector<std::pair<const char*, Json>> edits{{"h0", 0.0005},  {"taper", 0.001},   {"joint", "j1"},
-                                                        {"parentJoint", "j0"}, {"gain", 2.0}, {"depthLimit", 0.0002}};
+  const std::vector<std::pair<const char*, Json>> edits{{"h0", 0.0005},        {"taper", 0.001}, {"joint", "j1"},
+                                                        {"parentJoint", "j0"}, {"gain", 2.0},    {"depthLimit", 0.0002}};
   for (const auto& [field, value] : edits) {
     ReuseChain chain;
     chain.g.setValue("lines.lines", twoLines());

@@ -99,7 +99,10 @@ inline std::vector<V> smallInputAngles(const LineSet& set, const Region& region)
     }
   }
   // Where contours of different levels cross (lines of different reach), at any angle.
-  struct Seg { V a, b; int level; };
+  struct Seg {
+    V a, b;
+    int level;
+  };
   std::vector<Seg> segs;
   for (const Contour& c : region.contours)
     for (size_t k = 0; k < c.points.size(); ++k) segs.push_back({c.points[k], c.points[(k + 1) % c.points.size()], c.level});
@@ -171,9 +174,10 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
     // Beyond by more than 4 grid units and 1 % of the chord tolerance is a failure.
     V lines_lo = V::Constant(INFINITY), lines_hi = V::Constant(-INFINITY);
     for (int l : region.lines)
-      for (const V& q : set.lines[static_cast<size_t>(l)].points) lines_lo = lines_lo.cwiseMin(q), lines_hi = lines_hi.cwiseMax(q);
-    const double beyond_tolerance = std::max(4.0 * (0.5 * (lines_hi - lines_lo).maxCoeff() + 1.25 * max_reach) / 536870912.0,
-                                            0.01 * max_tol);
+      for (const V& q : set.lines[static_cast<size_t>(l)].points)
+        lines_lo = lines_lo.cwiseMin(q), lines_hi = lines_hi.cwiseMax(q);
+    const double beyond_tolerance =
+        std::max(4.0 * (0.5 * (lines_hi - lines_lo).maxCoeff() + 1.25 * max_reach) / 536870912.0, 0.01 * max_tol);
     for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
       const V p = m.uv.row(i).transpose();
       double best = std::numeric_limits<double>::infinity();
@@ -184,8 +188,8 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
       }
       if (const double beyond = regionFunction(set, region.lines, p); beyond > beyond_tolerance) {
         std::ostringstream msg;
-        msg << where.str() << "vertex " << i << " at (" << p.x() << ", " << p.y() << ") lies beyond every reach by "
-            << beyond << " (" << beyond / region.arc_tolerance_uv << " chord tolerances)";
+        msg << where.str() << "vertex " << i << " at (" << p.x() << ", " << p.y() << ") lies beyond every reach by " << beyond
+            << " (" << beyond / region.arc_tolerance_uv << " chord tolerances)";
         fail(msg.str());
         break;
       }
@@ -213,7 +217,8 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
       if (nearest_sharp > kNearSmallInputAngle * min_a) {
         std::ostringstream msg;
         msg << where.str() << "triangle " << f << " has a " << angle << " degree angle at (" << centroid.x() << ", "
-            << centroid.y() << "), " << nearest_sharp / min_a << " a from the nearest input angle below " << kSmallInputAngleDeg << " degrees";
+            << centroid.y() << "), " << nearest_sharp / min_a << " a from the nearest input angle below " << kSmallInputAngleDeg
+            << " degrees";
         fail(msg.str());
         break;
       }
@@ -226,7 +231,8 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
     std::vector<std::vector<int>> buckets(cells * cells);
     for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
       V tlo = V::Constant(INFINITY), thi = V::Constant(-INFINITY);
-      for (int k = 0; k < 3; ++k) tlo = tlo.cwiseMin(m.uv.row(m.triangles(f, k)).transpose()), thi = thi.cwiseMax(m.uv.row(m.triangles(f, k)).transpose());
+      for (int k = 0; k < 3; ++k)
+        tlo = tlo.cwiseMin(m.uv.row(m.triangles(f, k)).transpose()), thi = thi.cwiseMax(m.uv.row(m.triangles(f, k)).transpose());
       const int x0 = std::clamp(static_cast<int>((tlo.x() - box_lo.x()) / cell.x()), 0, cells - 1);
       const int x1 = std::clamp(static_cast<int>((thi.x() - box_lo.x()) / cell.x()), 0, cells - 1);
       const int y0 = std::clamp(static_cast<int>((tlo.y() - box_lo.y()) / cell.y()), 0, cells - 1);

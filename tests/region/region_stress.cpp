@@ -87,14 +87,16 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "\n");
   for (int k = 0; k < test::kSetKinds; ++k)
     std::printf("%-22s %7ld sets, %ld failed\n", test::kindName(static_cast<test::SetKind>(k)), per_kind[k], failed_kind[k]);
-  std::printf("sets %ld (seed %llu, from %ld), failed %ld, over 2 s (<= 200 segments) %ld, slowest %.3f s (set %ld), "
-              "mean %.4f s, mean vertices %.0f\n",
-              checked, seed, from, failed, slow, slowest, slowest_set, total / static_cast<double>(std::max(checked, 1L)),
-              static_cast<double>(vertices) / static_cast<double>(std::max(checked, 1L)));
+  std::printf(
+      "sets %ld (seed %llu, from %ld), failed %ld, over 2 s (<= 200 segments) %ld, slowest %.3f s (set %ld), "
+      "mean %.4f s, mean vertices %.0f\n",
+      checked, seed, from, failed, slow, slowest, slowest_set, total / static_cast<double>(std::max(checked, 1L)),
+      static_cast<double>(vertices) / static_cast<double>(std::max(checked, 1L)));
   std::printf("sets drawn again because validateLines refused them as overlaps: %ld\n", generator.overlapRedraws());
-  std::printf("triangles below 20 degrees (all near input angles below %g degrees): %ld in all, %.2f per set; "
-              "smallest angle of a passing set %.2f degrees\n",
-              test::kSmallInputAngleDeg, small_angle_triangles,
-              static_cast<double>(small_angle_triangles) / static_cast<double>(std::max(checked, 1L)), min_angle);
+  std::printf(
+      "triangles below 20 degrees (all near input angles below %g degrees): %ld in all, %.2f per set; "
+      "smallest angle of a passing set %.2f degrees\n",
+      test::kSmallInputAngleDeg, small_angle_triangles,
+      static_cast<double>(small_angle_triangles) / static_cast<double>(std::max(checked, 1L)), min_angle);
   return failed == 0 && slow == 0 ? 0 : 1;
 }

@@ -14,8 +14,7 @@ namespace furrow::region::test {
 
 using Eigen::Vector2d;
 
-inline WrinkleLine line(const std::string& name, std::vector<Vector2d> pts, double a0 = 0.01,
-                        double sigma = 1.0) {
+inline WrinkleLine line(const std::string& name, std::vector<Vector2d> pts, double a0 = 0.01, double sigma = 1.0) {
   WrinkleLine l;
   l.name = name;
   l.points = std::move(pts);
@@ -55,9 +54,8 @@ inline std::vector<Case> namedCases() {
     l.reach = 0.12;  // > half the side: the enclosed square is covered, no hole
     c.push_back({"closed_loop_filled", {l}, 1});
   }
-  c.push_back({"different_widths",
-               {line("wide", {{0.3, 0.5}, {0.7, 0.5}}, 0.015), line("thin", {{0.3, 0.58}, {0.7, 0.62}}, 0.008)},
-               1});
+  c.push_back(
+      {"different_widths", {line("wide", {{0.3, 0.5}, {0.7, 0.5}}, 0.015), line("thin", {{0.3, 0.58}, {0.7, 0.62}}, 0.008)}, 1});
   return c;
 }
 

@@ -55,9 +55,7 @@ TEST_P(RemeshCase, VertexDistanceAndSiteAgreeWithBruteForce) {
       const auto& pts = b.set.lines[s.line].points;
       const Vector2d foot = pts[s.segment] + s.t * (pts[s.segment + 1] - pts[s.segment]);
       ASSERT_NEAR((p - foot).norm(), s.distance, 1e-9) << "vertex " << i;
-      if (s.vertex >= 0) {
-        ASSERT_NEAR((p - pts[s.vertex]).norm(), s.distance, 1e-9);
-      }
+      if (s.vertex >= 0) { ASSERT_NEAR((p - pts[s.vertex]).norm(), s.distance, 1e-9); }
       ASSERT_NEAR(m.distance_model[i], s.distance * b.set.lines[s.line].sigma, 1e-12);
       // Within the reach of some line of the group (the region is the union of their offsets).
       double beyond = INFINITY;
@@ -126,7 +124,8 @@ TEST_P(RemeshCase, EveryLineSegmentIsAChainOfMeshEdges) {
         std::vector<std::pair<double, int>> on;
         for (Eigen::Index i = 0; i < m.uv.rows(); ++i) {
           double t = 0.0;
-          if (pointSegmentDistance(m.uv.row(i).transpose(), pts[s], pts[s + 1], &t) <= 1e-12) on.push_back({t, static_cast<int>(i)});
+          if (pointSegmentDistance(m.uv.row(i).transpose(), pts[s], pts[s + 1], &t) <= 1e-12)
+            on.push_back({t, static_cast<int>(i)});
         }
         std::sort(on.begin(), on.end());
         ASSERT_GE(on.size(), 2u);

@@ -12,8 +12,8 @@
 namespace furrow::region {
 namespace {
 
-using Eigen::Vector2d;
 using detail::GridSegment;
+using Eigen::Vector2d;
 
 double pointSegment(const Vector2d& p, const GridSegment& s) {
   const Vector2d ab = s.b - s.a;
@@ -45,9 +45,7 @@ TEST(SegmentGrid, BoxQueriesReachEverySegmentWhoseBoxMeetsTheBox) {
     for (int k = 0; k < static_cast<int>(segs.size()); ++k) {
       const Vector2d slo = segs[k].a.cwiseMin(segs[k].b), shi = segs[k].a.cwiseMax(segs[k].b);
       const bool meets = (slo.array() <= hi.array()).all() && (lo.array() <= shi.array()).all();
-      if (meets) {
-        EXPECT_TRUE(seen.count(k)) << "query " << q << " missed segment " << k;
-      }
+      if (meets) { EXPECT_TRUE(seen.count(k)) << "query " << q << " missed segment " << k; }
     }
   }
 }
@@ -79,7 +77,10 @@ TEST(SegmentGrid, AnEmptyGridVisitsNothing) {
   grid.build({});
   int visits = 0;
   grid.visitBox(Vector2d(0, 0), Vector2d(1, 1), [&](int) { ++visits; });
-  grid.visitNearest(Vector2d(0.5, 0.5), [&](const GridSegment&) { ++visits; return 0.0; });
+  grid.visitNearest(Vector2d(0.5, 0.5), [&](const GridSegment&) {
+    ++visits;
+    return 0.0;
+  });
   EXPECT_EQ(visits, 0);
 }
 

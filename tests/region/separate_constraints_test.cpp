@@ -103,7 +103,8 @@ TEST(SeparateConstraints, SeededRandomRingsAreAlwaysCleanedIntoAPlanarGraph) {
     in.push_back({{{uniform(-1, 1), uniform(-1, 1)}, {uniform(-1, 1), uniform(-1, 1)}}, false, true});
     const int rings = 2 + static_cast<int>(rng() % 4);
     for (int k = 0; k < rings; ++k) {
-      ConstraintPolyline p = circle({uniform(-0.5, 0.5), uniform(-0.5, 0.5)}, uniform(0.05, 0.8), 8 + static_cast<int>(rng() % 60));
+      ConstraintPolyline p =
+          circle({uniform(-0.5, 0.5), uniform(-0.5, 0.5)}, uniform(0.05, 0.8), 8 + static_cast<int>(rng() % 60));
       for (auto& q : p.points) q += Vector2d(uniform(-0.01, 0.01), uniform(-0.01, 0.01));  // jitter: folds, pinches
       p.closed = rng() % 3 != 0;
       in.push_back(std::move(p));

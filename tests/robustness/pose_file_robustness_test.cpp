@@ -19,9 +19,7 @@ using test_support::TempDir;
 std::string errorOfReading(const std::filesystem::path& file, const mesh::Skeleton& skeleton) {
   try {
     readPoseAnimation(file, skeleton);
-  } catch (const PoseFileError& e) {
-    return e.what();
-  }
+  } catch (const PoseFileError& e) { return e.what(); }
   return "";
 }
 

@@ -48,15 +48,12 @@ std::string loadProblems(const std::string& text, const Registry& registry) {
   return "";
 }
 
-std::string counterRig(const std::string& node) {
-  return R"({"format": 1, "nodes": [)" + node + R"(], "connections": []})";
-}
+std::string counterRig(const std::string& node) { return R"({"format": 1, "nodes": [)" + node + R"(], "connections": []})"; }
 
 TEST(RigLoader, TypeVersionThatWouldWrapToOneIsRefused) {
   const std::string problems =
       loadProblems(counterRig(R"({"type": "counter", "name": "c", "typeVersion": 4294967297})"), counterRegistry());
-  EXPECT_NE(problems.find("rig.json: nodes[0] 'c': \"typeVersion\" 4294967297 is out of range"), std::string::npos)
-      << problems;
+  EXPECT_NE(problems.find("rig.json: nodes[0] 'c': \"typeVersion\" 4294967297 is out of range"), std::string::npos) << problems;
   EXPECT_NE(loadProblems(counterRig(R"({"type": "counter", "name": "c", "typeVersion": -4294967295})"), counterRegistry())
                 .find("out of range"),
             std::string::npos);
@@ -65,14 +62,12 @@ TEST(RigLoader, TypeVersionThatWouldWrapToOneIsRefused) {
 }
 
 TEST(RigLoader, IntegersBeyondTheirPlugTypeNameNodeAndPlug) {
-  const std::string scalar =
-      loadProblems(counterRig(R"({"type": "counter", "name": "c", "values": {"count": 18446744073709551615}})"),
-                   counterRegistry());
+  const std::string scalar = loadProblems(
+      counterRig(R"({"type": "counter", "name": "c", "values": {"count": 18446744073709551615}})"), counterRegistry());
   EXPECT_NE(scalar.find("nodes[0] 'c': plug 'count': 18446744073709551615 does not fit a 64-bit integer"), std::string::npos)
       << scalar;
-  const std::string array =
-      loadProblems(counterRig(R"({"type": "counter", "name": "c", "values": {"counts": [1, 9223372036854775808]}})"),
-                   counterRegistry());
+  const std::string array = loadProblems(
+      counterRig(R"({"type": "counter", "name": "c", "values": {"counts": [1, 9223372036854775808]}})"), counterRegistry());
   EXPECT_NE(array.find("plug 'counts': 9223372036854775808 does not fit"), std::string::npos) << array;
   const std::string fraction =
       loadProblems(counterRig(R"({"type": "counter", "name": "c", "values": {"count": 1.5}})"), counterRegistry());
@@ -84,10 +79,12 @@ TEST(RigLoader, NumbersOutOfDoubleRangeNameTheNodeAndPlugPath) {
       {"type": "wrinkleLines", "name": "lines", "values": {"lines": [{"name": "a", "points": [[0, 0], [1, 1]],
        "a0": 1e400, "h0": 0.1}]}}], "connections": []})";
   const std::string problems = loadProblems(lines, nodes::builtinRegistry());
-  EXPECT_NE(problems.find("rig.json: nodes[1] 'lines': values.lines[0] 'a': a0: number out of range"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("rig.json: nodes[1] 'lines': values.lines[0] 'a': a0: number out of range"), std::string::npos)
+      << problems;
   // Named objects (the node, the line) are named; before a node's name is read, its index says where.
   const std::string early = loadProblems(R"({"format": 1, "nodes": [{"type": "remesh", "values": {"growth": -1e400},
-      "name": "r"}]})", nodes::builtinRegistry());
+      "name": "r"}]})",
+                                         nodes::builtinRegistry());
   EXPECT_NE(early.find("rig.json: nodes[0].values.growth: number out of range"), std::string::npos) << early;
   const std::string top = loadProblems(R"({"format": 1e999})", nodes::builtinRegistry());
   EXPECT_NE(top.find("rig.json: format: number out of range"), std::string::npos) << top;

@@ -100,8 +100,8 @@ TEST_F(StrainDriverOnHand, BothDriversThroughTheFist) {
   // As the fist closes, the palm-side creases of the fingers are compressed across and the
   // knuckle lines on the back stretched, on the mesh as by the joints.
   for (size_t l = 0; l < names.size(); ++l) {
-    const bool knuckle = names[l].rfind("knuckle-", 0) == 0, finger = names[l].find("-pip") != std::string::npos ||
-                                                                    names[l].find("-dip") != std::string::npos;
+    const bool knuckle = names[l].rfind("knuckle-", 0) == 0,
+               finger = names[l].find("-pip") != std::string::npos || names[l].find("-dip") != std::string::npos;
     if (knuckle) {
       EXPECT_GT(strain.back()[l], 1.0) << names[l];
     } else if (finger) {

@@ -85,7 +85,8 @@ TEST(StrainShrink, AffineStretchAcrossTheLineIsMeasuredExactly) {
   const TriangleMesh sheet = makeSheet(40, size);
   const SheetLine s = sheetLine(size);
   for (double k : {0.55, 0.8, 1.0, 1.3}) {
-    const auto result = strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, k, 1.0), Vector3d(0.1, -0.2, 0.3)), {s.line});
+    const auto result = strainShrinkRatios(
+        sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, k, 1.0), Vector3d(0.1, -0.2, 0.3)), {s.line});
     ASSERT_EQ(result.size(), 1u);
     EXPECT_NEAR(result[0].shrink, k, 1e-9) << "imposed stretch across " << k;
     ASSERT_EQ(result[0].point_shrink.size(), 3u);
@@ -99,11 +100,13 @@ TEST(StrainShrink, StretchAlongTheLineLeavesSAtOne) {
   const TriangleMesh sheet = makeSheet(40, size);
   const SheetLine s = sheetLine(size);
   for (double k : {0.6, 1.5}) {
-    const auto along = strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 1.0, k), Vector3d::Zero()), {s.line});
+    const auto along =
+        strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 1.0, k), Vector3d::Zero()), {s.line});
     EXPECT_NEAR(along[0].shrink, 1.0, 1e-9) << "imposed stretch along " << k;
     for (double v : along[0].sample_raw) EXPECT_NEAR(v, 1.0, 1e-9);
     // Both at once: only the stretch across counts.
-    const auto both = strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 0.7, k), Vector3d::Zero()), {s.line});
+    const auto both =
+        strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 0.7, k), Vector3d::Zero()), {s.line});
     EXPECT_NEAR(both[0].shrink, 0.7, 1e-9);
   }
 }
@@ -114,7 +117,8 @@ TEST(StrainShrink, PerpendicularIsTakenInTheRestMetricNotInUv) {
   const double size = 0.05;
   const TriangleMesh sheet = makeSheet(40, size);
   const SheetLine s = sheetLine(size);
-  const auto result = strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 1.0, 2.0), Vector3d::Zero()), {s.line});
+  const auto result =
+      strainShrinkRatios(sheet, applyAffine(sheet.positions, stretchAcrossAndAlong(s, 1.0, 2.0), Vector3d::Zero()), {s.line});
   const Vector2d uv_across(-0.4, 0.1);  // perpendicular to the UV direction (0.1, 0.4)
   const Vector3d uv_across_3d = Vector3d(2 * uv_across.x(), uv_across.y(), 0).normalized();
   const double uv_metric_s = (stretchAcrossAndAlong(s, 1.0, 2.0) * uv_across_3d).norm();
@@ -264,8 +268,9 @@ TEST(StrainShrink, BentFingerMatchesTheAnalyticSkinStrain) {
       worst = std::max(worst, std::abs(measured[0].sample_raw[k] - expected));
       mean_expected += expected / samples.size();
     }
-    std::printf("  %5.1f deg: S = %.6f (line mean), analytic %.6f (sample mean), joint driver ratio mode %.6f, worst sample diff %.2e\n",
-                degrees, measured[0].shrink, mean_expected, (M_PI - theta) / M_PI, worst);
+    std::printf(
+        "  %5.1f deg: S = %.6f (line mean), analytic %.6f (sample mean), joint driver ratio mode %.6f, worst sample diff %.2e\n",
+        degrees, measured[0].shrink, mean_expected, (M_PI - theta) / M_PI, worst);
     // Mesh discretisation (0.4 x 0.4 mm triangles under a 1 mm reach): within 0.5 % of the strain 1 - S.
     EXPECT_LE(worst, 5e-3 * std::abs(1 - mean_expected) + 1e-12) << degrees << " degrees";
     if (degrees == 0) {

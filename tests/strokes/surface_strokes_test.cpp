@@ -1,9 +1,9 @@
 // Surface strokes -> UV: strokes made from known UV positions (the UV locator gives each one's
 // triangle and barycentric weights, the same weights on the 3-D corners give the stroke point)
 // must map back to those UVs; strokes off the surface, far from it, or across a seam.
+#include "furrow/mesh/surface_strokes.h"
 #include "furrow/mesh/procedural_finger.h"
 #include "furrow/mesh/read_mesh.h"
-#include "furrow/mesh/surface_strokes.h"
 #include "furrow/mesh/uv_charts.h"
 #include "furrow/mesh/uv_locator.h"
 #include "furrow_test_support.h"
@@ -28,8 +28,12 @@ struct Surface {
   UvLocator locator;
 
   Eigen::Vector3d corner(int f, int k) const { return mesh.positions.row(mesh.triangles(f, k)).transpose(); }
-  Eigen::Vector3d at(int f, const Eigen::Vector3d& w) const { return w[0] * corner(f, 0) + w[1] * corner(f, 1) + w[2] * corner(f, 2); }
-  Eigen::Vector3d faceNormal(int f) const { return (corner(f, 1) - corner(f, 0)).cross(corner(f, 2) - corner(f, 0)).normalized(); }
+  Eigen::Vector3d at(int f, const Eigen::Vector3d& w) const {
+    return w[0] * corner(f, 0) + w[1] * corner(f, 1) + w[2] * corner(f, 2);
+  }
+  Eigen::Vector3d faceNormal(int f) const {
+    return (corner(f, 1) - corner(f, 0)).cross(corner(f, 2) - corner(f, 0)).normalized();
+  }
 
   // The 3-D point with UV `uv` (which must lie inside a triangle) and that triangle.
   std::pair<Eigen::Vector3d, int> onSurface(const Eigen::Vector2d& uv) const {
@@ -45,7 +49,8 @@ std::unique_ptr<Surface> finger() { return std::make_unique<Surface>(makeProcedu
 std::vector<Eigen::Vector2d> densify(const std::vector<Eigen::Vector2d>& polyline, int per_segment) {
   std::vector<Eigen::Vector2d> out;
   for (size_t k = 0; k + 1 < polyline.size(); ++k)
-    for (int s = 0; s < per_segment; ++s) out.push_back(polyline[k] + (polyline[k + 1] - polyline[k]) * (double(s) / per_segment));
+    for (int s = 0; s < per_segment; ++s)
+      out.push_back(polyline[k] + (polyline[k + 1] - polyline[k]) * (double(s) / per_segment));
   out.push_back(polyline.back());
   return out;
 }
@@ -126,8 +131,8 @@ TEST(SurfaceStrokes, StrokeFarFromTheSurfaceIsRefusedWithItsDistance) {
   const Eigen::Vector3d centre = s->at(f, Eigen::Vector3d::Constant(1.0 / 3));
   const SurfaceStroke good{"near", {s->onSurface({0.2, 0.2}).first, s->onSurface({0.3, 0.2}).first}};
   // The finger is convex: a point 0.02 along a face's outward normal is 0.02 from the surface.
-  const SurfaceStroke far{"far", {s->onSurface({0.2, 0.3}).first, s->onSurface({0.25, 0.3}).first,
-                                  centre + 0.02 * s->faceNormal(f)}};
+  const SurfaceStroke far{"far",
+                          {s->onSurface({0.2, 0.3}).first, s->onSurface({0.25, 0.3}).first, centre + 0.02 * s->faceNormal(f)}};
   EXPECT_THROW_WITH(mapStrokesToUv(s->mesh, {good, far}), StrokeError, "stroke 1 'far'", "point 2",
                     "0.02 model units from the surface", "limit 0.000831");
   SurfaceStrokeOptions wide;
@@ -144,8 +149,9 @@ TEST(SurfaceStrokes, StrokeAcrossASeamIsRefusedNamingThePoint) {
                     "issue 14 item 2");
   // From the side onto the tip cap: two charts. Side rows run up to the tip ring at v = 0.
   const Eigen::Vector3d tip_centre(0, 0.08, 0);
-  SurfaceStroke onto_cap{"onto-cap", {s->onSurface({0.25, 0.02}).first, s->onSurface({0.25, 0.001}).first,
-                                      0.5 * (s->onSurface({0.25, 0.001}).first + tip_centre)}};
+  SurfaceStroke onto_cap{"onto-cap",
+                         {s->onSurface({0.25, 0.02}).first, s->onSurface({0.25, 0.001}).first,
+                          0.5 * (s->onSurface({0.25, 0.001}).first + tip_centre)}};
   EXPECT_THROW_WITH(mapStrokesToUv(s->mesh, {onto_cap}), StrokeError, "stroke 0 'onto-cap', point 2", "lies in UV chart",
                     "crosses a UV seam");
 }

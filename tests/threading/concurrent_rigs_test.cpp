@@ -21,7 +21,7 @@ namespace {
 
 constexpr int kGraphThreads = 8;
 constexpr int kFirstFrame = 0;
-constexpr int kLastFrame = 48;  // the fist's last key
+constexpr int kLastFrame = 48;   // the fist's last key
 constexpr int kFrameStride = 1;  // every frame, 0..48: 49 evaluations per graph
 constexpr int kReaderThreads = 6;
 constexpr double kFps = 24.0;
@@ -129,8 +129,8 @@ TEST(ConcurrentRigs, ObjectsOfOneGraphAreReadOnManyThreadsWhileItEvaluatesOn) {
       for (int round = 0; round < 20; ++round) {
         FurrowObject* mine = furrow_object_retain(posed);  // released here, on this thread
         const MeshRead a = readObject(mine), b = readObject(merged);
-        if (a.hash != expectedPosed.hash || a.summary != expectedPosed.summary ||
-            b.hash != expectedMerged.hash || b.type != expectedMerged.type) {
+        if (a.hash != expectedPosed.hash || a.summary != expectedPosed.summary || b.hash != expectedMerged.hash ||
+            b.type != expectedMerged.type) {
           ++mismatches;
         }
         furrow_object_release(mine);

@@ -45,9 +45,7 @@ FurrowStatus guard(FurrowStatus graphErrorStatus, Body&& body) noexcept {
     body();
     clearLastError();
     return FURROW_OK;
-  } catch (...) {
-    return translateCurrentException(graphErrorStatus);
-  }
+  } catch (...) { return translateCurrentException(graphErrorStatus); }
 }
 
 // INVALID_ARGUMENT naming the argument if `pointer` is NULL.

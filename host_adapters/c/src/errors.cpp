@@ -33,13 +33,9 @@ FurrowStatus translateCurrentException(FurrowStatus graphErrorStatus) noexcept {
     throw;
   } catch (const Failure& failure) {
     return record(failure.status, failure.message.c_str());
-  } catch (const graph::ComputeError& e) {
-    return record(FURROW_ERROR_COMPUTE, e.what());
-  } catch (const graph::RigLoadError& e) {
+  } catch (const graph::ComputeError& e) { return record(FURROW_ERROR_COMPUTE, e.what()); } catch (const graph::RigLoadError& e) {
     return record(FURROW_ERROR_RIG_LOAD, e.what());
-  } catch (const graph::PluginError& e) {
-    return record(FURROW_ERROR_PLUGIN, e.what());
-  } catch (const graph::GraphError& e) {
+  } catch (const graph::PluginError& e) { return record(FURROW_ERROR_PLUGIN, e.what()); } catch (const graph::GraphError& e) {
     return record(graphErrorStatus, e.what());
   } catch (const nlohmann::json::exception& e) {
     return record(FURROW_ERROR_INVALID_VALUE, e.what());
@@ -47,9 +43,7 @@ FurrowStatus translateCurrentException(FurrowStatus graphErrorStatus) noexcept {
     return record(FURROW_ERROR_FILE, e.what());
   } catch (const std::bad_alloc&) {
     return record(FURROW_ERROR_OUT_OF_MEMORY, "out of memory");
-  } catch (const std::exception& e) {
-    return record(FURROW_ERROR_INTERNAL, e.what());
-  } catch (...) {
+  } catch (const std::exception& e) { return record(FURROW_ERROR_INTERNAL, e.what()); } catch (...) {
     return record(FURROW_ERROR_INTERNAL, "unknown exception");
   }
 }
@@ -85,8 +79,8 @@ ResolvedPlug resolvePlug(graph::Graph& graph, const char* address) {
   if (index < 0) {
     std::string known;
     for (const auto& spec : type.plugs()) known += (known.empty() ? "" : ", ") + spec.name;
-    fail(FURROW_ERROR_UNKNOWN_PLUG, "node '" + plug.node + "' (type '" + type.name() + "') has no plug '" +
-                                        name + "'; its plugs: " + known);
+    fail(FURROW_ERROR_UNKNOWN_PLUG,
+         "node '" + plug.node + "' (type '" + type.name() + "') has no plug '" + name + "'; its plugs: " + known);
   }
   plug.spec = &type.plugs()[static_cast<size_t>(index)];
   return plug;
@@ -129,21 +123,36 @@ const char* furrow_last_error(void) { return lastError.c_str(); }
 
 const char* furrow_status_name(FurrowStatus status) {
   switch (status) {
-    case FURROW_OK: return "FURROW_OK";
-    case FURROW_ERROR_INVALID_ARGUMENT: return "FURROW_ERROR_INVALID_ARGUMENT";
-    case FURROW_ERROR_UNKNOWN_NODE_TYPE: return "FURROW_ERROR_UNKNOWN_NODE_TYPE";
-    case FURROW_ERROR_UNKNOWN_NODE: return "FURROW_ERROR_UNKNOWN_NODE";
-    case FURROW_ERROR_UNKNOWN_PLUG: return "FURROW_ERROR_UNKNOWN_PLUG";
-    case FURROW_ERROR_WRONG_TYPE: return "FURROW_ERROR_WRONG_TYPE";
-    case FURROW_ERROR_INVALID_VALUE: return "FURROW_ERROR_INVALID_VALUE";
-    case FURROW_ERROR_INVALID_EDIT: return "FURROW_ERROR_INVALID_EDIT";
-    case FURROW_ERROR_COMPUTE: return "FURROW_ERROR_COMPUTE";
-    case FURROW_ERROR_FILE: return "FURROW_ERROR_FILE";
-    case FURROW_ERROR_RIG_LOAD: return "FURROW_ERROR_RIG_LOAD";
-    case FURROW_ERROR_PLUGIN: return "FURROW_ERROR_PLUGIN";
-    case FURROW_ERROR_NOT_A_MESH: return "FURROW_ERROR_NOT_A_MESH";
-    case FURROW_ERROR_OUT_OF_MEMORY: return "FURROW_ERROR_OUT_OF_MEMORY";
-    case FURROW_ERROR_INTERNAL: return "FURROW_ERROR_INTERNAL";
+    case FURROW_OK:
+      return "FURROW_OK";
+    case FURROW_ERROR_INVALID_ARGUMENT:
+      return "FURROW_ERROR_INVALID_ARGUMENT";
+    case FURROW_ERROR_UNKNOWN_NODE_TYPE:
+      return "FURROW_ERROR_UNKNOWN_NODE_TYPE";
+    case FURROW_ERROR_UNKNOWN_NODE:
+      return "FURROW_ERROR_UNKNOWN_NODE";
+    case FURROW_ERROR_UNKNOWN_PLUG:
+      return "FURROW_ERROR_UNKNOWN_PLUG";
+    case FURROW_ERROR_WRONG_TYPE:
+      return "FURROW_ERROR_WRONG_TYPE";
+    case FURROW_ERROR_INVALID_VALUE:
+      return "FURROW_ERROR_INVALID_VALUE";
+    case FURROW_ERROR_INVALID_EDIT:
+      return "FURROW_ERROR_INVALID_EDIT";
+    case FURROW_ERROR_COMPUTE:
+      return "FURROW_ERROR_COMPUTE";
+    case FURROW_ERROR_FILE:
+      return "FURROW_ERROR_FILE";
+    case FURROW_ERROR_RIG_LOAD:
+      return "FURROW_ERROR_RIG_LOAD";
+    case FURROW_ERROR_PLUGIN:
+      return "FURROW_ERROR_PLUGIN";
+    case FURROW_ERROR_NOT_A_MESH:
+      return "FURROW_ERROR_NOT_A_MESH";
+    case FURROW_ERROR_OUT_OF_MEMORY:
+      return "FURROW_ERROR_OUT_OF_MEMORY";
+    case FURROW_ERROR_INTERNAL:
+      return "FURROW_ERROR_INTERNAL";
   }
   return "FURROW_UNKNOWN_STATUS";
 }

@@ -41,9 +41,7 @@ FurrowStatus furrow_graph_load_rig(const char* path, FurrowGraph** graph) {
     requireArgument(path, "path");
     requireArgument(graph, "graph");
     std::error_code ignored;
-    if (!std::filesystem::is_regular_file(path, ignored)) {
-      fail(FURROW_ERROR_FILE, std::string(path) + ": rig file not found");
-    }
+    if (!std::filesystem::is_regular_file(path, ignored)) { fail(FURROW_ERROR_FILE, std::string(path) + ": rig file not found"); }
     *graph = wrap(graph::loadRig(path, nodes::builtinRegistry()));
   });
 }
@@ -53,8 +51,7 @@ FurrowStatus furrow_graph_load_rig_text(const char* text, const char* source_nam
   return guard(FURROW_ERROR_RIG_LOAD, [&] {
     requireArgument(text, "text");
     requireArgument(graph, "graph");
-    const std::filesystem::path base = base_directory ? std::filesystem::path(base_directory)
-                                                      : std::filesystem::current_path();
+    const std::filesystem::path base = base_directory ? std::filesystem::path(base_directory) : std::filesystem::current_path();
     *graph = wrap(graph::loadRigText(text, source_name ? source_name : "rig", base, nodes::builtinRegistry()));
   });
 }
@@ -76,9 +73,7 @@ FurrowStatus furrow_graph_save_rig(FurrowGraph* graph, const char* path) {
     const std::string text = graph::saveRigText(g);
     try {
       graph::writeFileAtomically(path, text);  // never a half-written rig
-    } catch (const graph::FileError& e) {
-      fail(FURROW_ERROR_FILE, e.what());
-    }
+    } catch (const graph::FileError& e) { fail(FURROW_ERROR_FILE, e.what()); }
   });
 }
 
@@ -90,8 +85,8 @@ FurrowStatus furrow_graph_add_node(FurrowGraph* graph, const char* type, const c
     if (!g.registry().find(type)) {
       std::string known;
       for (const auto& t : g.registry().typeNames()) known += (known.empty() ? "" : ", ") + t;
-      fail(FURROW_ERROR_UNKNOWN_NODE_TYPE, std::string("cannot add node '") + name + "': unknown node type '" +
-                                               type + "'; known types: " + known);
+      fail(FURROW_ERROR_UNKNOWN_NODE_TYPE,
+           std::string("cannot add node '") + name + "': unknown node type '" + type + "'; known types: " + known);
     }
     g.addNode(type, name);
   });
@@ -150,8 +145,8 @@ FurrowStatus furrow_graph_node_name(FurrowGraph* graph, size_t index, const char
     requireArgument(name, "name");
     std::vector<std::string> names = g.nodeNames();
     if (index >= names.size()) {
-      fail(FURROW_ERROR_INVALID_ARGUMENT, "node index " + std::to_string(index) + " out of range: the graph has " +
-                                              std::to_string(names.size()) + " nodes");
+      fail(FURROW_ERROR_INVALID_ARGUMENT,
+           "node index " + std::to_string(index) + " out of range: the graph has " + std::to_string(names.size()) + " nodes");
     }
     *name = keep(graph, std::move(names[index]));
   });
@@ -178,9 +173,8 @@ FurrowStatus furrow_graph_set_context(FurrowGraph* graph, double time_seconds, d
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     if (!std::isfinite(time_seconds) || !std::isfinite(frame) || !std::isfinite(fps) || !(fps > 0.0)) {
-      fail(FURROW_ERROR_INVALID_VALUE, "evaluation context refused: time " + std::to_string(time_seconds) +
-                                           ", frame " + std::to_string(frame) + ", fps " + std::to_string(fps) +
-                                           " (all finite, fps > 0)");
+      fail(FURROW_ERROR_INVALID_VALUE, "evaluation context refused: time " + std::to_string(time_seconds) + ", frame " +
+                                           std::to_string(frame) + ", fps " + std::to_string(fps) + " (all finite, fps > 0)");
     }
     g.setContext(graph::EvaluationContext{time_seconds, frame, fps});
   });
@@ -227,8 +221,8 @@ FurrowStatus furrow_graph_node_warning(FurrowGraph* graph, const char* node, siz
     requireNode(g, node);
     std::vector<std::string> warnings = g.nodeWarnings(node);
     if (index >= warnings.size()) {
-      fail(FURROW_ERROR_INVALID_ARGUMENT, "warning index " + std::to_string(index) + " out of range: node '" +
-                                              node + "' has " + std::to_string(warnings.size()) + " warnings");
+      fail(FURROW_ERROR_INVALID_ARGUMENT, "warning index " + std::to_string(index) + " out of range: node '" + node + "' has " +
+                                              std::to_string(warnings.size()) + " warnings");
     }
     *message = keep(graph, std::move(warnings[index]));
   });

@@ -33,9 +33,8 @@ void fillTypeInfo(const graph::NodeType& type, FurrowNodeTypeInfo& info) {
 
 const graph::PlugSpec& requireTypePlug(const graph::NodeType& type, size_t index) {
   if (index >= type.plugs().size()) {
-    fail(FURROW_ERROR_INVALID_ARGUMENT, "plug index " + std::to_string(index) + " out of range: type '" +
-                                            type.name() + "' has " + std::to_string(type.plugs().size()) +
-                                            " plugs");
+    fail(FURROW_ERROR_INVALID_ARGUMENT, "plug index " + std::to_string(index) + " out of range: type '" + type.name() + "' has " +
+                                            std::to_string(type.plugs().size()) + " plugs");
   }
   return type.plugs()[index];
 }
@@ -78,8 +77,8 @@ FurrowStatus furrow_node_type_at(size_t index, FurrowNodeTypeInfo* info) {
     const graph::Registry& registry = nodes::builtinRegistry();
     const auto names = registry.typeNames();
     if (index >= names.size()) {
-      fail(FURROW_ERROR_INVALID_ARGUMENT, "node type index " + std::to_string(index) + " out of range: " +
-                                              std::to_string(names.size()) + " types are registered");
+      fail(FURROW_ERROR_INVALID_ARGUMENT, "node type index " + std::to_string(index) +
+                                              " out of range: " + std::to_string(names.size()) + " types are registered");
     }
     fillTypeInfo(*registry.find(names[index]), *info);
   });
@@ -99,15 +98,13 @@ FurrowStatus furrow_node_type_plug(const char* type, size_t index, FurrowPlugInf
   });
 }
 
-FurrowStatus furrow_node_type_plug_choice(const char* type, size_t plug_index, size_t choice_index,
-                                          const char** choice) {
+FurrowStatus furrow_node_type_plug_choice(const char* type, size_t plug_index, size_t choice_index, const char** choice) {
   return guard(FURROW_ERROR_INTERNAL, [&] {
     requireArgument(choice, "choice");
     const graph::PlugSpec& spec = requireTypePlug(requireType(type), plug_index);
     if (choice_index >= spec.choices.size()) {
-      fail(FURROW_ERROR_INVALID_ARGUMENT, "choice index " + std::to_string(choice_index) + " out of range: plug '" +
-                                              spec.name + "' has " + std::to_string(spec.choices.size()) +
-                                              " choices");
+      fail(FURROW_ERROR_INVALID_ARGUMENT, "choice index " + std::to_string(choice_index) + " out of range: plug '" + spec.name +
+                                              "' has " + std::to_string(spec.choices.size()) + " choices");
     }
     *choice = spec.choices[choice_index].c_str();
   });

@@ -23,8 +23,7 @@ FurrowObject* hold(graph::ObjectPtr object) {
 ResolvedPlug resolveObjectPlug(graph::Graph& g, const char* plug) {
   ResolvedPlug resolved = resolvePlug(g, plug);
   if (resolved.spec->type != graph::ValueType::Object) {
-    fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' is " + typeNameOf(resolved.spec->type) +
-                                      ", not an object");
+    fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' is " + typeNameOf(resolved.spec->type) + ", not an object");
   }
   return resolved;
 }
@@ -67,9 +66,7 @@ FurrowObject* furrow_object_retain(const FurrowObject* object) {
 
 void furrow_object_release(FurrowObject* object) { delete object; }
 
-const char* furrow_object_type_name(const FurrowObject* object) {
-  return object ? object->typeName.c_str() : "";
-}
+const char* furrow_object_type_name(const FurrowObject* object) { return object ? object->typeName.c_str() : ""; }
 
 const char* furrow_object_summary(const FurrowObject* object) {
   if (!object) return "";
@@ -87,8 +84,9 @@ FurrowStatus furrow_object_mesh_view(const FurrowObject* object, FurrowMeshView*
     requireArgument(view, "view");
     const std::optional<nodes::MeshView> mesh = nodes::meshViewOf(*object->object);
     if (!mesh) {
-      fail(FURROW_ERROR_NOT_A_MESH, "a " + object->typeName + " object has no mesh view (Mesh, MergedMesh and "
-                                                              "PosedMesh have one)");
+      fail(FURROW_ERROR_NOT_A_MESH, "a " + object->typeName +
+                                        " object has no mesh view (Mesh, MergedMesh and "
+                                        "PosedMesh have one)");
     }
     view->vertex_count = mesh->vertex_count;
     view->triangle_count = mesh->triangle_count;
@@ -99,9 +97,8 @@ FurrowStatus furrow_object_mesh_view(const FurrowObject* object, FurrowMeshView*
   });
 }
 
-FurrowStatus furrow_graph_set_pose(FurrowGraph* graph, const char* pose_node, size_t count,
-                                   const char* const* joint_names, const double* quats_xyzw,
-                                   const double* translations) {
+FurrowStatus furrow_graph_set_pose(FurrowGraph* graph, const char* pose_node, size_t count, const char* const* joint_names,
+                                   const double* quats_xyzw, const double* translations) {
   return guard(FURROW_ERROR_INVALID_VALUE, [&] {
     graph::Graph& g = graphOf(graph);
     requireArgument(pose_node, "pose_node");
@@ -111,29 +108,27 @@ FurrowStatus furrow_graph_set_pose(FurrowGraph* graph, const char* pose_node, si
     }
     const ResolvedPlug plug = resolvePlug(g, (std::string(pose_node) + ".joints").c_str());
     if (plug.spec->type != graph::ValueType::Json || plug.spec->direction != graph::Direction::In) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + plug.address + "' is not a json input: node '" + plug.node +
-                                        "' is not a pose node");
+      fail(FURROW_ERROR_WRONG_TYPE,
+           "plug '" + plug.address + "' is not a json input: node '" + plug.node + "' is not a pose node");
     }
     graph::Json joints = graph::Json::object();
     for (size_t i = 0; i < count; ++i) {
       const char* name = joint_names[i];
       if (!name) fail(FURROW_ERROR_INVALID_ARGUMENT, "joint_names[" + std::to_string(i) + "] is NULL");
       if (joints.contains(name)) {
-        fail(FURROW_ERROR_INVALID_ARGUMENT, std::string("joint '") + name + "' is given twice (joint_names[" +
-                                                std::to_string(i) + "])");
+        fail(FURROW_ERROR_INVALID_ARGUMENT,
+             std::string("joint '") + name + "' is given twice (joint_names[" + std::to_string(i) + "])");
       }
       const double* q = quats_xyzw + 4 * i;
       const double* t = translations ? translations + 3 * i : nullptr;
       for (int k = 0; k < (t ? 7 : 4); ++k) {
         if (!std::isfinite(k < 4 ? q[k] : t[k - 4])) {
-          fail(FURROW_ERROR_INVALID_VALUE, std::string("joint '") + name + "': non-finite " +
-                                               (k < 4 ? "rotation" : "translation") + " component");
+          fail(FURROW_ERROR_INVALID_VALUE,
+               std::string("joint '") + name + "': non-finite " + (k < 4 ? "rotation" : "translation") + " component");
         }
       }
       graph::Json joint = {{"rotation", {q[0], q[1], q[2], q[3]}}};
-      if (t) {
-        joint["translation"] = {t[0], t[1], t[2]};
-      }
+      if (t) { joint["translation"] = {t[0], t[1], t[2]}; }
       joints[name] = std::move(joint);
     }
     g.setValue(plug.address, graph::Value(std::move(joints)));

@@ -16,8 +16,7 @@ static_assert(sizeof(graph::Int) == sizeof(int64_t));
 void requireDeclaredType(const ResolvedPlug& plug, ValueType type) {
   const ValueType declared = plug.spec->type;
   if (declared == type || (type == ValueType::Int && declared == ValueType::Double)) return;
-  fail(FURROW_ERROR_WRONG_TYPE, "plug '" + plug.address + "' is " + typeNameOf(declared) + ", not " +
-                                    typeNameOf(type));
+  fail(FURROW_ERROR_WRONG_TYPE, "plug '" + plug.address + "' is " + typeNameOf(declared) + ", not " + typeNameOf(type));
 }
 
 void requireInput(const ResolvedPlug& plug) {
@@ -50,8 +49,8 @@ FurrowStatus getTyped(FurrowGraph* graph, const char* plug, const void* out, Use
     const Value& value = g.value(resolved.address);
     const T* typed = std::get_if<T>(&value);
     if (!typed) {
-      fail(FURROW_ERROR_WRONG_TYPE, "plug '" + resolved.address + "' holds " + graph::describeValueType(value) +
-                                        ", not " + typeNameOf(type));
+      fail(FURROW_ERROR_WRONG_TYPE,
+           "plug '" + resolved.address + "' holds " + graph::describeValueType(value) + ", not " + typeNameOf(type));
     }
     use(*typed);
   });
@@ -212,16 +211,13 @@ FurrowStatus furrow_graph_get_vec3_array(FurrowGraph* graph, const char* plug, c
 }
 
 FurrowStatus furrow_graph_get_string_array_count(FurrowGraph* graph, const char* plug, size_t* count) {
-  return getTyped<std::vector<std::string>>(graph, plug, count,
-                                            [&](const std::vector<std::string>& v) { *count = v.size(); });
+  return getTyped<std::vector<std::string>>(graph, plug, count, [&](const std::vector<std::string>& v) { *count = v.size(); });
 }
-FurrowStatus furrow_graph_get_string_array_item(FurrowGraph* graph, const char* plug, size_t index,
-                                                const char** value) {
+FurrowStatus furrow_graph_get_string_array_item(FurrowGraph* graph, const char* plug, size_t index, const char** value) {
   return getTyped<std::vector<std::string>>(graph, plug, value, [&](const std::vector<std::string>& v) {
     if (index >= v.size()) {
-      fail(FURROW_ERROR_INVALID_ARGUMENT, "index " + std::to_string(index) + " out of range: plug '" +
-                                              std::string(plug) + "' holds " + std::to_string(v.size()) +
-                                              " strings");
+      fail(FURROW_ERROR_INVALID_ARGUMENT, "index " + std::to_string(index) + " out of range: plug '" + std::string(plug) +
+                                              "' holds " + std::to_string(v.size()) + " strings");
     }
     *value = v[index].c_str();
   });

@@ -8,8 +8,8 @@
 #include <pybind11/stl.h>  // std::vector<std::string> (string-array plugs) to a list
 
 #include <cmath>
-#include <optional>
 #include <cstring>
+#include <optional>
 
 namespace furrow::python {
 
@@ -22,8 +22,8 @@ std::string pythonTypeName(py::handle object) { return Py_TYPE(object.ptr())->tp
 
 [[noreturn]] void refuse(const std::string& where, const graph::PlugSpec& spec, py::handle object,
                          const std::string& detail = "") {
-  throw GraphError(where + ": expected " + std::string(graph::valueTypeName(spec.type)) + ", got " +
-                   pythonTypeName(object) + (detail.empty() ? "" : " (" + detail + ")"));
+  throw GraphError(where + ": expected " + std::string(graph::valueTypeName(spec.type)) + ", got " + pythonTypeName(object) +
+                   (detail.empty() ? "" : " (" + detail + ")"));
 }
 
 // The dtype kind of a numpy scalar or 0-d array ('b', 'i', 'u', 'f', ...), or 0 for anything else.
@@ -42,16 +42,13 @@ bool isInteger(py::handle object) {
   return kind == 'i' || kind == 'u';
 }
 
-bool isReal(py::handle object) {
-  return PyFloat_Check(object.ptr()) || isInteger(object) || numpyScalarKind(object) == 'f';
-}
+bool isReal(py::handle object) { return PyFloat_Check(object.ptr()) || isInteger(object) || numpyScalarKind(object) == 'f'; }
 
 // `object` as a numpy array of numbers (kinds 'f', 'i', 'u'; only 'i'/'u' if integersOnly), or
 // nullopt. Strings, bytes, dicts and bools are never arrays here; [] is an empty array of any kind.
 // (A default py::array is an empty float64 array, not a null handle: hence the optional.)
 std::optional<py::array> numericArray(py::handle object, bool integersOnly) {
-  if (py::isinstance<py::str>(object) || py::isinstance<py::bytes>(object) ||
-      py::isinstance<py::dict>(object) || isBool(object))
+  if (py::isinstance<py::str>(object) || py::isinstance<py::bytes>(object) || py::isinstance<py::dict>(object) || isBool(object))
     return std::nullopt;
   py::array array = py::array::ensure(object);
   if (!array.ptr()) return std::nullopt;
@@ -99,16 +96,13 @@ std::vector<Vec> vectors(py::handle object, const graph::PlugSpec& spec, const s
   py::ssize_t rows = 0;
   const auto flat = doubles(object, spec, where, {Vec::RowsAtCompileTime}, &rows);
   std::vector<Vec> out(static_cast<size_t>(rows));
-  for (py::ssize_t r = 0; r < rows; ++r)
-    out[r] = Eigen::Map<const Vec>(flat.data() + r * Vec::RowsAtCompileTime);
+  for (py::ssize_t r = 0; r < rows; ++r) out[r] = Eigen::Map<const Vec>(flat.data() + r * Vec::RowsAtCompileTime);
   return out;
 }
 
 graph::Quat quatFromXyzw(const double* q) { return graph::Quat(q[3], q[0], q[1], q[2]); }
 
-graph::Mat4 matFromRowMajor(const double* m) {
-  return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m);
-}
+graph::Mat4 matFromRowMajor(const double* m) { return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m); }
 
 py::array_t<double> numpyCopy(const double* data, std::vector<py::ssize_t> shape) {
   py::array_t<double> array(shape);
@@ -125,12 +119,18 @@ void rowMajor(const graph::Mat4& m, double* out) {
 
 py::object jsonToPython(const graph::Json& json) {
   switch (json.type()) {
-    case graph::Json::value_t::null: return py::none();
-    case graph::Json::value_t::boolean: return py::bool_(json.get<bool>());
-    case graph::Json::value_t::number_integer: return py::int_(json.get<std::int64_t>());
-    case graph::Json::value_t::number_unsigned: return py::int_(json.get<std::uint64_t>());
-    case graph::Json::value_t::number_float: return py::float_(json.get<double>());
-    case graph::Json::value_t::string: return py::str(json.get_ref<const std::string&>());
+    case graph::Json::value_t::null:
+      return py::none();
+    case graph::Json::value_t::boolean:
+      return py::bool_(json.get<bool>());
+    case graph::Json::value_t::number_integer:
+      return py::int_(json.get<std::int64_t>());
+    case graph::Json::value_t::number_unsigned:
+      return py::int_(json.get<std::uint64_t>());
+    case graph::Json::value_t::number_float:
+      return py::float_(json.get<double>());
+    case graph::Json::value_t::string:
+      return py::str(json.get_ref<const std::string&>());
     case graph::Json::value_t::array: {
       py::list list;
       for (const auto& item : json) list.append(jsonToPython(item));
@@ -141,7 +141,8 @@ py::object jsonToPython(const graph::Json& json) {
       for (const auto& [key, item] : json.items()) dict[py::str(key)] = jsonToPython(item);
       return dict;
     }
-    default: throw GraphError("JSON value of unsupported kind (binary or discarded)");
+    default:
+      throw GraphError("JSON value of unsupported kind (binary or discarded)");
   }
 }
 
@@ -207,11 +208,16 @@ graph::Value valueFromPython(py::handle object, const graph::PlugSpec& spec, con
       if (spec.isPath && py::hasattr(object, "__fspath__"))
         return py::module_::import("os").attr("fspath")(object).cast<std::string>();
       refuse(where, spec, object);
-    case ValueType::Vec2: return graph::Vec2(Eigen::Map<const graph::Vec2>(doubles(object, spec, where, {2}).data()));
-    case ValueType::Vec3: return graph::Vec3(Eigen::Map<const graph::Vec3>(doubles(object, spec, where, {3}).data()));
-    case ValueType::Vec4: return graph::Vec4(Eigen::Map<const graph::Vec4>(doubles(object, spec, where, {4}).data()));
-    case ValueType::Quat: return quatFromXyzw(doubles(object, spec, where, {4}).data());
-    case ValueType::Mat4: return matFromRowMajor(doubles(object, spec, where, {4, 4}).data());
+    case ValueType::Vec2:
+      return graph::Vec2(Eigen::Map<const graph::Vec2>(doubles(object, spec, where, {2}).data()));
+    case ValueType::Vec3:
+      return graph::Vec3(Eigen::Map<const graph::Vec3>(doubles(object, spec, where, {3}).data()));
+    case ValueType::Vec4:
+      return graph::Vec4(Eigen::Map<const graph::Vec4>(doubles(object, spec, where, {4}).data()));
+    case ValueType::Quat:
+      return quatFromXyzw(doubles(object, spec, where, {4}).data());
+    case ValueType::Mat4:
+      return matFromRowMajor(doubles(object, spec, where, {4, 4}).data());
     case ValueType::IntArray: {
       const auto array = numericArray(object, true);
       if (!array || (array->size() > 0 && array->ndim() != 1)) refuse(where, spec, object, "need a 1-D integer array");
@@ -233,8 +239,10 @@ graph::Value valueFromPython(py::handle object, const graph::PlugSpec& spec, con
       }
       return out;
     }
-    case ValueType::Vec2Array: return vectors<graph::Vec2>(object, spec, where);
-    case ValueType::Vec3Array: return vectors<graph::Vec3>(object, spec, where);
+    case ValueType::Vec2Array:
+      return vectors<graph::Vec2>(object, spec, where);
+    case ValueType::Vec3Array:
+      return vectors<graph::Vec3>(object, spec, where);
     case ValueType::QuatArray: {
       const auto raw = vectors<graph::Vec4>(object, spec, where);
       std::vector<graph::Quat> out;
@@ -248,7 +256,8 @@ graph::Value valueFromPython(py::handle object, const graph::PlugSpec& spec, con
       for (py::ssize_t r = 0; r < rows; ++r) out.push_back(matFromRowMajor(flat.data() + 16 * r));
       return out;
     }
-    case ValueType::Json: return jsonFromPython(object, where);
+    case ValueType::Json:
+      return jsonFromPython(object, where);
     case ValueType::Object:
       if (object.is_none()) return graph::ObjectPtr();
       if (auto ptr = objectFromPython(object)) return *ptr;
@@ -262,11 +271,10 @@ py::object valueToPython(const graph::Value& value) {
       [](const auto& v) -> py::object {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, std::monostate>) return py::none();
-        else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, graph::Int> ||
-                           std::is_same_v<T, double> || std::is_same_v<T, std::string>)
+        else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, graph::Int> || std::is_same_v<T, double> ||
+                           std::is_same_v<T, std::string>)
           return py::cast(v);
-        else if constexpr (std::is_same_v<T, graph::Vec2> || std::is_same_v<T, graph::Vec3> ||
-                           std::is_same_v<T, graph::Vec4>)
+        else if constexpr (std::is_same_v<T, graph::Vec2> || std::is_same_v<T, graph::Vec3> || std::is_same_v<T, graph::Vec4>)
           return numpyCopy(v.data(), {T::RowsAtCompileTime});
         else if constexpr (std::is_same_v<T, graph::Quat>) return numpyCopy(v.coeffs().data(), {4});
         else if constexpr (std::is_same_v<T, graph::Mat4>) {
@@ -280,8 +288,7 @@ py::object valueToPython(const graph::Value& value) {
         } else if constexpr (std::is_same_v<T, std::vector<double>>)
           return numpyCopy(v.data(), {static_cast<py::ssize_t>(v.size())});
         else if constexpr (std::is_same_v<T, std::vector<std::string>>) return py::cast(v);
-        else if constexpr (std::is_same_v<T, std::vector<graph::Vec2>> ||
-                           std::is_same_v<T, std::vector<graph::Vec3>>) {
+        else if constexpr (std::is_same_v<T, std::vector<graph::Vec2>> || std::is_same_v<T, std::vector<graph::Vec3>>) {
           constexpr int k = T::value_type::RowsAtCompileTime;
           py::array_t<double> out({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(k)});
           double* data = out.mutable_data();

@@ -40,12 +40,11 @@ void raise(PyObject* type, const char* message, const std::vector<std::pair<cons
 
 void bindExceptions(py::module_& m) {
   errorType = newType(m, "Error", PyExc_Exception, "Base of every Furrow error.");
-  graphErrorType = newType(m, "GraphError", errorType,
-                           "A refused edit or read: unknown node or plug, wrong value type, out of range, cycle.");
-  computeErrorType = newType(m, "ComputeError", errorType,
-                             "A compute failed; .node and .plug name where the failure started.");
-  rigLoadErrorType = newType(m, "RigLoadError", errorType,
-                             "A rig file could not be loaded; .problems lists every problem found.");
+  graphErrorType =
+      newType(m, "GraphError", errorType, "A refused edit or read: unknown node or plug, wrong value type, out of range, cycle.");
+  computeErrorType = newType(m, "ComputeError", errorType, "A compute failed; .node and .plug name where the failure started.");
+  rigLoadErrorType =
+      newType(m, "RigLoadError", errorType, "A rig file could not be loaded; .problems lists every problem found.");
   pluginErrorType = newType(m, "PluginError", errorType, "A plugin could not be loaded.");
 
   py::register_exception_translator([](std::exception_ptr thrown) {
@@ -55,9 +54,7 @@ void bindExceptions(py::module_& m) {
       raise(computeErrorType, e.what(), {{"node", py::str(e.node)}, {"plug", py::str(e.plug)}});
     } catch (const graph::RigLoadError& e) {
       raise(rigLoadErrorType, e.what(), {{"problems", py::cast(e.problems)}});
-    } catch (const graph::GraphError& e) {
-      PyErr_SetString(graphErrorType, e.what());
-    } catch (const graph::PluginError& e) {
+    } catch (const graph::GraphError& e) { PyErr_SetString(graphErrorType, e.what()); } catch (const graph::PluginError& e) {
       PyErr_SetString(pluginErrorType, e.what());
     }
   });

@@ -35,8 +35,7 @@ py::object viewOf(const graph::ObjectPtr& owner, const T* data, std::vector<py::
 
 const merge::MergedMesh* mergedOf(const graph::Object& object) {
   if (auto* merged = dynamic_cast<const nodes::MergedMeshObject*>(&object)) return &merged->merged;
-  if (auto* posed = dynamic_cast<const nodes::PosedMeshObject*>(&object))
-    return posed->rest ? mergedOf(*posed->rest) : nullptr;
+  if (auto* posed = dynamic_cast<const nodes::PosedMeshObject*>(&object)) return posed->rest ? mergedOf(*posed->rest) : nullptr;
   return nullptr;
 }
 
@@ -131,8 +130,9 @@ void bindObjects(py::module_& m) {
             return set ? py::cast(set->set.group_of_line) : py::object(py::none());
           },
           "For a LineSet object: per line, its group (one region per group); else None.")
-      .def("same_as", [](const ObjectHandle& a, const ObjectHandle& b) { return a.object == b.object; },
-           "True if both wrap the very same object (identity, not equality).")
+      .def(
+          "same_as", [](const ObjectHandle& a, const ObjectHandle& b) { return a.object == b.object; },
+          "True if both wrap the very same object (identity, not equality).")
       .def("__repr__", [](const ObjectHandle& h) { return "<furrow.Object " + h.object->summary() + ">"; });
 
   py::class_<MeshHandle>(m, "Mesh",
@@ -140,14 +140,30 @@ void bindObjects(py::module_& m) {
                          "object alive.")
       .def_property_readonly("vertex_count", [](const MeshHandle& h) { return h.view.vertex_count; })
       .def_property_readonly("triangle_count", [](const MeshHandle& h) { return h.view.triangle_count; })
-      .def_property_readonly("positions", [](const MeshHandle& h) {
-        return viewOf(h.object, h.view.positions, {h.view.vertex_count, 3}); }, "(N, 3) float64")
-      .def_property_readonly("normals", [](const MeshHandle& h) {
-        return viewOf(h.object, h.view.normals, {h.view.vertex_count, 3}); }, "(N, 3) float64 or None")
-      .def_property_readonly("uvs", [](const MeshHandle& h) {
-        return viewOf(h.object, h.view.uvs, {h.view.vertex_count, 2}); }, "(N, 2) float64 (glTF v down) or None")
-      .def_property_readonly("triangles", [](const MeshHandle& h) {
-        return viewOf(h.object, h.view.triangles, {h.view.triangle_count, 3}); }, "(F, 3) int32, counter-clockwise")
+      .def_property_readonly(
+          "positions",
+          [](const MeshHandle& h) {
+            return viewOf(h.object, h.view.positions, {h.view.vertex_count, 3});
+          },
+          "(N, 3) float64")
+      .def_property_readonly(
+          "normals",
+          [](const MeshHandle& h) {
+            return viewOf(h.object, h.view.normals, {h.view.vertex_count, 3});
+          },
+          "(N, 3) float64 or None")
+      .def_property_readonly(
+          "uvs",
+          [](const MeshHandle& h) {
+            return viewOf(h.object, h.view.uvs, {h.view.vertex_count, 2});
+          },
+          "(N, 2) float64 (glTF v down) or None")
+      .def_property_readonly(
+          "triangles",
+          [](const MeshHandle& h) {
+            return viewOf(h.object, h.view.triangles, {h.view.triangle_count, 3});
+          },
+          "(F, 3) int32, counter-clockwise")
       .def_property_readonly(
           "joints",
           [](const MeshHandle& h) -> py::object {
@@ -171,8 +187,8 @@ void bindObjects(py::module_& m) {
             if (!merged) return py::none();
             py::array_t<int> out(static_cast<py::ssize_t>(merged->origin.size()));
             for (size_t v = 0; v < merged->origin.size(); ++v)
-              out.mutable_data()[v] = merged->origin[v].kind == merge::VertexOrigin::Kind::Base
-                                          ? merged->origin[v].base_vertex : -1;
+              out.mutable_data()[v] =
+                  merged->origin[v].kind == merge::VertexOrigin::Kind::Base ? merged->origin[v].base_vertex : -1;
             return out;
           },
           "Merged meshes: per vertex, its index in the base mesh (-1 for region vertices); else None.")

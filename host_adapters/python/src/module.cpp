@@ -19,8 +19,8 @@ namespace {
 
 // The C++ baseline of bench/python: the per-frame loop a host runs (set the time, set the pose
 // overrides, read the mesh), with the poses converted to Json before timing. Seconds in total.
-double benchEvalFrames(graph::Graph& g, const py::list& poses, const std::string& meshPlug,
-                       const std::string& poseNode, int rounds) {
+double benchEvalFrames(graph::Graph& g, const py::list& poses, const std::string& meshPlug, const std::string& poseNode,
+                       int rounds) {
   std::vector<graph::Json> joints;
   for (auto pose : poses) joints.push_back(python::poseJoints(pose, py::none()));
   if (joints.empty()) throw graph::GraphError("_bench_eval_frames: no poses");
@@ -48,10 +48,14 @@ py::list lineFields() {
   for (const region::LineField& f : region::kLineFields) {
     py::dict d;
     d["key"] = f.key;
-    d["type"] = f.type == region::LineFieldType::String ? "string" : f.type == region::LineFieldType::UvPoints ? "uv_points" : "number";
+    d["type"] = f.type == region::LineFieldType::String     ? "string"
+                : f.type == region::LineFieldType::UvPoints ? "uv_points"
+                                                            : "number";
     d["unit"] = f.unit;
     d["required"] = f.required;
-    d["default"] = f.type == region::LineFieldType::Number && !std::isnan(f.default_value) ? py::object(py::float_(f.default_value)) : py::none();
+    d["default"] = f.type == region::LineFieldType::Number && !std::isnan(f.default_value)
+                       ? py::object(py::float_(f.default_value))
+                       : py::none();
     d["default_doc"] = f.default_doc;
     d["doc"] = f.doc;
     fields.append(std::move(d));
@@ -73,7 +77,7 @@ PYBIND11_MODULE(_furrow, m) {
         "The fields of a wrinkle line record, in order: [{'key', 'type' ('string', 'uv_points', 'number'), 'unit', "
         "'required', 'default' (a number field's value when absent, else None), 'default_doc', 'doc'}] "
         "(furrow/region/line_fields.h).");
-  m.def("_bench_eval_frames", &benchEvalFrames, py::arg("graph"), py::arg("poses"),
-        py::arg("mesh_plug") = "skin.mesh", py::arg("pose_node") = "pose", py::arg("rounds") = 1,
+  m.def("_bench_eval_frames", &benchEvalFrames, py::arg("graph"), py::arg("poses"), py::arg("mesh_plug") = "skin.mesh",
+        py::arg("pose_node") = "pose", py::arg("rounds") = 1,
         "Benchmark baseline: the per-frame loop in C++ (seconds for rounds x len(poses) frames).");
 }

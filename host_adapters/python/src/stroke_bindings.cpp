@@ -26,13 +26,9 @@ template <class F>
 auto refusing(F&& call) {
   try {
     return call();
-  } catch (const mesh::StrokeError&) {
+  } catch (const mesh::StrokeError&) { throw; } catch (const StrokeError&) {
     throw;
-  } catch (const StrokeError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw StrokeError(e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw StrokeError(e.what()); }
 }
 
 // An (n, k) array of finite numbers as an Eigen row-major matrix; StrokeError naming `what`.
@@ -68,12 +64,14 @@ py::dict pointDict(const mesh::SurfacePoint& p) {
 // The projector with the mesh it was built on (for lift) and a chart locator built on first use.
 class Projector {
  public:
-  Projector(const Doubles& positions, const Doubles& uvs, const py::array_t<int, py::array::c_style | py::array::forcecast>& triangles) {
+  Projector(const Doubles& positions, const Doubles& uvs,
+            const py::array_t<int, py::array::c_style | py::array::forcecast>& triangles) {
     mesh_.positions = matrixOf<mesh::Positions>(positions, 3, "positions");
     mesh_.uvs = matrixOf<mesh::Uvs>(uvs, 2, "uvs");
     mesh_.triangles = matrixOf<mesh::Triangles>(triangles, 3, "triangles");
     if (mesh_.uvs.rows() != mesh_.positions.rows())
-      throw StrokeError("uvs has " + std::to_string(mesh_.uvs.rows()) + " rows, positions " + std::to_string(mesh_.positions.rows()));
+      throw StrokeError("uvs has " + std::to_string(mesh_.uvs.rows()) + " rows, positions " +
+                        std::to_string(mesh_.positions.rows()));
     projector_ = refusing([&] { return std::make_unique<mesh::SurfaceProjector>(mesh_); });
   }
 
@@ -114,7 +112,9 @@ class Projector {
     const auto m = matrixOf<mesh::Uvs>(uv_points, 2, what + " UV points");
     std::vector<Eigen::Vector3d> out;
     for (long i = 0; i < m.rows(); ++i)
-      out.push_back(refusing([&] { return mesh::liftUvPoint(mesh_, chartLocator(), m.row(i).transpose(), chart, what + " point " + std::to_string(i)); }));
+      out.push_back(refusing([&] {
+        return mesh::liftUvPoint(mesh_, chartLocator(), m.row(i).transpose(), chart, what + " point " + std::to_string(i));
+      }));
     return rows(out);
   }
 
@@ -166,9 +166,7 @@ void bindStrokes(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr thrown) {
     try {
       if (thrown) std::rethrow_exception(thrown);
-    } catch (const mesh::StrokeError& e) {
-      PyErr_SetString(strokeErrorType, e.what());
-    } catch (const StrokeError& e) {
+    } catch (const mesh::StrokeError& e) { PyErr_SetString(strokeErrorType, e.what()); } catch (const StrokeError& e) {
       PyErr_SetString(strokeErrorType, e.what());
     }
   });
@@ -182,7 +180,8 @@ void bindStrokes(py::module_& m) {
            py::arg("seam_jump_ratio") = mesh::SurfaceStrokeOptions{}.seam_jump_ratio,
            "A stroke (n, 3) -> {'uv' (n, 2), 'distance', 'triangle', 'barycentric', 'position', 'chart', 'max_distance', "
            "'length_3d', 'length_uv', 'scale'}. max_distance <= 0: 1/100 of the bounding-box diagonal.")
-      .def("closest", &Projector::closest, py::arg("point"), "{'triangle', 'barycentric', 'position', 'uv', 'distance', 'chart'}.")
+      .def("closest", &Projector::closest, py::arg("point"),
+           "{'triangle', 'barycentric', 'position', 'uv', 'distance', 'chart'}.")
       .def("lift", &Projector::lift, py::arg("uv_points"), py::arg("chart"), py::arg("what") = "lift",
            "UV points (n, 2) of one chart (-1: any) -> their 3-D points (n, 3) on the mesh (mesh::liftUvPoint).")
       .def("locate", &Projector::locate, py::arg("uv_points"), py::arg("chart") = -1,

@@ -8,9 +8,8 @@
 namespace furrow::animation {
 
 void dualQuaternionSkinning(const mesh::Positions& rest_positions, const mesh::Normals& rest_normals,
-                            const mesh::JointIndices& joints, const mesh::JointWeights& weights,
-                            const JointTransforms& skinning, mesh::Positions& positions, mesh::Normals& normals,
-                            double rigidity_tolerance) {
+                            const mesh::JointIndices& joints, const mesh::JointWeights& weights, const JointTransforms& skinning,
+                            mesh::Positions& positions, mesh::Normals& normals, double rigidity_tolerance) {
   detail::requireSkinShapes("dual quaternion skinning", rest_positions, rest_normals, joints, weights);
   std::vector<double> dqs(8 * skinning.size());
   for (size_t k = 0; k < skinning.size(); ++k)

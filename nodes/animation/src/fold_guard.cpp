@@ -57,7 +57,8 @@ FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Triangles& t, const Fo
       vertices_.push_back(v);
     }
   for (int v : vertices_)
-    vertex_depth_.push_back(b.line[v] < 0 ? VertexDepth{} : VertexDepth{b.depth_first[v], b.depth_second[v], b.depth_fraction[v]});
+    vertex_depth_.push_back(b.line[v] < 0 ? VertexDepth{}
+                                          : VertexDepth{b.depth_first[v], b.depth_second[v], b.depth_fraction[v]});
   for (int f : kept) {
     const std::array<int, 3> slots{slot[static_cast<size_t>(t(f, 0))], slot[static_cast<size_t>(t(f, 1))],
                                    slot[static_cast<size_t>(t(f, 2))]};
@@ -67,7 +68,8 @@ FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Triangles& t, const Fo
         if (e < 0) continue;
         if (entry_triangles_.size() <= static_cast<size_t>(e)) entry_triangles_.resize(static_cast<size_t>(e) + 1);
         auto& list = entry_triangles_[static_cast<size_t>(e)];
-        if (list.empty() || list.back() != static_cast<int>(triangles_.size())) list.push_back(static_cast<int>(triangles_.size()));
+        if (list.empty() || list.back() != static_cast<int>(triangles_.size()))
+          list.push_back(static_cast<int>(triangles_.size()));
       }
     }
     triangles_.push_back(slots);

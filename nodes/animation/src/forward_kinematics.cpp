@@ -6,8 +6,8 @@ namespace furrow::animation {
 
 void globalJointTransforms(const mesh::Skeleton& skeleton, const Pose& pose, JointTransforms& global) {
   if (pose.joints.size() != skeleton.joints.size())
-    throw InvalidPoseInput("forward kinematics: pose has " + std::to_string(pose.joints.size()) +
-                           " joints, the skeleton " + std::to_string(skeleton.joints.size()));
+    throw InvalidPoseInput("forward kinematics: pose has " + std::to_string(pose.joints.size()) + " joints, the skeleton " +
+                           std::to_string(skeleton.joints.size()));
   global.resize(skeleton.joints.size());
   for (int j : skeleton.topological_order) {
     const mesh::Joint& joint = skeleton.joints[static_cast<size_t>(j)];

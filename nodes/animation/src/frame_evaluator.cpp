@@ -182,10 +182,17 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   normals.resize(n, 3);
   const bool perturb = options_.wrinkle_normals && binding_.normal_delta.rows() == n;
   const bool rest_space = options_.wrinkle_mode == WrinkleMode::RestSpace;
-  const detail::FrameInputs in{rest_,        binding_,     skinning_,
-                               dual_quaternions_.data(), depth_table_.data(),
-                               compact_u_.data(), perturb ? compact_delta_.data() : nullptr, compact_weight_.data(),
-                               compact_depth_first_.data(), compact_depth_second_.data(), compact_depth_fraction_.data()};
+  const detail::FrameInputs in{rest_,
+                               binding_,
+                               skinning_,
+                               dual_quaternions_.data(),
+                               depth_table_.data(),
+                               compact_u_.data(),
+                               perturb ? compact_delta_.data() : nullptr,
+                               compact_weight_.data(),
+                               compact_depth_first_.data(),
+                               compact_depth_second_.data(),
+                               compact_depth_fraction_.data()};
   // The loop is instantiated per (method, mode), so the per-vertex work has no invariant branches.
   if (dqs)
     rest_space ? detail::evaluateVertices<true, true>(in, positions, normals)

@@ -6,8 +6,8 @@
 namespace furrow::animation {
 
 void linearBlendSkinning(const mesh::Positions& rest_positions, const mesh::Normals& rest_normals,
-                         const mesh::JointIndices& joints, const mesh::JointWeights& weights,
-                         const JointTransforms& skinning, mesh::Positions& positions, mesh::Normals& normals) {
+                         const mesh::JointIndices& joints, const mesh::JointWeights& weights, const JointTransforms& skinning,
+                         mesh::Positions& positions, mesh::Normals& normals) {
   detail::requireSkinShapes("linear blend skinning", rest_positions, rest_normals, joints, weights);
   const int n = static_cast<int>(rest_positions.rows());
   const bool with_normals = rest_normals.rows() > 0;

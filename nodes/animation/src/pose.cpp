@@ -53,8 +53,8 @@ void validatePose(const Pose& pose, const mesh::Skeleton& skeleton, double toler
       const double n = jp.rotation->norm();
       if (!jp.rotation->coeffs().allFinite() || !(std::abs(n - 1.0) <= tolerance)) {
         std::ostringstream m;
-        m << jointLabel(skeleton, j) << ": rotation is not a unit quaternion (x y z w = "
-          << jp.rotation->coeffs().transpose() << ", |q| = " << n << ")";
+        m << jointLabel(skeleton, j) << ": rotation is not a unit quaternion (x y z w = " << jp.rotation->coeffs().transpose()
+          << ", |q| = " << n << ")";
         throw InvalidPoseInput(m.str());
       }
     }
@@ -81,8 +81,8 @@ void rotateJoint(Pose& pose, const mesh::Skeleton& skeleton, int joint, const Ei
   jp.rotation = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, unit)) * current).normalized();
 }
 
-void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints,
-                         const Eigen::Vector3d& pivot, const Eigen::Vector3d& axis, double angle) {
+void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints, const Eigen::Vector3d& pivot,
+                         const Eigen::Vector3d& axis, double angle) {
   const Eigen::Vector3d unit = requireAxis(axis, angle, "rotateJointsRigidly");
   if (!pivot.allFinite()) throw InvalidPoseInput("rotateJointsRigidly: pivot must be finite");
   if (pose.joints.size() != skeleton.joints.size()) throw InvalidPoseInput("rotateJointsRigidly: pose has the wrong size");
@@ -133,9 +133,9 @@ void setModelSpaceJoints(Pose& pose, const mesh::Skeleton& skeleton, const std::
     if (const ModelSpaceJointPose* t = target[static_cast<size_t>(j)]) {
       const Eigen::Matrix4d current = base * poseLocalTransform(joint, jp);
       Eigen::Matrix4d wanted = Eigen::Matrix4d::Identity();
-      wanted.topLeftCorner<3, 3>() = t->rotation ? t->rotation->toRotationMatrix()
-                                                 : Eigen::Matrix3d(current.topLeftCorner<3, 3>() *
-                                                                   joint.rest_local.scale.cwiseInverse().asDiagonal());
+      wanted.topLeftCorner<3, 3>() =
+          t->rotation ? t->rotation->toRotationMatrix()
+                      : Eigen::Matrix3d(current.topLeftCorner<3, 3>() * joint.rest_local.scale.cwiseInverse().asDiagonal());
       wanted.topRightCorner<3, 1>() = t->translation ? *t->translation : Eigen::Vector3d(current.topRightCorner<3, 1>());
       const Eigen::Matrix4d local = base.inverse() * wanted;
       jp.rotation = Eigen::Quaterniond(Eigen::Matrix3d(local.topLeftCorner<3, 3>())).normalized();

@@ -3,8 +3,8 @@
 #include "furrow/animation/errors.h"
 
 #include <cmath>
-#include <sstream>
 #include <optional>
+#include <sstream>
 
 namespace furrow::animation {
 namespace {
@@ -49,7 +49,8 @@ Eigen::Vector3d interpolate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 }  // namespace
 
 void validatePoseAnimation(const PoseAnimation& a, const mesh::Skeleton& skeleton, double tolerance) {
-  if (!(std::isfinite(a.fps) && a.fps > 0)) throw InvalidPoseInput("pose animation: fps must be finite and > 0 (got " + std::to_string(a.fps) + ")");
+  if (!(std::isfinite(a.fps) && a.fps > 0))
+    throw InvalidPoseInput("pose animation: fps must be finite and > 0 (got " + std::to_string(a.fps) + ")");
   if (a.keys.empty()) throw InvalidPoseInput("pose animation: no keys");
   for (size_t k = 0; k < a.keys.size(); ++k) {
     const double f = a.keys[k].frame;
@@ -57,9 +58,7 @@ void validatePoseAnimation(const PoseAnimation& a, const mesh::Skeleton& skeleto
       throw InvalidPoseInput("pose animation: " + keyLabel(k, f) + ": frames must be finite and strictly increasing");
     try {
       validatePose(a.keys[k].pose, skeleton, tolerance);
-    } catch (const InvalidPoseInput& e) {
-      throw InvalidPoseInput("pose animation: " + keyLabel(k, f) + ": " + e.what());
-    }
+    } catch (const InvalidPoseInput& e) { throw InvalidPoseInput("pose animation: " + keyLabel(k, f) + ": " + e.what()); }
   }
 }
 
@@ -68,20 +67,21 @@ void samplePoseAnimation(const PoseAnimation& a, double frame, Pose& pose) {
   if (a.keys.empty()) throw InvalidPoseInput("pose animation: no keys");
   const size_t joints = a.keys.front().pose.joints.size();
   for (size_t k = 0; k < a.keys.size(); ++k)
-    if (a.keys[k].pose.joints.size() != joints) throw InvalidPoseInput("pose animation: " + keyLabel(k, a.keys[k].frame) + " has a different joint count");
+    if (a.keys[k].pose.joints.size() != joints)
+      throw InvalidPoseInput("pose animation: " + keyLabel(k, a.keys[k].frame) + " has a different joint count");
   pose.joints.resize(joints);
   for (size_t j = 0; j < joints; ++j) {
     JointPose& out = pose.joints[j];
     size_t k0 = 0, k1 = 0;
     double u = 0;
-    if (bracket(a, frame, [j](const PoseKey& key) { return key.pose.joints[j].rotation.has_value(); }, k0, k1, u))
+    if (bracket(
+            a, frame, [j](const PoseKey& key) { return key.pose.joints[j].rotation.has_value(); }, k0, k1, u))
       out.rotation = interpolate(*a.keys[k0].pose.joints[j].rotation, *a.keys[k1].pose.joints[j].rotation, u);
-    else
-      out.rotation.reset();
-    if (bracket(a, frame, [j](const PoseKey& key) { return key.pose.joints[j].translation.has_value(); }, k0, k1, u))
+    else out.rotation.reset();
+    if (bracket(
+            a, frame, [j](const PoseKey& key) { return key.pose.joints[j].translation.has_value(); }, k0, k1, u))
       out.translation = interpolate(*a.keys[k0].pose.joints[j].translation, *a.keys[k1].pose.joints[j].translation, u);
-    else
-      out.translation.reset();
+    else out.translation.reset();
   }
 }
 

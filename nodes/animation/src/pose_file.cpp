@@ -109,8 +109,8 @@ struct Reader {
     const double degrees = number(value["degrees"], at + ": rotate: degrees");
     const mesh::Joint& jt = skeleton.joints[static_cast<size_t>(joint)];
     if (model) {
-      const Eigen::Matrix4d base = (jt.parent >= 0 ? rest_global[static_cast<size_t>(jt.parent)] : Eigen::Matrix4d::Identity()) *
-                                   jt.parent_offset;
+      const Eigen::Matrix4d base =
+          (jt.parent >= 0 ? rest_global[static_cast<size_t>(jt.parent)] : Eigen::Matrix4d::Identity()) * jt.parent_offset;
       axis = base.topLeftCorner<3, 3>().inverse() * axis;  // the parent frame may carry a scale
     }
     const Eigen::AngleAxisd bend(degrees * EIGEN_PI / 180.0, axis.normalized());
@@ -157,9 +157,7 @@ struct Reader {
     if (!model.empty()) {
       try {
         setModelSpaceJoints(pose, skeleton, model);
-      } catch (const InvalidPoseInput& e) {
-        fail(where, e.what());
-      }
+      } catch (const InvalidPoseInput& e) { fail(where, e.what()); }
     }
     return pose;
   }
@@ -169,7 +167,9 @@ struct Reader {
 // parser could not hold (1e400) is, since the parser's own message does not say.
 size_t lineOf(const std::string& text, const std::string& token) {
   const size_t at = text.find(token);
-  return at == std::string::npos ? 0 : 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  return at == std::string::npos
+             ? 0
+             : 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
 }
 
 json parseFile(const std::filesystem::path& path) {
@@ -178,8 +178,8 @@ json parseFile(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) throw PoseFileError(file, "is a directory, not a pose file");
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxPoseFileBytes)
-    throw PoseFileError(file, "is " + std::to_string(size) + " bytes; pose files are limited to " +
-                                  std::to_string(kMaxPoseFileBytes) + " bytes");
+    throw PoseFileError(
+        file, "is " + std::to_string(size) + " bytes; pose files are limited to " + std::to_string(kMaxPoseFileBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw PoseFileError(file, "cannot open the file (missing or unreadable)");
   std::stringstream text;
@@ -192,7 +192,8 @@ json parseFile(const std::filesystem::path& path) {
   } catch (const json::exception& e) {  // a number out of double range: name its line
     const std::string message = e.what();
     const auto open = message.find('\''), close = message.rfind('\'');
-    const size_t line = open != std::string::npos && close > open ? lineOf(content, message.substr(open + 1, close - open - 1)) : 0;
+    const size_t line =
+        open != std::string::npos && close > open ? lineOf(content, message.substr(open + 1, close - open - 1)) : 0;
     throw PoseFileError(file, (line ? "line " + std::to_string(line) + ": " : std::string()) +
                                   "a number is out of range (not finite as a double): " + message);
   }
@@ -254,7 +255,8 @@ PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::S
   if (!doc["format"].is_number_integer() || doc["format"].get<long long>() != 1)
     r.fail("format", "unsupported format " + doc["format"].dump() + " (expected 1)");
   const bool single = doc.contains("joints"), keyed = doc.contains("keys");
-  if (single == keyed) r.fail("", single ? "has both \"joints\" and \"keys\"" : "needs \"joints\" (a pose) or \"keys\" (an animation)");
+  if (single == keyed)
+    r.fail("", single ? "has both \"joints\" and \"keys\"" : "needs \"joints\" (a pose) or \"keys\" (an animation)");
   PoseAnimation animation;
   if (single) {
     r.onlyFields(doc, {"format", "joints"}, "");
@@ -276,8 +278,8 @@ PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::S
     if (!key.contains("frame")) r.fail(where, "missing field \"frame\"");
     const double frame = r.number(key["frame"], where + ": frame");
     if (k > 0 && !(frame > animation.keys.back().frame))
-      r.fail(where + ": frame", "frames must be strictly increasing (" + key["frame"].dump() + " after " +
-                                    keys[k - 1]["frame"].dump() + ")");
+      r.fail(where + ": frame",
+             "frames must be strictly increasing (" + key["frame"].dump() + " after " + keys[k - 1]["frame"].dump() + ")");
     if (!key.contains("joints")) r.fail(where, "missing field \"joints\"");
     std::ostringstream at;
     at << where << " (frame " << frame << "): joints";

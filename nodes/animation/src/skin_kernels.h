@@ -58,8 +58,14 @@ inline void toDualQuaternion(const Eigen::Matrix4d& k, int joint, double toleran
   const Eigen::Vector3d t = k.topRightCorner<3, 1>();
   // dual = 0.5 * (t, 0) * q
   const Eigen::Quaterniond d = Eigen::Quaterniond(0.0, t.x(), t.y(), t.z()) * q;
-  dq[0] = q.x(); dq[1] = q.y(); dq[2] = q.z(); dq[3] = q.w();
-  dq[4] = 0.5 * d.x(); dq[5] = 0.5 * d.y(); dq[6] = 0.5 * d.z(); dq[7] = 0.5 * d.w();
+  dq[0] = q.x();
+  dq[1] = q.y();
+  dq[2] = q.z();
+  dq[3] = q.w();
+  dq[4] = 0.5 * d.x();
+  dq[5] = 0.5 * d.y();
+  dq[6] = 0.5 * d.z();
+  dq[7] = 0.5 * d.w();
 }
 
 /// The blended rigid transform of one vertex (Kavan et al.): rotation matrix and translation.

@@ -8,8 +8,8 @@
 
 namespace furrow::animation::detail {
 
-inline void requireSkinShapes(const char* who, const mesh::Positions& p, const mesh::Normals& n,
-                              const mesh::JointIndices& j, const mesh::JointWeights& w) {
+inline void requireSkinShapes(const char* who, const mesh::Positions& p, const mesh::Normals& n, const mesh::JointIndices& j,
+                              const mesh::JointWeights& w) {
   const auto rows = p.rows();
   auto bad = [&](const char* what, Eigen::Index got) {
     throw InvalidPoseInput(std::string(who) + ": " + what + " has " + std::to_string(got) + " rows, positions " +

@@ -10,10 +10,9 @@ mesh::TriangleMesh skinMesh(const mesh::TriangleMesh& rest, const JointTransform
   if (!rest.hasSkin()) throw InvalidPoseInput("skinMesh: the mesh has no skin (joints / weights)");
   mesh::TriangleMesh out = rest;
   if (options.method == SkinningMethod::DualQuaternion)
-    dualQuaternionSkinning(rest.positions, rest.normals, rest.joints, rest.weights, skinning, out.positions,
-                           out.normals, options.rigidity_tolerance);
-  else
-    linearBlendSkinning(rest.positions, rest.normals, rest.joints, rest.weights, skinning, out.positions, out.normals);
+    dualQuaternionSkinning(rest.positions, rest.normals, rest.joints, rest.weights, skinning, out.positions, out.normals,
+                           options.rigidity_tolerance);
+  else linearBlendSkinning(rest.positions, rest.normals, rest.joints, rest.weights, skinning, out.positions, out.normals);
   return out;
 }
 

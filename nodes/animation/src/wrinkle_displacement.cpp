@@ -66,8 +66,9 @@ void bindDepthEntries(const WrinkleVertexAttributes& a, const std::vector<int>& 
     const double f = a.depth_fraction[v];
     for (int e : {first, second})
       if (e < 0 || e >= entries || b.depth_line[static_cast<size_t>(e)] != l)
-        fail(vertexLabel(v) + ": depth entry outside [0, " + std::to_string(entries) + ") or not of its line " +
-                 std::to_string(l), e);
+        fail(
+            vertexLabel(v) + ": depth entry outside [0, " + std::to_string(entries) + ") or not of its line " + std::to_string(l),
+            e);
     if (!(f >= 0 && f <= 1)) fail(vertexLabel(v) + ": depth fraction must be in [0, 1]", f);
     b.depth_first[v] = first;
     b.depth_second[v] = second;
@@ -82,8 +83,8 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<
   const Eigen::Index n = a.line.size();
   if (a.rest_distance.size() != n || a.rest_normal.rows() != n || a.taper.size() != n) {
     std::ostringstream m;
-    m << "wrinkle: attribute sizes disagree (line " << n << ", rest_distance " << a.rest_distance.size()
-      << ", rest_normal " << a.rest_normal.rows() << ", taper " << a.taper.size() << ")";
+    m << "wrinkle: attribute sizes disagree (line " << n << ", rest_distance " << a.rest_distance.size() << ", rest_normal "
+      << a.rest_normal.rows() << ", taper " << a.taper.size() << ")";
     throw InvalidPoseInput(m.str());
   }
   const int line_count = static_cast<int>(lines.size());
@@ -126,8 +127,8 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<
 void computeWrinkleNormalDeltas(WrinkleBinding& b, const mesh::Positions& p, const mesh::Triangles& t) {
   const Eigen::Index n = b.line.size();
   if (p.rows() != n || b.rest_normal.rows() != n || b.weight.size() != n)
-    throw InvalidPoseInput("wrinkle normal deltas: " + std::to_string(p.rows()) + " positions for " +
-                           std::to_string(n) + " bound vertices (or a binding not made by bindWrinkles)");
+    throw InvalidPoseInput("wrinkle normal deltas: " + std::to_string(p.rows()) + " positions for " + std::to_string(n) +
+                           " bound vertices (or a binding not made by bindWrinkles)");
   mesh::Displacements gradient_sum = mesh::Displacements::Zero(n, 3);
   Eigen::VectorXd area_sum = Eigen::VectorXd::Zero(n);
   for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
@@ -144,8 +145,9 @@ void computeWrinkleNormalDeltas(WrinkleBinding& b, const mesh::Positions& p, con
     if (!(twice_area > 0)) continue;
     const Eigen::Vector3d unit = cross / twice_area;
     // grad w = sum_c w_c (N x e_c) / (2 A), e_c the edge opposite corner c, counter-clockwise.
-    const Eigen::Vector3d g = (b.weight[i[0]] * unit.cross(p2 - p1) + b.weight[i[1]] * unit.cross(p0 - p2) +
-                               b.weight[i[2]] * unit.cross(p1 - p0)) / twice_area;
+    const Eigen::Vector3d g =
+        (b.weight[i[0]] * unit.cross(p2 - p1) + b.weight[i[1]] * unit.cross(p0 - p2) + b.weight[i[2]] * unit.cross(p1 - p0)) /
+        twice_area;
     for (int c = 0; c < 3; ++c) {  // area weighted: A g
       gradient_sum.row(i[c]) += 0.5 * twice_area * g.transpose();
       area_sum[i[c]] += 0.5 * twice_area;
@@ -200,12 +202,11 @@ void displaceRestSpace(const WrinkleBinding& b, const Eigen::VectorXd& depths, m
   }
 }
 
-void displaceAlongSkinnedNormals(const WrinkleBinding& b, const Eigen::VectorXd& depths,
-                                 const mesh::Normals& skinned_normals, mesh::Positions& skinned_positions) {
+void displaceAlongSkinnedNormals(const WrinkleBinding& b, const Eigen::VectorXd& depths, const mesh::Normals& skinned_normals,
+                                 mesh::Positions& skinned_positions) {
   validateWrinkleDepths(b, depths);
   if (skinned_positions.rows() != b.line.size() || skinned_normals.rows() != b.line.size())
-    throw InvalidPoseInput("displaceAlongSkinnedNormals: row counts differ from the binding's " +
-                           std::to_string(b.line.size()));
+    throw InvalidPoseInput("displaceAlongSkinnedNormals: row counts differ from the binding's " + std::to_string(b.line.size()));
   for (int v : b.vertices) {
     const double h = vertexDepth(b, depths.data(), v);
     skinned_positions.row(v) += (h * b.weight[v]) * skinned_normals.row(v).normalized();

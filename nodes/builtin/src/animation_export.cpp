@@ -3,12 +3,10 @@
 #include <furrow/animation/wrinkle_morph_targets.h>
 #include <furrow/mesh/write_mesh.h>
 
-
 namespace furrow::nodes {
 
-
 size_t writeAnimatedGltf(const std::filesystem::path& path, const std::vector<std::shared_ptr<const PosedMeshObject>>& frames,
-                       const AnimationExportOptions& options) {
+                         const AnimationExportOptions& options) {
   if (frames.empty()) throw std::invalid_argument("writeAnimatedGltf: no frames");
   const PosedMeshObject& first = *frames.front();
   const auto& skeleton = first.pose->skeleton->skeleton;
@@ -40,7 +38,8 @@ size_t writeAnimatedGltf(const std::filesystem::path& path, const std::vector<st
       mesh::JointTrack track{j, mesh::JointTrack::Path::Rotation, times, {}, mesh::Interpolation::Linear};
       track.values.resize(n_frames, 4);
       for (int k = 0; k < n_frames; ++k) {
-        const auto& q = frames[static_cast<size_t>(k)]->pose->pose.joints[static_cast<size_t>(j)].rotation.value_or(rest.rotation);
+        const auto& q =
+            frames[static_cast<size_t>(k)]->pose->pose.joints[static_cast<size_t>(j)].rotation.value_or(rest.rotation);
         track.values.row(k) << q.x(), q.y(), q.z(), q.w();
       }
       animation.joint_tracks.push_back(std::move(track));
@@ -49,8 +48,10 @@ size_t writeAnimatedGltf(const std::filesystem::path& path, const std::vector<st
       mesh::JointTrack track{j, mesh::JointTrack::Path::Translation, times, {}, mesh::Interpolation::Linear};
       track.values.resize(n_frames, 3);
       for (int k = 0; k < n_frames; ++k)
-        track.values.row(k) =
-            frames[static_cast<size_t>(k)]->pose->pose.joints[static_cast<size_t>(j)].translation.value_or(rest.translation).transpose();
+        track.values.row(k) = frames[static_cast<size_t>(k)]
+                                  ->pose->pose.joints[static_cast<size_t>(j)]
+                                  .translation.value_or(rest.translation)
+                                  .transpose();
       animation.joint_tracks.push_back(std::move(track));
     }
   }

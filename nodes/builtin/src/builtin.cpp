@@ -19,8 +19,7 @@ void registerBuiltinNodes(graph::Registry& registry) {
   graph::Registry staging;
   for (const auto& add : builtinRegistrars()) add(staging);
   for (const auto& name : staging.typeNames())
-    if (registry.find(name))
-      throw graph::GraphError("builtin node type '" + name + "' is already registered (by a plugin?)");
+    if (registry.find(name)) throw graph::GraphError("builtin node type '" + name + "' is already registered (by a plugin?)");
   for (const auto& add : builtinRegistrars()) add(registry);
   done.insert(&registry);
 }

@@ -8,14 +8,17 @@
 namespace furrow::nodes {
 
 void Merge::declare(graph::NodeTypeBuilder& t) {
-  t.doc("Puts the region meshes into the base mesh: cut, band triangulation, lift to 3-D "
-        "(paper section 3.3, Fig. 5). The result is watertight where the base was.");
+  t.doc(
+      "Puts the region meshes into the base mesh: cut, band triangulation, lift to 3-D "
+      "(paper section 3.3, Fig. 5). The result is watertight where the base was.");
   t.objectInput(Plugs::mesh).doc("The base mesh.");
   t.objectInput(Plugs::regionMeshes).doc("Region meshes (remesh.regionMeshes).");
   t.input(Plugs::lift, "pn").choices({"pn", "flat"}).doc("pn: on the smooth PN-triangle surface; flat: on the base triangles.");
-  t.input(Plugs::distance, "skin").choices({"skin", "uv"}).doc(
-      "What the profile's x0 measures. skin: the distance on the rest surface, so the crease is a0 wide "
-      "however the UV map stretches; uv: UV distance times the line's sigma.");
+  t.input(Plugs::distance, "skin")
+      .choices({"skin", "uv"})
+      .doc(
+          "What the profile's x0 measures. skin: the distance on the rest surface, so the crease is a0 wide "
+          "however the UV map stretches; uv: UV distance times the line's sigma.");
   t.input(Plugs::cutMargin, 0.5).minimum(0.0).doc("Cut margin around the region, times its boundary edge length.");
   t.input(Plugs::clipMargin, 0.5).minimum(0.0).doc("Clip margin at chart boundaries, times the boundary edge length.");
   t.input(Plugs::clipFadeLength, 0.0).minimum(0.0).doc("Depth fade length at a chart clip (model units); 0 = the reach.");
@@ -25,10 +28,10 @@ void Merge::declare(graph::NodeTypeBuilder& t) {
   t.output(Plugs::removedVertices).doc("Base vertices removed under the regions.");
   t.output(Plugs::clippedGroups).doc("Groups clipped at their chart boundary.");
   t.output(Plugs::rebuiltGroups).doc("Groups merged anew by the last evaluation (the others reused).");
-  t.affects({Plugs::mesh, Plugs::regionMeshes, Plugs::lift, Plugs::distance, Plugs::cutMargin,
-             Plugs::clipMargin, Plugs::clipFadeLength},
-            {Plugs::merged, Plugs::vertexCount, Plugs::addedVertices, Plugs::removedVertices,
-             Plugs::clippedGroups, Plugs::rebuiltGroups});
+  t.affects({Plugs::mesh, Plugs::regionMeshes, Plugs::lift, Plugs::distance, Plugs::cutMargin, Plugs::clipMargin,
+             Plugs::clipFadeLength},
+            {Plugs::merged, Plugs::vertexCount, Plugs::addedVertices, Plugs::removedVertices, Plugs::clippedGroups,
+             Plugs::rebuiltGroups});
 }
 
 void Merge::compute(graph::ComputeContext& c) const {

@@ -12,8 +12,9 @@ void MeshSource::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::file, "").path().doc("Mesh file, relative to the rig file.");
   t.input(Plugs::requireSkin, false).doc("Fail unless the mesh is skinned.");
   t.input(Plugs::separateUvTiles, true)
-      .doc("Move UV charts that overlap other charts by whole UV tiles in u (furrow/mesh/uv_tiles.h), so every "
-           "chart has UV area of its own; false keeps the file's UVs.");
+      .doc(
+          "Move UV charts that overlap other charts by whole UV tiles in u (furrow/mesh/uv_tiles.h), so every "
+          "chart has UV area of its own; false keeps the file's UVs.");
   t.objectOutput(Plugs::mesh).doc("The triangle mesh with UVs and skin weights.");
   t.objectOutput(Plugs::skeleton).doc("The skin's joints and hierarchy.");
   t.affects({Plugs::file, Plugs::requireSkin, Plugs::separateUvTiles}, {Plugs::mesh, Plugs::skeleton});

@@ -5,17 +5,15 @@
 namespace furrow::nodes {
 
 std::string MeshObject::summary() const {
-  return "Mesh: " + std::to_string(mesh.vertexCount()) + " vertices, " +
-         std::to_string(mesh.triangleCount()) + " triangles" + (mesh.hasSkin() ? ", skinned" : "");
+  return "Mesh: " + std::to_string(mesh.vertexCount()) + " vertices, " + std::to_string(mesh.triangleCount()) + " triangles" +
+         (mesh.hasSkin() ? ", skinned" : "");
 }
 
-std::string SkeletonObject::summary() const {
-  return "Skeleton: " + std::to_string(skeleton.jointCount()) + " joints";
-}
+std::string SkeletonObject::summary() const { return "Skeleton: " + std::to_string(skeleton.jointCount()) + " joints"; }
 
 std::string LineSetObject::summary() const {
-  return "LineSet: " + std::to_string(set.lines.size()) + " lines in " + std::to_string(set.groups.size()) +
-         " groups, " + std::to_string(set.junctions.size()) + " junctions";
+  return "LineSet: " + std::to_string(set.lines.size()) + " lines in " + std::to_string(set.groups.size()) + " groups, " +
+         std::to_string(set.junctions.size()) + " junctions";
 }
 
 std::string RegionsObject::summary() const {
@@ -36,15 +34,14 @@ std::string RegionMeshesObject::summary() const {
     triangles += m->triangles.rows();
     minAngle = std::min(minAngle, m->min_angle_deg);
   }
-  return "RegionMeshes: " + std::to_string(meshes.size()) + " groups, " + std::to_string(vertices) +
-         " vertices, " + std::to_string(triangles) + " triangles, min angle " + std::to_string(minAngle) + " deg";
+  return "RegionMeshes: " + std::to_string(meshes.size()) + " groups, " + std::to_string(vertices) + " vertices, " +
+         std::to_string(triangles) + " triangles, min angle " + std::to_string(minAngle) + " deg";
 }
 
 std::string MergedMeshObject::summary() const {
   return "MergedMesh: " + std::to_string(merged.mesh.vertexCount()) + " vertices (" +
-         std::to_string(merged.stats.added_vertices) + " added, " +
-         std::to_string(merged.stats.removed_base_vertices) + " removed), " +
-         std::to_string(merged.mesh.triangleCount()) + " triangles";
+         std::to_string(merged.stats.added_vertices) + " added, " + std::to_string(merged.stats.removed_base_vertices) +
+         " removed), " + std::to_string(merged.mesh.triangleCount()) + " triangles";
 }
 
 }  // namespace furrow::nodes
@@ -59,8 +56,8 @@ std::string PoseObject::summary() const {
 }
 
 std::string WrinkleBindingObject::summary() const {
-  return "WrinkleBinding: " + std::to_string(binding.line_count) + " lines, " +
-         std::to_string(binding.vertices.size()) + " wrinkle vertices";
+  return "WrinkleBinding: " + std::to_string(binding.line_count) + " lines, " + std::to_string(binding.vertices.size()) +
+         " wrinkle vertices";
 }
 
 std::string WrinkleDeformationObject::summary() const {

@@ -126,15 +126,18 @@ void applyJointOverrides(graph::ComputeContext& c, const mesh::Skeleton& s, anim
 }  // namespace
 
 void PoseNode::declare(graph::NodeTypeBuilder& t) {
-  t.doc("The skeleton's pose at the context frame: a pose file (single pose or keyed animation) "
-        "sampled at that frame, with a host's per-joint overrides on top.");
+  t.doc(
+      "The skeleton's pose at the context frame: a pose file (single pose or keyed animation) "
+      "sampled at that frame, with a host's per-joint overrides on top.");
   t.objectInput(Plugs::skeleton).doc("The skeleton (meshSource.skeleton).");
-  t.input(Plugs::file, "").path()
+  t.input(Plugs::file, "")
+      .path()
       .doc("Pose JSON file (nodes/animation/README.md), or a .glb/.gltf whose skin animation is played; empty = the rest pose.");
   t.input(Plugs::animation, "").doc("glTF files: the animation's name; empty = the first.");
   t.input(Plugs::joints, Json::object())
       .doc("Overrides {\"<joint>\": {\"rotation\": [x, y, z, w], \"translation\": [x, y, z]}} over the file's pose.");
-  t.input(Plugs::space, "local").choices({"local", "model"})
+  t.input(Plugs::space, "local")
+      .choices({"local", "model"})
       .doc("local: overrides replace the joint's local TRS (glTF channels); model: they are model-space targets.");
   t.objectOutput(Plugs::pose).doc("The pose at the context frame.");
   t.output(Plugs::keyCount).doc("Keys in the pose file (0 without one).");

@@ -13,11 +13,10 @@ std::vector<Registrar>& builtinRegistrars();
 
 }  // namespace furrow::nodes
 
-#define FURROW_BUILTIN_NODE(Type, name, version)                                 \
-  namespace {                                                                    \
-  const bool registered_##Type = [] {                                            \
-    ::furrow::nodes::builtinRegistrars().push_back(                              \
-        [](::furrow::graph::Registry& r) { r.add<Type>(name, version); });      \
-    return true;                                                                 \
-  }();                                                                           \
+#define FURROW_BUILTIN_NODE(Type, name, version)                                                                      \
+  namespace {                                                                                                         \
+  const bool registered_##Type = [] {                                                                                 \
+    ::furrow::nodes::builtinRegistrars().push_back([](::furrow::graph::Registry& r) { r.add<Type>(name, version); }); \
+    return true;                                                                                                      \
+  }();                                                                                                                \
   }

@@ -9,8 +9,7 @@ namespace furrow::nodes {
 namespace {
 
 bool sameOptions(const region::RemeshOptions& a, const region::RemeshOptions& b) {
-  return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size &&
-         a.angle_bound == b.angle_bound;
+  return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size && a.angle_bound == b.angle_bound;
 }
 
 // Refuses, before meshing anything, a rig whose meshes would pass the budget.
@@ -24,18 +23,18 @@ void checkVertexBudget(const RegionsObject& regions, const region::RemeshOptions
   }
   if (!(total <= static_cast<double>(Remesh::kVertexBudget)))
     throw std::invalid_argument("the region meshes would need about " +
-                                std::to_string(static_cast<long long>(std::min(total, 9e18))) +
-                                " vertices, over the budget of " + std::to_string(Remesh::kVertexBudget) +
-                                " per rig (group " + std::to_string(worst_group) + " alone about " +
-                                std::to_string(static_cast<long long>(std::min(worst, 9e18))) +
+                                std::to_string(static_cast<long long>(std::min(total, 9e18))) + " vertices, over the budget of " +
+                                std::to_string(Remesh::kVertexBudget) + " per rig (group " + std::to_string(worst_group) +
+                                " alone about " + std::to_string(static_cast<long long>(std::min(worst, 9e18))) +
                                 "): raise plug 'spacing' or the lines' a0");
 }
 
 }  // namespace
 
 void Remesh::declare(graph::NodeTypeBuilder& t) {
-  t.doc("Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
-        "(paper section 3.3, Fig. 4).");
+  t.doc(
+      "Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
+      "(paper section 3.3, Fig. 4).");
   t.objectInput(Plugs::regions).doc("Regions (voronoiRegion.regions).");
   t.input(Plugs::spacing, 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2.");
   t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
@@ -47,8 +46,7 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
   t.output(Plugs::minAngle).doc("Smallest triangle angle (degrees).");
   t.output(Plugs::rebuiltGroups).doc("Groups meshed anew by the last evaluation.");
   t.affects({Plugs::regions, Plugs::spacing, Plugs::growth, Plugs::maxSize, Plugs::angleBound},
-            {Plugs::regionMeshes, Plugs::vertexCount, Plugs::triangleCount, Plugs::minAngle,
-             Plugs::rebuiltGroups});
+            {Plugs::regionMeshes, Plugs::vertexCount, Plugs::triangleCount, Plugs::minAngle, Plugs::rebuiltGroups});
 }
 
 void Remesh::compute(graph::ComputeContext& c) const {

@@ -31,17 +31,16 @@ void Skin::declare(graph::NodeTypeBuilder& t) {
   t.objectInput(Plugs::restMesh).doc("The rest mesh: a Mesh or MergedMesh with skin weights and normals.");
   t.objectInput(Plugs::skeleton).doc("The skeleton.");
   t.objectInput(Plugs::pose).doc("The pose (pose.pose).");
-  t.objectInput(Plugs::deformation)
-      .doc("The frame's wrinkle displacement (wrinkleDeformer.deformation); unconnected = none.");
+  t.objectInput(Plugs::deformation).doc("The frame's wrinkle displacement (wrinkleDeformer.deformation); unconnected = none.");
   t.input(Plugs::method, "lbs").choices({"lbs", "dqs"}).doc("lbs: linear blend skinning (glTF's); dqs: dual quaternions.");
   t.input(Plugs::wrinkleNormals, true).doc("Tilt the normals with the wrinkle's slope (shading).");
   t.input(Plugs::foldGuard, true)
       .doc("Lower the depth where the wrinkle would turn over a triangle that bare skinning leaves the right way up.");
   t.objectOutput(Plugs::mesh).doc("The posed, wrinkled mesh.");
   t.output(Plugs::foldGuardCapped).doc("Depth stations the fold guard lowered this frame.");
-  t.affects({Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method,
-             Plugs::wrinkleNormals, Plugs::foldGuard},
-            {Plugs::mesh, Plugs::foldGuardCapped});
+  t.affects(
+      {Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method, Plugs::wrinkleNormals, Plugs::foldGuard},
+      {Plugs::mesh, Plugs::foldGuardCapped});
 }
 
 void Skin::compute(graph::ComputeContext& c) const {
@@ -56,8 +55,8 @@ void Skin::compute(graph::ComputeContext& c) const {
   if (deformation && deformation->binding->merged.get() != rest.get())
     throw std::invalid_argument("input 'deformation' was bound to another mesh than input 'restMesh'");
   animation::FrameEvaluatorOptions options;
-  options.skinning = c.get(Plugs::method) == "dqs" ? animation::SkinningMethod::DualQuaternion
-                                                           : animation::SkinningMethod::LinearBlend;
+  options.skinning =
+      c.get(Plugs::method) == "dqs" ? animation::SkinningMethod::DualQuaternion : animation::SkinningMethod::LinearBlend;
   options.wrinkle_mode = deformation ? deformation->mode : animation::WrinkleMode::RestSpace;
   options.fold_guard = c.get(Plugs::foldGuard);
   options.wrinkle_normals = c.get(Plugs::wrinkleNormals);
@@ -88,9 +87,7 @@ void Skin::compute(graph::ComputeContext& c) const {
     try {
       cache->evaluator = std::make_unique<animation::FrameEvaluator>(
           *restMesh, skeleton->skeleton, binding ? binding->binding : animation::WrinkleBinding{}, options);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument(std::string("input 'restMesh': ") + e.what());
-    }
+    } catch (const std::exception& e) { throw std::invalid_argument(std::string("input 'restMesh': ") + e.what()); }
   }
   result->rest = rest;
   result->restMesh = restMesh;

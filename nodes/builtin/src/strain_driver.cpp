@@ -37,22 +37,25 @@ struct StrainBindingObject final : graph::Object {
     for (const auto& l : binding.lines) samples += l.samples.size();
     return std::to_string(binding.lines.size()) + " lines, " + std::to_string(samples) + " strain samples";
   }
-  bool matches(const graph::ObjectPtr& r, const std::shared_ptr<const LineSetObject>& l, const mesh::StrainShrinkOptions& o) const {
-    return rest == r && lines == l && options.neighbourhood == o.neighbourhood &&
-           options.sample_spacing == o.sample_spacing && options.smoothing == o.smoothing;
+  bool matches(const graph::ObjectPtr& r, const std::shared_ptr<const LineSetObject>& l,
+               const mesh::StrainShrinkOptions& o) const {
+    return rest == r && lines == l && options.neighbourhood == o.neighbourhood && options.sample_spacing == o.sample_spacing &&
+           options.smoothing == o.smoothing;
   }
 };
 
 namespace {
 
-std::shared_ptr<const StrainBindingObject> bindLines(const graph::ObjectPtr& rest, const std::shared_ptr<const LineSetObject>& lines,
+std::shared_ptr<const StrainBindingObject> bindLines(const graph::ObjectPtr& rest,
+                                                     const std::shared_ptr<const LineSetObject>& lines,
                                                      const mesh::StrainShrinkOptions& options) {
   const mesh::TriangleMesh& base = static_cast<const MeshObject&>(*rest).mesh;
   std::vector<mesh::StrainLine> strainLines;
   for (size_t l = 0; l < lines->set.lines.size(); ++l) {
     const region::WrinkleLine& line = lines->set.lines[l];
     if (lines->chart.size() != lines->set.lines.size() || lines->chart[l] < 0)
-      throw std::invalid_argument("line '" + line.name + "': the line set was built without a base mesh (connect it to wrinkleLines.mesh)");
+      throw std::invalid_argument("line '" + line.name +
+                                  "': the line set was built without a base mesh (connect it to wrinkleLines.mesh)");
     strainLines.push_back({line.points, region::reachModel(line), lines->chart[l], line.name});
   }
   auto object = std::make_shared<StrainBindingObject>();
@@ -73,10 +76,10 @@ const mesh::Positions& deformedPositions(const graph::Object& deformed, const gr
   const bool sameMesh = posed && posed->rest == rest;
   if (!sameMesh && (positions.rows() != base.vertexCount() || topology->triangles.rows() != base.triangles.rows() ||
                     topology->triangles != base.triangles))
-    throw std::invalid_argument("input 'deformedMesh' (" + std::to_string(positions.rows()) + " vertices, " +
-                                std::to_string(topology->triangleCount()) + " triangles) does not have the topology of input 'restMesh' (" +
-                                std::to_string(base.vertexCount()) + " vertices, " + std::to_string(base.triangleCount()) +
-                                " triangles): deform the base mesh, not the merged one");
+    throw std::invalid_argument(
+        "input 'deformedMesh' (" + std::to_string(positions.rows()) + " vertices, " + std::to_string(topology->triangleCount()) +
+        " triangles) does not have the topology of input 'restMesh' (" + std::to_string(base.vertexCount()) + " vertices, " +
+        std::to_string(base.triangleCount()) + " triangles): deform the base mesh, not the merged one");
   return positions;
 }
 
@@ -91,31 +94,39 @@ void appendStationShrink(const mesh::StrainLineBinding& samples, const mesh::Lin
   for (double s : stations) {
     const region::StationBracket at = region::bracketArc(arc, s);
     const size_t k = static_cast<size_t>(at.station);
-    out.push_back(at.fraction > 0.0 ? (1.0 - at.fraction) * measured.sample_shrink[k] + at.fraction * measured.sample_shrink[k + 1]
-                                    : measured.sample_shrink[k]);
+    out.push_back(at.fraction > 0.0
+                      ? (1.0 - at.fraction) * measured.sample_shrink[k] + at.fraction * measured.sample_shrink[k + 1]
+                      : measured.sample_shrink[k]);
   }
 }
 
 }  // namespace
 
 void StrainDriver::declare(graph::NodeTypeBuilder& t) {
-  t.doc("Skin shrink ratio S of every wrinkle line measured on the deformed base mesh: the stretch of the "
-        "skin across the line, area-weighted around it and smoothed along it (same outputs as wrinkleDriver).");
+  t.doc(
+      "Skin shrink ratio S of every wrinkle line measured on the deformed base mesh: the stretch of the "
+      "skin across the line, area-weighted around it and smoothed along it (same outputs as wrinkleDriver).");
   t.objectInput(Plugs::lineSet).doc("Lines built on the base mesh (wrinkleLines.lineSet).");
   t.objectInput(Plugs::restMesh).doc("The base mesh the lines were drawn on (meshSource.mesh).");
-  t.objectInput(Plugs::deformedMesh).doc("The base mesh deformed (skin.mesh of a skin node on the base mesh, or a Mesh of its topology).");
+  t.objectInput(Plugs::deformedMesh)
+      .doc("The base mesh deformed (skin.mesh of a skin node on the base mesh, or a Mesh of its topology).");
   const mesh::StrainShrinkOptions defaults;
-  t.input(Plugs::neighbourhood, defaults.neighbourhood).minimum(1e-6).doc("Radius of the area average around a sample, in units of the line's reach.");
-  t.input(Plugs::sampleSpacing, defaults.sample_spacing).minimum(1e-6).doc("Largest gap between samples along a line, in units of its reach.");
-  t.input(Plugs::smoothing, defaults.smoothing).minimum(0.0).doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
+  t.input(Plugs::neighbourhood, defaults.neighbourhood)
+      .minimum(1e-6)
+      .doc("Radius of the area average around a sample, in units of the line's reach.");
+  t.input(Plugs::sampleSpacing, defaults.sample_spacing)
+      .minimum(1e-6)
+      .doc("Largest gap between samples along a line, in units of its reach.");
+  t.input(Plugs::smoothing, defaults.smoothing)
+      .minimum(0.0)
+      .doc("Half-width of the smoothing along the line, in units of its reach (0 = none).");
   t.output(Plugs::shrink).doc("S per line (arc-length mean over its samples).");
   t.output(Plugs::stationShrink)
       .doc("S per depth station (the lineSet's stations, wrinkleLines.stationArc): S along the lines, for wrinkleSolver.shrink.");
   t.output(Plugs::angle).doc("Per line pi |1 - S| (radians): the joint driver's ratio-mode bend for that S.");
   t.output(Plugs::side).doc("Per line: 1 compressed (inner side), -1 stretched, 0 unchanged.");
   t.objectOutput(Plugs::binding).doc("Samples and neighbourhoods (reused while the rest data is the same).");
-  t.affects({Plugs::lineSet, Plugs::restMesh, Plugs::deformedMesh, Plugs::neighbourhood, Plugs::sampleSpacing,
-             Plugs::smoothing},
+  t.affects({Plugs::lineSet, Plugs::restMesh, Plugs::deformedMesh, Plugs::neighbourhood, Plugs::sampleSpacing, Plugs::smoothing},
             {Plugs::shrink, Plugs::stationShrink, Plugs::angle, Plugs::side, Plugs::binding});
 }
 
@@ -137,9 +148,7 @@ void StrainDriver::compute(graph::ComputeContext& c) const {
   std::vector<mesh::LineStrainShrink> measured;
   try {
     measured = mesh::measureStrainShrink(binding->binding, deformedPositions(*deformed, rest));
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("input 'deformedMesh': ") + e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw std::invalid_argument(std::string("input 'deformedMesh': ") + e.what()); }
   const size_t n = measured.size();
   std::vector<double> shrink(n), angle(n);
   std::vector<Int> side(n);

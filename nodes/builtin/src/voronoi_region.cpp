@@ -8,8 +8,7 @@ namespace {
 
 // The group's lines are the same lines (in what a region reads of them), with the same ids, as in
 // the set a region was built from.
-bool sameGroup(const region::LineSet& now, int group, const region::LineSet& before,
-               const region::Region& built) {
+bool sameGroup(const region::LineSet& now, int group, const region::LineSet& before, const region::Region& built) {
   const auto& ids = now.groups[group];
   if (built.group != group || built.lines != ids) return false;
   for (int id : ids) {
@@ -23,14 +22,12 @@ bool sameGroup(const region::LineSet& now, int group, const region::LineSet& bef
 void VoronoiRegion::declare(graph::NodeTypeBuilder& t) {
   t.doc("Deformation region of each line group from the segment Voronoi diagram (paper section 3.2).");
   t.objectInput(Plugs::lineSet).doc("Validated lines (wrinkleLines.lineSet).");
-  t.input(Plugs::levels, region::RegionOptions{}.levels).minimum(1e-9)
-      .doc("Contour levels x / a; the reach is always added.");
+  t.input(Plugs::levels, region::RegionOptions{}.levels).minimum(1e-9).doc("Contour levels x / a; the reach is always added.");
   t.input(Plugs::arcTolerance, 0.01).minimum(1e-6).doc("Chord error of arcs, as a fraction of a.");
   t.objectOutput(Plugs::regions).doc("Region of every group.");
   t.output(Plugs::groupCount).doc("Number of groups.");
   t.output(Plugs::rebuiltGroups).doc("Groups computed anew by the last evaluation.");
-  t.affects({Plugs::lineSet, Plugs::levels, Plugs::arcTolerance},
-            {Plugs::regions, Plugs::groupCount, Plugs::rebuiltGroups});
+  t.affects({Plugs::lineSet, Plugs::levels, Plugs::arcTolerance}, {Plugs::regions, Plugs::groupCount, Plugs::rebuiltGroups});
 }
 
 void VoronoiRegion::compute(graph::ComputeContext& c) const {

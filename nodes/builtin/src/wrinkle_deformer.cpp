@@ -90,12 +90,14 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
 }  // namespace
 
 void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
-  t.doc("The wrinkle displacement of the frame: each wrinkle vertex moves by h(t) phi(x0/a0) taper "
-        "along its rest normal, in rest space before skinning or along the skinned normal after it.");
+  t.doc(
+      "The wrinkle displacement of the frame: each wrinkle vertex moves by h(t) phi(x0/a0) taper "
+      "along its rest normal, in rest space before skinning or along the skinned normal after it.");
   t.objectInput(Plugs::merged).doc("The merged mesh (merge.merged).");
   t.input(Plugs::depth, std::vector<double>{})
       .doc("h per depth station (wrinkleSolver.stationDepth) or per line (wrinkleSolver.depth); empty = all 0.");
-  t.input(Plugs::mode, "restSpace").choices({"restSpace", "skinnedNormal"})
+  t.input(Plugs::mode, "restSpace")
+      .choices({"restSpace", "skinnedNormal"})
       .doc("restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal.");
   t.objectOutput(Plugs::binding).doc("Per-vertex weights and directions (bind time).");
   t.objectOutput(Plugs::deformation).doc("This frame's displacement.");
@@ -114,13 +116,13 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   const int lineCount = binding->binding.line_count;
   auto deformation = std::make_shared<WrinkleDeformationObject>();
   deformation->binding = binding;
-  deformation->mode = c.get(Plugs::mode) == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal
-                                                                    : animation::WrinkleMode::RestSpace;
+  deformation->mode =
+      c.get(Plugs::mode) == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal : animation::WrinkleMode::RestSpace;
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
-  const std::vector<double> perStation =
-      depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
-      : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count() ? region::stationsFromLines(stations, depth)
-                                                                                      : depth;
+  const std::vector<double> perStation = depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
+                                         : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count()
+                                             ? region::stationsFromLines(stations, depth)
+                                             : depth;
   if (static_cast<int>(perStation.size()) != stations.count())
     throw std::invalid_argument("input 'depth' has " + std::to_string(depth.size()) + " entries; the lines have " +
                                 std::to_string(lineCount) + " lines and " + std::to_string(stations.count()) +
@@ -128,9 +130,7 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   deformation->depths = Eigen::Map<const Eigen::VectorXd>(perStation.data(), static_cast<Eigen::Index>(perStation.size()));
   try {
     animation::validateWrinkleDepths(binding->binding, deformation->depths, binding->lineNames);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string("input 'depth': ") + e.what());
-  }
+  } catch (const std::exception& e) { throw std::invalid_argument(std::string("input 'depth': ") + e.what()); }
   c.set(Plugs::maxDepth, lineCount ? deformation->depths.maxCoeff() : 0.0);
   c.set(Plugs::binding, binding);
   c.set(Plugs::deformation, std::move(deformation));

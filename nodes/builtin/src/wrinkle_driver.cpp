@@ -36,14 +36,17 @@ int parentOf(const region::WrinkleLine& line, int joint, const mesh::Skeleton& s
 }  // namespace
 
 void WrinkleDriver::declare(graph::NodeTypeBuilder& t) {
-  t.doc("Skin shrink ratio S of every wrinkle line from the bend of its joint against its parent "
-        "joint at the current pose (the jointAngleDriver of each line, fed by skeleton and pose).");
+  t.doc(
+      "Skin shrink ratio S of every wrinkle line from the bend of its joint against its parent "
+      "joint at the current pose (the jointAngleDriver of each line, fed by skeleton and pose).");
   t.objectInput(Plugs::lineSet).doc("Lines with their joints (wrinkleLines.lineSet).");
   t.objectInput(Plugs::skeleton).doc("The skeleton.");
   t.objectInput(Plugs::pose).doc("The current pose (pose.pose).");
-  t.input(Plugs::mode, "ratio").choices({"ratio", "arcLength"})
+  t.input(Plugs::mode, "ratio")
+      .choices({"ratio", "arcLength"})
       .doc("ratio: S = beta'/beta on the point's side; arcLength: S = 1 -/+ d theta / width.");
-  t.input(Plugs::measure, "swing").choices({"swing", "axisAngle"})
+  t.input(Plugs::measure, "swing")
+      .choices({"swing", "axisAngle"})
       .doc("swing: ignore twist about the bone; axisAngle: the whole relative rotation.");
   t.input(Plugs::width, 0.0).minimum(0.0).doc("arcLength mode: skin region width (model units); 0 = each line's 2 A.");
   t.output(Plugs::shrink).doc("S per line (mean over its points).");
@@ -64,10 +67,8 @@ void WrinkleDriver::compute(graph::ComputeContext& c) const {
   const auto rest = mesh::jointGlobalRestTransforms(s);
   const auto current = animation::globalJointTransforms(s, pose->pose);
   profile::JointShrinkOptions options;
-  options.mode = c.get(Plugs::mode) == "arcLength" ? profile::ShrinkMode::arc_length
-                                                          : profile::ShrinkMode::angle_ratio;
-  options.bend.measure = c.get(Plugs::measure) == "axisAngle" ? profile::BendMeasure::axis_angle
-                                                                     : profile::BendMeasure::swing;
+  options.mode = c.get(Plugs::mode) == "arcLength" ? profile::ShrinkMode::arc_length : profile::ShrinkMode::angle_ratio;
+  options.bend.measure = c.get(Plugs::measure) == "axisAngle" ? profile::BendMeasure::axis_angle : profile::BendMeasure::swing;
   const double width = c.get(Plugs::width);
 
   const size_t n = lines->set.lines.size();
@@ -80,16 +81,15 @@ void WrinkleDriver::compute(graph::ComputeContext& c) const {
     if (joint < 0) throw std::invalid_argument("line '" + line.name + "': unknown joint '" + line.joint + "'");
     const int parent = parentOf(line, joint, s);
     if (lines->restPoints.size() != n)
-      throw std::invalid_argument("line '" + line.name + "': the line set has no rest points (connect a base mesh to wrinkleLines.mesh)");
+      throw std::invalid_argument("line '" + line.name +
+                                  "': the line set has no rest points (connect a base mesh to wrinkleLines.mesh)");
     profile::JointTransforms transforms{rigid(rest[static_cast<size_t>(parent)]), rigid(rest[static_cast<size_t>(joint)]),
                                         rigid(current[static_cast<size_t>(parent)]), rigid(current[static_cast<size_t>(joint)])};
     options.region_width = width > 0 ? width : 2.0 * region::reachModel(line);
     profile::JointShrink result;
     try {
       result = profile::jointShrinkRatios(transforms, lines->restPoints[l], options);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument("line '" + line.name + "': " + e.what());
-    }
+    } catch (const std::exception& e) { throw std::invalid_argument("line '" + line.name + "': " + e.what()); }
     double sum = 0;
     int sides = 0;
     for (size_t k = 0; k < result.shrink.size(); ++k) {

@@ -21,34 +21,37 @@ using graph::Vec2;
 
 void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.doc("Wrinkle lines drawn in UV (paper section 3.1), validated, noded at junctions and grouped.");
-  t.input(Plugs::lines, Json::array()).doc("Array of line records: " + region::lineFieldKeys() + " (furrow/region/line_fields.h).");
-  t.objectInput(Plugs::mesh)
-      .doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
+  t.input(Plugs::lines, Json::array())
+      .doc("Array of line records: " + region::lineFieldKeys() + " (furrow/region/line_fields.h).");
+  t.objectInput(Plugs::mesh).doc("Optional base mesh: gives each line's UV-to-model scale and the UV charts lines must lie in.");
   t.input(Plugs::sigma, 1.0).minimum(1e-12).doc("UV-to-model scale for lines without one when no mesh is connected.");
   t.input(Plugs::chartMin, Vec2(0, 0)).doc("UV chart lower corner (without a mesh).");
   t.input(Plugs::chartMax, Vec2(1, 1)).doc("UV chart upper corner (without a mesh).");
   t.input(Plugs::snapTolerance, 1e-4).minimum(0.0).doc("UV distance under which line ends snap.");
   t.input(Plugs::simplifyTolerance, region::LineValidationOptions{}.simplify_tolerance)
       .range(0.0, 0.5)
-      .doc("Stroke cleaning tolerance as a fraction of each line's a0 (model units): drawn points closer than it to the cleaned line are dropped.");
-  t.input(Plugs::stationSpacing, region::LineStationOptions{}.spacing).minimum(1e-3)
+      .doc(
+          "Stroke cleaning tolerance as a fraction of each line's a0 (model units): drawn points closer than it to the cleaned "
+          "line are dropped.");
+  t.input(Plugs::stationSpacing, region::LineStationOptions{}.spacing)
+      .minimum(1e-3)
       .doc("Largest gap between depth stations along a line, in multiples of its reach.");
-  t.input(Plugs::junctionBlend, region::LineStationOptions{}.blend).minimum(1e-3)
+  t.input(Plugs::junctionBlend, region::LineStationOptions{}.blend)
+      .minimum(1e-3)
       .doc("Length over which lines that meet blend to one depth, either side of the meeting point, in multiples of a0.");
   t.objectOutput(Plugs::lineSet).doc("Validated, noded, grouped lines.");
   t.output(Plugs::groupCount).doc("Number of line groups (one region each).");
   t.output(Plugs::lineNames).doc("Line names, in line order.");
   t.output(Plugs::lineSigma).doc("UV-to-model scale per line.");
   t.output(Plugs::anisotropy).doc("UV layout anisotropy under each line.");
-  t.output(Plugs::lineDeviation)
-      .doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
+  t.output(Plugs::lineDeviation).doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
   t.output(Plugs::droppedPoints).doc("Per line: drawn points removed by stroke cleaning.");
   t.output(Plugs::stationLine).doc("Per depth station: its line.");
   t.output(Plugs::stationArc).doc("Per depth station: its arc length along its line (model units).");
   t.affects({Plugs::lines, Plugs::mesh, Plugs::sigma, Plugs::chartMin, Plugs::chartMax, Plugs::snapTolerance,
              Plugs::simplifyTolerance, Plugs::stationSpacing, Plugs::junctionBlend},
-            {Plugs::lineSet, Plugs::groupCount, Plugs::lineNames, Plugs::lineSigma, Plugs::anisotropy,
-             Plugs::lineDeviation, Plugs::droppedPoints, Plugs::stationLine, Plugs::stationArc});
+            {Plugs::lineSet, Plugs::groupCount, Plugs::lineNames, Plugs::lineSigma, Plugs::anisotropy, Plugs::lineDeviation,
+             Plugs::droppedPoints, Plugs::stationLine, Plugs::stationArc});
 }
 
 namespace {
@@ -85,13 +88,15 @@ void checkLinesOnCharts(const region::LineSet& set, const BaseUv& uv, const std:
     for (size_t k = 0; k < line.points.size(); ++k) {
       const int source = set.source_index[i][k];
       const std::string where = "node '" + node + "': line '" + line.name + "' (#" + std::to_string(i) + "), " +
-                                (source >= 0 ? "point " + std::to_string(source) : "junction point") + " " + formatUv(line.points[k]);
+                                (source >= 0 ? "point " + std::to_string(source) : "junction point") + " " +
+                                formatUv(line.points[k]);
       const auto at = uv.locator.locate(line.points[k]);
       if (!at) {
         const auto near = uv.locator.nearest(line.points[k], chart[i]);
-        throw std::invalid_argument(where + " lies outside every UV chart of the base mesh (" +
-                                    (near ? std::to_string(near->distance) + " UV from chart " + std::to_string(chart[i]) : std::string("no chart")) +
-                                    "); move it inside");
+        throw std::invalid_argument(
+            where + " lies outside every UV chart of the base mesh (" +
+            (near ? std::to_string(near->distance) + " UV from chart " + std::to_string(chart[i]) : std::string("no chart")) +
+            "); move it inside");
       }
       const int c = uv.charts.triangle_chart[static_cast<size_t>(at->triangle)];
       if (c != chart[i])
@@ -112,9 +117,8 @@ void checkLinesOnCharts(const region::LineSet& set, const BaseUv& uv, const std:
 // The node's line records with its sigma and chart inputs, parsed as a lines document.
 region::LinesDocument parseLineRecords(graph::ComputeContext& c, const Json& records) {
   const Vec2 lo = c.get(Plugs::chartMin), hi = c.get(Plugs::chartMax);
-  Json document = {{"lines", records},
-                   {"sigma", c.get(Plugs::sigma)},
-                   {"chart", {{"min", {lo.x(), lo.y()}}, {"max", {hi.x(), hi.y()}}}}};
+  Json document = {
+      {"lines", records}, {"sigma", c.get(Plugs::sigma)}, {"chart", {{"min", {lo.x(), lo.y()}}, {"max", {hi.x(), hi.y()}}}}};
   return region::parseLinesJson(document, "node '" + c.nodeName() + "' lines");
 }
 
@@ -124,9 +128,8 @@ void measureLinesOnMesh(graph::ComputeContext& c, const BaseUv& uv, const Json& 
                         std::vector<int>& chart, std::vector<double>& anisotropy, region::LineValidationOptions& options) {
   for (size_t i = 0; i < parsed.lines.size(); ++i) {
     auto& line = parsed.lines[i];
-    const rig::LineScale scale =
-        rig::estimateLineScale(uv.base, uv.locator, uv.charts.triangle_chart, line.name, line.points,
-                               scaleSamplesPerSegment(line.points.size()));
+    const rig::LineScale scale = rig::estimateLineScale(uv.base, uv.locator, uv.charts.triangle_chart, line.name, line.points,
+                                                        scaleSamplesPerSegment(line.points.size()));
     if (!records[i].contains("sigma")) line.sigma = scale.sigma;
     chart[i] = scale.chart;
     anisotropy[i] = scale.anisotropy;
@@ -224,8 +227,7 @@ void WrinkleLines::compute(graph::ComputeContext& c) const {
   if (const auto meshObject = c.getOptional(Plugs::mesh)) uv = std::make_unique<BaseUv>(meshObject->mesh);
   if (uv) measureLinesOnMesh(c, *uv, records, parsed, chart, anisotropy, options);
   object->set = region::validateLines(parsed.lines, options);
-  if (uv && shareGroupSigma(object->set, records, parsed))
-    object->set = region::validateLines(std::move(parsed.lines), options);
+  if (uv && shareGroupSigma(object->set, records, parsed)) object->set = region::validateLines(std::move(parsed.lines), options);
   if (uv) {
     checkLinesOnCharts(object->set, *uv, chart, c.nodeName());
     object->restPoints = liftLines(object->set, *uv, chart);

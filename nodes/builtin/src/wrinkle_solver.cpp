@@ -12,28 +12,31 @@
 namespace furrow::nodes {
 
 void WrinkleSolver::declare(graph::NodeTypeBuilder& t) {
-  t.doc("Depth of every wrinkle line at the current pose from its rest profile and its skin shrink "
-        "ratio (paper section 4.1), with each line's a0, h0, reach, gain and depth limit; per line or "
-        "along the lines (per depth station), lines that meet sharing one depth at the meeting point.");
+  t.doc(
+      "Depth of every wrinkle line at the current pose from its rest profile and its skin shrink "
+      "ratio (paper section 4.1), with each line's a0, h0, reach, gain and depth limit; per line or "
+      "along the lines (per depth station), lines that meet sharing one depth at the meeting point.");
   t.objectInput(Plugs::lineSet).doc("The lines (wrinkleLines.lineSet).");
   t.input(Plugs::shrink, std::vector<double>{})
       .doc("S per line (wrinkleDriver.shrink, strainDriver.shrink) or per depth station (strainDriver.stationShrink).");
-  t.input(Plugs::method, "exact").choices({"exact", "approx"})
+  t.input(Plugs::method, "exact")
+      .choices({"exact", "approx"})
       .doc("exact: keep the skin length (Newton on Eq. 6); approx: Eq. 9.");
-  t.input(Plugs::depthLimitKnee, 0.5).range(0.0, 0.999)
+  t.input(Plugs::depthLimitKnee, 0.5)
+      .range(0.0, 0.999)
       .doc("For lines with a depthLimit L: depths up to knee * L pass unchanged, above they saturate towards L.");
   t.input(Plugs::warmStart, false)
-      .doc("No effect (kept for older rig files): the exact solve starts from a precomputed inverse of the arc "
-           "length and takes 0 Newton steps.");
-  t.output(Plugs::depth)
-      .doc("h per line (model units); with S per station, the arc-length mean of the line's station depths.");
+      .doc(
+          "No effect (kept for older rig files): the exact solve starts from a precomputed inverse of the arc "
+          "length and takes 0 Newton steps.");
+  t.output(Plugs::depth).doc("h per line (model units); with S per station, the arc-length mean of the line's station depths.");
   t.output(Plugs::stationDepth)
       .doc("h per depth station (model units), equal at the stations where lines meet (their mean): wrinkleDeformer.depth.");
   t.output(Plugs::halfWidth).doc("a per entry of shrink (model units).");
   declareDiagnostics(t, "entry of shrink");
   t.affects({Plugs::lineSet, Plugs::shrink, Plugs::method, Plugs::depthLimitKnee, Plugs::warmStart},
-            {Plugs::depth, Plugs::stationDepth, Plugs::halfWidth, SolvedDiagnostics::stretched,
-             SolvedDiagnostics::iterations, SolvedDiagnostics::depthLimited, SolvedDiagnostics::depthRatio});
+            {Plugs::depth, Plugs::stationDepth, Plugs::halfWidth, SolvedDiagnostics::stretched, SolvedDiagnostics::iterations,
+             SolvedDiagnostics::depthLimited, SolvedDiagnostics::depthRatio});
 }
 
 namespace {
@@ -58,8 +61,7 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
   if (shrink.size() != n && !perStation)
     throw std::invalid_argument("input 'shrink' has " + std::to_string(shrink.size()) + " entries; the line set has " +
                                 std::to_string(n) + " lines and " + std::to_string(stationCount) + " depth stations");
-  const auto method = c.get(Plugs::method) == "approx" ? profile::SolveMethod::approximate
-                                                               : profile::SolveMethod::exact;
+  const auto method = c.get(Plugs::method) == "approx" ? profile::SolveMethod::approximate : profile::SolveMethod::exact;
   const double knee = c.get(Plugs::depthLimitKnee);
   const std::vector<double>* warm = c.previous(SolvedDiagnostics::depthRatio);
   const bool useWarm = c.get(Plugs::warmStart) && warm && warm->size() == shrink.size();
@@ -80,9 +82,9 @@ void WrinkleSolver::compute(graph::ComputeContext& c) const {
       if (!restProfile[l]) restProfile[l].emplace(line.a0, line.h0, line.reach);
       solved.store(e, profile::solveProfile(*restProfile[l], shrink[e], options));
     } catch (const std::exception& ex) {
-      throw std::invalid_argument("line '" + line.name + "'" +
-                                  (perStation ? " at station " + std::to_string(e - static_cast<size_t>(stations.offset[l])) : "") +
-                                  ": " + ex.what());
+      throw std::invalid_argument(
+          "line '" + line.name + "'" +
+          (perStation ? " at station " + std::to_string(e - static_cast<size_t>(stations.offset[l])) : "") + ": " + ex.what());
     }
     limitedLine[l] |= solved.depthLimited[e] ? 1 : 0;
   }

@@ -46,11 +46,12 @@ std::vector<Cdt::Vertex_handle> insertBand(const BandInput& input, Cdt& cdt) {
     handle[i] = v;
     hint = v->face();
   }
-  for (const auto& c : input.constraints) cdt.insert_constraint(handle[static_cast<size_t>(c[0])], handle[static_cast<size_t>(c[1])]);
+  for (const auto& c : input.constraints)
+    cdt.insert_constraint(handle[static_cast<size_t>(c[0])], handle[static_cast<size_t>(c[1])]);
   for (auto v : cdt.finite_vertex_handles())
     if (v->info().id < 0)
-      throw std::runtime_error("merge band: boundary constraints cross at " +
-                               describe({v->point().x(), v->point().y()}) + " (cut boundary meets region boundary)");
+      throw std::runtime_error("merge band: boundary constraints cross at " + describe({v->point().x(), v->point().y()}) +
+                               " (cut boundary meets region boundary)");
   for (const auto& c : input.constraints)
     if (!cdt.is_edge(handle[static_cast<size_t>(c[0])], handle[static_cast<size_t>(c[1])]))
       throw std::runtime_error("merge band: constraint " + describe(input.points[static_cast<size_t>(c[0])]) + " - " +
@@ -122,8 +123,7 @@ std::vector<char> keptFaces(const Cdt& cdt, const FaceList& list, const BandInpu
 
 }  // namespace
 
-std::vector<std::array<int, 3>> triangulateBand(const BandInput& input,
-                                                const std::function<bool(const Eigen::Vector2d&)>& keep) {
+std::vector<std::array<int, 3>> triangulateBand(const BandInput& input, const std::function<bool(const Eigen::Vector2d&)>& keep) {
   Cdt cdt;
   insertBand(input, cdt);
   FaceList list;

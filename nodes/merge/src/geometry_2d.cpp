@@ -37,7 +37,8 @@ double triangleDistance(const SegmentGrid& grid, const std::array<Vec2, 3>& t, d
 double pointDistance(const SegmentGrid& grid, const Vec2& p, double radius) {
   Box box;
   box.add(p);
-  return nearestWithin(grid, box.inflated(radius), radius, [&](const Vec2& a, const Vec2& b) { return pointSegmentDistance(p, a, b); });
+  return nearestWithin(grid, box.inflated(radius), radius,
+                       [&](const Vec2& a, const Vec2& b) { return pointSegmentDistance(p, a, b); });
 }
 
 }  // namespace furrow::merge::detail

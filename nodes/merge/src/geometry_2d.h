@@ -35,17 +35,17 @@ inline bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const
   const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
   const auto onSegment = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on [p, q], given collinear
-    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
-           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= r.y() &&
+           r.y() <= std::max(p.y(), q.y());
   };
-  return (d1 == 0 && onSegment(c, d, a)) || (d2 == 0 && onSegment(c, d, b)) ||
-         (d3 == 0 && onSegment(a, b, c)) || (d4 == 0 && onSegment(a, b, d));
+  return (d1 == 0 && onSegment(c, d, a)) || (d2 == 0 && onSegment(c, d, b)) || (d3 == 0 && onSegment(a, b, c)) ||
+         (d4 == 0 && onSegment(a, b, d));
 }
 
 inline double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (segmentsIntersect(a, b, c, d)) return 0.0;
-  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d),
-                   pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)});
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+                   pointSegmentDistance(d, a, b)});
 }
 
 // Closed triangle (either orientation).

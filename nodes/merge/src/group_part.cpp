@@ -36,7 +36,8 @@ void liftVertex(const LiftInputs& in, long i, const SkinPlacement& placed, long 
   const mesh::TriangleMesh& base = in.base;
   const region::RegionMesh& rm = in.rm;
   const Eigen::Vector2d uv = placed.uv[static_cast<size_t>(k)];
-  const mesh::UvLocation loc = uv == rm.uv.row(i).transpose() ? *part.work.location[static_cast<size_t>(i)] : locateInChart(in, uv);
+  const mesh::UvLocation loc =
+      uv == rm.uv.row(i).transpose() ? *part.work.location[static_cast<size_t>(i)] : locateInChart(in, uv);
   std::array<Eigen::Vector3d, 3> p, nn;
   for (int c = 0; c < 3; ++c) {
     p[static_cast<size_t>(c)] = base.positions.row(base.triangles(loc.triangle, c)).transpose();
@@ -51,7 +52,8 @@ void liftVertex(const LiftInputs& in, long i, const SkinPlacement& placed, long 
   m.uvs.row(k) = uv.transpose();
   if (base.hasSkin()) {
     const SkinInfluences s = blendSkin(base, loc.triangle, b);
-    for (int c = 0; c < 4; ++c) m.joints(k, c) = s.joints[static_cast<size_t>(c)], m.weights(k, c) = s.weights[static_cast<size_t>(c)];
+    for (int c = 0; c < 4; ++c)
+      m.joints(k, c) = s.joints[static_cast<size_t>(c)], m.weights(k, c) = s.weights[static_cast<size_t>(c)];
   }
   WrinkleAttributes& wa = part.wrinkle;
   const size_t o = static_cast<size_t>(k);
@@ -113,8 +115,8 @@ MergeGroupPart mergeGroupPart(const mesh::TriangleMesh& base, const MergeBaseInd
   w.h = medianLength(rm.uv, full);
   clipToChart(rm, full, index.locator, index.chart_boundary[static_cast<size_t>(w.chart)], options.clip_margin * w.h, w);
   if (w.clipped_triangles == rm.triangles.rows())
-    throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " + std::to_string(w.chart) +
-                     " away from its boundary (the whole region was clipped)");
+    throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " +
+                     std::to_string(w.chart) + " away from its boundary (the whole region was clipped)");
   // 3. The base triangles it cuts; 6. its lifted vertices; its triangles, oriented like the chart.
   part.cut = cutTrianglesOfGroup(base, index.charts.triangle_chart, rm, w, options.cut_margin);
   liftGroup(base, index, rm, lines, options, part);

@@ -52,14 +52,13 @@ Numbering numberVertices(const std::vector<char>& keep_base, int new_count) {
   return out;
 }
 
-
 bool sameChartOptions(const mesh::UvChartOptions& a, const mesh::UvChartOptions& b) {
   return a.weld_tolerance == b.weld_tolerance && a.uv_tolerance == b.uv_tolerance;
 }
 
 bool sameOptions(const MergeOptions& a, const MergeOptions& b) {
-  return a.lift == b.lift && a.profile_distance == b.profile_distance && a.cut_margin == b.cut_margin && a.clip_margin == b.clip_margin &&
-         a.clip_fade_length == b.clip_fade_length && sameChartOptions(a.charts, b.charts);
+  return a.lift == b.lift && a.profile_distance == b.profile_distance && a.cut_margin == b.cut_margin &&
+         a.clip_margin == b.clip_margin && a.clip_fade_length == b.clip_fade_length && sameChartOptions(a.charts, b.charts);
 }
 
 // Every group's part: the previous merge's where it applies (merge_regions.h), else computed.
@@ -67,8 +66,8 @@ void collectParts(const mesh::TriangleMesh& base, const std::vector<MergeGroup>&
                   const MergeOptions& options, const MergeReuse* previous, IncrementalMerge& result) {
   MergeReuse& reuse = result.reuse;
   reuse.base = &base, reuse.options = options, reuse.options.line_set = nullptr;
-  const bool same_base = previous && previous->base == &base && previous->base_index &&
-                         sameChartOptions(previous->options.charts, options.charts);
+  const bool same_base =
+      previous && previous->base == &base && previous->base_index && sameChartOptions(previous->options.charts, options.charts);
   reuse.base_index = same_base ? previous->base_index : std::make_shared<const MergeBaseIndex>(base, options.charts);
   const bool same_parts = same_base && sameOptions(previous->options, options);
   for (size_t g = 0; g < groups.size(); ++g) {
@@ -88,9 +87,9 @@ void collectParts(const mesh::TriangleMesh& base, const std::vector<MergeGroup>&
 // 3. The union of the groups' cuts, each chart's cut boundary (in UV-vertex ids: vertices split
 // only in normals are one point) and the base vertices the merge keeps.
 struct Cut {
-  std::vector<char> removed;                    // per base triangle
-  std::map<int, std::vector<Edge>> edges;       // per chart: cut boundary edges
-  std::vector<char> keep_base;                  // per base vertex
+  std::vector<char> removed;               // per base triangle
+  std::map<int, std::vector<Edge>> edges;  // per chart: cut boundary edges
+  std::vector<char> keep_base;             // per base vertex
 };
 
 Cut cutOf(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, const MergeReuse& reuse) {
@@ -121,7 +120,8 @@ Cut cutOf(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, const Me
     }
   cut.keep_base.resize(static_cast<size_t>(n));
   for (int v = 0; v < n; ++v)
-    cut.keep_base[static_cast<size_t>(v)] = used_kept[static_cast<size_t>(v)] || on_cut[static_cast<size_t>(v)] || !used[static_cast<size_t>(v)];
+    cut.keep_base[static_cast<size_t>(v)] =
+        used_kept[static_cast<size_t>(v)] || on_cut[static_cast<size_t>(v)] || !used[static_cast<size_t>(v)];
   return cut;
 }
 
@@ -134,7 +134,8 @@ void allocate(MergedMesh& out, int count, bool skin) {
   WrinkleAttributes& wa = out.wrinkle;
   wa.line.assign(static_cast<size_t>(count), -1), wa.segment.assign(static_cast<size_t>(count), -1);
   wa.t.assign(static_cast<size_t>(count), 0.0), wa.endpoint.assign(static_cast<size_t>(count), -1);
-  wa.distance = Eigen::VectorXd::Zero(count), wa.arc_length = Eigen::VectorXd::Zero(count), wa.clip_fade = Eigen::VectorXd::Zero(count);
+  wa.distance = Eigen::VectorXd::Zero(count), wa.arc_length = Eigen::VectorXd::Zero(count),
+  wa.clip_fade = Eigen::VectorXd::Zero(count);
   wa.rest_normal.resize(count, 3);
 }
 
@@ -179,7 +180,8 @@ void addBaseAndRegionTriangles(const mesh::TriangleMesh& base, const Cut& cut, c
       out.removed_triangles.push_back(f);
       continue;
     }
-    tris.push_back({num.base_out[static_cast<size_t>(base.triangles(f, 0))], num.base_out[static_cast<size_t>(base.triangles(f, 1))],
+    tris.push_back({num.base_out[static_cast<size_t>(base.triangles(f, 0))],
+                    num.base_out[static_cast<size_t>(base.triangles(f, 1))],
                     num.base_out[static_cast<size_t>(base.triangles(f, 2))]});
     out.triangle_origin.push_back({TriangleOrigin::Kind::Base, f});
   }
@@ -240,7 +242,8 @@ void addBands(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, cons
     };
     const bool ccw = charts.charts[static_cast<size_t>(chart)].orientation > 0;
     for (const auto& t : triangulateBand(band, inBand)) {
-      std::array<int, 3> o{point_out[static_cast<size_t>(t[0])], point_out[static_cast<size_t>(t[1])], point_out[static_cast<size_t>(t[2])]};
+      std::array<int, 3> o{point_out[static_cast<size_t>(t[0])], point_out[static_cast<size_t>(t[1])],
+                           point_out[static_cast<size_t>(t[2])]};
       const auto& uv = out.mesh.uvs;
       if (!turnsLike(uv.row(o[0]).transpose(), uv.row(o[1]).transpose(), uv.row(o[2]).transpose(), ccw)) std::swap(o[1], o[2]);
       tris.push_back(o);
@@ -286,7 +289,8 @@ IncrementalMerge mergeRegionsReusing(const mesh::TriangleMesh& base, const std::
 
   out.line_vertices.assign(lines.lines.size(), {});
   for (int o = 0; o < num.count; ++o)
-    if (out.wrinkle.line[static_cast<size_t>(o)] >= 0) out.line_vertices[static_cast<size_t>(out.wrinkle.line[static_cast<size_t>(o)])].push_back(o);
+    if (out.wrinkle.line[static_cast<size_t>(o)] >= 0)
+      out.line_vertices[static_cast<size_t>(out.wrinkle.line[static_cast<size_t>(o)])].push_back(o);
   for (const auto& part : reuse.parts) {
     out.group_chart.push_back(part->work.chart);
     out.stats.group_clipped.push_back(part->work.clipped_triangles > 0 ? 1 : 0);

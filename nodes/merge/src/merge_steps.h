@@ -25,15 +25,15 @@ std::vector<Segment2> chartBoundarySegments(const mesh::Uvs& uvs, const mesh::Uv
 
 struct GroupWork {
   int chart = -1;
-  double h = 0;                                  // median UV length of the region's boundary edges
+  double h = 0;                                           // median UV length of the region's boundary edges
   std::vector<std::optional<mesh::UvLocation>> location;  // per region vertex: base triangle in the chart
-  std::vector<char> keep_triangle;               // per region triangle
-  std::vector<char> keep_vertex;                 // per region vertex: used by a kept triangle
-  std::vector<Edge> boundary;                    // kept mesh's boundary edges (region vertex ids)
-  std::vector<Edge> exposed;                     // the part of `boundary` the clip made
+  std::vector<char> keep_triangle;                        // per region triangle
+  std::vector<char> keep_vertex;                          // per region vertex: used by a kept triangle
+  std::vector<Edge> boundary;                             // kept mesh's boundary edges (region vertex ids)
+  std::vector<Edge> exposed;                              // the part of `boundary` the clip made
   int clipped_triangles = 0;
-  Box box;                                       // UV box of the kept triangles
-  std::unique_ptr<mesh::UvLocator> inside;       // point location in the kept triangles
+  Box box;                                  // UV box of the kept triangles
+  std::unique_ptr<mesh::UvLocator> inside;  // point location in the kept triangles
 };
 
 // Clip: drops region triangles that leave chart `work.chart` or come closer than `margin` (UV)

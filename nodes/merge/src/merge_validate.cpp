@@ -25,10 +25,10 @@ void validateOptions(const MergeOptions& o) {
 void validateBase(const mesh::TriangleMesh& base) {
   const int n = base.vertexCount();
   if (n == 0 || base.triangleCount() == 0) throw MergeError("merge: the base mesh has no vertices or no triangles");
-  if (base.uvs.rows() == 0)
-    throw MergeError("merge: the base mesh has no UVs (TEXCOORD_0); the merge works in UV space");
+  if (base.uvs.rows() == 0) throw MergeError("merge: the base mesh has no UVs (TEXCOORD_0); the merge works in UV space");
   if (base.uvs.rows() != n)
-    throw MergeError("merge: the base mesh has " + std::to_string(n) + " positions but " + std::to_string(base.uvs.rows()) + " UVs");
+    throw MergeError("merge: the base mesh has " + std::to_string(n) + " positions but " + std::to_string(base.uvs.rows()) +
+                     " UVs");
   if (base.normals.rows() != n)
     throw MergeError("merge: the base mesh has " + std::to_string(n) + " positions but " + std::to_string(base.normals.rows()) +
                      " normals (compute vertex normals first)");
@@ -44,8 +44,8 @@ void validateBase(const mesh::TriangleMesh& base) {
   for (int f = 0; f < base.triangleCount(); ++f)
     for (int k = 0; k < 3; ++k)
       if (base.triangles(f, k) < 0 || base.triangles(f, k) >= n)
-        throw MergeError("merge: base triangle " + std::to_string(f) + " has vertex index " + std::to_string(base.triangles(f, k)) +
-                         " outside [0, " + std::to_string(n) + ")");
+        throw MergeError("merge: base triangle " + std::to_string(f) + " has vertex index " +
+                         std::to_string(base.triangles(f, k)) + " outside [0, " + std::to_string(n) + ")");
 }
 
 const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, const region::LineSet* current) {
@@ -61,16 +61,18 @@ const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, con
         const auto& built = group.region->line_set->lines;
         if (l < 0 || static_cast<size_t>(l) >= built.size() || static_cast<size_t>(l) >= current->lines.size() ||
             !region::sameRegionInputs(built[static_cast<size_t>(l)], current->lines[static_cast<size_t>(l)]))
-          throw MergeError(at + ": its region was built from other lines than the current line set's (line " +
-                           std::to_string(l) + "); rebuild the region");
+          throw MergeError(at + ": its region was built from other lines than the current line set's (line " + std::to_string(l) +
+                           "); rebuild the region");
       }
     }
     if (!lines) lines = group.region->line_set;
     const region::RegionMesh& rm = *group.mesh;
     const long nv = rm.uv.rows();
-    if (rm.uv.cols() != 2 || rm.triangles.cols() != 3 || static_cast<long>(rm.site.size()) != nv || rm.distance_model.size() != nv)
+    if (rm.uv.cols() != 2 || rm.triangles.cols() != 3 || static_cast<long>(rm.site.size()) != nv ||
+        rm.distance_model.size() != nv)
       throw MergeError(at + ": region mesh arrays disagree (uv " + std::to_string(nv) + " x " + std::to_string(rm.uv.cols()) +
-                       ", sites " + std::to_string(rm.site.size()) + ", distances " + std::to_string(rm.distance_model.size()) + ")");
+                       ", sites " + std::to_string(rm.site.size()) + ", distances " + std::to_string(rm.distance_model.size()) +
+                       ")");
     if (rm.triangles.rows() == 0) throw MergeError(at + ": the region mesh has no triangles");
     for (long v = 0; v < nv; ++v) {
       if (!rm.uv.row(v).allFinite() || !std::isfinite(rm.distance_model(v)))
@@ -82,7 +84,8 @@ const region::LineSet& validateGroups(const std::vector<MergeGroup>& groups, con
     for (long f = 0; f < rm.triangles.rows(); ++f)
       for (int k = 0; k < 3; ++k)
         if (rm.triangles(f, k) < 0 || rm.triangles(f, k) >= nv)
-          throw MergeError(at + ": region triangle " + std::to_string(f) + " has vertex index " + std::to_string(rm.triangles(f, k)));
+          throw MergeError(at + ": region triangle " + std::to_string(f) + " has vertex index " +
+                           std::to_string(rm.triangles(f, k)));
   }
   static const region::LineSet empty;
   return lines ? *lines : empty;
@@ -96,16 +99,19 @@ int chartOfGroup(const region::Region& region, int group, const mesh::UvLocator&
     const region::WrinkleLine& line = ls.lines.at(static_cast<size_t>(l));
     for (size_t i = 0; i < line.points.size(); ++i) {
       const int source = (static_cast<size_t>(l) < ls.source_index.size() && i < ls.source_index[static_cast<size_t>(l)].size())
-                             ? ls.source_index[static_cast<size_t>(l)][i] : static_cast<int>(i);
-      const std::string where = "merge: group " + std::to_string(group) + ", line '" + line.name + "' (index " + std::to_string(l) +
-                                "), " + (source >= 0 ? "point " + std::to_string(source) : "junction point") + " " + formatUv(line.points[i]);
+                             ? ls.source_index[static_cast<size_t>(l)][i]
+                             : static_cast<int>(i);
+      const std::string where = "merge: group " + std::to_string(group) + ", line '" + line.name + "' (index " +
+                                std::to_string(l) + "), " + (source >= 0 ? "point " + std::to_string(source) : "junction point") +
+                                " " + formatUv(line.points[i]);
       const auto loc = locator.locate(line.points[i]);
       if (!loc) throw MergeError(where + " lies outside every UV chart of the base mesh");
       const int c = charts.triangle_chart[static_cast<size_t>(loc->triangle)];
       if (chart < 0) chart = c, chart_line = l;
       else if (c != chart)
-        throw MergeError(where + " lies in UV chart " + std::to_string(c) + " but line '" + ls.lines[static_cast<size_t>(chart_line)].name +
-                         "' lies in chart " + std::to_string(chart) + ": a wrinkle group must lie in one chart");
+        throw MergeError(where + " lies in UV chart " + std::to_string(c) + " but line '" +
+                         ls.lines[static_cast<size_t>(chart_line)].name + "' lies in chart " + std::to_string(chart) +
+                         ": a wrinkle group must lie in one chart");
     }
   }
   return chart;

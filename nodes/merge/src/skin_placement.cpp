@@ -152,7 +152,9 @@ SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, co
   }
   // 2. Halve the moves of squashed triangles' corners, up to four times, then undo them until
   //    none is left (each round undoes at least one move, and no move at all squashes nothing).
-  const auto place = [&](size_t k) { out.uv[k] = fraction[k] == 1.0 ? original[k] : site(k).foot + fraction[k] * (original[k] - site(k).foot); };
+  const auto place = [&](size_t k) {
+    out.uv[k] = fraction[k] == 1.0 ? original[k] : site(k).foot + fraction[k] * (original[k] - site(k).foot);
+  };
   for (size_t k = 0; k < n; ++k) place(k);
   std::vector<int> slot(static_cast<size_t>(rm.uv.rows()), -1);
   for (size_t k = 0; k < n; ++k) slot[static_cast<size_t>(kept[k])] = static_cast<int>(k);

@@ -16,18 +16,15 @@ using Eigen::Vector3d;
 Vector3d pnTrianglePoint(const std::array<Vector3d, 3>& p, const std::array<Vector3d, 3>& n, const Vector3d& b) {
   // Edge control point next to corner i towards corner j: (2 p_i + p_j - w_ij n_i) / 3, with
   // w_ij = (p_j - p_i) . n_i, i.e. the edge third point projected into corner i's tangent plane.
-  const auto edge = [&](int i, int j) {
-    return ((2.0 * p[i] + p[j]) - (p[j] - p[i]).dot(n[i]) * n[i]) / 3.0;
-  };
-  const Vector3d b210 = edge(0, 1), b120 = edge(1, 0), b021 = edge(1, 2), b012 = edge(2, 1),
-                 b102 = edge(2, 0), b201 = edge(0, 2);
+  const auto edge = [&](int i, int j) { return ((2.0 * p[i] + p[j]) - (p[j] - p[i]).dot(n[i]) * n[i]) / 3.0; };
+  const Vector3d b210 = edge(0, 1), b120 = edge(1, 0), b021 = edge(1, 2), b012 = edge(2, 1), b102 = edge(2, 0), b201 = edge(0, 2);
   const Vector3d e = (b210 + b120 + b021 + b012 + b102 + b201) / 6.0;
   const Vector3d v = (p[0] + p[1] + p[2]) / 3.0;
   const Vector3d b111 = e + (e - v) / 2.0;
   const double s = b(0), t = b(1), r = b(2);
-  return p[0] * (s * s * s) + p[1] * (t * t * t) + p[2] * (r * r * r) + b210 * (3 * s * s * t) +
-         b120 * (3 * s * t * t) + b201 * (3 * s * s * r) + b021 * (3 * t * t * r) + b102 * (3 * s * r * r) +
-         b012 * (3 * t * r * r) + b111 * (6 * s * t * r);
+  return p[0] * (s * s * s) + p[1] * (t * t * t) + p[2] * (r * r * r) + b210 * (3 * s * s * t) + b120 * (3 * s * t * t) +
+         b201 * (3 * s * s * r) + b021 * (3 * t * t * r) + b102 * (3 * s * r * r) + b012 * (3 * t * r * r) +
+         b111 * (6 * s * t * r);
 }
 
 double pnLiftWeight(double distance_to_boundary, double reach, const LiftFade& fade) {
@@ -35,9 +32,11 @@ double pnLiftWeight(double distance_to_boundary, double reach, const LiftFade& f
   if (!(reach > 0) || !std::isfinite(reach))
     throw std::invalid_argument("pnLiftWeight: reach must be finite and > 0 (got " + std::to_string(reach) + ")");
   if (!(fade.flat_fraction >= 0) || !std::isfinite(fade.flat_fraction))
-    throw std::invalid_argument("LiftFade::flat_fraction must be finite and >= 0 (got " + std::to_string(fade.flat_fraction) + ")");
+    throw std::invalid_argument("LiftFade::flat_fraction must be finite and >= 0 (got " + std::to_string(fade.flat_fraction) +
+                                ")");
   if (!(fade.ramp_fraction > 0) || !std::isfinite(fade.ramp_fraction))
-    throw std::invalid_argument("LiftFade::ramp_fraction must be finite and > 0 (got " + std::to_string(fade.ramp_fraction) + ")");
+    throw std::invalid_argument("LiftFade::ramp_fraction must be finite and > 0 (got " + std::to_string(fade.ramp_fraction) +
+                                ")");
   const double s = (distance_to_boundary - fade.flat_fraction * reach) / (fade.ramp_fraction * reach);
   if (!(s > 0)) return 0.0;
   if (s >= 1) return 1.0;

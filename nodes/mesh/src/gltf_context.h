@@ -18,13 +18,20 @@ using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 
 inline const char* componentName(int type) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
-    default: return "unknown component type";
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return "FLOAT";
+    default:
+      return "unknown component type";
   }
 }
 
@@ -64,8 +71,8 @@ class GltfContext {
       fail(who + ": bufferView " + std::to_string(a.bufferView) + " refers to a missing buffer");
     const std::vector<unsigned char>& data = model_.buffers[view.buffer].data;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-      fail(who + ": bufferView " + std::to_string(a.bufferView) + " runs past the end of buffer " +
-           std::to_string(view.buffer) + " (file truncated or corrupt?)");
+      fail(who + ": bufferView " + std::to_string(a.bufferView) + " runs past the end of buffer " + std::to_string(view.buffer) +
+           " (file truncated or corrupt?)");
     const size_t stride = view.byteStride ? view.byteStride : static_cast<size_t>(comps * csize);
     const size_t element = static_cast<size_t>(comps * csize);
     if (stride < element) fail(who + " has a byteStride smaller than its element");
@@ -83,15 +90,33 @@ class GltfContext {
 
  private:
   static double component(const unsigned char* p, const tinygltf::Accessor& a) {
-    auto load = [p](auto v) { std::memcpy(&v, p, sizeof v); return v; };
+    auto load = [p](auto v) {
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
     switch (a.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_FLOAT: return load(float{});
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { double v = load(uint8_t{}); return a.normalized ? v / 255.0 : v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { double v = load(uint16_t{}); return a.normalized ? v / 65535.0 : v; }
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return load(uint32_t{});
-      case TINYGLTF_COMPONENT_TYPE_BYTE: { double v = load(int8_t{}); return a.normalized ? std::max(v / 127.0, -1.0) : v; }
-      case TINYGLTF_COMPONENT_TYPE_SHORT: { double v = load(int16_t{}); return a.normalized ? std::max(v / 32767.0, -1.0) : v; }
-      default: return 0;
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return load(float{});
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        double v = load(uint8_t{});
+        return a.normalized ? v / 255.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        double v = load(uint16_t{});
+        return a.normalized ? v / 65535.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return load(uint32_t{});
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        double v = load(int8_t{});
+        return a.normalized ? std::max(v / 127.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        double v = load(int16_t{});
+        return a.normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      default:
+        return 0;
     }
   }
 

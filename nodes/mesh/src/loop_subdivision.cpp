@@ -29,15 +29,12 @@ using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using Channels = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-[[noreturn]] void fail(const std::string& message) {
-  throw std::invalid_argument("loopSubdivide: " + message);
-}
+[[noreturn]] void fail(const std::string& message) { throw std::invalid_argument("loopSubdivide: " + message); }
 
 template <typename Matrix>
 void requireRowsAndFinite(const Matrix& a, int n, const char* name) {
   if (a.rows() == 0) return;
-  if (a.rows() != n)
-    fail(std::string(name) + " has " + std::to_string(a.rows()) + " rows, positions have " + std::to_string(n));
+  if (a.rows() != n) fail(std::string(name) + " has " + std::to_string(a.rows()) + " rows, positions have " + std::to_string(n));
   for (Eigen::Index v = 0; v < a.rows(); ++v)
     for (Eigen::Index c = 0; c < a.cols(); ++c)
       if (!std::isfinite(static_cast<double>(a(v, c))))
@@ -62,21 +59,19 @@ void validate(const TriangleMesh& mesh, int steps) {
   for (int t = 0; t < mesh.triangleCount(); ++t)
     for (int c = 0; c < 3; ++c)
       if (mesh.triangles(t, c) < 0 || mesh.triangles(t, c) >= n)
-        fail("triangle " + std::to_string(t) + " has vertex index " + std::to_string(mesh.triangles(t, c)) +
-             " outside [0, " + std::to_string(n) + ")");
+        fail("triangle " + std::to_string(t) + " has vertex index " + std::to_string(mesh.triangles(t, c)) + " outside [0, " +
+             std::to_string(n) + ")");
 }
 
 // The welded connectivity with the class positions; throws on what Loop subdivision cannot take.
 SurfaceMesh buildSurfaceMesh(const TriangleMesh& mesh, const WeldResult& weld) {
   SurfaceMesh sm;
-  sm.reserve(static_cast<SurfaceMesh::size_type>(weld.class_count), 0,
-             static_cast<SurfaceMesh::size_type>(mesh.triangleCount()));
+  sm.reserve(static_cast<SurfaceMesh::size_type>(weld.class_count), 0, static_cast<SurfaceMesh::size_type>(mesh.triangleCount()));
   std::vector<int> representative(static_cast<size_t>(weld.class_count), -1);
   for (int v = 0; v < mesh.vertexCount(); ++v)
     if (representative[static_cast<size_t>(weld.class_id[static_cast<size_t>(v)])] < 0)
       representative[static_cast<size_t>(weld.class_id[static_cast<size_t>(v)])] = v;
-  for (int rep : representative)
-    sm.add_vertex(Point(mesh.positions(rep, 0), mesh.positions(rep, 1), mesh.positions(rep, 2)));
+  for (int rep : representative) sm.add_vertex(Point(mesh.positions(rep, 0), mesh.positions(rep, 1), mesh.positions(rep, 2)));
   std::vector<int> incident(static_cast<size_t>(weld.class_count), 0);
   for (int t = 0; t < mesh.triangleCount(); ++t) {
     std::array<SurfaceMesh::Vertex_index, 3> corner;
@@ -112,8 +107,7 @@ Triangles trianglesOf(const SurfaceMesh& sm) {
   Eigen::Index t = 0;
   for (SurfaceMesh::Face_index f : sm.faces()) {
     int c = 0;
-    for (SurfaceMesh::Vertex_index v : CGAL::vertices_around_face(sm.halfedge(f), sm))
-      out(t, c++) = static_cast<int>(v.idx());
+    for (SurfaceMesh::Vertex_index v : CGAL::vertices_around_face(sm.halfedge(f), sm)) out(t, c++) = static_cast<int>(v.idx());
     ++t;
   }
   return out;
@@ -246,8 +240,9 @@ void setSubdividedSkin(TriangleMesh& out, const Channels& result, const ChannelL
     for (size_t j = 0; j < used_joints.size(); ++j)
       dense[j] = {result(v, l.weight_col + static_cast<Eigen::Index>(j)), used_joints[j]};
     const auto keep = std::min<size_t>(4, dense.size());
-    std::partial_sort(dense.begin(), dense.begin() + static_cast<std::ptrdiff_t>(keep), dense.end(),
-                      [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
+    std::partial_sort(
+        dense.begin(), dense.begin() + static_cast<std::ptrdiff_t>(keep), dense.end(),
+        [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
     double sum = 0;
     for (size_t c = 0; c < keep; ++c) sum += std::max(dense[c].first, 0.0);
     for (size_t c = 0; c < keep; ++c) {

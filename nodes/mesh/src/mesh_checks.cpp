@@ -30,18 +30,14 @@ bool floatWeightSumIsOne(const double* weights, int count) {
   return std::abs(static_cast<double>(sum) - 1.0) <= threshold;
 }
 
-void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::string& context,
-                  const MeshCheckOptions& options) {
-  auto fail = [&](const std::string& what) {
-    throw std::invalid_argument(context.empty() ? what : context + ": " + what);
-  };
+void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::string& context, const MeshCheckOptions& options) {
+  auto fail = [&](const std::string& what) { throw std::invalid_argument(context.empty() ? what : context + ": " + what); };
   const Eigen::Index n = m.positions.rows();
   if (n == 0) fail("mesh has no vertices");
   if (m.triangles.rows() == 0) fail("mesh has no triangles");
   auto check_rows = [&](Eigen::Index rows, bool required, const char* name) {
     if (rows == n || (!required && rows == 0)) return;
-    fail(std::string(name) + " has " + std::to_string(rows) + " rows, expected " + std::to_string(n) +
-         (required ? "" : " or 0"));
+    fail(std::string(name) + " has " + std::to_string(rows) + " rows, expected " + std::to_string(n) + (required ? "" : " or 0"));
   };
   if (options.require_uvs && m.uvs.rows() == 0) fail("mesh has no UVs (TEXCOORD_0)");
   check_rows(m.uvs.rows(), options.require_uvs, "uvs");
@@ -50,7 +46,8 @@ void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::st
   check_rows(m.joints.rows(), false, "joints");
 
   for (Eigen::Index v = 0; v < n; ++v)
-    if (!m.positions.row(v).allFinite()) fail("position of vertex " + std::to_string(v) + " is not finite " + formatRow(m.positions.row(v)));
+    if (!m.positions.row(v).allFinite())
+      fail("position of vertex " + std::to_string(v) + " is not finite " + formatRow(m.positions.row(v)));
   for (Eigen::Index v = 0; v < m.uvs.rows(); ++v)
     if (!m.uvs.row(v).allFinite()) fail("UV of vertex " + std::to_string(v) + " is not finite " + formatRow(m.uvs.row(v)));
   for (Eigen::Index v = 0; v < m.normals.rows(); ++v) {
@@ -61,8 +58,8 @@ void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::st
   for (Eigen::Index f = 0; f < m.triangles.rows(); ++f)
     for (int k = 0; k < 3; ++k)
       if (m.triangles(f, k) < 0 || m.triangles(f, k) >= n)
-        fail("triangle " + std::to_string(f) + " has vertex index " + std::to_string(m.triangles(f, k)) +
-             " outside [0, " + std::to_string(n) + ")");
+        fail("triangle " + std::to_string(f) + " has vertex index " + std::to_string(m.triangles(f, k)) + " outside [0, " +
+             std::to_string(n) + ")");
 
   const int joint_count = skeleton ? skeleton->jointCount() : -1;
   for (Eigen::Index v = 0; v < m.joints.rows(); ++v) {
@@ -81,8 +78,8 @@ void validateMesh(const TriangleMesh& m, const Skeleton* skeleton, const std::st
     if (std::abs(sum - 1.0) > options.weight_sum_tolerance) {
       std::ostringstream s;
       s.precision(9);
-      s << "skin weights of vertex " << v << " sum to " << sum << ", not 1 (tolerance " << options.weight_sum_tolerance
-        << ") " << formatRow(m.weights.row(v));
+      s << "skin weights of vertex " << v << " sum to " << sum << ", not 1 (tolerance " << options.weight_sum_tolerance << ") "
+        << formatRow(m.weights.row(v));
       fail(s.str());
     }
   }

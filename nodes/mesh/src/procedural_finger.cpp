@@ -93,7 +93,8 @@ void skinByHeight(const FingerOptions& o, TriangleMesh& m) {
     m.weights(v, 0) = 1.0;
     // Blend with the neighbour bone inside the zone around the nearer interior joint.
     for (int j = std::max(bone, 1); j <= std::min(bone + 1, o.bones - 1); ++j) {
-      const double t = o.blend_width > 0 ? (y - (j * bone_length - 0.5 * o.blend_width)) / o.blend_width : (y >= j * bone_length ? 1 : 0);
+      const double t =
+          o.blend_width > 0 ? (y - (j * bone_length - 0.5 * o.blend_width)) / o.blend_width : (y >= j * bone_length ? 1 : 0);
       if (t <= 0 || t >= 1) continue;
       m.joints.row(v) << j - 1, j, 0, 0;
       m.weights.row(v) << 1.0 - t, t, 0, 0;

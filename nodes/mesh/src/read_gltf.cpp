@@ -37,9 +37,7 @@ RestTransform nodeTransform(const GltfContext& ctx, const tinygltf::Node& node, 
     if (node.matrix.size() != 16) ctx.fail(who + ": matrix must have 16 numbers");
     try {
       t = RestTransform::fromMatrix(Eigen::Map<const Eigen::Matrix4d>(node.matrix.data()));
-    } catch (const std::invalid_argument& e) {
-      ctx.fail(who + ": " + e.what());
-    }
+    } catch (const std::invalid_argument& e) { ctx.fail(who + ": " + e.what()); }
     return t;
   }
   if (!node.translation.empty()) {
@@ -118,8 +116,8 @@ Skeleton readSkeleton(const GltfContext& ctx, int skin_index, int mesh_node) {
   if (skin.inverseBindMatrices >= 0) {
     ibm = ctx.read(skin.inverseBindMatrices, who + " inverseBindMatrices", TINYGLTF_TYPE_MAT4, kFloat);
     if (ibm.rows() != static_cast<Eigen::Index>(skin.joints.size()))
-      ctx.fail(who + ": " + std::to_string(ibm.rows()) + " inverse bind matrices for " +
-               std::to_string(skin.joints.size()) + " joints");
+      ctx.fail(who + ": " + std::to_string(ibm.rows()) + " inverse bind matrices for " + std::to_string(skin.joints.size()) +
+               " joints");
   }
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     const int node = skin.joints[j];
@@ -137,9 +135,7 @@ Skeleton readSkeleton(const GltfContext& ctx, int skin_index, int mesh_node) {
   }
   try {
     rebuildJointHierarchy(s);
-  } catch (const std::invalid_argument& e) {
-    ctx.fail(who + ": " + e.what());
-  }
+  } catch (const std::invalid_argument& e) { ctx.fail(who + ": " + e.what()); }
   if (ibm.rows() > 0) refineInverseBindMatrices(s);  // float32 matrices -> exact inverses of the rest pose
   return s;
 }
@@ -226,7 +222,8 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
     const UvOverlap overlap = measureUvOverlap(mesh.uvs, mesh.triangles.middleRows(m.first, m.count));
     if (!overlap.measured)
-      warnings.push_back(ctx.path() + ": " + m.name + ": its UV layout was not checked for overlap (its triangles "
+      warnings.push_back(ctx.path() + ": " + m.name +
+                         ": its UV layout was not checked for overlap (its triangles "
                          "span more than UvOverlapOptions::max_scanned_grids grids of cells)");
     const double f = overlap.fraction();
     if (f >= kReported)
@@ -255,8 +252,8 @@ void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, co
 
 // Which vertex range of the one TriangleMesh came from which glTF mesh: what a user needs to find
 // a vertex of the file again.
-void noteConcatenation(const GltfContext& ctx, const detail::MeshSelection& pick,
-                       const std::vector<detail::PrimitiveData>& parts, Warnings& warnings) {
+void noteConcatenation(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
+                       Warnings& warnings) {
   std::string ranges;
   size_t part = 0;
   Eigen::Index first = 0;
@@ -265,9 +262,8 @@ void noteConcatenation(const GltfContext& ctx, const detail::MeshSelection& pick
     const size_t prims = ctx.model().meshes[static_cast<size_t>(instance.mesh)].primitives.size();
     for (size_t k = 0; k < prims; ++k) count += parts[part++].positions.rows();
     ranges += (ranges.empty() ? "" : ", ") + std::string("mesh ") + std::to_string(instance.mesh) + " ('" +
-              ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "') of node " +
-              std::to_string(instance.node) + ": vertices " + std::to_string(first) + ".." +
-              std::to_string(first + count - 1);
+              ctx.model().meshes[static_cast<size_t>(instance.mesh)].name + "') of node " + std::to_string(instance.node) +
+              ": vertices " + std::to_string(first) + ".." + std::to_string(first + count - 1);
     first += count;
   }
   warnings.push_back(ctx.path() + ": " + std::to_string(pick.instances.size()) + " meshes" +
@@ -286,8 +282,8 @@ std::uintmax_t checkMeshFile(const std::filesystem::path& path) {
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw MeshFileError(file, "cannot read the file size (" + ec.message() + ")");
   if (size > kMaxMeshFileBytes)
-    throw MeshFileError(file, "is " + std::to_string(size) + " bytes; mesh files are limited to " +
-                                  std::to_string(kMaxMeshFileBytes) + " bytes");
+    throw MeshFileError(
+        file, "is " + std::to_string(size) + " bytes; mesh files are limited to " + std::to_string(kMaxMeshFileBytes) + " bytes");
   return size;
 }
 
@@ -306,10 +302,11 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   tinygltf::Model model;
   std::string err, warn;
   const bool binary = std::memcmp(magic, "glTF", 4) == 0;
-  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
-                         : loader.LoadASCIIFromFile(&model, &err, &warn, file);
-  if (!ok) throw MeshFileError(file, std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON (.gltf)") +
-                                         " file: " + (err.empty() ? "parse error" : err));
+  const bool ok =
+      binary ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file);
+  if (!ok)
+    throw MeshFileError(file, std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON (.gltf)") +
+                                  " file: " + (err.empty() ? "parse error" : err));
   GltfContext ctx(model, file);
   LoadedMesh result;
   if (!warn.empty()) result.warnings.push_back(file + ": tinygltf: " + warn);
@@ -337,16 +334,15 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   if (skinned) {
     const int mesh_node = pick.instances.front().node;
     result.skeleton = readSkeleton(ctx, pick.skin, mesh_node);
-    const int targets = static_cast<int>(model.meshes[static_cast<size_t>(pick.instances.front().mesh)].primitives[0].targets.size());
+    const int targets =
+        static_cast<int>(model.meshes[static_cast<size_t>(pick.instances.front().mesh)].primitives[0].targets.size());
     result.animations = readGltfAnimations(ctx, *result.skeleton, mesh_node, targets, result.warnings);
   } else if (!model.animations.empty()) {
     result.warnings.push_back(file + ": animations of an unskinned mesh ignored");
   }
   try {
     validateMesh(result.mesh, result.skeleton ? &*result.skeleton : nullptr, "", options.checks);
-  } catch (const std::invalid_argument& e) {
-    throw MeshFileError(file, e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw MeshFileError(file, e.what()); }
   return result;
 }
 

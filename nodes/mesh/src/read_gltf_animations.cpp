@@ -49,8 +49,8 @@ JointTrack readJointTrack(const GltfContext& ctx, const tinygltf::AnimationChann
 
 // Animation a's joint tracks and mesh weights; CUBICSPLINE channels, weights of another node and
 // channels on nodes that are not joints are skipped with a warning.
-Animation readAnimation(const GltfContext& ctx, size_t a, const std::vector<int>& joint_of_node, int mesh_node,
-                        int target_count, Warnings& warnings) {
+Animation readAnimation(const GltfContext& ctx, size_t a, const std::vector<int>& joint_of_node, int mesh_node, int target_count,
+                        Warnings& warnings) {
   const tinygltf::Model& model = ctx.model();
   const tinygltf::Animation& ga = model.animations[a];
   const std::string who = "animation " + std::to_string(a) + " ('" + ga.name + "')";
@@ -79,7 +79,8 @@ Animation readAnimation(const GltfContext& ctx, size_t a, const std::vector<int>
       continue;
     }
     const int joint = ch.target_node >= 0 && ch.target_node < static_cast<int>(joint_of_node.size())
-                          ? joint_of_node[static_cast<size_t>(ch.target_node)] : -1;
+                          ? joint_of_node[static_cast<size_t>(ch.target_node)]
+                          : -1;
     if (joint < 0) {
       ++skipped_channels;
       skipped_nodes.insert(ch.target_node);
@@ -90,8 +91,9 @@ Animation readAnimation(const GltfContext& ctx, size_t a, const std::vector<int>
   if (skipped_channels > 0) {
     std::string nodes;
     for (int n : skipped_nodes)
-      nodes += (nodes.empty() ? "" : ", ") + std::to_string(n) +
-               (n >= 0 && n < static_cast<int>(model.nodes.size()) ? " ('" + model.nodes[static_cast<size_t>(n)].name + "')" : "");
+      nodes +=
+          (nodes.empty() ? "" : ", ") + std::to_string(n) +
+          (n >= 0 && n < static_cast<int>(model.nodes.size()) ? " ('" + model.nodes[static_cast<size_t>(n)].name + "')" : "");
     warnings.push_back(ctx.path() + ": " + who + ": " + std::to_string(skipped_channels) +
                        " channel(s) target nodes that are not joints of the skin (" + nodes + "); skipped");
   }
@@ -100,8 +102,8 @@ Animation readAnimation(const GltfContext& ctx, size_t a, const std::vector<int>
 
 }  // namespace
 
-std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton& skeleton, int mesh_node,
-                                          int target_count, Warnings& warnings) {
+std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton& skeleton, int mesh_node, int target_count,
+                                          Warnings& warnings) {
   const tinygltf::Model& model = ctx.model();
   std::vector<int> joint_of_node(model.nodes.size(), -1);
   for (int j = 0; j < skeleton.jointCount(); ++j) joint_of_node[static_cast<size_t>(skeleton.joints[j].node)] = j;

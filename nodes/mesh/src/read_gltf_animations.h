@@ -13,7 +13,7 @@ namespace furrow::mesh::detail {
 /// CUBICSPLINE channels, channels on other nodes and animations left empty are skipped with a
 /// warning. Errors (MeshFileError): samplers or accessors out of range, wrong accessor types,
 /// times and values of different lengths.
-std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton& skeleton, int mesh_node,
-                                          int target_count, Warnings& warnings);
+std::vector<Animation> readGltfAnimations(const GltfContext& ctx, const Skeleton& skeleton, int mesh_node, int target_count,
+                                          Warnings& warnings);
 
 }  // namespace furrow::mesh::detail

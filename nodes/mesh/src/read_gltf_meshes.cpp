@@ -42,13 +42,13 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
 }
 
 /// Triangle list of one primitive, in primitive-local vertex indices.
-std::vector<std::array<int, 3>> primitiveTriangles(const GltfContext& ctx, const tinygltf::Primitive& p,
-                                                   const std::string& who, int vertex_count) {
+std::vector<std::array<int, 3>> primitiveTriangles(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who,
+                                                   int vertex_count) {
   std::vector<int> idx;
   if (p.indices >= 0) {
-    const RowMatrixXd raw = ctx.read(p.indices, who + " indices", TINYGLTF_TYPE_SCALAR,
-                                     {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+    const RowMatrixXd raw = ctx.read(
+        p.indices, who + " indices", TINYGLTF_TYPE_SCALAR,
+        {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
     idx.resize(static_cast<size_t>(raw.rows()));
     for (Eigen::Index i = 0; i < raw.rows(); ++i) {
       if (raw(i, 0) >= vertex_count)
@@ -68,8 +68,8 @@ std::vector<std::array<int, 3>> primitiveTriangles(const GltfContext& ctx, const
     for (size_t i = 0; i + 2 < m; i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (size_t i = 0; i + 2 < m; ++i) {
-      std::array<int, 3> t = (i % 2 == 0) ? std::array<int, 3>{idx[i], idx[i + 1], idx[i + 2]}
-                                          : std::array<int, 3>{idx[i + 1], idx[i], idx[i + 2]};
+      std::array<int, 3> t =
+          (i % 2 == 0) ? std::array<int, 3>{idx[i], idx[i + 1], idx[i + 2]} : std::array<int, 3>{idx[i + 1], idx[i], idx[i + 2]};
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) tris.push_back(t);  // drop strip-joining degenerates
     }
   } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -97,8 +97,8 @@ bool mergeDuplicateJoints(std::vector<std::pair<double, int>>& influences) {
 }
 
 /// Reads JOINTS_0/WEIGHTS_0 (+ JOINTS_1/WEIGHTS_1) of one primitive into out.joints / weights.
-void readSkin(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who, double tol,
-              PrimitiveData& out, SkinRepairs& repairs) {
+void readSkin(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who, double tol, PrimitiveData& out,
+              SkinRepairs& repairs) {
   const Eigen::Index count = out.positions.rows();
   std::vector<RowMatrixXd> joints, weights;
   bool quantized = false;
@@ -156,7 +156,8 @@ void readSkin(const GltfContext& ctx, const tinygltf::Primitive& p, const std::s
     const bool renormalise = off || quantized || dropped;
     for (int k = 0; k < 4; ++k) {
       out.joints(v, k) = influences[static_cast<size_t>(k)].second;
-      out.weights(v, k) = renormalise ? influences[static_cast<size_t>(k)].first / kept : influences[static_cast<size_t>(k)].first;
+      out.weights(v, k) =
+          renormalise ? influences[static_cast<size_t>(k)].first / kept : influences[static_cast<size_t>(k)].first;
     }
   }
 }
@@ -176,8 +177,8 @@ void warnRepairs(const GltfContext& ctx, const std::string& who, Eigen::Index ve
                        " named one joint in two influence slots; merged into one");
 }
 
-PrimitiveData readPrimitive(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who,
-                            double normal_tolerance, Warnings& warnings) {
+PrimitiveData readPrimitive(const GltfContext& ctx, const tinygltf::Primitive& p, const std::string& who, double normal_tolerance,
+                            Warnings& warnings) {
   PrimitiveData out;
   const int pos = attribute(p, "POSITION");
   if (pos < 0) ctx.fail(who + " has no POSITION");
@@ -233,8 +234,8 @@ MeshSelection selectMeshes(const GltfContext& ctx, Warnings& warnings) {
       ignored += (ignored.empty() ? "" : ", ") + meshName(ctx, node.mesh) + " of " + nodeName(ctx, i);
       continue;
     }
-    const bool again = std::any_of(pick.instances.begin(), pick.instances.end(),
-                                   [&](const MeshInstance& m) { return m.mesh == node.mesh; });
+    const bool again =
+        std::any_of(pick.instances.begin(), pick.instances.end(), [&](const MeshInstance& m) { return m.mesh == node.mesh; });
     if (again && pick.skin >= 0) {
       warnings.push_back(ctx.path() + ": " + nodeName(ctx, i) + " instantiates " + meshName(ctx, node.mesh) +
                          " with the same skin again; read once");

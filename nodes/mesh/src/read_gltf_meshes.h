@@ -19,8 +19,8 @@ struct MeshInstance {
 
 /// What readGltf reads: every mesh bound to `skin` (skinned file), or every mesh node (no skin).
 struct MeshSelection {
-  int skin = -1;                         ///< -1: the file has no skinned mesh node
-  std::vector<MeshInstance> instances;   ///< node order; a skinned mesh used by two nodes once
+  int skin = -1;                        ///< -1: the file has no skinned mesh node
+  std::vector<MeshInstance> instances;  ///< node order; a skinned mesh used by two nodes once
 };
 
 /// Skinned: the skin of the first node (node order) with a mesh and a skin; every node with a mesh
@@ -42,10 +42,10 @@ struct PrimitiveData {
 
 /// What was repaired in a mesh's skin weights (summed over its primitives).
 struct SkinRepairs {
-  int off_vertices = 0;        ///< weight sums off by more than float storage explains
-  double max_deviation = 0;    ///< the largest |sum - 1| among them
-  int truncated = 0;           ///< vertices with more than 4 influences (4 largest kept)
-  int merged_duplicates = 0;   ///< vertices naming one joint in two slots (merged into one)
+  int off_vertices = 0;       ///< weight sums off by more than float storage explains
+  double max_deviation = 0;   ///< the largest |sum - 1| among them
+  int truncated = 0;          ///< vertices with more than 4 influences (4 largest kept)
+  int merged_duplicates = 0;  ///< vertices naming one joint in two slots (merged into one)
 };
 
 /// Reads every primitive of mesh instance `instance` (POSITION, NORMAL or computed, TEXCOORD_0,

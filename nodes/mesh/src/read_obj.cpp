@@ -5,8 +5,8 @@
 #include <tiny_obj_loader.h>
 
 #include <array>
-#include <map>
 #include <cmath>
+#include <map>
 #include <tuple>
 
 namespace furrow::mesh {
@@ -37,8 +37,8 @@ void parseObj(const std::filesystem::path& path, tinyobj::ObjReader& reader) {
 
 // The output vertex of one corner of face `who`, added on first use; throws MeshFileError on an
 // out-of-range index or a corner without UV.
-int cornerVertex(const std::string& file, const std::string& who, const tinyobj::attrib_t& attrib,
-                 const tinyobj::index_t& idx, ObjCorners& c) {
+int cornerVertex(const std::string& file, const std::string& who, const tinyobj::attrib_t& attrib, const tinyobj::index_t& idx,
+                 ObjCorners& c) {
   const long nv = static_cast<long>(attrib.vertices.size() / 3), nt = static_cast<long>(attrib.texcoords.size() / 2),
              nn = static_cast<long>(attrib.normals.size() / 3);
   if (idx.vertex_index < 0 || idx.vertex_index >= nv)
@@ -122,9 +122,7 @@ LoadedMesh readObj(const std::filesystem::path& path, const ReadOptions& options
   }
   try {
     validateMesh(mesh, nullptr, "", options.checks);
-  } catch (const std::invalid_argument& e) {
-    throw MeshFileError(file, e.what());
-  }
+  } catch (const std::invalid_argument& e) { throw MeshFileError(file, e.what()); }
   const UvTileResult tiles = separateUvTilesOnRead(mesh, options.uv_tiles, file, result.warnings);
   // The OBJ's shapes are merged into one mesh: one warning for the file.
   const std::string note = describeUvTiles(tiles, 0, mesh.triangleCount(), "the mesh");

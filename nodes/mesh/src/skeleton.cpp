@@ -87,8 +87,8 @@ void rebuildJointHierarchy(Skeleton& s) {
   for (int j = 0; j < s.jointCount(); ++j) {
     const int node = s.joints[j].node;
     if (node < 0 || node >= n)
-      throw std::invalid_argument("Skeleton: joint " + std::to_string(j) + " ('" + s.joints[j].name +
-                                  "') refers to node " + std::to_string(node) + " of " + std::to_string(n));
+      throw std::invalid_argument("Skeleton: joint " + std::to_string(j) + " ('" + s.joints[j].name + "') refers to node " +
+                                  std::to_string(node) + " of " + std::to_string(n));
     if (s.nodes[node].joint >= 0)
       throw std::invalid_argument("Skeleton: node " + std::to_string(node) + " is used by two joints");
     s.nodes[node].joint = j;
@@ -168,8 +168,8 @@ Skeleton makeSkeleton(const std::vector<JointSpec>& specs, const std::string& ro
   for (size_t j = 0; j < specs.size(); ++j) {
     const JointSpec& spec = specs[j];
     if (spec.parent >= static_cast<int>(j) || spec.parent < -1)
-      throw std::invalid_argument("makeSkeleton: joint " + std::to_string(j) + " ('" + spec.name +
-                                  "') has parent " + std::to_string(spec.parent) + ", which is not an earlier joint");
+      throw std::invalid_argument("makeSkeleton: joint " + std::to_string(j) + " ('" + spec.name + "') has parent " +
+                                  std::to_string(spec.parent) + ", which is not an earlier joint");
     const int node = static_cast<int>(s.nodes.size());
     const int parent_node = spec.parent >= 0 ? s.joints[spec.parent].node : 0;
     s.nodes.push_back(SceneNode{spec.name, parent_node, {}, spec.local, -1});

@@ -53,9 +53,9 @@ void checkRest(const TriangleMesh& rest, const std::vector<int>& label) {
 // around each welded vertex (the neighbourhood walk).
 struct RestGeometry {
   const TriangleMesh& mesh;
-  std::vector<int> weld;                     // per vertex, its welded class
-  std::vector<std::vector<int>> class_faces; // per class, its triangles (increasing)
-  std::vector<Vector3d> centroid, normal;    // per triangle (normal unit, zero if degenerate)
+  std::vector<int> weld;                      // per vertex, its welded class
+  std::vector<std::vector<int>> class_faces;  // per class, its triangles (increasing)
+  std::vector<Vector3d> centroid, normal;     // per triangle (normal unit, zero if degenerate)
   std::vector<double> area;
 
   explicit RestGeometry(const TriangleMesh& m, double weld_tolerance) : mesh(m) {
@@ -120,8 +120,8 @@ struct WalkMarks {
 
 // N(x): a walk over welded vertex neighbours from the containing triangle, keeping triangles
 // whose centroid is within `radius` of x; sorted by triangle index, weights normalised.
-std::vector<StrainStencilEntry> gatherStencil(const RestGeometry& g, StrainSample& sample, const Vector3d& t3,
-                                              double radius, WalkMarks& marks) {
+std::vector<StrainStencilEntry> gatherStencil(const RestGeometry& g, StrainSample& sample, const Vector3d& t3, double radius,
+                                              WalkMarks& marks) {
   ++marks.current;
   std::vector<int> visited{sample.triangle}, frontier{sample.triangle};
   marks.stamp[static_cast<size_t>(sample.triangle)] = marks.current;
@@ -160,8 +160,8 @@ struct PlannedSample {
   int point;
 };
 
-std::vector<PlannedSample> planSamples(const RestGeometry& g, const UvLocator& locator, const StrainLine& line,
-                                       size_t index, double spacing) {
+std::vector<PlannedSample> planSamples(const RestGeometry& g, const UvLocator& locator, const StrainLine& line, size_t index,
+                                       double spacing) {
   const auto& pts = line.points;
   auto locate = [&](const Vector2d& uv, const std::string& what) {
     const auto at = locator.nearest(uv, line.label);
@@ -190,8 +190,10 @@ void checkLine(const StrainLine& line, size_t index) {
   for (size_t k = 0; k < line.points.size(); ++k)
     if (!line.points[k].allFinite()) fail(line.name, index, "point " + std::to_string(k) + " is not finite");
   for (size_t k = 0; k + 1 < line.points.size(); ++k)
-    if (line.points[k] == line.points[k + 1]) fail(line.name, index, "points " + std::to_string(k) + " and " + std::to_string(k + 1) + " coincide");
-  if (!(std::isfinite(line.reach) && line.reach > 0)) fail(line.name, index, "reach must be finite and > 0, got " + std::to_string(line.reach));
+    if (line.points[k] == line.points[k + 1])
+      fail(line.name, index, "points " + std::to_string(k) + " and " + std::to_string(k + 1) + " coincide");
+  if (!(std::isfinite(line.reach) && line.reach > 0))
+    fail(line.name, index, "reach must be finite and > 0, got " + std::to_string(line.reach));
 }
 
 StrainLineBinding bindLine(const RestGeometry& g, const UvLocator& locator, const StrainLine& line, size_t index,
@@ -212,7 +214,8 @@ StrainLineBinding bindLine(const RestGeometry& g, const UvLocator& locator, cons
     const Vector3d t3 = tangentOnRest(g, at->triangle, p.tangent);
     s.stencil = gatherStencil(g, s, t3, options.neighbourhood * line.reach, marks);
     const std::string which = p.point >= 0 ? "point " + std::to_string(p.point) : "a sample of the line";
-    if (s.stencil.empty()) fail(line.name, index, which + ": no rest triangle of non-zero area around it has the line's tangent in its plane");
+    if (s.stencil.empty())
+      fail(line.name, index, which + ": no rest triangle of non-zero area around it has the line's tangent in its plane");
     if (!out.samples.empty()) s.arc = out.samples.back().arc + (s.rest_position - out.samples.back().rest_position).norm();
     if (p.point >= 0) out.point_sample[static_cast<size_t>(p.point)] = static_cast<int>(out.samples.size());
     out.samples.push_back(std::move(s));
@@ -231,8 +234,8 @@ double rawShrink(const StrainSample& s, const Triangles& tri, const Positions& x
   double sum = 0;
   for (const auto& e : s.stencil) {
     const Vector3d x0 = x.row(tri(e.triangle, 0)).transpose();
-    const Vector3d across = e.alpha * (x.row(tri(e.triangle, 1)).transpose() - x0) +
-                            e.beta * (x.row(tri(e.triangle, 2)).transpose() - x0);
+    const Vector3d across =
+        e.alpha * (x.row(tri(e.triangle, 1)).transpose() - x0) + e.beta * (x.row(tri(e.triangle, 2)).transpose() - x0);
     sum += e.weight * across.norm();
   }
   return sum;
@@ -313,8 +316,7 @@ std::vector<LineStrainShrink> measureStrainShrink(const StrainShrinkBinding& bin
 }
 
 std::vector<LineStrainShrink> strainShrinkRatios(const TriangleMesh& rest, const Positions& deformed,
-                                                 const std::vector<StrainLine>& lines,
-                                                 const std::vector<int>& triangle_label,
+                                                 const std::vector<StrainLine>& lines, const std::vector<int>& triangle_label,
                                                  const StrainShrinkOptions& options) {
   return measureStrainShrink(bindStrainShrink(rest, lines, triangle_label, options), deformed);
 }

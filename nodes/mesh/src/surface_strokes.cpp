@@ -88,9 +88,9 @@ struct SurfaceProjector::Impl {
   Uvs uvs;
   Triangles triangles;
   UvCharts charts;
-  std::vector<Triangle3> solid;   // triangles of non-zero 3-D area, as CGAL triangles
-  std::vector<int> solid_index;   // their mesh triangle index
-  std::vector<double> uv_scale;   // per mesh triangle: sqrt(area_3d / area_uv), 0 if degenerate in UV
+  std::vector<Triangle3> solid;  // triangles of non-zero 3-D area, as CGAL triangles
+  std::vector<int> solid_index;  // their mesh triangle index
+  std::vector<double> uv_scale;  // per mesh triangle: sqrt(area_3d / area_uv), 0 if degenerate in UV
   Tree tree;
   double diagonal = 0;
 
@@ -225,8 +225,8 @@ StrokeOnSurface SurfaceProjector::map(const SurfaceStroke& stroke, int index, co
     if (k > 0) {
       const SurfacePoint& prev = out.points.back();
       const double step3 = (s.position - prev.position).norm(), stepUv = (s.uv - prev.uv).norm();
-      const double scale = std::max(impl_->uv_scale[static_cast<size_t>(s.triangle)],
-                                    impl_->uv_scale[static_cast<size_t>(prev.triangle)]);
+      const double scale =
+          std::max(impl_->uv_scale[static_cast<size_t>(s.triangle)], impl_->uv_scale[static_cast<size_t>(prev.triangle)]);
       if (stepUv * scale > o.seam_jump_ratio * step3 + 1e-9 * impl_->diagonal)
         throw StrokeError(pointLabel(stroke, index, k) + " is " + formatNumber(step3) +
                           " model units from the point before it on the surface but " + formatNumber(stepUv) +

@@ -27,9 +27,8 @@ struct BoundaryEdge {
 
 /// Chains a chart's boundary half-edges into loops.
 std::vector<ChartBoundaryLoop> chainLoops(std::vector<BoundaryEdge> edges, const Uvs& uvs, int orientation) {
-  std::sort(edges.begin(), edges.end(), [](const BoundaryEdge& a, const BoundaryEdge& b) {
-    return std::tie(a.from, a.to) < std::tie(b.from, b.to);
-  });
+  std::sort(edges.begin(), edges.end(),
+            [](const BoundaryEdge& a, const BoundaryEdge& b) { return std::tie(a.from, a.to) < std::tie(b.from, b.to); });
   std::multimap<int, size_t> outgoing;
   for (size_t i = 0; i < edges.size(); ++i) outgoing.emplace(edges[i].from, i);
   std::vector<ChartBoundaryLoop> loops;
@@ -76,13 +75,17 @@ std::vector<ChartBoundaryLoop> chainLoops(std::vector<BoundaryEdge> edges, const
 // out-of-range triangle index.
 void checkChartInputs(const Positions& positions, const Uvs& uvs, const Triangles& triangles) {
   const int n = static_cast<int>(positions.rows()), nf = static_cast<int>(triangles.rows());
-  if (uvs.rows() != n) throw std::invalid_argument("computeUvCharts: uvs has " + std::to_string(uvs.rows()) + " rows, positions " + std::to_string(n));
+  if (uvs.rows() != n)
+    throw std::invalid_argument("computeUvCharts: uvs has " + std::to_string(uvs.rows()) + " rows, positions " +
+                                std::to_string(n));
   for (int v = 0; v < n; ++v)
-    if (!uvs.row(v).allFinite()) throw std::invalid_argument("computeUvCharts: UV of vertex " + std::to_string(v) + " is not finite");
+    if (!uvs.row(v).allFinite())
+      throw std::invalid_argument("computeUvCharts: UV of vertex " + std::to_string(v) + " is not finite");
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       if (triangles(f, k) < 0 || triangles(f, k) >= n)
-        throw std::invalid_argument("computeUvCharts: triangle " + std::to_string(f) + " has vertex index " + std::to_string(triangles(f, k)));
+        throw std::invalid_argument("computeUvCharts: triangle " + std::to_string(f) + " has vertex index " +
+                                    std::to_string(triangles(f, k)));
 }
 
 // UV vertices: within each 3-D class, the first member whose UV matches (uv_vertex); the seam
@@ -213,8 +216,7 @@ void chartBoundaries(const Uvs& uvs, const Triangles& triangles, const UvEdges& 
 
 }  // namespace
 
-UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles,
-                         const UvChartOptions& options) {
+UvCharts computeUvCharts(const Positions& positions, const Uvs& uvs, const Triangles& triangles, const UvChartOptions& options) {
   checkChartInputs(positions, uvs, triangles);
   UvCharts r;
   r.weld = weldByPosition(positions, options.weld_tolerance < 0 ? defaultWeldTolerance(positions) : options.weld_tolerance);

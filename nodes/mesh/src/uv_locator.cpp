@@ -8,12 +8,12 @@
 
 namespace furrow::mesh {
 
-UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int> triangle_label,
-                     const UvLocatorOptions& options)
+UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int> triangle_label, const UvLocatorOptions& options)
     : uvs_(uvs), triangles_(triangles), labels_(std::move(triangle_label)), options_(options) {
   const int n = static_cast<int>(uvs.rows()), nf = static_cast<int>(triangles.rows());
   if (!labels_.empty() && static_cast<int>(labels_.size()) != nf)
-    throw std::invalid_argument("UvLocator: " + std::to_string(labels_.size()) + " labels for " + std::to_string(nf) + " triangles");
+    throw std::invalid_argument("UvLocator: " + std::to_string(labels_.size()) + " labels for " + std::to_string(nf) +
+                                " triangles");
   if (!(options.edge_tolerance >= 0) || !(options.cells_per_triangle > 0))
     throw std::invalid_argument("UvLocator: edge_tolerance must be >= 0 and cells_per_triangle > 0");
   for (int v = 0; v < n; ++v)
@@ -23,7 +23,8 @@ UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k)
       if (triangles(f, k) < 0 || triangles(f, k) >= n)
-        throw std::invalid_argument("UvLocator: triangle " + std::to_string(f) + " has vertex index " + std::to_string(triangles(f, k)));
+        throw std::invalid_argument("UvLocator: triangle " + std::to_string(f) + " has vertex index " +
+                                    std::to_string(triangles(f, k)));
     const Eigen::Vector2d a = uvs.row(triangles(f, 0)), b = uvs.row(triangles(f, 1)), c = uvs.row(triangles(f, 2));
     const Eigen::Vector2d ab = b - a, ac = c - a;
     if (ab.x() * ac.y() - ab.y() * ac.x() == 0) {

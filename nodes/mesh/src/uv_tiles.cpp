@@ -19,7 +19,8 @@ namespace furrow::mesh {
 namespace {
 
 int findRoot(std::vector<int>& parent, int x) {
-  while (parent[static_cast<size_t>(x)] != x) x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+  while (parent[static_cast<size_t>(x)] != x)
+    x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
   return x;
 }
 
@@ -34,7 +35,9 @@ std::vector<std::vector<int>> orientationPieces(const TriangleMesh& mesh, const 
     const Eigen::Vector2d a = mesh.uvs.row(mesh.triangles(f, 0)), b = mesh.uvs.row(mesh.triangles(f, 1)),
                           c = mesh.uvs.row(mesh.triangles(f, 2));
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    sign[static_cast<size_t>(f)] = area > 0 ? 1 : area < 0 ? -1 : charts.charts[static_cast<size_t>(charts.triangle_chart[f])].orientation;
+    sign[static_cast<size_t>(f)] = area > 0   ? 1
+                                   : area < 0 ? -1
+                                              : charts.charts[static_cast<size_t>(charts.triangle_chart[f])].orientation;
   }
   std::map<std::array<int, 2>, int> first_on_edge;  // UV edge (uv_vertex ids lo, hi) -> a triangle on it
   std::vector<int> parent(static_cast<size_t>(nf));
@@ -229,20 +232,24 @@ std::string describeUvTiles(const UvTileResult& result, long long first_triangle
                      ") so that every chart has UV area of its own; Furrow uses no textures (uv_tiles, "
                      "meshSource.separateUvTiles = false keeps the file's UVs)";
   if (duplicated > 0)
-    text += "; " + std::to_string(duplicated) + " vertices shared by charts in different tiles were "
-            "duplicated (appended after vertex " + std::to_string(result.vertex_count_before - 1) + ")";
+    text += "; " + std::to_string(duplicated) +
+            " vertices shared by charts in different tiles were "
+            "duplicated (appended after vertex " +
+            std::to_string(result.vertex_count_before - 1) + ")";
   return text;
 }
 
 std::string describeUvTileLimits(const UvTileResult& result, const UvTileOptions& options, const std::string& what) {
   if (result.over_budget)
     return what + ": the UV layout was not checked for overlapping charts: its triangles span more than " +
-           std::to_string(options.max_scanned_grids) + " grids of " + std::to_string(options.resolution) + "^2 cells "
+           std::to_string(options.max_scanned_grids) + " grids of " + std::to_string(options.resolution) +
+           "^2 cells "
            "(UvTileOptions::max_scanned_grids); the file's UVs are kept, so a wrinkle line drawn where charts overlap "
            "is ambiguous";
   if (result.unplaced_charts > 0)
     return what + ": " + std::to_string(result.unplaced_charts) + " UV charts overlap charts in all " +
-           std::to_string(options.max_tiles) + " UV tiles (UvTileOptions::max_tiles) and were left where they are; "
+           std::to_string(options.max_tiles) +
+           " UV tiles (UvTileOptions::max_tiles) and were left where they are; "
            "a wrinkle line drawn there in UV is ambiguous";
   return "";
 }

@@ -37,7 +37,8 @@ WeldResult weldByPosition(const Positions& p, double tolerance) {
     throw std::invalid_argument("weldByPosition: tolerance must be finite and >= 0, got " + std::to_string(tolerance));
   const int n = static_cast<int>(p.rows());
   for (int v = 0; v < n; ++v)
-    if (!p.row(v).allFinite()) throw std::invalid_argument("weldByPosition: position of vertex " + std::to_string(v) + " is not finite");
+    if (!p.row(v).allFinite())
+      throw std::invalid_argument("weldByPosition: position of vertex " + std::to_string(v) + " is not finite");
   UnionFind uf(n);
   if (tolerance == 0) {
     std::vector<int> order(static_cast<size_t>(n));

@@ -1,10 +1,10 @@
 // glTF 2.0 writer (tinygltf; the Debian library carries the implementation, see read_gltf.cpp).
+#include "furrow/mesh/atomic_file.h"
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/write_mesh.h"
-#include "furrow/mesh/atomic_file.h"
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -156,13 +156,13 @@ RowMatrixXd column(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Animation& anim, const Skeleton* skeleton,
-                  int mesh_node, size_t target_count, size_t index) {
+void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Animation& anim, const Skeleton* skeleton, int mesh_node,
+                  size_t target_count, size_t index) {
   tinygltf::Animation out;
   out.name = anim.name;
   const std::string who = "animation " + std::to_string(index) + " ('" + anim.name + "')";
-  auto add_channel = [&](const std::vector<double>& times, const RowMatrixXd& values, int type, Interpolation interp,
-                         int node, const char* path) {
+  auto add_channel = [&](const std::vector<double>& times, const RowMatrixXd& values, int type, Interpolation interp, int node,
+                         const char* path) {
     tinygltf::AnimationSampler sampler;
     sampler.input = buffers.addFloat(column(times), TINYGLTF_TYPE_SCALAR, 0, true);
     sampler.output = buffers.addFloat(values, type, 0, false);
@@ -188,7 +188,8 @@ void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Animatio
     if (!track.values.allFinite()) invalid(tw + " has non-finite values");
     if (rotation)
       for (Eigen::Index k = 0; k < track.values.rows(); ++k)
-        if (std::abs(track.values.row(k).norm() - 1) > 1e-4) invalid(tw + ": quaternion " + std::to_string(k) + " is not unit length");
+        if (std::abs(track.values.row(k).norm() - 1) > 1e-4)
+          invalid(tw + ": quaternion " + std::to_string(k) + " is not unit length");
     const char* path = rotation ? "rotation" : track.path == JointTrack::Path::Translation ? "translation" : "scale";
     add_channel(track.times, track.values, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, track.interpolation,
                 skeleton->joints[static_cast<size_t>(track.joint)].node, path);
@@ -222,10 +223,12 @@ void addSkinAttributes(BufferBuilder& buffers, const TriangleMesh& mesh, const S
       const int j = mesh.weights(v, k) > 0 ? mesh.joints(v, k) : 0;
       small ? j8.push_back(static_cast<uint8_t>(j)) : j16.push_back(static_cast<uint16_t>(j));
     }
-  prim.attributes["JOINTS_0"] =
-      small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
-            : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4, static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
-  prim.attributes["WEIGHTS_0"] = buffers.addFloat(storedWeights(mesh.weights), TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  prim.attributes["JOINTS_0"] = small ? buffers.addInteger(j8, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_TYPE_VEC4,
+                                                           static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER)
+                                      : buffers.addInteger(j16, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC4,
+                                                           static_cast<int>(n), TINYGLTF_TARGET_ARRAY_BUFFER);
+  prim.attributes["WEIGHTS_0"] =
+      buffers.addFloat(storedWeights(mesh.weights), TINYGLTF_TYPE_VEC4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
 }
 
 // The triangle primitive: POSITION (with bounds), NORMAL, TEXCOORD_0, the skin if any, and the
@@ -241,12 +244,12 @@ tinygltf::Primitive addPrimitive(BufferBuilder& buffers, const TriangleMesh& mes
   const Eigen::Index f = mesh.triangles.rows();
   if (n <= 65535) {
     std::vector<uint16_t> idx(mesh.triangles.data(), mesh.triangles.data() + 3 * f);
-    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR,
-                                      static_cast<int>(3 * f), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, static_cast<int>(3 * f),
+                                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   } else {
     std::vector<uint32_t> idx(mesh.triangles.data(), mesh.triangles.data() + 3 * f);
-    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                      static_cast<int>(3 * f), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    prim.indices = buffers.addInteger(idx, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, static_cast<int>(3 * f),
+                                      TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   }
   return prim;
 }
@@ -256,7 +259,8 @@ tinygltf::Primitive addPrimitive(BufferBuilder& buffers, const TriangleMesh& mes
 std::map<std::string, int> addMorphTarget(BufferBuilder& buffers, const MorphTarget& target, size_t t, Eigen::Index n,
                                           bool sparse_targets) {
   const std::string who = "morph target " + std::to_string(t) + " ('" + target.name + "')";
-  if (target.positions.rows() != n) invalid(who + " has " + std::to_string(target.positions.rows()) + " rows, expected " + std::to_string(n));
+  if (target.positions.rows() != n)
+    invalid(who + " has " + std::to_string(target.positions.rows()) + " rows, expected " + std::to_string(n));
   if (target.normals.rows() != 0 && target.normals.rows() != n) invalid(who + " normals have the wrong row count");
   if (!target.positions.allFinite() || !target.normals.allFinite()) invalid(who + " has non-finite values");
   std::map<std::string, int> attributes;
@@ -272,9 +276,11 @@ std::map<std::string, int> addMorphTarget(BufferBuilder& buffers, const MorphTar
       return picked;
     };
     int indices = -1;
-    attributes["POSITION"] = buffers.addSparseFloat(rows, pick(target.positions), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, true, &indices);
+    attributes["POSITION"] =
+        buffers.addSparseFloat(rows, pick(target.positions), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, true, &indices);
     if (target.normals.rows() > 0)
-      attributes["NORMAL"] = buffers.addSparseFloat(rows, pick(target.normals), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, false, &indices);
+      attributes["NORMAL"] =
+          buffers.addSparseFloat(rows, pick(target.normals), static_cast<size_t>(n), TINYGLTF_TYPE_VEC3, false, &indices);
   } else {
     attributes["POSITION"] = buffers.addFloat(target.positions, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
     if (target.normals.rows() > 0)
@@ -373,8 +379,8 @@ void saveModel(const std::filesystem::path& path, tinygltf::Model& model, const 
 
 }  // namespace
 
-void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, const Skeleton* skeleton,
-               const GltfExtras& extras, const GltfWriteOptions& options) {
+void writeGltf(const std::filesystem::path& path, const TriangleMesh& mesh, const Skeleton* skeleton, const GltfExtras& extras,
+               const GltfWriteOptions& options) {
   validateMesh(mesh, skeleton, "writeGltf");
   if (mesh.hasSkin() && !skeleton) invalid("the mesh is skinned but no skeleton was given");
   if (skeleton) validateSkeleton(*skeleton);

@@ -37,7 +37,8 @@ void writeObj(const std::filesystem::path& path, const TriangleMesh& mesh, const
     }
     std::fputc('\n', f);
   }
-  if (std::fflush(f) != 0 || std::ferror(f) || std::fclose(out.release()) != 0) throw MeshFileError(file, std::string("write failed (") + std::strerror(errno) + ")");
+  if (std::fflush(f) != 0 || std::ferror(f) || std::fclose(out.release()) != 0)
+    throw MeshFileError(file, std::string("write failed (") + std::strerror(errno) + ")");
   files.commit();
 }
 

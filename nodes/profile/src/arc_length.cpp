@@ -126,7 +126,7 @@ template <class Rho>
 bool needsSplit(const Singularities& z, double lo, double hi) {
   const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
   constexpr double kFocalSum = Rho::value + 1.0 / Rho::value;
-  constexpr double semi_major = 0.5 * kFocalSum;                      // in half-lengths
+  constexpr double semi_major = 0.5 * kFocalSum;  // in half-lengths
   constexpr double semi_minor = 0.5 * (Rho::value - 1.0 / Rho::value);
   for (int j = 0; j < z.count; ++j) {
     const double u = (z.re[j] - centre) / half, v = z.im[j] / half;
@@ -161,8 +161,7 @@ void integrateSection(double lo, double hi, const Quadratic& slope, double r, Ac
 }
 
 void validateRatios(double r, double k) {
-  if (!(std::isfinite(r) && r >= 0.0 && r <= kMaxRatio))
-    detail::fail("depth ratio r = h/a must be finite, >= 0 and <= 1e150", r);
+  if (!(std::isfinite(r) && r >= 0.0 && r <= kMaxRatio)) detail::fail("depth ratio r = h/a must be finite, >= 0 and <= 1e150", r);
   if (!(std::isfinite(k) && k > 2.0)) detail::fail("reach ratio k = A/a must be finite and > 2", k);
 }
 

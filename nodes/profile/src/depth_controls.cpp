@@ -11,8 +11,8 @@ double effectiveShrink(double shrink_ratio, double gain) {
   detail::requireNonNegative(gain, "driver gain g");
   const double effective = 1.0 - gain * (1.0 - shrink_ratio);
   if (!(effective > 0.0))
-    detail::fail("effective shrink ratio S_eff = 1 - g (1 - S) must be > 0 (S = " +
-                     detail::formatValue(shrink_ratio) + ", g = " + detail::formatValue(gain) + ")",
+    detail::fail("effective shrink ratio S_eff = 1 - g (1 - S) must be > 0 (S = " + detail::formatValue(shrink_ratio) +
+                     ", g = " + detail::formatValue(gain) + ")",
                  effective);
   return effective;
 }

@@ -9,15 +9,13 @@
 
 namespace furrow::profile {
 
-DepthRatioSolution solveDepthRatio(double target_length, double reach_ratio,
-                                   const DepthRatioSolveOptions& options) {
+DepthRatioSolution solveDepthRatio(double target_length, double reach_ratio, const DepthRatioSolveOptions& options) {
   const double T = target_length, k = reach_ratio;
   detail::requireTargetLength(T);
   if (!(std::isfinite(k) && k > 2.0)) detail::fail("reach ratio k = A/a must be finite and > 2", k);
   if (!(options.relative_tolerance > 0.0 && options.relative_tolerance <= 1e-3))
     detail::fail("relative tolerance must be in (0, 1e-3]", options.relative_tolerance);
-  if (options.max_iterations < 1)
-    detail::fail("max_iterations must be >= 1", static_cast<double>(options.max_iterations));
+  if (options.max_iterations < 1) detail::fail("max_iterations must be >= 1", static_cast<double>(options.max_iterations));
   if (options.warm_start) detail::requireNonNegative(*options.warm_start, "warm start depth ratio");
 
   if (T <= k) return {0.0, k, 0, true};
@@ -35,9 +33,8 @@ DepthRatioSolution solveDepthRatio(double target_length, double reach_ratio,
     const double residual = gamma.value - T;
     if (std::fabs(residual) <= tolerance) return {r, gamma.value, iterations, false};
     if (iterations == options.max_iterations)
-      throw std::runtime_error("furrow::profile: depth solve did not converge in " +
-                               std::to_string(iterations) + " steps (T = " + detail::formatValue(T) +
-                               ", k = " + detail::formatValue(k) + ")");
+      throw std::runtime_error("furrow::profile: depth solve did not converge in " + std::to_string(iterations) +
+                               " steps (T = " + detail::formatValue(T) + ", k = " + detail::formatValue(k) + ")");
     if (residual > 0.0) {
       hi = r;
     } else {

@@ -33,9 +33,7 @@ constexpr double kMaxExcess = 1e150;
 // The straight asymptotes as the base the pieces correct, r = base(d) exp(z): z is small (|z| < 1)
 // and flat at both ends, so the product carries about an ulp of rounding into r where exp(log r)
 // would carry the rounding of |log r| (up to ~20).
-double base(double d, bool upper, double small_coefficient, double M) {
-  return upper ? d / M : std::sqrt(small_coefficient * d);
-}
+double base(double d, bool upper, double small_coefficient, double M) { return upper ? d / M : std::sqrt(small_coefficient * d); }
 
 // Chebyshev points of the first kind on [-1, 1], in increasing order.
 const Coefficients& chebyshevPoints() {
@@ -65,8 +63,8 @@ double solveRatio(double d, double k, double M, double start) {
     if (std::fabs(next - r) < 1e-9 * r || lo == hi) return next;
     r = next;
   }
-  throw std::runtime_error("furrow::profile: depth ratio table node did not converge (d = " +
-                           detail::formatValue(d) + ", k = " + detail::formatValue(k) + ")");
+  throw std::runtime_error("furrow::profile: depth ratio table node did not converge (d = " + detail::formatValue(d) +
+                           ", k = " + detail::formatValue(k) + ")");
 }
 
 // Interpolating Chebyshev coefficients of z = log(r / base(d)) at the nodes d = excess_at(t_j).
@@ -125,8 +123,8 @@ LogPieces fitLogPieces(double log_start, double k, double small_coefficient, dou
     // Run to the end rather than leave a sliver there.
     const double hi = kHighX - (lo + width) < 0.25 * width ? kHighX : lo + width;
     Node next = last;
-    const Coefficients c = fitPiece([&](double t) { return std::exp(0.5 * (lo + hi) + 0.5 * (hi - lo) * t); },
-                                    lo >= 0.0, k, small_coefficient, M, next);
+    const Coefficients c = fitPiece([&](double t) { return std::exp(0.5 * (lo + hi) + 0.5 * (hi - lo) * t); }, lo >= 0.0, k,
+                                    small_coefficient, M, next);
     const double error = tail(c);
     if (error > kTailTolerance && hi - lo > kMinWidth) {
       width = std::max(kMinWidth, (hi - lo) * std::clamp(widthFactor(error), 0.2, 0.8));
@@ -154,8 +152,7 @@ DepthRatioTable::DepthRatioTable(double reach_ratio) : k_(reach_ratio) {
   small_limit_ = 0.25 / (small_coefficient_ * kMaxSlopeSquared);
   for (int halving = 0;; ++halving) {
     last = {1e-300, std::sqrt(small_coefficient_ * 1e-300)};
-    small_piece_ = fitPiece([&](double t) { return 0.5 * small_limit_ * (1.0 + t); }, false, k_,
-                            small_coefficient_, M_, last);
+    small_piece_ = fitPiece([&](double t) { return 0.5 * small_limit_ * (1.0 + t); }, false, k_, small_coefficient_, M_, last);
     if (tail(small_piece_) <= kTailTolerance || halving == 20) break;
     small_limit_ *= 0.5;
   }

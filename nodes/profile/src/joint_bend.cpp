@@ -18,8 +18,7 @@ Eigen::Matrix3d checkedRotation(const Eigen::Isometry3d& transform, const char* 
   const Eigen::Matrix3d rotation = transform.linear();
   const double error = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error > 1e-6 || rotation.determinant() < 0.0)
-    detail::fail(std::string("transform ") + name +
-                     " must be rigid: rotation part not orthonormal with det +1 (max |R^T R - I|)",
+    detail::fail(std::string("transform ") + name + " must be rigid: rotation part not orthonormal with det +1 (max |R^T R - I|)",
                  error);
   return rotation;
 }

@@ -25,26 +25,22 @@ JointShrink shrinkRatiosForBend(const JointBend& bend, const std::vector<Eigen::
   const double theta = bend.angle;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d& p = rest_points[i];
-    if (!p.allFinite())
-      throw InvalidProfileInput("furrow::profile: wrinkle point " + std::to_string(i) + " is not finite");
+    if (!p.allFinite()) throw InvalidProfileInput("furrow::profile: wrinkle point " + std::to_string(i) + " is not finite");
     const Eigen::Vector3d offset = p - bend.centre;
     const double d = offset.norm();
     const double across = offset.dot(bend.swing_direction);
-    const JointSide side = theta == 0.0 || across == 0.0 ? JointSide::none
-                           : across > 0.0                ? JointSide::inner
-                                                         : JointSide::outer;
+    const JointSide side = theta == 0.0 || across == 0.0 ? JointSide::none : across > 0.0 ? JointSide::inner : JointSide::outer;
     const double sign = side == JointSide::inner ? -1.0 : side == JointSide::outer ? 1.0 : 0.0;
-    const double change = options.mode == ShrinkMode::angle_ratio ? theta / std::numbers::pi
-                                                                  : d * theta / options.region_width;
+    const double change = options.mode == ShrinkMode::angle_ratio ? theta / std::numbers::pi : d * theta / options.region_width;
     const double S = 1.0 + sign * change;
     if (!(S > 0.0))
-      detail::fail("shrink ratio at wrinkle point " + std::to_string(i) + " must be > 0 (d = " +
-                       detail::formatValue(d) + ", theta = " + detail::formatValue(theta) +
-                       (options.mode == ShrinkMode::arc_length
-                            ? ", w = " + detail::formatValue(options.region_width) + "; widen w"
-                            : std::string()) +
-                       ")",
-                   S);
+      detail::fail(
+          "shrink ratio at wrinkle point " + std::to_string(i) + " must be > 0 (d = " + detail::formatValue(d) +
+              ", theta = " + detail::formatValue(theta) +
+              (options.mode == ShrinkMode::arc_length ? ", w = " + detail::formatValue(options.region_width) + "; widen w"
+                                                      : std::string()) +
+              ")",
+          S);
     result.shrink[i] = S;
     result.side[i] = side;
     result.distance[i] = d;
@@ -52,8 +48,7 @@ JointShrink shrinkRatiosForBend(const JointBend& bend, const std::vector<Eigen::
   return result;
 }
 
-JointShrink jointShrinkRatios(const JointTransforms& transforms,
-                              const std::vector<Eigen::Vector3d>& rest_points,
+JointShrink jointShrinkRatios(const JointTransforms& transforms, const std::vector<Eigen::Vector3d>& rest_points,
                               const JointShrinkOptions& options) {
   return shrinkRatiosForBend(measureJointBend(transforms, options.bend), rest_points, options);
 }

@@ -18,8 +18,7 @@ double restReachRatio(double a0, double h0, const std::optional<double>& rest_re
   detail::requireNonNegative(h0, "rest depth h0");
   if (!rest_reach) return kDefaultReachRatio;
   if (!std::isfinite(*rest_reach)) detail::fail("rest reach A0 must be finite", *rest_reach);
-  if (!(*rest_reach > 2.0 * a0))
-    detail::fail("rest reach A0 must be > 2 a0 = " + detail::formatValue(2.0 * a0), *rest_reach);
+  if (!(*rest_reach > 2.0 * a0)) detail::fail("rest reach A0 must be > 2 a0 = " + detail::formatValue(2.0 * a0), *rest_reach);
   const double k = *rest_reach / a0;
   if (!(k > 2.0)) detail::fail("reach ratio A0/a0 must be > 2", k);
   return k;
@@ -90,8 +89,7 @@ ProfileSolution solveFromRest(const Rest& rest, const DepthRatioTable& table, do
     solution.depth = limitDepth(solution.unlimited_depth, *options.depth_limit);
     solution.depth_limit_active = solution.depth != solution.unlimited_depth;
   }
-  solution.arc_length = a * (solution.depth_limit_active ? normalizedArcLength(solution.depth / a, k)
-                                                         : gamma_unlimited);
+  solution.arc_length = a * (solution.depth_limit_active ? normalizedArcLength(solution.depth / a, k) : gamma_unlimited);
   // From k, not from A = k a: exactly 0 for the default reach (3 * (20.0 / 3) == 20 in double).
   solution.net_area = solution.depth * a * (3.0 * k - 20.0) / 48.0;
   return solution;
@@ -104,16 +102,14 @@ double restArcLength(double rest_half_width, double rest_depth, std::optional<do
   return rest.a0 * rest.gamma;
 }
 
-ProfileSolution solveProfile(double rest_half_width, double rest_depth, double shrink_ratio,
-                             const ProfileSolveOptions& options) {
+ProfileSolution solveProfile(double rest_half_width, double rest_depth, double shrink_ratio, const ProfileSolveOptions& options) {
   const Rest rest = makeRest(rest_half_width, rest_depth, options.rest_reach);
   if (rest.k == kDefaultReachRatio) return solveFromRest(rest, defaultDepthRatioTable(), shrink_ratio, options);
   const std::shared_ptr<const DepthRatioTable> table = sharedDepthRatioTable(rest.k);
   return solveFromRest(rest, *table, shrink_ratio, options);
 }
 
-RestProfile::RestProfile(double rest_half_width, double rest_depth, std::optional<double> rest_reach)
-    : rest_reach_(rest_reach) {
+RestProfile::RestProfile(double rest_half_width, double rest_depth, std::optional<double> rest_reach) : rest_reach_(rest_reach) {
   const Rest rest = makeRest(rest_half_width, rest_depth, rest_reach);
   half_width_ = rest.a0;
   depth_ = rest.h0;

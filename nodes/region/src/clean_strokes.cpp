@@ -45,8 +45,8 @@ std::vector<int> withoutDuplicates(const std::vector<Vector2d>& p, const std::ve
 // the tolerance the smoothing left, so every drawn point stays within the tolerance.
 constexpr double kSmoothingArc = 4.0;
 
-std::vector<Vector2d> smoothJitter(const std::vector<Vector2d>& p, const std::vector<int>& idx,
-                                   const std::vector<char>& fixed, double tolerance) {
+std::vector<Vector2d> smoothJitter(const std::vector<Vector2d>& p, const std::vector<int>& idx, const std::vector<char>& fixed,
+                                   double tolerance) {
   std::vector<Vector2d> out(p);
   const size_t m = idx.size();
   auto at = [&](size_t k) -> const Vector2d& { return p[static_cast<size_t>(idx[k])]; };
@@ -72,8 +72,8 @@ std::vector<Vector2d> smoothJitter(const std::vector<Vector2d>& p, const std::ve
 }
 
 // Step 2: Douglas-Peucker over idx[from..to] (positions into idx), marking kept positions.
-void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx, int from, int to,
-                    double tolerance, std::vector<char>& keep) {
+void douglasPeucker(const std::vector<Vector2d>& p, const std::vector<int>& idx, int from, int to, double tolerance,
+                    std::vector<char>& keep) {
   std::vector<std::pair<int, int>> stack{{from, to}};
   while (!stack.empty()) {
     const auto [i, j] = stack.back();
@@ -208,8 +208,7 @@ void cutSmallLoops(const std::vector<Vector2d>& p, std::vector<int>& kept, const
 
 }  // namespace
 
-double rangeDeviation(const std::vector<Vector2d>& drawn, int first, int last, const Vector2d& a,
-                      const Vector2d& b) {
+double rangeDeviation(const std::vector<Vector2d>& drawn, int first, int last, const Vector2d& a, const Vector2d& b) {
   double worst = 0.0;
   for (int k = first; k <= last; ++k) worst = std::max(worst, pointSegmentDistance(drawn[static_cast<size_t>(k)], a, b));
   return worst;
@@ -254,8 +253,8 @@ CleanedStroke cleanStroke(const std::vector<Vector2d>& points, double tolerance,
   for (size_t k = 0; k < out.kept.size(); ++k) {
     out.points.push_back(smooth[static_cast<size_t>(out.kept[k])]);
     if (k > 0)
-      out.max_deviation = std::max(out.max_deviation, rangeDeviation(points, out.kept[k - 1], out.kept[k],
-                                                                     out.points[k - 1], out.points[k]));
+      out.max_deviation =
+          std::max(out.max_deviation, rangeDeviation(points, out.kept[k - 1], out.kept[k], out.points[k - 1], out.points[k]));
   }
   out.dropped = static_cast<int>(points.size() - out.kept.size());
   return out;

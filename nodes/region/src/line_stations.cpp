@@ -33,8 +33,8 @@ std::vector<MeetingPoint> meetingPoints(const LineSet& set, const std::vector<st
   std::vector<MeetingPoint> points;
   auto add = [&](const Eigen::Vector2d& uv, int line) {
     if (line < 0 || line >= static_cast<int>(set.lines.size())) return;
-    auto it = std::find_if(points.begin(), points.end(),
-                           [&](const MeetingPoint& m) { return (m.uv - uv).norm() <= kSamePointUv; });
+    auto it =
+        std::find_if(points.begin(), points.end(), [&](const MeetingPoint& m) { return (m.uv - uv).norm() <= kSamePointUv; });
     if (it == points.end()) it = points.insert(points.end(), MeetingPoint{uv, {}});
     for (const auto& [l, s] : it->members)
       if (l == line) return;
@@ -81,8 +81,8 @@ std::vector<double> stationsOfLine(double length, double spacingModel, double bl
 
 int stationIndex(const LineStations& stations, int line, double s) {
   const auto& arcs = stations.arc[static_cast<size_t>(line)];
-  const auto it = std::min_element(arcs.begin(), arcs.end(),
-                                    [&](double a, double b) { return std::abs(a - s) < std::abs(b - s); });
+  const auto it =
+      std::min_element(arcs.begin(), arcs.end(), [&](double a, double b) { return std::abs(a - s) < std::abs(b - s); });
   return stations.offset[static_cast<size_t>(line)] + static_cast<int>(it - arcs.begin());
 }
 
@@ -117,8 +117,7 @@ LineStations lineStations(const LineSet& set, const LineStationOptions& options)
   for (size_t l = 0; l < lineCount; ++l) {
     const WrinkleLine& line = set.lines[l];
     const double length = arcs[l].empty() ? 0.0 : arcs[l].back();
-    result.arc.push_back(stationsOfLine(length, options.spacing * reachModel(line), options.blend * line.a0,
-                                        meetsOfLine[l]));
+    result.arc.push_back(stationsOfLine(length, options.spacing * reachModel(line), options.blend * line.a0, meetsOfLine[l]));
     result.offset.push_back(result.offset.back() + static_cast<int>(result.arc.back().size()));
     result.line.insert(result.line.end(), result.arc.back().size(), static_cast<int>(l));
   }

@@ -6,8 +6,7 @@
 
 namespace furrow::region {
 
-double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b, double* t) {
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double* t) {
   const Eigen::Vector2d d = b - a;
   const double len2 = d.squaredNorm();
   double s = len2 > 0.0 ? (p - a).dot(d) / len2 : 0.0;
@@ -31,8 +30,7 @@ struct SiteIndex::Impl {
   detail::SegmentGrid grid;
 };
 
-SiteIndex::SiteIndex(const LineSet& lines, const std::vector<int>& line_ids)
-    : impl_(std::make_unique<Impl>()) {
+SiteIndex::SiteIndex(const LineSet& lines, const std::vector<int>& line_ids) : impl_(std::make_unique<Impl>()) {
   impl_->lines = &lines;
   impl_->line_ids = line_ids;
   if (impl_->line_ids.empty()) {
@@ -58,9 +56,8 @@ NearestSite SiteIndex::nearest(const Eigen::Vector2d& p) const {
   impl_->grid.visitNearest(p, [&](const detail::GridSegment& g) {
     double t = 0.0;
     const double d = pointSegmentDistance(p, g.a, g.b, &t);
-    const bool better = d < best.distance ||
-                        (d == best.distance && (g.line < best.line ||
-                                                (g.line == best.line && g.segment < best.segment)));
+    const bool better =
+        d < best.distance || (d == best.distance && (g.line < best.line || (g.line == best.line && g.segment < best.segment)));
     if (better) {
       best.distance = d;
       best.line = g.line;

@@ -74,8 +74,7 @@ std::vector<Vector2d> canonicalRing(const Path& ring, const Grid& grid, bool cou
   return pts;
 }
 
-void collect(const ClipperLib::PolyNode& node, const Grid& grid, double merge_units,
-             std::vector<BoundaryPolygon>& out) {
+void collect(const ClipperLib::PolyNode& node, const Grid& grid, double merge_units, std::vector<BoundaryPolygon>& out) {
   for (const ClipperLib::PolyNode* outer : node.Childs) {
     Path ring = outer->Contour;
     ClipperLib::CleanPolygon(ring, merge_units);

@@ -13,9 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw LineError(where + ": " + what);
-}
+[[noreturn]] void fail(const std::string& where, const std::string& what) { throw LineError(where + ": " + what); }
 
 double number(const json& j, const std::string& where) {
   if (!j.is_number()) fail(where, "must be a number");
@@ -23,8 +21,7 @@ double number(const json& j, const std::string& where) {
 }
 
 Eigen::Vector2d uv(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
-    fail(where, "must be [u, v] with two numbers");
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) fail(where, "must be [u, v] with two numbers");
   return {j[0].get<double>(), j[1].get<double>()};
 }
 
@@ -34,8 +31,7 @@ UvChart parseChart(const json& j, const std::string& where) {
   if (j.contains("polygon")) {
     const json& poly = j["polygon"];
     if (!poly.is_array() || poly.size() < 3) fail(where + ".polygon", "needs at least 3 points");
-    for (size_t k = 0; k < poly.size(); ++k)
-      chart.polygon.push_back(uv(poly[k], where + ".polygon[" + std::to_string(k) + "]"));
+    for (size_t k = 0; k < poly.size(); ++k) chart.polygon.push_back(uv(poly[k], where + ".polygon[" + std::to_string(k) + "]"));
     return chart;
   }
   if (!j.contains("min") || !j.contains("max")) fail(where, "needs \"min\" and \"max\", or \"polygon\"");
@@ -58,10 +54,8 @@ void readField(const LineField& f, const json& j, const std::string& at, Wrinkle
       for (size_t k = 0; k < j.size(); ++k) (line.*f.points).push_back(uv(j[k], at + " point " + std::to_string(k)));
       break;
     case LineFieldType::Number:
-      if (f.optional_number)
-        line.*f.optional_number = number(j, where);
-      else
-        line.*f.number = number(j, where);
+      if (f.optional_number) line.*f.optional_number = number(j, where);
+      else line.*f.number = number(j, where);
       break;
   }
 }
@@ -98,10 +92,8 @@ void parseLinesBlock(const json& block, const std::string& where, LinesDocument&
       if (f.required && !j.contains(f.key)) fail(at, std::string("missing \"") + f.key + "\"");
     for (const LineField& f : kLineFields) {
       if (&f == &name) continue;
-      if (j.contains(f.key))
-        readField(f, j[f.key], at, line);
-      else if (const auto it = inherited.find(f.key); it != inherited.end())
-        line.*f.number = it->second;
+      if (j.contains(f.key)) readField(f, j[f.key], at, line);
+      else if (const auto it = inherited.find(f.key); it != inherited.end()) line.*f.number = it->second;
     }
     doc.lines.push_back(std::move(line));
   }
@@ -126,16 +118,14 @@ json readLinesFileJson(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw LineError(path + ": is a directory, not a lines file");
   const auto bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > kMaxLinesFileBytes)
-    throw LineError(path + ": " + std::to_string(bytes) + " bytes, over the limit of " +
-                    std::to_string(kMaxLinesFileBytes) + " bytes for a lines file");
+    throw LineError(path + ": " + std::to_string(bytes) + " bytes, over the limit of " + std::to_string(kMaxLinesFileBytes) +
+                    " bytes for a lines file");
   std::ifstream in(path);
   if (!in) throw LineError(path + ": cannot open");
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw LineError(path + ": invalid JSON: " + e.what());
-  }
+  } catch (const json::parse_error& e) { throw LineError(path + ": invalid JSON: " + e.what()); }
   return doc;
 }
 

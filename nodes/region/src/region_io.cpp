@@ -40,8 +40,7 @@ void polyPath(std::ostringstream& d, const Frame& fr, const std::vector<Vector2d
 
 }  // namespace
 
-json regionResultJson(const LineSet& lines, const std::vector<Region>& regions,
-                      const std::vector<RegionMesh>& meshes) {
+json regionResultJson(const LineSet& lines, const std::vector<Region>& regions, const std::vector<RegionMesh>& meshes) {
   json out;
   json summary;
   long vertices = 0, triangles = 0;
@@ -131,8 +130,7 @@ void writeRegionSvg(std::ostream& out, const LineSet& lines, const std::vector<R
 
   std::ostringstream base_d, mesh_d, contour_d, voronoi_d, boundary_d, line_d;
   if (base)
-    for (const auto& t : base->triangles)
-      polyPath(base_d, fr, {base->uv[t[0]], base->uv[t[1]], base->uv[t[2]]}, true);
+    for (const auto& t : base->triangles) polyPath(base_d, fr, {base->uv[t[0]], base->uv[t[1]], base->uv[t[2]]}, true);
   for (const auto& m : meshes)
     for (Eigen::Index i = 0; i < m.triangles.rows(); ++i) {
       std::vector<Vector2d> tri;
@@ -151,8 +149,8 @@ void writeRegionSvg(std::ostream& out, const LineSet& lines, const std::vector<R
   for (const auto& l : lines.lines) polyPath(line_d, fr, l.points, false);
 
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" viewBox=\"0 0 " << width << " " << height << "\">\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 " << width
+      << " " << height << "\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   struct Layer {
     const char* name;

@@ -18,10 +18,10 @@
 #include <deque>
 #include <limits>
 #include <map>
-#include <unordered_map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace furrow::region {
 namespace {
@@ -68,8 +68,7 @@ class ProfileCriteria {
       const K::Point_2& pa = fh->vertex(0)->point();
       const K::Point_2& pb = fh->vertex(1)->point();
       const K::Point_2& pc = fh->vertex(2)->point();
-      const double a = CGAL::squared_distance(pb, pc), b = CGAL::squared_distance(pc, pa),
-                   c = CGAL::squared_distance(pa, pb);
+      const double a = CGAL::squared_distance(pb, pc), b = CGAL::squared_distance(pc, pa), c = CGAL::squared_distance(pa, pb);
       double sq[3] = {a, b, c};
       std::sort(sq, sq + 3);
       const Vector2d centroid((pa.x() + pb.x() + pc.x()) / 3.0, (pa.y() + pb.y() + pc.y()) / 3.0);
@@ -128,7 +127,6 @@ double minAngleDeg(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
   };
   return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / std::numbers::pi;
 }
-
 
 void checkOptions(const RemeshOptions& o) {
   auto check = [](const char* name, double v, bool ok) {
@@ -240,9 +238,7 @@ std::unordered_map<const void*, int> insideFaces(const CDT& cdt, const Region& r
     const auto& b = f->vertex((i + 2) % 3)->point();
     const Vector2d m(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()));
     double best = INFINITY;
-    rings.visitNearest(m, [&](const detail::GridSegment& g) {
-      return best = std::min(best, pointSegmentDistance(m, g.a, g.b));
-    });
+    rings.visitNearest(m, [&](const detail::GridSegment& g) { return best = std::min(best, pointSegmentDistance(m, g.a, g.b)); });
     return best <= on_ring;
   };
   std::unordered_map<const void*, int> side;
@@ -324,7 +320,10 @@ double estimateRemeshVertices(const Region& region, const RemeshOptions& o) {
       double gap = reach;
       double below = 0.0;
       for (double r : ratios) {
-        if (r * a >= x) { gap = r * a - below; break; }
+        if (r * a >= x) {
+          gap = r * a - below;
+          break;
+        }
         below = r * a;
       }
       double h = std::min(field.spacing[l] * (1.0 + o.growth * x / a), 2.0 * gap);

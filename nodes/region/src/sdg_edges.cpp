@@ -91,8 +91,8 @@ void insertSegments(const LineSet& lines, const std::vector<int>& group_lines, G
       hi = hi.cwiseMax(p);
     }
     for (int s = 0; s + 1 < static_cast<int>(pts.size()); ++s) {
-      const auto site = Gt::Site_2::construct_site_2(K::Point_2(pts[s].x(), pts[s].y()),
-                                                     K::Point_2(pts[s + 1].x(), pts[s + 1].y()));
+      const auto site =
+          Gt::Site_2::construct_site_2(K::Point_2(pts[s].x(), pts[s].y()), K::Point_2(pts[s + 1].x(), pts[s + 1].y()));
       g.sdg.insert(site, SiteRef{l, s, -1});
     }
   }
@@ -103,8 +103,7 @@ void insertSegments(const LineSet& lines, const std::vector<int>& group_lines, G
 // The Voronoi vertex of A, B (segments sharing an end point p) and X, solved for along their
 // bisector from p (the perpendicular when collinear); false when A and B share no end point, or
 // no point of the ray is (to 1e-9 scale) equidistant from all three.
-bool bisectorVertex(const LineSet& lines, double scale, const SiteRef& A, const SiteRef& B, const SiteRef& X,
-                    Vector2d& vertex) {
+bool bisectorVertex(const LineSet& lines, double scale, const SiteRef& A, const SiteRef& B, const SiteRef& X, Vector2d& vertex) {
   if (A.vertex >= 0 || B.vertex >= 0) return false;
   const auto& pa = lines.lines[A.line].points;
   const auto& pb = lines.lines[B.line].points;
@@ -169,8 +168,7 @@ Vector2d vertexOf(const LineSet& lines, const GroupGraph& g, SDG::Face_handle f)
   for (int k = 0; k < 3; ++k) {
     const SiteRef s = infoOf(f->vertex(k));
     const auto& pts = lines.lines[s.line].points;
-    const Vector2d* cand[2] = {s.vertex >= 0 ? &pts[s.vertex] : &pts[s.segment],
-                               s.vertex >= 0 ? nullptr : &pts[s.segment + 1]};
+    const Vector2d* cand[2] = {s.vertex >= 0 ? &pts[s.vertex] : &pts[s.segment], s.vertex >= 0 ? nullptr : &pts[s.segment + 1]};
     for (const Vector2d* q : cand)
       if (q && (c - *q).norm() <= g.snap) return *q;
   }
@@ -227,8 +225,7 @@ bool unboundedEdge(const LineSet& lines, const std::vector<double>& reach_uv, co
     e.v1 = e.v0 + farLength(lines, reach_uv, e.a, e.b, e.v0) * d;
     e.exact1 = false;
   } else if (CGAL::assign(line, o)) {
-    const Vector2d ref = e.a.vertex >= 0 ? sitePoint(lines, e.a)
-                                         : lines.lines[e.a.line].points[e.a.segment];
+    const Vector2d ref = e.a.vertex >= 0 ? sitePoint(lines, e.a) : lines.lines[e.a.line].points[e.a.segment];
     const Vector2d base = toEigen(line.projection(K::Point_2(ref.x(), ref.y())));
     const Vector2d d = toEigen(K::Point_2(CGAL::ORIGIN) + line.to_vector()).normalized();
     const double len = farLength(lines, reach_uv, e.a, e.b, base);

@@ -122,7 +122,8 @@ void dropCrossingSegments(const std::vector<Prepared>& lines, const detail::Segm
       } else if (!lines[static_cast<size_t>(b.line)].fixed && b.line > a.line) {
         return;  // the later polyline gives way
       }
-      if (segmentSegmentDistance(a.a, a.b, b.a, b.b) < separation) dropped[static_cast<size_t>(a.line)][k0] = dropped[static_cast<size_t>(a.line)][k1] = 1;
+      if (segmentSegmentDistance(a.a, a.b, b.a, b.b) < separation)
+        dropped[static_cast<size_t>(a.line)][k0] = dropped[static_cast<size_t>(a.line)][k1] = 1;
     });
   }
 }

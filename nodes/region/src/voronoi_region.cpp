@@ -221,7 +221,7 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
       const Vector2d u = ring[k] - ring[(k + n - 1) % n], v = ring[(k + 1) % n] - ring[k];
       const double nu = u.norm(), nv = v.norm();
       if (nu > 0.0 && nv > 0.0) {
-        if (u.dot(v) > cos_limit * nu * nv) continue;                      // not turning back
+        if (u.dot(v) > cos_limit * nu * nv) continue;                          // not turning back
         if (std::abs(cross(u, v)) / std::max(nu, nv) > fold_offset) continue;  // a narrow notch
       }
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
@@ -230,8 +230,8 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   }
 }
 
-std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g,
-                                      const PerLineSites& sites, double merge_distance) {
+std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites,
+                                      double merge_distance) {
   std::vector<detail::OffsetPath> paths;
   for (int l : p.lines) {
     const auto& pts = lines.lines[static_cast<size_t>(l)].points;
@@ -262,8 +262,8 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
 // the level's rings may run across that line's own region and the line itself: those stretches
 // are left out (a ring becomes open pieces ending short of that region), so no contour crosses a
 // line or runs along another constraint.
-void appendContours(std::vector<Contour>& out, int level, const std::vector<BoundaryPolygon>& rings,
-                    const SiteIndex* dropped, double dropped_reach, double step) {
+void appendContours(std::vector<Contour>& out, int level, const std::vector<BoundaryPolygon>& rings, const SiteIndex* dropped,
+                    double dropped_reach, double step) {
   // Edges no longer than `step`, and vertices kept only at least step / 2 beyond every dropped
   // line's reach: since a distance is 1-Lipschitz, every point of a kept edge is then beyond it,
   // so a kept piece never crosses the lower levels of a dropped line (nor the line).
@@ -318,9 +318,17 @@ double goldenMin(F&& f, double lo, double hi) {
   double fc = f(c), fd = f(d);
   for (int it = 0; it < 200 && b - a > 1e-17; ++it) {
     if (fc < fd) {
-      b = d; d = c; fd = fc; c = b - r * (b - a); fc = f(c);
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - r * (b - a);
+      fc = f(c);
     } else {
-      a = c; c = d; fc = fd; d = a + r * (b - a); fd = f(d);
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + r * (b - a);
+      fd = f(d);
     }
   }
   double t = 0.5 * (a + b), ft = f(t);
@@ -336,7 +344,8 @@ double bisect(F&& f, double lo, double hi, double level) {
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     if (mid <= lo || mid >= hi) break;
-    if ((f(mid) < level) == rising) lo = mid; else hi = mid;
+    if ((f(mid) < level) == rising) lo = mid;
+    else hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -380,8 +389,7 @@ std::vector<double> edgeSamples(const RawEdge& e, double t0, double t1, double t
 
 // The group's Voronoi edges clipped to the region, for pictures and statistics: the mesh does not
 // need them (its vertices get their sites from the exact nearest-site query).
-std::vector<VoronoiEdge> clippedVoronoiEdges(const LineSet& lines, const std::vector<int>& ids,
-                                             const GroupGeometry& g) {
+std::vector<VoronoiEdge> clippedVoronoiEdges(const LineSet& lines, const std::vector<int>& ids, const GroupGeometry& g) {
   std::vector<VoronoiEdge> out;
   for (const RawEdge& e : detail::segmentVoronoiEdges(lines, ids, g.reach)) {
     const std::vector<double> range = clippedRange(e, lines, g);
@@ -442,8 +450,7 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
       dropped.push_back(l);
       dropped_reach = std::max(dropped_reach, geometry.reach[l]);
     }
-    const std::unique_ptr<SiteIndex> dropped_sites =
-        dropped.empty() ? nullptr : std::make_unique<SiteIndex>(lines, dropped);
+    const std::unique_ptr<SiteIndex> dropped_sites = dropped.empty() ? nullptr : std::make_unique<SiteIndex>(lines, dropped);
     appendContours(region.contours, id, rings, dropped_sites.get(), dropped_reach, 0.25 * min_half_width);
     if (p.level.is_reach) region.boundary = std::move(rings);
   }

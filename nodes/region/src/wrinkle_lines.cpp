@@ -24,9 +24,7 @@ std::string lineLabel(const WrinkleLine& l, int i) {
   return os.str();
 }
 
-[[noreturn]] void fail(const WrinkleLine& l, int i, const std::string& what) {
-  throw LineError(lineLabel(l, i) + ": " + what);
-}
+[[noreturn]] void fail(const WrinkleLine& l, int i, const std::string& what) { throw LineError(lineLabel(l, i) + ": " + what); }
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -78,14 +76,17 @@ void checkParameters(const WrinkleLine& l, int i, double diagonal) {
   const std::string sig = " (sigma = " + fmt(l.sigma) + ")";
   const double a_uv = l.a0 / l.sigma, reach_uv = reach / l.sigma, taper_uv = l.taper / l.sigma;
   if (!(a_uv >= 1e-6 * diagonal))
-    fail(l, i, "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " is below 1e-6 of the chart diagonal (" + fmt(diagonal) +
-                   "): a0 = " + fmt(l.a0) + " too small or sigma too large for this chart");
+    fail(l, i,
+         "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " is below 1e-6 of the chart diagonal (" + fmt(diagonal) +
+             "): a0 = " + fmt(l.a0) + " too small or sigma too large for this chart");
   if (!(a_uv <= 0.5 * diagonal))
-    fail(l, i, "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " exceeds half the chart diagonal (" + fmt(0.5 * diagonal) +
-                   "): a0 = " + fmt(l.a0) + " too large or sigma too small for this chart");
+    fail(l, i,
+         "a0 / sigma = " + fmt(a_uv) + " UV" + sig + " exceeds half the chart diagonal (" + fmt(0.5 * diagonal) +
+             "): a0 = " + fmt(l.a0) + " too large or sigma too small for this chart");
   if (!(reach_uv <= diagonal))
-    fail(l, i, std::string(l.reach ? "reach" : "reach (default 20/3 a0)") + " / sigma = " + fmt(reach_uv) + " UV" + sig +
-                   " exceeds the chart diagonal (" + fmt(diagonal) + "): reach = " + fmt(reach) + " too large or sigma too small");
+    fail(l, i,
+         std::string(l.reach ? "reach" : "reach (default 20/3 a0)") + " / sigma = " + fmt(reach_uv) + " UV" + sig +
+             " exceeds the chart diagonal (" + fmt(diagonal) + "): reach = " + fmt(reach) + " too large or sigma too small");
   if (!(taper_uv <= diagonal))
     fail(l, i, "taper / sigma = " + fmt(taper_uv) + " UV" + sig + " exceeds the chart diagonal (" + fmt(diagonal) + ")");
   if (!(l.h0 <= reach)) fail(l, i, "h0 = " + fmt(l.h0) + " exceeds the reach " + fmt(reach) + " (model units)");
@@ -95,17 +96,16 @@ void checkParameters(const WrinkleLine& l, int i, double diagonal) {
 
 void checkLine(const WrinkleLine& l, int i, const LineValidationOptions& o, double diagonal) {
   if (l.name.empty()) fail(l, i, "empty name");
-  if (l.points.size() < 2)
-    fail(l, i, "needs at least 2 points, has " + std::to_string(l.points.size()));
+  if (l.points.size() < 2) fail(l, i, "needs at least 2 points, has " + std::to_string(l.points.size()));
   if (l.points.size() > static_cast<size_t>(o.max_points_per_line))
-    fail(l, i, "has " + std::to_string(l.points.size()) + " points, more than max_points_per_line = " +
-                   std::to_string(o.max_points_per_line));
+    fail(l, i,
+         "has " + std::to_string(l.points.size()) +
+             " points, more than max_points_per_line = " + std::to_string(o.max_points_per_line));
   checkParameters(l, i, diagonal);
   double length = 0.0;
   for (size_t j = 0; j < l.points.size(); ++j) {
     const Vector2d& p = l.points[j];
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-      fail(l, i, "point " + std::to_string(j) + " is not finite");
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail(l, i, "point " + std::to_string(j) + " is not finite");
     if (!o.chart.contains(p)) fail(l, i, "point " + std::to_string(j) + " " + fmt(p) + " is outside the UV chart");
     if (j > 0) length = std::max(length, (p - l.points[0]).norm());
   }
@@ -121,8 +121,8 @@ using Splits = std::vector<std::vector<std::vector<Split>>>;  // per line, per s
 double segmentDistance(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
   const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
   if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0.0;
-  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d),
-                   pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)});
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+                   pointSegmentDistance(d, a, b)});
 }
 
 int findRoot(std::vector<int>& parent, int x) {
@@ -146,8 +146,8 @@ Splits emptySplits(const std::vector<WrinkleLine>& lines) {
   return splits;
 }
 
-[[noreturn]] void overlapError(const std::vector<WrinkleLine>& lines, const detail::GridSegment& s,
-                               const detail::GridSegment& u, const std::string& how) {
+[[noreturn]] void overlapError(const std::vector<WrinkleLine>& lines, const detail::GridSegment& s, const detail::GridSegment& u,
+                               const std::string& how) {
   throw LineError(lineLabel(lines[s.line], s.line) + " segment " + std::to_string(s.segment) + " overlaps " +
                   lineLabel(lines[u.line], u.line) + " segment " + std::to_string(u.segment) + how);
 }
@@ -182,7 +182,7 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
   const int L = static_cast<int>(lines.size());
   Splits splits = emptySplits(lines);
   const detail::SegmentGrid grid = buildGrid(lines);
-  std::map<std::pair<double, double>, Vector2d> moved;  // end clusters move together
+  std::map<std::pair<double, double>, Vector2d> moved;            // end clusters move together
   std::map<std::pair<double, double>, std::set<int>> end_owners;  // shared ends (snapEnds) stay
   for (int i = 0; i < L; ++i)
     for (const Vector2d& e : {lines[i].points.front(), lines[i].points.back()}) end_owners[{e.x(), e.y()}].insert(i);
@@ -249,7 +249,8 @@ void trimDuplicatedEndSegments(std::vector<WrinkleLine>& lines, std::vector<std:
     return p < q ? std::make_pair(p, q) : std::make_pair(q, p);
   };
   for (int i = 0; i < static_cast<int>(lines.size()); ++i)
-    for (size_t k = 0; k + 1 < lines[i].points.size(); ++k) segment_owner.emplace(key(lines[i].points[k], lines[i].points[k + 1]), i);
+    for (size_t k = 0; k + 1 < lines[i].points.size(); ++k)
+      segment_owner.emplace(key(lines[i].points[k], lines[i].points[k + 1]), i);
   for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
     auto& pts = lines[i].points;
     for (const bool front : {true, false}) {
@@ -339,8 +340,9 @@ void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<st
     }
     for (size_t j = 1; refuse_collapse && j < pts.size(); ++j)
       if ((pts[j] - pts[j - 1]).norm() <= 1e-12)
-        fail(lines[i], static_cast<int>(i), "segment at input point " + std::to_string(std::max(src[j], src[j - 1])) +
-                                                " collapses to zero length after snapping (snap_tolerance " + fmt(tol) + ")");
+        fail(lines[i], static_cast<int>(i),
+             "segment at input point " + std::to_string(std::max(src[j], src[j - 1])) +
+                 " collapses to zero length after snapping (snap_tolerance " + fmt(tol) + ")");
     lines[i].points = std::move(pts);
     source[i] = std::move(src);
   }
@@ -371,13 +373,14 @@ void cleanLines(std::vector<WrinkleLine>& lines, std::vector<std::vector<int>>& 
 
 // Arc-length intervals of segment [a, b] (parameter in [0, 1]) within `delta` of segment [c, d]:
 // the distance is convex along [a, b], so the set is one interval, found by bisection.
-std::optional<std::pair<double, double>> nearInterval(const Vector2d& a, const Vector2d& b, const Vector2d& c,
-                                                      const Vector2d& d, double delta) {
+std::optional<std::pair<double, double>> nearInterval(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d,
+                                                      double delta) {
   auto f = [&](double t) { return pointSegmentDistance(a + t * (b - a), c, d); };
   double lo = 0.0, hi = 1.0;  // golden-section search for the minimum
   for (int it = 0; it < 80 && hi - lo > 1e-12; ++it) {
     const double m1 = lo + (hi - lo) * 0.381966, m2 = hi - (hi - lo) * 0.381966;
-    if (f(m1) <= f(m2)) hi = m2; else lo = m1;
+    if (f(m1) <= f(m2)) hi = m2;
+    else lo = m1;
   }
   const double tmin = 0.5 * (lo + hi);
   if (f(tmin) > delta) return std::nullopt;
@@ -433,9 +436,10 @@ void checkOverlaps(const std::vector<WrinkleLine>& lines) {
       }
       if (to - from > limit)
         throw LineError(lineLabel(lines[i], i) + " and " + lineLabel(lines[j], j) + " overlap: closer than " +
-                        fmt(kOverlapDistance * std::min(halfWidthUv(lines[i]), halfWidthUv(lines[j]))) + " UV (1/20 of the smaller a0 / sigma) along " +
-                        fmt(to - from) + " UV of \"" + lines[i].name + "\" from arc length " + fmt(from) +
-                        " (limit 4 a0 / sigma = " + fmt(limit) + "); draw one line, or keep them apart");
+                        fmt(kOverlapDistance * std::min(halfWidthUv(lines[i]), halfWidthUv(lines[j]))) +
+                        " UV (1/20 of the smaller a0 / sigma) along " + fmt(to - from) + " UV of \"" + lines[i].name +
+                        "\" from arc length " + fmt(from) + " (limit 4 a0 / sigma = " + fmt(limit) +
+                        "); draw one line, or keep them apart");
       if (k < intervals.size()) from = intervals[k].first, to = intervals[k].second;
     }
   }
@@ -476,16 +480,14 @@ void groupLines(const std::vector<WrinkleLine>& lines, LineSet& out) {
 double reachModel(const WrinkleLine& line) { return line.reach ? *line.reach : 20.0 / 3.0 * line.a0; }
 
 bool UvChart::contains(const Vector2d& p) const {
-  if (polygon.empty())
-    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  if (polygon.empty()) return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   bool inside = false;
   const size_t n = polygon.size();
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const Vector2d& a = polygon[j];
     const Vector2d& b = polygon[i];
     if (pointSegmentDistance(p, a, b) <= 1e-12) return true;
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
       inside = !inside;
   }
   return inside;

@@ -46,14 +46,11 @@ LineScale estimateLineScale(const mesh::TriangleMesh& mesh, const mesh::UvLocato
       chart = faceChart;
       const std::optional<mesh::UvJacobian> jacobian = mesh::uvJacobian(mesh, f);
       if (!jacobian) {
-        throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " under " + formatPoint(p) +
-                                    " has zero UV area");
+        throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " under " + formatPoint(p) + " has zero UV area");
       }
       const Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>> svd(*jacobian);
       const Eigen::Vector2d singular = svd.singularValues();
-      if (!(singular[1] > 0)) {
-        throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " has zero 3-D area");
-      }
+      if (!(singular[1] > 0)) { throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " has zero 3-D area"); }
       sigma += pieceLength * std::sqrt(singular[0] * singular[1]);
       anisotropy += pieceLength * singular[0] / singular[1];
       weight += pieceLength;

@@ -7,8 +7,8 @@
 // The temporary file keeps the target's extension (writers that dispatch on the extension, such
 // as writeGltf's .glb / .gltf choice, see the same one) and is hidden: ".<name>.furrow-tmp-<pid>-<n><ext>".
 // A replaced file keeps its permissions; a symbolic link as target is replaced by the new file
-// (what it pointed to is left as it was). No fsync: the rename makes the file appear complete or not at all to other readers of the file
-// system, which is what a crash of the writer needs; it does not survive a power loss.
+// (what it pointed to is left as it was). No fsync: the rename makes the file appear complete or not at all to other readers of
+// the file system, which is what a crash of the writer needs; it does not survive a power loss.
 //
 // Threading: an AtomicFileSet belongs to one thread; separate sets may be used concurrently.
 

@@ -32,8 +32,7 @@ struct RigLoadError : std::runtime_error {
 // field at fault; path() gives the file alone. (furrow::mesh::MeshFileError is this type.)
 class FileError : public std::runtime_error {
  public:
-  FileError(std::string path, const std::string& message)
-      : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
+  FileError(std::string path, const std::string& message) : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
   const std::string& path() const { return path_; }
 
  private:

@@ -12,8 +12,8 @@
 // twice); outputs it sets become clean. Throwing puts the node in an error state: the error
 // (with node and plug named) is what reads of that output and of everything downstream return,
 // until an edit upstream dirties it again. Values set before the throw are discarded.
-#include "furrow/graph/node_type.h"
 #include "furrow/graph/errors.h"
+#include "furrow/graph/node_type.h"
 #include "furrow/graph/plug.h"
 
 #include <filesystem>
@@ -71,8 +71,7 @@ class ComputeContext {
   const T& get(std::string_view name) {
     const Value& v = input(name);
     if (const T* typed = std::get_if<T>(&v)) return *typed;
-    throw GraphError(where(name) + ": expected " +
-                     std::string(valueTypeName(ValueTypeOf<T>::value)) + ", holds " +
+    throw GraphError(where(name) + ": expected " + std::string(valueTypeName(ValueTypeOf<T>::value)) + ", holds " +
                      describeValueType(v));
   }
   // An object input cast to its concrete type; throws if it is empty or of another type.
@@ -123,9 +122,7 @@ class ComputeContext {
   bool isRequested(OutputRef output) const { return requested() == output.name; }
 
  protected:
-  std::string where(std::string_view plug) const {
-    return "node '" + nodeName() + "' plug '" + std::string(plug) + "'";
-  }
+  std::string where(std::string_view plug) const { return "node '" + nodeName() + "' plug '" + std::string(plug) + "'"; }
 
  private:
   // A non-null object of input `name` as a T; throws if it is of another type.
@@ -133,8 +130,7 @@ class ComputeContext {
   std::shared_ptr<const T> cast(const ObjectPtr& object, std::string_view name) const {
     auto typed = std::dynamic_pointer_cast<const T>(object);
     if (!typed) {
-      throw GraphError(where(name) + ": holds a " + std::string(object->typeName()) +
-                       " object, not the expected type");
+      throw GraphError(where(name) + ": holds a " + std::string(object->typeName()) + " object, not the expected type");
     }
     return typed;
   }

@@ -31,13 +31,13 @@ struct PlugSpec {
   std::string name;
   Direction direction = Direction::In;
   ValueType type = ValueType::Double;
-  std::string objectType;  // for ValueType::Object: the required Object::typeName()
-  Value defaultValue;      // inputs only; objects default to empty (null)
+  std::string objectType;         // for ValueType::Object: the required Object::typeName()
+  Value defaultValue;             // inputs only; objects default to empty (null)
   std::optional<double> minimum;  // numeric types and numeric arrays, element-wise, inclusive
   std::optional<double> maximum;
   std::vector<std::string> choices;  // strings only: the allowed values
-  bool isPath = false;          // strings only: a file path, resolved relative to the rig file
-  bool allowNonFinite = false;  // by default NaN and infinity are refused
+  bool isPath = false;               // strings only: a file path, resolved relative to the rig file
+  bool allowNonFinite = false;       // by default NaN and infinity are refused
   std::string doc;
 };
 

@@ -34,7 +34,10 @@ namespace furrow::graph {
 
 // A C++ type a value plug can hold: a Value alternative with a ValueType, objects excluded.
 template <class T>
-concept PlugValue = requires { ValueTypeOf<T>::value; } && !std::same_as<T, ObjectPtr>;
+concept PlugValue = requires {
+  ValueTypeOf<T>::value;
+}
+&&!std::same_as<T, ObjectPtr>;
 
 template <PlugValue T>
 struct Input {
@@ -73,12 +76,18 @@ constexpr std::string_view objectTypeNameOf() {
 }
 
 namespace detail {
-template <class H> struct IsInputHandle : std::false_type {};
-template <class T> struct IsInputHandle<Input<T>> : std::true_type {};
-template <class O> struct IsInputHandle<ObjectInput<O>> : std::true_type {};
-template <class H> struct IsOutputHandle : std::false_type {};
-template <class T> struct IsOutputHandle<Output<T>> : std::true_type {};
-template <class O> struct IsOutputHandle<ObjectOutput<O>> : std::true_type {};
+template <class H>
+struct IsInputHandle : std::false_type {};
+template <class T>
+struct IsInputHandle<Input<T>> : std::true_type {};
+template <class O>
+struct IsInputHandle<ObjectInput<O>> : std::true_type {};
+template <class H>
+struct IsOutputHandle : std::false_type {};
+template <class T>
+struct IsOutputHandle<Output<T>> : std::true_type {};
+template <class O>
+struct IsOutputHandle<ObjectOutput<O>> : std::true_type {};
 }  // namespace detail
 
 template <class H>

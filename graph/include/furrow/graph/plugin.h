@@ -52,11 +52,9 @@ std::vector<LoadedPlugin> loadPluginsFromSearchPath(Registry& registry, std::vec
 
 }  // namespace furrow::graph
 
-#define FURROW_PLUGIN(NAME, VERSION, INITIALIZE)                                           \
-  extern "C" __attribute__((visibility("default"))) const ::furrow::graph::PluginInfo*     \
-  furrowPluginInfo() {                                                                      \
-    static const ::furrow::graph::PluginInfo info{FURROW_SDK_VERSION_MAJOR,                 \
-                                                  FURROW_SDK_VERSION_MINOR, NAME, VERSION,  \
-                                                  INITIALIZE};                              \
-    return &info;                                                                           \
+#define FURROW_PLUGIN(NAME, VERSION, INITIALIZE)                                                                     \
+  extern "C" __attribute__((visibility("default"))) const ::furrow::graph::PluginInfo* furrowPluginInfo() {          \
+    static const ::furrow::graph::PluginInfo info{FURROW_SDK_VERSION_MAJOR, FURROW_SDK_VERSION_MINOR, NAME, VERSION, \
+                                                  INITIALIZE};                                                       \
+    return &info;                                                                                                    \
   }

@@ -30,12 +30,10 @@ namespace furrow::graph {
 inline constexpr int kRigFormat = 1;
 
 // Loads a rig file; the graph's base directory is the file's folder.
-std::unique_ptr<Graph> loadRig(const std::filesystem::path& file,
-                               const Registry& registry = Registry::global());
+std::unique_ptr<Graph> loadRig(const std::filesystem::path& file, const Registry& registry = Registry::global());
 // Loads rig text; `sourceName` prefixes every problem ("rig.json: nodes[2] ...").
 std::unique_ptr<Graph> loadRigText(const std::string& text, const std::string& sourceName,
-                                   const std::filesystem::path& baseDirectory,
-                                   const Registry& registry = Registry::global());
+                                   const std::filesystem::path& baseDirectory, const Registry& registry = Registry::global());
 
 // The rig as JSON / as text (2-space indented, newline-terminated). Throws GraphError if an
 // input holds an object set by a host, which has no JSON form.

@@ -39,22 +39,39 @@ using Mat4 = Eigen::Matrix4d;
 using Json = nlohmann::json;
 
 enum class ValueType {
-  Bool, Int, Double, String, Vec2, Vec3, Vec4, Quat, Mat4,
-  IntArray, DoubleArray, StringArray, Vec2Array, Vec3Array, QuatArray, Mat4Array,
+  Bool,
+  Int,
+  Double,
+  String,
+  Vec2,
+  Vec3,
+  Vec4,
+  Quat,
+  Mat4,
+  IntArray,
+  DoubleArray,
+  StringArray,
+  Vec2Array,
+  Vec3Array,
+  QuatArray,
+  Mat4Array,
   Json,    // a structured record authored in the rig (e.g. a list of wrinkle lines)
   Object,  // a heavy immutable object; the plug also names the object type
 };
 
 // The alternatives are in ValueType order, after std::monostate (no value).
-using Value = std::variant<std::monostate, bool, Int, double, std::string, Vec2, Vec3, Vec4, Quat,
-                           Mat4, std::vector<Int>, std::vector<double>, std::vector<std::string>,
-                           std::vector<Vec2>, std::vector<Vec3>, std::vector<Quat>,
+using Value = std::variant<std::monostate, bool, Int, double, std::string, Vec2, Vec3, Vec4, Quat, Mat4, std::vector<Int>,
+                           std::vector<double>, std::vector<std::string>, std::vector<Vec2>, std::vector<Vec3>, std::vector<Quat>,
                            std::vector<Mat4>, Json, ObjectPtr>;
 
 // C++ type → ValueType, for typed reads and declarations.
-template <class T> struct ValueTypeOf;
-#define FURROW_VALUE_TYPE(T, E) \
-  template <> struct ValueTypeOf<T> { static constexpr ValueType value = ValueType::E; };
+template <class T>
+struct ValueTypeOf;
+#define FURROW_VALUE_TYPE(T, E)                      \
+  template <>                                        \
+  struct ValueTypeOf<T> {                            \
+    static constexpr ValueType value = ValueType::E; \
+  };
 FURROW_VALUE_TYPE(bool, Bool)
 FURROW_VALUE_TYPE(Int, Int)
 FURROW_VALUE_TYPE(double, Double)

@@ -47,9 +47,9 @@
 #include <stdint.h>
 
 #if defined(__GNUC__)
-#  define FURROW_C_EXPORT __attribute__((visibility("default")))
+#define FURROW_C_EXPORT __attribute__((visibility("default")))
 #else
-#  define FURROW_C_EXPORT
+#define FURROW_C_EXPORT
 #endif
 
 #ifdef __cplusplus
@@ -79,16 +79,29 @@ typedef enum FurrowStatus {
   FURROW_ERROR_PLUGIN = 11,           /* a plugin could not be loaded */
   FURROW_ERROR_NOT_A_MESH = 12,       /* the object has no mesh view */
   FURROW_ERROR_OUT_OF_MEMORY = 13,
-  FURROW_ERROR_INTERNAL = 14          /* anything else; please report it */
+  FURROW_ERROR_INTERNAL = 14 /* anything else; please report it */
 } FurrowStatus;
 
 /* Mirrors furrow::graph::ValueType. */
 typedef enum FurrowValueType {
-  FURROW_TYPE_BOOL = 0, FURROW_TYPE_INT, FURROW_TYPE_DOUBLE, FURROW_TYPE_STRING,
-  FURROW_TYPE_VEC2, FURROW_TYPE_VEC3, FURROW_TYPE_VEC4, FURROW_TYPE_QUAT, FURROW_TYPE_MAT4,
-  FURROW_TYPE_INT_ARRAY, FURROW_TYPE_DOUBLE_ARRAY, FURROW_TYPE_STRING_ARRAY,
-  FURROW_TYPE_VEC2_ARRAY, FURROW_TYPE_VEC3_ARRAY, FURROW_TYPE_QUAT_ARRAY, FURROW_TYPE_MAT4_ARRAY,
-  FURROW_TYPE_JSON, FURROW_TYPE_OBJECT
+  FURROW_TYPE_BOOL = 0,
+  FURROW_TYPE_INT,
+  FURROW_TYPE_DOUBLE,
+  FURROW_TYPE_STRING,
+  FURROW_TYPE_VEC2,
+  FURROW_TYPE_VEC3,
+  FURROW_TYPE_VEC4,
+  FURROW_TYPE_QUAT,
+  FURROW_TYPE_MAT4,
+  FURROW_TYPE_INT_ARRAY,
+  FURROW_TYPE_DOUBLE_ARRAY,
+  FURROW_TYPE_STRING_ARRAY,
+  FURROW_TYPE_VEC2_ARRAY,
+  FURROW_TYPE_VEC3_ARRAY,
+  FURROW_TYPE_QUAT_ARRAY,
+  FURROW_TYPE_MAT4_ARRAY,
+  FURROW_TYPE_JSON,
+  FURROW_TYPE_OBJECT
 } FurrowValueType;
 
 typedef enum FurrowDirection { FURROW_INPUT = 0, FURROW_OUTPUT = 1 } FurrowDirection;
@@ -109,8 +122,8 @@ FURROW_C_EXPORT FurrowStatus furrow_load_plugin(const char* path);
 /* ----- Node types (process-wide registry: builtin types and plugins) ---------------------- */
 
 typedef struct FurrowNodeTypeInfo {
-  const char* name;   /* "meshSource" */
-  int version;        /* type version */
+  const char* name; /* "meshSource" */
+  int version;      /* type version */
   const char* doc;
   size_t plug_count;
 } FurrowNodeTypeInfo;
@@ -119,13 +132,13 @@ typedef struct FurrowPlugInfo {
   const char* name;
   FurrowDirection direction;
   FurrowValueType type;
-  const char* type_name;    /* "double", "vec3[]", "json", "object", ... (as in rig files) */
-  const char* object_type;  /* for objects the required object type ("Mesh"); else "" */
+  const char* type_name;   /* "double", "vec3[]", "json", "object", ... (as in rig files) */
+  const char* object_type; /* for objects the required object type ("Mesh"); else "" */
   const char* doc;
   int has_minimum, has_maximum; /* numeric plugs: inclusive bounds (element-wise for arrays) */
   double minimum, maximum;
-  int is_path;              /* a file path, resolved relative to the rig file's folder */
-  size_t choice_count;      /* string plugs with a fixed set of values */
+  int is_path;         /* a file path, resolved relative to the rig file's folder */
+  size_t choice_count; /* string plugs with a fixed set of values */
 } FurrowPlugInfo;
 
 /* Types are listed in name order, index 0 .. count-1. */
@@ -134,8 +147,8 @@ FURROW_C_EXPORT FurrowStatus furrow_node_type_at(size_t index, FurrowNodeTypeInf
 FURROW_C_EXPORT FurrowStatus furrow_node_type_find(const char* type, FurrowNodeTypeInfo* info);
 /* Plugs in declaration order, 0 .. plug_count-1. */
 FURROW_C_EXPORT FurrowStatus furrow_node_type_plug(const char* type, size_t index, FurrowPlugInfo* info);
-FURROW_C_EXPORT FurrowStatus furrow_node_type_plug_choice(const char* type, size_t plug_index,
-                                                          size_t choice_index, const char** choice);
+FURROW_C_EXPORT FurrowStatus furrow_node_type_plug_choice(const char* type, size_t plug_index, size_t choice_index,
+                                                          const char** choice);
 
 /* ----- Graphs ------------------------------------------------------------------------------ */
 
@@ -145,8 +158,8 @@ FURROW_C_EXPORT FurrowStatus furrow_graph_create(FurrowGraph** graph);
  * any problem in the file: FURROW_ERROR_RIG_LOAD listing every problem. Nothing half-loaded. */
 FURROW_C_EXPORT FurrowStatus furrow_graph_load_rig(const char* path, FurrowGraph** graph);
 /* Rig text; source_name prefixes problems; base_directory (may be NULL = current folder). */
-FURROW_C_EXPORT FurrowStatus furrow_graph_load_rig_text(const char* text, const char* source_name,
-                                                        const char* base_directory, FurrowGraph** graph);
+FURROW_C_EXPORT FurrowStatus furrow_graph_load_rig_text(const char* text, const char* source_name, const char* base_directory,
+                                                        FurrowGraph** graph);
 FURROW_C_EXPORT void furrow_graph_destroy(FurrowGraph* graph);
 /* The rig's authored state as JSON text (see Lifetime), or written to a file. */
 FURROW_C_EXPORT FurrowStatus furrow_graph_save_rig_text(FurrowGraph* graph, const char** text);
@@ -181,8 +194,7 @@ FURROW_C_EXPORT FurrowStatus furrow_graph_evaluate(FurrowGraph* graph, const cha
 FURROW_C_EXPORT FurrowStatus furrow_graph_node_error(FurrowGraph* graph, const char* node, const char** message);
 /* Non-fatal notes of the node's latest computes. */
 FURROW_C_EXPORT FurrowStatus furrow_graph_node_warning_count(FurrowGraph* graph, const char* node, size_t* count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_node_warning(FurrowGraph* graph, const char* node, size_t index,
-                                                       const char** message);
+FURROW_C_EXPORT FurrowStatus furrow_graph_node_warning(FurrowGraph* graph, const char* node, size_t index, const char** message);
 
 /* ----- Values ---------------------------------------------------------------------------------
  * Setters take an input; they fail with FURROW_ERROR_WRONG_TYPE unless the plug has the setter's
@@ -210,21 +222,18 @@ FURROW_C_EXPORT FurrowStatus furrow_graph_set_mat4(FurrowGraph* graph, const cha
 FURROW_C_EXPORT FurrowStatus furrow_graph_get_mat4(FurrowGraph* graph, const char* plug, double row_major[16]);
 /* Arrays. Setters copy `count` elements (data may be NULL when count is 0). Getters return a
  * pointer into the graph's storage (no copy; see Lifetime); vec3 arrays as count x 3 doubles. */
-FURROW_C_EXPORT FurrowStatus furrow_graph_set_double_array(FurrowGraph* graph, const char* plug,
-                                                           const double* data, size_t count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_get_double_array(FurrowGraph* graph, const char* plug,
-                                                           const double** data, size_t* count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_set_int_array(FurrowGraph* graph, const char* plug,
-                                                        const int64_t* data, size_t count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_get_int_array(FurrowGraph* graph, const char* plug,
-                                                        const int64_t** data, size_t* count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_set_vec3_array(FurrowGraph* graph, const char* plug,
-                                                         const double* xyz, size_t count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_get_vec3_array(FurrowGraph* graph, const char* plug,
-                                                         const double** xyz, size_t* count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_set_double_array(FurrowGraph* graph, const char* plug, const double* data,
+                                                           size_t count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_get_double_array(FurrowGraph* graph, const char* plug, const double** data,
+                                                           size_t* count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_set_int_array(FurrowGraph* graph, const char* plug, const int64_t* data, size_t count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_get_int_array(FurrowGraph* graph, const char* plug, const int64_t** data,
+                                                        size_t* count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_set_vec3_array(FurrowGraph* graph, const char* plug, const double* xyz, size_t count);
+FURROW_C_EXPORT FurrowStatus furrow_graph_get_vec3_array(FurrowGraph* graph, const char* plug, const double** xyz, size_t* count);
 FURROW_C_EXPORT FurrowStatus furrow_graph_get_string_array_count(FurrowGraph* graph, const char* plug, size_t* count);
-FURROW_C_EXPORT FurrowStatus furrow_graph_get_string_array_item(FurrowGraph* graph, const char* plug,
-                                                                size_t index, const char** value);
+FURROW_C_EXPORT FurrowStatus furrow_graph_get_string_array_item(FurrowGraph* graph, const char* plug, size_t index,
+                                                                const char** value);
 /* JSON text. For json plugs (e.g. wrinkleLines.lines, pose.joints) the record itself; for any
  * other non-object plug, the value's rig-file JSON form (so every plug type can be set and read
  * this way). Malformed text: FURROW_ERROR_INVALID_VALUE with line and column. */

@@ -16,8 +16,7 @@ namespace furrow::animation {
 /// Errors: InvalidPoseInput for mismatched shapes, a joint index out of range, or a non-rigid
 /// skinning matrix (names the joint and the deviation). Complexity O(N + J).
 void dualQuaternionSkinning(const mesh::Positions& rest_positions, const mesh::Normals& rest_normals,
-                            const mesh::JointIndices& joints, const mesh::JointWeights& weights,
-                            const JointTransforms& skinning, mesh::Positions& positions, mesh::Normals& normals,
-                            double rigidity_tolerance = 1e-4);
+                            const mesh::JointIndices& joints, const mesh::JointWeights& weights, const JointTransforms& skinning,
+                            mesh::Positions& positions, mesh::Normals& normals, double rigidity_tolerance = 1e-4);
 
 }  // namespace furrow::animation

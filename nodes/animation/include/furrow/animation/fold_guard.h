@@ -39,7 +39,7 @@ struct FoldGuardOptions {
 };
 
 struct FoldGuardResult {
-  int capped_entries = 0;     ///< depth entries whose depth was lowered
+  int capped_entries = 0;        ///< depth entries whose depth was lowered
   int unresolved_triangles = 0;  ///< triangles still turned over after the last pass
   int passes = 0;                ///< capping passes run (0: nothing was turned over)
 };
@@ -78,8 +78,8 @@ class FoldGuard {
   double limitOf(const std::array<int, 3>& triangle, const double* frame, const double* normals) const;
 
   std::vector<int> vertices_;
-  std::vector<VertexDepth> vertex_depth_;  // per guard vertex
-  std::vector<std::array<int, 3>> triangles_;  // corners as indices into vertices()
+  std::vector<VertexDepth> vertex_depth_;          // per guard vertex
+  std::vector<std::array<int, 3>> triangles_;      // corners as indices into vertices()
   std::vector<std::vector<int>> entry_triangles_;  // per depth entry, the triangles that interpolate it
   FoldGuardOptions options_;
 };

@@ -66,8 +66,8 @@ class FrameEvaluator {
   WrinkleBinding binding_;
   FrameEvaluatorOptions options_;
   JointTransforms global_, skinning_;
-  std::vector<double> dual_quaternions_;  // 8 per joint, DQS only
-  std::vector<double> depth_table_;       // the frame's depths, one per depth entry
+  std::vector<double> dual_quaternions_;                            // 8 per joint, DQS only
+  std::vector<double> depth_table_;                                 // the frame's depths, one per depth entry
   std::vector<double> compact_u_, compact_delta_, compact_weight_;  // per wrinkle vertex, in order
   std::vector<int> compact_depth_first_, compact_depth_second_;     // per wrinkle vertex, in order
   std::vector<double> compact_depth_fraction_;

@@ -20,7 +20,7 @@ namespace furrow::animation {
 /// Errors: InvalidPoseInput for mismatched row counts or a joint index outside [0, J) (names the
 /// vertex and the index). Complexity O(N); no allocation beyond the outputs.
 void linearBlendSkinning(const mesh::Positions& rest_positions, const mesh::Normals& rest_normals,
-                         const mesh::JointIndices& joints, const mesh::JointWeights& weights,
-                         const JointTransforms& skinning, mesh::Positions& positions, mesh::Normals& normals);
+                         const mesh::JointIndices& joints, const mesh::JointWeights& weights, const JointTransforms& skinning,
+                         mesh::Positions& positions, mesh::Normals& normals);
 
 }  // namespace furrow::animation

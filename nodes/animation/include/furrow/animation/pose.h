@@ -55,8 +55,8 @@ void rotateJoint(Pose& pose, const mesh::Skeleton& skeleton, int joint, const Ei
 /// of one root: rotate {proximal, intermediate, distal, tip} about the knuckle, and so on.
 /// Errors: InvalidPoseInput for an index out of range, a zero/non-finite axis, pivot or angle.
 /// Complexity O(joints).
-void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints,
-                         const Eigen::Vector3d& pivot, const Eigen::Vector3d& axis, double angle);
+void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints, const Eigen::Vector3d& pivot,
+                         const Eigen::Vector3d& axis, double angle);
 
 /// A joint's target in MODEL space (the skin's space, where joints' global transforms live):
 /// its global rotation (without the rest scale) and / or the global position of its origin.

@@ -22,8 +22,8 @@ struct PoseKey {
 /// A keyframed animation. Each joint component (rotation, translation) is its own track made of
 /// the keys that set it, like a glTF channel; a component no key sets stays at rest.
 struct PoseAnimation {
-  double fps = 24.0;           ///< frames per second, > 0
-  std::vector<PoseKey> keys;   ///< at least one, frames strictly increasing
+  double fps = 24.0;          ///< frames per second, > 0
+  std::vector<PoseKey> keys;  ///< at least one, frames strictly increasing
   double firstFrame() const { return keys.empty() ? 0.0 : keys.front().frame; }
   double lastFrame() const { return keys.empty() ? 0.0 : keys.back().frame; }
 };

@@ -41,10 +41,9 @@ struct PoseFileOptions {
 /// number > 0; "keys" empty or not an array; a key's "frame" missing, not finite, or not strictly
 /// increasing; an unknown joint; "space" not "local" / "model"; both "rotation" and "rotate";
 /// a "rotate" without "axis" and "degrees", with a zero axis or unknown fields; a rotation that is
-/// not 4 finite numbers (NaN is written null in JSON) or not of unit length; a translation that is not 3 finite numbers or is longer than 1e6
-/// times the skeleton's size (its longest joint rest translation, at least 1); a number out of
-/// double range (1e400, with its line); a directory; a file over 256 MiB.
-/// Complexity O(file size + keys * joints).
+/// not 4 finite numbers (NaN is written null in JSON) or not of unit length; a translation that is not 3 finite numbers or is
+/// longer than 1e6 times the skeleton's size (its longest joint rest translation, at least 1); a number out of double range
+/// (1e400, with its line); a directory; a file over 256 MiB. Complexity O(file size + keys * joints).
 PoseAnimation readPoseAnimation(const std::filesystem::path& path, const mesh::Skeleton& skeleton,
                                 const PoseFileOptions& options = {});
 
@@ -63,7 +62,6 @@ Pose readPose(const std::filesystem::path& path, const mesh::Skeleton& skeleton,
 /// Errors: InvalidPoseInput for an invalid pose / animation (validatePose(Animation)); PoseFileError
 /// if the file cannot be written (written atomically: furrow/mesh/atomic_file.h).
 void writePose(const std::filesystem::path& path, const Pose& pose, const mesh::Skeleton& skeleton);
-void writePoseAnimation(const std::filesystem::path& path, const PoseAnimation& animation,
-                        const mesh::Skeleton& skeleton);
+void writePoseAnimation(const std::filesystem::path& path, const PoseAnimation& animation, const mesh::Skeleton& skeleton);
 
 }  // namespace furrow::animation

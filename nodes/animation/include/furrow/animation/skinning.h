@@ -19,7 +19,6 @@ struct SkinningOptions {
 /// A copy of `rest` (bind pose) with positions and normals skinned by `skinning`; uvs, triangles,
 /// joints and weights unchanged. Errors: InvalidPoseInput if the mesh has no skin, else as the
 /// chosen kernel. Complexity O(N).
-mesh::TriangleMesh skinMesh(const mesh::TriangleMesh& rest, const JointTransforms& skinning,
-                            const SkinningOptions& options = {});
+mesh::TriangleMesh skinMesh(const mesh::TriangleMesh& rest, const JointTransforms& skinning, const SkinningOptions& options = {});
 
 }  // namespace furrow::animation

@@ -50,26 +50,26 @@ struct WrinkleVertexAttributes {
 
 /// Rest cross-section of one line (model units).
 struct WrinkleLineShape {
-  double half_width = 0.0;         ///< a0 > 0
-  double reach_ratio = 20.0 / 3.0; ///< k = A / a0 > 2 (default: volume preserving, Eq. 5)
+  double half_width = 0.0;          ///< a0 > 0
+  double reach_ratio = 20.0 / 3.0;  ///< k = A / a0 > 2 (default: volume preserving, Eq. 5)
 };
 
 /// What a frame needs, computed once at bind time.
 struct WrinkleBinding {
   int line_count = 0;
-  Eigen::VectorXi line;                  ///< N, as the attributes
+  Eigen::VectorXi line;  ///< N, as the attributes
   /// Per depth entry, its line (a frame passes one depth per entry). One entry per line, in line
   /// order, unless the attributes gave depth along the lines.
   std::vector<int> depth_line;
   Eigen::VectorXi depth_first, depth_second;  ///< N: the entries a vertex interpolates (-1 where line = -1)
   Eigen::VectorXd depth_fraction;             ///< N: f in [0, 1] (0 where line = -1)
-  Eigen::VectorXd weight;                ///< N: w = phi(x0/a0) * taper, 0 where line = -1
-  mesh::Displacements unit_displacement; ///< N x 3: u = w * n (morph target per unit depth)
-  mesh::Normals rest_normal;             ///< N x 3: the attributes' rest normals (0 where line = -1)
+  Eigen::VectorXd weight;                     ///< N: w = phi(x0/a0) * taper, 0 where line = -1
+  mesh::Displacements unit_displacement;      ///< N x 3: u = w * n (morph target per unit depth)
+  mesh::Normals rest_normal;                  ///< N x 3: the attributes' rest normals (0 where line = -1)
   /// N x 3 or empty: change of the unit normal per unit depth, -grad_s(w) (see
   /// computeWrinkleNormalDeltas); the displaced normal is normalize(n + h * delta).
   mesh::Displacements normal_delta;
-  std::vector<int> vertices;             ///< the wrinkle vertices (line >= 0), ascending
+  std::vector<int> vertices;  ///< the wrinkle vertices (line >= 0), ascending
 
   int depthCount() const { return static_cast<int>(depth_line.size()); }
 };
@@ -107,8 +107,7 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std
 /// curvature terms of order h w / radius are neglected. On a crease line the two sides cancel, so
 /// the normal there stays the rest normal (the bisector of the V). Vertices split at a seam see
 /// only their own triangles. Errors: InvalidPoseInput for mismatched sizes or bad indices. O(N+F).
-void computeWrinkleNormalDeltas(WrinkleBinding& binding, const mesh::Positions& rest_positions,
-                                const mesh::Triangles& triangles);
+void computeWrinkleNormalDeltas(WrinkleBinding& binding, const mesh::Positions& rest_positions, const mesh::Triangles& triangles);
 
 /// Checks a frame's depths: depthCount() entries, finite, >= 0. Throws InvalidPoseInput naming
 /// the line (by line_names[l] too when given: L names) and, with depth along the lines, the entry.

@@ -34,8 +34,7 @@ std::vector<WrinkleChannel> wrinkleChannels(const WrinkleBinding& binding, const
 /// after morphing, the same formula as the evaluator.
 /// Errors: InvalidPoseInput for entries outside the binding's. Complexity O(N C) memory (glTF
 /// targets are dense; the writer stores them sparse).
-std::vector<mesh::MorphTarget> wrinkleMorphTargets(const WrinkleBinding& binding,
-                                                   const std::vector<WrinkleChannel>& channels);
+std::vector<mesh::MorphTarget> wrinkleMorphTargets(const WrinkleBinding& binding, const std::vector<WrinkleChannel>& channels);
 
 /// The weights track of an animation: frame times (seconds) and one row of depths per frame (the
 /// binding's entries); channel c's weight is the depth of its first entry.

@@ -9,8 +9,8 @@ namespace furrow::nodes {
 
 /// Row-major arrays; every pointer is into the object, never a copy.
 struct MeshView {
-  int vertex_count = 0;            ///< N
-  int triangle_count = 0;          ///< F
+  int vertex_count = 0;               ///< N
+  int triangle_count = 0;             ///< F
   const double* positions = nullptr;  ///< N x 3, model units (posed, for a PosedMesh)
   const double* normals = nullptr;    ///< N x 3, unit (null if the mesh has none)
   const double* uvs = nullptr;        ///< N x 2, glTF convention (null if none)

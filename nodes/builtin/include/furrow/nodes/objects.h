@@ -41,8 +41,8 @@ struct SkeletonObject final : graph::Object {
 // the anisotropy of the UV layout under it (1 = conformal) when a base mesh gave sigma.
 struct LineSetObject final : graph::Object {
   region::LineSet set;
-  std::vector<int> chart;           // per line; -1 without a base mesh
-  std::vector<double> anisotropy;   // per line; 1 without a base mesh
+  std::vector<int> chart;          // per line; -1 without a base mesh
+  std::vector<double> anisotropy;  // per line; 1 without a base mesh
   // Per line, its (noded) points lifted onto the base mesh (model units, rest pose); empty
   // without a base mesh. What joint drivers measure the bend at.
   std::vector<std::vector<Eigen::Vector3d>> restPoints;
@@ -115,8 +115,8 @@ struct PoseObject final : graph::Object {
 // fixed at bind time ("WrinkleBinding"); shared between frames while the merged mesh is the same.
 struct WrinkleBindingObject final : graph::Object {
   animation::WrinkleBinding binding;
-  std::vector<std::string> lineNames;                // per line
-  std::shared_ptr<const MergedMeshObject> merged;    // what it was bound from
+  std::vector<std::string> lineNames;              // per line
+  std::shared_ptr<const MergedMeshObject> merged;  // what it was bound from
   static constexpr std::string_view kTypeName = "WrinkleBinding";
   std::string_view typeName() const override { return kTypeName; }
   std::string summary() const override;

@@ -94,8 +94,7 @@ struct MergeGroup {
 // constraint split by another: please report the input).
 // Complexity: O((N + F) log F) for charts and locator, plus O(m log m) for m region vertices
 // (location, CDT) and O(b * c) for b region-boundary edges near c chart-boundary / cut edges.
-MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups,
-                        const MergeOptions& options = {});
+MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups, const MergeOptions& options = {});
 
 // ---- Incremental merging -------------------------------------------------------------------
 // Steps 1, 2, 3 and 6 of a group (its chart, clip, the base triangles it cuts, its lifted
@@ -118,8 +117,8 @@ struct MergeReuse {
 
 struct IncrementalMerge {
   MergedMesh merged;
-  MergeReuse reuse;                 // for the next call
-  std::vector<int> merged_groups;   // groups computed anew (ascending); the others were reused
+  MergeReuse reuse;                // for the next call
+  std::vector<int> merged_groups;  // groups computed anew (ascending); the others were reused
 };
 
 // mergeRegions, reusing `previous` (may be null) where it applies: the base index if `base` is

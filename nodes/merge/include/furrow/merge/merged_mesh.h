@@ -32,22 +32,22 @@ struct TriangleOrigin {
 // Per output vertex (N entries each). Vertices that are not wrinkle vertices (base vertices) have
 // line = segment = endpoint = -1, t = distance = arc_length = 0 and clip_fade = 0.
 struct WrinkleAttributes {
-  std::vector<int> line;      // LineSet line id of the nearest site, -1 = not a wrinkle vertex
-  std::vector<int> segment;   // noded segment id on that line (points[s] -> points[s + 1])
-  std::vector<double> t;      // parameter of the nearest point along the segment, [0, 1]
-  std::vector<int> endpoint;  // line point index when the nearest site is a segment end, else -1
-  Eigen::VectorXd distance;   // x0: rest distance to the site, MODEL units (MergeOptions::profile_distance)
-  Eigen::VectorXd arc_length; // arc length (model units) along the line from its first point to the foot
-  mesh::Normals rest_normal;  // N x 3, unit: the direction of the displacement, rest space
-  Eigen::VectorXd clip_fade;  // [0, 1]; 0 on a chart clip, 1 away from it (and on unclipped regions)
+  std::vector<int> line;       // LineSet line id of the nearest site, -1 = not a wrinkle vertex
+  std::vector<int> segment;    // noded segment id on that line (points[s] -> points[s + 1])
+  std::vector<double> t;       // parameter of the nearest point along the segment, [0, 1]
+  std::vector<int> endpoint;   // line point index when the nearest site is a segment end, else -1
+  Eigen::VectorXd distance;    // x0: rest distance to the site, MODEL units (MergeOptions::profile_distance)
+  Eigen::VectorXd arc_length;  // arc length (model units) along the line from its first point to the foot
+  mesh::Normals rest_normal;   // N x 3, unit: the direction of the displacement, rest space
+  Eigen::VectorXd clip_fade;   // [0, 1]; 0 on a chart clip, 1 away from it (and on unclipped regions)
 };
 
 struct MergeStats {
   int removed_base_vertices = 0;
   int removed_base_triangles = 0;
-  int added_vertices = 0;         // region vertices kept
+  int added_vertices = 0;  // region vertices kept
   int band_triangles = 0;
-  int region_triangles = 0;       // kept after clipping
+  int region_triangles = 0;  // kept after clipping
   int clipped_region_triangles = 0;
   std::vector<char> group_clipped;  // per group: 1 if the region was clipped at its chart boundary
   // True when every kept base vertex has its input index. New vertices first fill the indices of
@@ -57,13 +57,13 @@ struct MergeStats {
 };
 
 struct MergedMesh {
-  mesh::TriangleMesh mesh;     // UVs, normals and (if the base had one) skin for every vertex
+  mesh::TriangleMesh mesh;  // UVs, normals and (if the base had one) skin for every vertex
   WrinkleAttributes wrinkle;
-  std::vector<VertexOrigin> origin;            // N
-  std::vector<TriangleOrigin> triangle_origin; // F
-  std::vector<std::vector<int>> line_vertices; // per LineSet line: its vertices, ascending
-  std::vector<int> group_chart;                // per group: the base UV chart it lies in
-  std::vector<int> removed_triangles;          // input triangles removed, ascending
+  std::vector<VertexOrigin> origin;             // N
+  std::vector<TriangleOrigin> triangle_origin;  // F
+  std::vector<std::vector<int>> line_vertices;  // per LineSet line: its vertices, ascending
+  std::vector<int> group_chart;                 // per group: the base UV chart it lies in
+  std::vector<int> removed_triangles;           // input triangles removed, ascending
   MergeStats stats;
 };
 

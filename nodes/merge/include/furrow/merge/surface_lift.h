@@ -15,8 +15,8 @@ namespace furrow::merge {
 // normals n[0..2], at barycentric coordinates b (b sums to 1). Interpolates the corners exactly,
 // its edge curves depend only on that edge's two corners, so neighbouring patches meet; equals
 // the flat triangle when every corner normal is the face normal. O(1).
-Eigen::Vector3d pnTrianglePoint(const std::array<Eigen::Vector3d, 3>& p,
-                                const std::array<Eigen::Vector3d, 3>& n, const Eigen::Vector3d& b);
+Eigen::Vector3d pnTrianglePoint(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& n,
+                                const Eigen::Vector3d& b);
 
 // Where the smooth lift of a region vertex fades to the flat base facet, as fractions of its
 // line's reach A, counted inward from the region boundary. Why: the band and the base mesh around
@@ -47,8 +47,8 @@ Eigen::Vector3d fadedPnPoint(const std::array<Eigen::Vector3d, 3>& p, const std:
                              const Eigen::Vector3d& b, double weight);
 
 // Barycentric blend of the corner normals, renormalised; the face normal if the blend vanishes.
-Eigen::Vector3d blendNormal(const std::array<Eigen::Vector3d, 3>& p,
-                            const std::array<Eigen::Vector3d, 3>& n, const Eigen::Vector3d& b);
+Eigen::Vector3d blendNormal(const std::array<Eigen::Vector3d, 3>& p, const std::array<Eigen::Vector3d, 3>& n,
+                            const Eigen::Vector3d& b);
 
 struct SkinInfluences {
   std::array<int, 4> joints{0, 0, 0, 0};

@@ -7,12 +7,12 @@
 namespace furrow::mesh {
 
 struct FingerOptions {
-  double radius = 0.008;      ///< model units (metres, like the WebXR hand)
-  double length = 0.08;       ///< along +y, from y = 0
-  int bones = 3;              ///< joints "finger_0".."finger_{bones-1}", a chain, 1..8
-  int around = 16;            ///< vertices around the circumference (>= 3)
-  int along = 24;             ///< rings of quads along the length (>= 1)
-  bool caps = true;           ///< closed ends (fans around a centre vertex), each its own UV chart
+  double radius = 0.008;  ///< model units (metres, like the WebXR hand)
+  double length = 0.08;   ///< along +y, from y = 0
+  int bones = 3;          ///< joints "finger_0".."finger_{bones-1}", a chain, 1..8
+  int around = 16;        ///< vertices around the circumference (>= 3)
+  int along = 24;         ///< rings of quads along the length (>= 1)
+  bool caps = true;       ///< closed ends (fans around a centre vertex), each its own UV chart
   /// Blend zone at each interior joint: weights go linearly from the parent bone to the child
   /// over this length, centred on the joint (model units, >= 0; 0 = rigid).
   double blend_width = 0.01;

@@ -3,9 +3,9 @@
 
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/skeleton.h"
-#include "furrow/mesh/write_mesh.h"
 #include "furrow/mesh/types.h"
 #include "furrow/mesh/uv_tiles.h"
+#include "furrow/mesh/write_mesh.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -21,8 +21,8 @@ struct LoadedMesh {
   /// glTF only, skinned meshes: the file's animations (joint channels; morph weights of the mesh
   /// node), in file order. LINEAR / STEP samplers; CUBICSPLINE channels are skipped (warning).
   std::vector<Animation> animations;
-  std::string mesh_name;             ///< glTF mesh name / first OBJ object name
-  Warnings warnings;                 ///< non-fatal notes, in the order they arose
+  std::string mesh_name;  ///< glTF mesh name / first OBJ object name
+  Warnings warnings;      ///< non-fatal notes, in the order they arose
 };
 
 struct ReadOptions {
@@ -53,8 +53,7 @@ std::uintmax_t checkMeshFile(const std::filesystem::path& path);
 /// mesh, are computed only then); else separateUvTiles, its option errors as MeshFileError
 /// naming `file`, and the warning of any limit it reached (describeUvTileLimits) appended.
 /// Returns its result (nothing moved when skipped); each reader words the per-mesh warning.
-UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file,
-                                   Warnings& warnings);
+UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file, Warnings& warnings);
 
 /// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
 ///

@@ -28,7 +28,7 @@ struct SceneNode {
   int parent = -1;            ///< index into Skeleton::nodes, -1 = scene root
   std::vector<int> children;  ///< in file order
   RestTransform local;
-  int joint = -1;             ///< index into Skeleton::joints, -1 if the node is not a joint
+  int joint = -1;  ///< index into Skeleton::joints, -1 if the node is not a joint
 };
 
 /// One joint of the skin.

@@ -81,11 +81,11 @@ struct StrainSample {
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();
   Eigen::Vector3d rest_position = Eigen::Vector3d::Zero();  ///< on the rest mesh, model units
   Eigen::Vector3d rest_across = Eigen::Vector3d::Zero();    ///< d at the containing triangle (unit)
-  double arc = 0;        ///< rest arc length s from the line's first point (model units)
-  double arc_share = 0;  ///< ds: half the rest length of the sample's adjacent intervals
-  int point = -1;        ///< index of the line point this sample is, or -1 (a subdivision)
-  int triangle = -1;     ///< containing rest triangle
-  std::vector<StrainStencilEntry> stencil;  ///< N(x), in increasing triangle index
+  double arc = 0;                                           ///< rest arc length s from the line's first point (model units)
+  double arc_share = 0;                                     ///< ds: half the rest length of the sample's adjacent intervals
+  int point = -1;                                           ///< index of the line point this sample is, or -1 (a subdivision)
+  int triangle = -1;                                        ///< containing rest triangle
+  std::vector<StrainStencilEntry> stencil;                  ///< N(x), in increasing triangle index
 };
 
 struct StrainLineBinding {
@@ -102,17 +102,16 @@ struct StrainShrinkBinding {
 };
 
 struct LineStrainShrink {
-  std::vector<double> sample_raw;    ///< S_raw per sample
-  std::vector<double> sample_shrink; ///< S per sample, smoothed along the line
-  std::vector<double> point_shrink;  ///< S at each line point (its sample's smoothed value)
-  double shrink = 1;                 ///< arc-length mean of sample_shrink
+  std::vector<double> sample_raw;     ///< S_raw per sample
+  std::vector<double> sample_shrink;  ///< S per sample, smoothed along the line
+  std::vector<double> point_shrink;   ///< S at each line point (its sample's smoothed value)
+  double shrink = 1;                  ///< arc-length mean of sample_shrink
 };
 
 /// Samples the lines on the rest mesh and gathers each sample's neighbourhood.
 /// Complexity: O(N + F) for the welding and the UV locator, plus O(|N(x)|) per sample.
 StrainShrinkBinding bindStrainShrink(const TriangleMesh& rest, const std::vector<StrainLine>& lines,
-                                     const std::vector<int>& triangle_label = {},
-                                     const StrainShrinkOptions& options = {});
+                                     const std::vector<int>& triangle_label = {}, const StrainShrinkOptions& options = {});
 
 /// S per sample, per line point and per line for one deformed pose of the rest mesh.
 std::vector<LineStrainShrink> measureStrainShrink(const StrainShrinkBinding& binding, const Positions& deformed);

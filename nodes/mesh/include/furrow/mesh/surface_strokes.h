@@ -59,12 +59,12 @@ struct SurfaceStrokeOptions {
 
 /// The closest surface point of one query point.
 struct SurfacePoint {
-  int triangle = -1;                                       ///< index into the mesh's triangles
-  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();   ///< weights of corners 0,1,2; in [0, 1], sum 1
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< the closest point, model units
-  Eigen::Vector2d uv = Eigen::Vector2d::Zero();            ///< barycentric interpolation of the corner UVs
-  double distance = 0;                                     ///< |query - position|, model units
-  int chart = -1;                                          ///< UvCharts::triangle_chart of the triangle
+  int triangle = -1;                                      ///< index into the mesh's triangles
+  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();  ///< weights of corners 0,1,2; in [0, 1], sum 1
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();     ///< the closest point, model units
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();           ///< barycentric interpolation of the corner UVs
+  double distance = 0;                                    ///< |query - position|, model units
+  int chart = -1;                                         ///< UvCharts::triangle_chart of the triangle
 };
 
 /// A stroke mapped onto the surface.

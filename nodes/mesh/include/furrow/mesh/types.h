@@ -14,13 +14,13 @@
 namespace furrow::mesh {
 
 /// Row-major arrays, one row per vertex / triangle. N = vertex count, F = triangle count.
-using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;     ///< N x 3, model units
-using Normals = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;       ///< N x 3, unit length
-using Uvs = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;           ///< N x 2, TEXCOORD_0
-using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;        ///< F x 3, vertex indices
-using JointIndices = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;     ///< N x 4, into Skeleton::joints
-using JointWeights = Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor>;  ///< N x 4, rows sum to 1
-using Displacements = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>; ///< N x 3, model units
+using Positions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;      ///< N x 3, model units
+using Normals = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;        ///< N x 3, unit length
+using Uvs = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;            ///< N x 2, TEXCOORD_0
+using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;         ///< F x 3, vertex indices
+using JointIndices = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;      ///< N x 4, into Skeleton::joints
+using JointWeights = Eigen::Matrix<double, Eigen::Dynamic, 4, Eigen::RowMajor>;   ///< N x 4, rows sum to 1
+using Displacements = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  ///< N x 3, model units
 
 /// An indexed triangle mesh, as glTF stores it: every attribute is per vertex, so a vertex on a
 /// UV seam or a hard edge is split into several vertices with the same position.

@@ -43,11 +43,11 @@ struct UvChart {
 };
 
 struct UvCharts {
-  WeldResult weld;                 ///< 3-D weld of the vertices
-  std::vector<int> uv_vertex;      ///< N: smallest vertex index with the same 3-D class and UV
-  std::vector<int> triangle_chart; ///< F: chart of each triangle
-  std::vector<int> vertex_chart;   ///< N: chart of each vertex (smallest, if a vertex index is shared by two charts); -1 if unused
-  std::vector<UvChart> charts;     ///< numbered by smallest triangle index
+  WeldResult weld;                  ///< 3-D weld of the vertices
+  std::vector<int> uv_vertex;       ///< N: smallest vertex index with the same 3-D class and UV
+  std::vector<int> triangle_chart;  ///< F: chart of each triangle
+  std::vector<int> vertex_chart;  ///< N: chart of each vertex (smallest, if a vertex index is shared by two charts); -1 if unused
+  std::vector<UvChart> charts;    ///< numbered by smallest triangle index
   std::vector<int> seam_vertices;  ///< sorted vertex indices whose 3-D class has more than one UV vertex
   int seam_positions = 0;          ///< number of 3-D classes split in UV
   /// 3-D edges (pairs of WeldResult::class_id, lo < hi, sorted) interior in 3-D but on a chart

@@ -9,9 +9,9 @@
 namespace furrow::mesh {
 
 struct UvLocation {
-  int triangle = -1;                                ///< index into the mesh's triangles
+  int triangle = -1;                                      ///< index into the mesh's triangles
   Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();  ///< weights of the triangle's corners 0,1,2; sum 1
-  double distance = 0;  ///< UV distance from the query to the triangle (0 when inside)
+  double distance = 0;                                    ///< UV distance from the query to the triangle (0 when inside)
 };
 
 struct UvLocatorOptions {
@@ -62,7 +62,7 @@ class UvLocator {
   int degenerate_count_ = 0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero(), cell_size_ = Eigen::Vector2d::Ones();
   int nx_ = 1, ny_ = 1;
-  std::vector<int> cell_start_;     ///< nx*ny+1 offsets into cell_triangles_
+  std::vector<int> cell_start_;  ///< nx*ny+1 offsets into cell_triangles_
   std::vector<int> cell_triangles_;
 };
 

@@ -60,13 +60,13 @@ struct UvTileResult {
   /// Tile width W in u: the smallest whole number >= the layout's u extent (1 for a layout in
   /// the unit square), so tiles never overlap each other.
   double tile_width = 1;
-  int duplicated_vertices = 0;  ///< vertices split because charts in different tiles shared them
-  std::vector<int> chart_tile;  ///< per chart (numbered by smallest triangle): its tile k (u moved by k W)
+  int duplicated_vertices = 0;            ///< vertices split because charts in different tiles shared them
+  std::vector<int> chart_tile;            ///< per chart (numbered by smallest triangle): its tile k (u moved by k W)
   std::vector<int> chart_first_triangle;  ///< per chart: its smallest triangle index (increasing)
-  std::vector<int> chart_duplicated;  ///< per chart: the copies made for it (sum = duplicated_vertices)
-  int vertex_count_before = 0;  ///< vertices before the split (duplicates are appended after them)
-  int unplaced_charts = 0;  ///< charts left in tile 0 because all max_tiles tiles were taken under them
-  bool over_budget = false;  ///< the layout needed more than max_scanned_grids: nothing moved
+  std::vector<int> chart_duplicated;      ///< per chart: the copies made for it (sum = duplicated_vertices)
+  int vertex_count_before = 0;            ///< vertices before the split (duplicates are appended after them)
+  int unplaced_charts = 0;                ///< charts left in tile 0 because all max_tiles tiles were taken under them
+  bool over_budget = false;               ///< the layout needed more than max_scanned_grids: nothing moved
 };
 
 /// Moves overlapping charts of `mesh` into tiles, in place. Charts (see UvTileResult) are taken

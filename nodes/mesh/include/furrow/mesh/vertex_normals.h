@@ -8,8 +8,8 @@
 namespace furrow::mesh {
 
 struct VertexNormalsResult {
-  Normals normals;                      ///< N x 3, unit length
-  std::vector<int> fallback_vertices;   ///< vertices with no non-degenerate triangle: normal (0,0,1)
+  Normals normals;                     ///< N x 3, unit length
+  std::vector<int> fallback_vertices;  ///< vertices with no non-degenerate triangle: normal (0,0,1)
 };
 
 /// Inputs: positions N x 3, triangles F x 3 (indices in [0, N)).

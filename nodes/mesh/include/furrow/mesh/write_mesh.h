@@ -13,18 +13,18 @@ namespace furrow::mesh {
 
 /// A morph target: per-vertex displacement in rest (bind) space, added before skinning.
 struct MorphTarget {
-  std::string name;            ///< written to mesh.extras.targetNames (three.js / Blender convention)
-  Displacements positions;     ///< N x 3, model units
-  Displacements normals;       ///< N x 3 or empty: normal deltas (glTF NORMAL target)
+  std::string name;         ///< written to mesh.extras.targetNames (three.js / Blender convention)
+  Displacements positions;  ///< N x 3, model units
+  Displacements normals;    ///< N x 3 or empty: normal deltas (glTF NORMAL target)
 };
 
 enum class Interpolation { Linear, Step };
 
 /// Samples of one joint's local rotation / translation / scale over time (glTF channel).
 struct JointTrack {
-  int joint = -1;                             ///< index into Skeleton::joints
+  int joint = -1;  ///< index into Skeleton::joints
   enum class Path { Rotation, Translation, Scale } path = Path::Rotation;
-  std::vector<double> times;                  ///< seconds, strictly increasing
+  std::vector<double> times;  ///< seconds, strictly increasing
   /// K x 4 quaternions (x, y, z, w) for Rotation, K x 3 for Translation / Scale, K = times.size().
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values;
   Interpolation interpolation = Interpolation::Linear;
@@ -32,7 +32,7 @@ struct JointTrack {
 
 /// Morph-target weights over time (one glTF "weights" channel on the mesh node).
 struct MorphWeightTrack {
-  std::vector<double> times;  ///< seconds, strictly increasing
+  std::vector<double> times;                                                       ///< seconds, strictly increasing
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights;  ///< K x targets
   Interpolation interpolation = Interpolation::Linear;
 };
@@ -55,7 +55,7 @@ struct GltfWriteOptions {
   std::optional<bool> binary;
   /// .gltf only: buffers as a base64 data URI inside the JSON (true) or a .bin file beside it.
   bool embed_buffers = true;
-  bool pretty_print = true;       ///< .gltf only
+  bool pretty_print = true;  ///< .gltf only
   std::string mesh_name = "Mesh";
   /// Morph targets that move fewer than half the vertices are written as sparse accessors (their
   /// rows only; glTF 2.0 sparse, read by three.js, Blender, Babylon, the Khronos validator).

@@ -46,8 +46,7 @@ double normalizedArcLength(double depth_ratio, double reach_ratio = kDefaultReac
 
 /// Gamma(r; k), Gamma' and Gamma'' from one pass over the nodes (one square root and one division
 /// per node).
-NormalizedArcLength normalizedArcLengthWithDerivative(double depth_ratio,
-                                                      double reach_ratio = kDefaultReachRatio);
+NormalizedArcLength normalizedArcLengthWithDerivative(double depth_ratio, double reach_ratio = kDefaultReachRatio);
 
 /// G(h, a) = a Gamma(h/a; A/a), the skin length over [0, A] (model units). Validates like
 /// validateShape.

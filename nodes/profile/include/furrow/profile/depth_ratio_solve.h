@@ -13,10 +13,9 @@
 // arc_length.h:  (T - k) / M <= r* <= sqrt(T^2 - k^2) / M.
 // A cold start begins at the upper bound; a warm start is used when it lies inside the bracket:
 // the previous frame's r, or (what solveProfile passes) the depth-ratio table's r
-// (depth_ratio_table.h), at which the first check already passes. The bracket shrinks with the sign of every residual, and a step that
-// leaves it is replaced by bisection, so the iteration cannot diverge.
-// Stops when |Gamma(r) - T| <= relative_tolerance * T (the residual is checked before each step,
-// so a warm start at the root takes 0 steps).
+// (depth_ratio_table.h), at which the first check already passes. The bracket shrinks with the sign of every residual, and a step
+// that leaves it is replaced by bisection, so the iteration cannot diverge. Stops when |Gamma(r) - T| <= relative_tolerance * T
+// (the residual is checked before each step, so a warm start at the root takes 0 steps).
 //
 // Stretched past flat: if T <= k (the skin is at least as long as the flat span) there is no
 // solution with r > 0; the result is r = 0 with stretched = true. This is not an error.
@@ -43,10 +42,10 @@ struct DepthRatioSolveOptions {
 };
 
 struct DepthRatioSolution {
-  double depth_ratio = 0.0;     ///< r = h/a (dimensionless), 0 when stretched.
-  double arc_length = 0.0;      ///< Gamma(r; k) at the returned r (normalised length, G / a).
-  int iterations = 0;           ///< Steps taken (Newton or bisection); 0 when stretched.
-  bool stretched = false;       ///< T <= k: no wrinkle, r = 0.
+  double depth_ratio = 0.0;  ///< r = h/a (dimensionless), 0 when stretched.
+  double arc_length = 0.0;   ///< Gamma(r; k) at the returned r (normalised length, G / a).
+  int iterations = 0;        ///< Steps taken (Newton or bisection); 0 when stretched.
+  bool stretched = false;    ///< T <= k: no wrinkle, r = 0.
 };
 
 /// Solves Gamma(r; k) = target_length. Inputs: target_length T = C / a > 0, reach ratio k > 2.

@@ -66,7 +66,7 @@ class DepthRatioTable {
   double depthRatioForExcess(double excess) const;
 
   int pieces() const { return 1 + static_cast<int>(lower_.size()); }  ///< For diagnostics.
-  int nodes() const { return pieces() * kNodesPerPiece; }          ///< Quadrature nodes solved.
+  int nodes() const { return pieces() * kNodesPerPiece; }             ///< Quadrature nodes solved.
 
   static constexpr int kDegree = 11;
   static constexpr int kNodesPerPiece = kDegree + 1;

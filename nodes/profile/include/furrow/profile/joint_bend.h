@@ -47,10 +47,10 @@ struct JointBendOptions {
 };
 
 struct JointBend {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();     ///< Joint origin at rest (model units).
-  Eigen::Vector3d bone_axis = Eigen::Vector3d::UnitX(); ///< Unit child bone direction u at rest.
-  double angle = 0.0;                                   ///< theta in [0, pi] (radians).
-  Eigen::Vector3d axis = Eigen::Vector3d::Zero();       ///< Unit bend axis; zero when angle = 0.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();      ///< Joint origin at rest (model units).
+  Eigen::Vector3d bone_axis = Eigen::Vector3d::UnitX();  ///< Unit child bone direction u at rest.
+  double angle = 0.0;                                    ///< theta in [0, pi] (radians).
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();        ///< Unit bend axis; zero when angle = 0.
   /// Unit direction the child bone swings towards; zero when there is no bend or (axis_angle) the
   /// rotation is a pure twist about u.
   Eigen::Vector3d swing_direction = Eigen::Vector3d::Zero();

@@ -38,14 +38,13 @@ struct JointShrinkOptions {
 
 struct JointShrink {
   JointBend bend;
-  std::vector<double> shrink;     ///< S per point (dimensionless, > 0).
-  std::vector<JointSide> side;    ///< Side of the joint per point.
-  std::vector<double> distance;   ///< d = |p - centre| per point (model units).
+  std::vector<double> shrink;    ///< S per point (dimensionless, > 0).
+  std::vector<JointSide> side;   ///< Side of the joint per point.
+  std::vector<double> distance;  ///< d = |p - centre| per point (model units).
 };
 
 /// Measures the bend and evaluates S at every point.
-JointShrink jointShrinkRatios(const JointTransforms& transforms,
-                              const std::vector<Eigen::Vector3d>& rest_points,
+JointShrink jointShrinkRatios(const JointTransforms& transforms, const std::vector<Eigen::Vector3d>& rest_points,
                               const JointShrinkOptions& options = {});
 
 /// Same from an already measured bend (e.g. one bend, several wrinkle lines).

@@ -30,8 +30,8 @@ inline constexpr double kDefaultReachRatio = 20.0 / 3.0;
 
 /// Parameters of one cross-section. Units: model units.
 struct ShapeParameters {
-  double half_width = 1.0;  ///< a > 0: distance from the line to the zero crossing f(a) = 0.
-  double depth = 0.0;       ///< h >= 0: f(0) = -h.
+  double half_width = 1.0;            ///< a > 0: distance from the line to the zero crossing f(a) = 0.
+  double depth = 0.0;                 ///< h >= 0: f(0) = -h.
   double reach = kDefaultReachRatio;  ///< A > 2a: where the profile meets the flat skin.
 };
 

@@ -66,18 +66,18 @@ struct ProfileSolveOptions {
 
 struct ProfileSolution {
   SolveMethod method = SolveMethod::exact;
-  double effective_shrink = 1.0;  ///< S_eff (after the gain).
-  double half_width = 0.0;        ///< a = S_eff a0.
-  double depth = 0.0;             ///< h, after the depth limit (what to display).
-  double reach = 0.0;             ///< A = S_eff A0.
-  double rest_arc_length = 0.0;   ///< C = G(h0, a0).
-  double arc_length = 0.0;        ///< G = G(h, a) of the returned (a, h, A).
-  int iterations = 0;             ///< Newton/bisection steps (0 for approximate or stretched).
-  bool stretched = false;         ///< Skin stretched past flat: h = 0.
-  double net_area = 0.0;          ///< h (3A - 20a) / 48 (model units^2).
-  double unlimited_depth = 0.0;   ///< h before the depth limit.
+  double effective_shrink = 1.0;    ///< S_eff (after the gain).
+  double half_width = 0.0;          ///< a = S_eff a0.
+  double depth = 0.0;               ///< h, after the depth limit (what to display).
+  double reach = 0.0;               ///< A = S_eff A0.
+  double rest_arc_length = 0.0;     ///< C = G(h0, a0).
+  double arc_length = 0.0;          ///< G = G(h, a) of the returned (a, h, A).
+  int iterations = 0;               ///< Newton/bisection steps (0 for approximate or stretched).
+  bool stretched = false;           ///< Skin stretched past flat: h = 0.
+  double net_area = 0.0;            ///< h (3A - 20a) / 48 (model units^2).
+  double unlimited_depth = 0.0;     ///< h before the depth limit.
   bool depth_limit_active = false;  ///< A limit is set and changed the depth (h_unlimited > knee).
-  double depth_ratio = 0.0;       ///< h_unlimited / a (a warm start for solveDepthRatio).
+  double depth_ratio = 0.0;         ///< h_unlimited / a (a warm start for solveDepthRatio).
 };
 
 ProfileSolution solveProfile(double rest_half_width, double rest_depth, double shrink_ratio,
@@ -90,16 +90,15 @@ ProfileSolution solveProfile(double rest_half_width, double rest_depth, double s
 /// is new (depth_ratio_tables.h).
 class RestProfile {
  public:
-  explicit RestProfile(double rest_half_width, double rest_depth,
-                       std::optional<double> rest_reach = std::nullopt);
+  explicit RestProfile(double rest_half_width, double rest_depth, std::optional<double> rest_reach = std::nullopt);
 
-  double halfWidth() const { return half_width_; }      ///< a0.
-  double depth() const { return depth_; }               ///< h0.
-  double reachRatio() const { return reach_ratio_; }    ///< k = A0 / a0.
+  double halfWidth() const { return half_width_; }                                          ///< a0.
+  double depth() const { return depth_; }                                                   ///< h0.
+  double reachRatio() const { return reach_ratio_; }                                        ///< k = A0 / a0.
   double reach() const { return rest_reach_ ? *rest_reach_ : reach_ratio_ * half_width_; }  ///< A0.
-  double arcLength() const { return half_width_ * normalized_arc_length_; }  ///< C.
-  double normalizedArcLength() const { return normalized_arc_length_; }      ///< C / a0.
-  std::optional<double> restReach() const { return rest_reach_; }  ///< A0 as given.
+  double arcLength() const { return half_width_ * normalized_arc_length_; }                 ///< C.
+  double normalizedArcLength() const { return normalized_arc_length_; }                     ///< C / a0.
+  std::optional<double> restReach() const { return rest_reach_; }                           ///< A0 as given.
   const DepthRatioTable& table() const { return *table_; }
 
  private:
@@ -114,7 +113,6 @@ class RestProfile {
 ProfileSolution solveProfile(const RestProfile& rest, double shrink_ratio, const ProfileSolveOptions& options = {});
 
 /// C = G(h0, a0) for the rest profile (model units), with the same validation as solveProfile.
-double restArcLength(double rest_half_width, double rest_depth,
-                     std::optional<double> rest_reach = std::nullopt);
+double restArcLength(double rest_half_width, double rest_depth, std::optional<double> rest_reach = std::nullopt);
 
 }  // namespace furrow::profile

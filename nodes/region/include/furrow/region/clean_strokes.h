@@ -56,12 +56,11 @@ struct CleanedStroke {
 // LineValidationOptions and the wrinkleLines plug `simplifyTolerance`).
 inline constexpr double kDefaultSimplifyFraction = 1.0 / 20.0;
 
-CleanedStroke cleanStroke(const std::vector<Eigen::Vector2d>& points, double tolerance,
-                          const std::vector<char>& fixed = {});
+CleanedStroke cleanStroke(const std::vector<Eigen::Vector2d>& points, double tolerance, const std::vector<char>& fixed = {});
 
 // Largest distance of drawn[k] (k in [first, last]) from the segment [a, b]: the deviation a
 // cleaned segment from drawn[first] to drawn[last] has. O(last - first).
-double rangeDeviation(const std::vector<Eigen::Vector2d>& drawn, int first, int last,
-                      const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+double rangeDeviation(const std::vector<Eigen::Vector2d>& drawn, int first, int last, const Eigen::Vector2d& a,
+                      const Eigen::Vector2d& b);
 
 }  // namespace furrow::region

@@ -51,9 +51,9 @@ struct LineFieldRange {
 };
 
 struct LineField {
-  const char* key;       // the JSON key, also the name messages give the field
+  const char* key;  // the JSON key, also the name messages give the field
   LineFieldType type;
-  const char* unit;      // "model units", "UV", "model length / UV length", "" (none)
+  const char* unit;  // "model units", "UV", "model length / UV length", "" (none)
   bool required;
   // Number fields: the value of a record without the key (WrinkleLine{}'s); NaN for an optional
   // member (unset). With block_default, a line without the key takes its block's value of the
@@ -81,8 +81,13 @@ constexpr LineField text(const char* key, bool required, const char* default_doc
 }
 constexpr LineField number(const char* key, const char* unit, bool required, double default_value, const char* default_doc,
                            LineFieldRange range, const char* doc, double WrinkleLine::*member, bool block_default = false) {
-  return {key, LineFieldType::Number, unit, required, default_value, block_default, default_doc, range, doc,
-          nullptr, nullptr, member, nullptr};
+  return {key,           LineFieldType::Number,
+          unit,          required,
+          default_value, block_default,
+          default_doc,   range,
+          doc,           nullptr,
+          nullptr,       member,
+          nullptr};
 }
 }  // namespace line_fields_detail
 
@@ -92,14 +97,35 @@ inline constexpr std::array<LineField, 11> kLineFields = [] {
   constexpr bool kRequired = true, kOptional = false;
   return std::array<LineField, 11>{{
       text("name", kRequired, "required", "unique, non-empty", &WrinkleLine::name),
-      {"points", LineFieldType::UvPoints, "UV", kRequired, kUnset, false, "required", {},
+      {"points",
+       LineFieldType::UvPoints,
+       "UV",
+       kRequired,
+       kUnset,
+       false,
+       "required",
+       {},
        ">= 2 UV points inside the chart, as drawn (jitter, duplicates, collinear runs and tiny segments are cleaned, "
        "see below); at most 1,000,000",
-       nullptr, &WrinkleLine::points, nullptr, nullptr},
+       nullptr,
+       &WrinkleLine::points,
+       nullptr,
+       nullptr},
       number("a0", "model units", kRequired, 0.0, "required", above(0.0, "> 0"), "rest half-width", &WrinkleLine::a0),
       number("h0", "model units", kRequired, 0.0, "required", atLeast(0.0, ">= 0"), "rest depth", &WrinkleLine::h0),
-      {"reach", LineFieldType::Number, "model units", kOptional, kUnset, false, "20/3 a0 (preserves volume)",
-       {2.0, true, kInf, false, true, "> 2 a0"}, "A", nullptr, nullptr, nullptr, &WrinkleLine::reach},
+      {"reach",
+       LineFieldType::Number,
+       "model units",
+       kOptional,
+       kUnset,
+       false,
+       "20/3 a0 (preserves volume)",
+       {2.0, true, kInf, false, true, "> 2 a0"},
+       "A",
+       nullptr,
+       nullptr,
+       nullptr,
+       &WrinkleLine::reach},
       number("taper", "model units", kOptional, 0.0, "0", atLeast(0.0, ">= 0"), "depth fade length at free ends",
              &WrinkleLine::taper),
       number("sigma", "model length / UV length", kOptional, 1.0, "the file's `sigma`, else the mesh's, else 1",

@@ -26,8 +26,7 @@ struct NearestSite {
 
 // Distance from p to segment [a, b] and the parameter of the closest point (clamped; a segment
 // end is returned exactly, so ties between segments sharing a vertex are exact ties).
-double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b, double* t = nullptr);
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double* t = nullptr);
 
 // Spatial index over the segments of some lines of a LineSet (all lines if `line_ids` is empty).
 // Build O(n) for n segments; query O(1) expected for points near the lines.

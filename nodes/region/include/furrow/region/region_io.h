@@ -24,8 +24,7 @@ struct UvLayout {
 //   "over_a", "is_reach"}], "boundary": [{"outer": [[u, v]...], "holes": [[[u, v]...]...]}],
 //   "mesh": {"uv", "distance_uv", "distance_model", "line", "segment", "t", "vertex", "triangles"},
 //   "min_angle_deg"}]}. Segment / vertex ids refer to the validated (noded) line points.
-nlohmann::json regionResultJson(const LineSet& lines, const std::vector<Region>& regions,
-                                const std::vector<RegionMesh>& meshes);
+nlohmann::json regionResultJson(const LineSet& lines, const std::vector<Region>& regions, const std::vector<RegionMesh>& meshes);
 
 // SVG in UV with v up: base layout, region mesh, contours, Voronoi edges, region boundary, lines,
 // and a legend.

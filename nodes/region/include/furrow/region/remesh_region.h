@@ -39,12 +39,12 @@ struct RemeshOptions {
 };
 
 struct RegionMesh {
-  Eigen::MatrixXd uv;                 // #V x 2, UV
-  Eigen::MatrixXi triangles;          // #F x 3, counter-clockwise in UV
-  std::vector<NearestSite> site;      // #V: nearest site, distance (UV)
-  Eigen::VectorXd distance_model;     // #V: site[i].distance * sigma of the site's line
-  double min_angle_deg = 0.0;         // smallest triangle angle
-  int constraint_count = 0;           // constraint polylines inserted
+  Eigen::MatrixXd uv;              // #V x 2, UV
+  Eigen::MatrixXi triangles;       // #F x 3, counter-clockwise in UV
+  std::vector<NearestSite> site;   // #V: nearest site, distance (UV)
+  Eigen::VectorXd distance_model;  // #V: site[i].distance * sigma of the site's line
+  double min_angle_deg = 0.0;      // smallest triangle angle
+  int constraint_count = 0;        // constraint polylines inserted
 };
 
 // Errors: std::invalid_argument for bad options (spacing < 0, growth < 0, angle_bound not in

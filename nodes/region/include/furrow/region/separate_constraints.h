@@ -19,8 +19,8 @@
 // kept is at least `separation` from every other kept constraint. Fixed polylines (lines and the
 // region boundary) are passed through unchanged.
 //
-// Consecutive repeated points are merged first. Pure function; deterministic; O((n + k) log n)-ish with a uniform segment grid (n segments,
-// k candidate pairs).
+// Consecutive repeated points are merged first. Pure function; deterministic; O((n + k) log n)-ish with a uniform segment grid (n
+// segments, k candidate pairs).
 #include <Eigen/Core>
 
 #include <vector>
@@ -30,7 +30,7 @@ namespace furrow::region {
 struct ConstraintPolyline {
   std::vector<Eigen::Vector2d> points;  // no repeated closing point when closed
   bool closed = false;
-  bool fixed = false;                   // kept as it is (lines, the region boundary)
+  bool fixed = false;  // kept as it is (lines, the region boundary)
 };
 
 struct SeparatedConstraints {

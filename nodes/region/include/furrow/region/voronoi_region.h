@@ -88,9 +88,9 @@ struct Region {
   std::vector<int> lines;
   std::vector<Level> levels;  // ascending distance
   std::vector<VoronoiEdge> voronoi_edges;
-  std::vector<Contour> contours;  // every level, including the reach (the boundary's rings)
-  std::vector<BoundaryPolygon> boundary;  // ordered by the first point of the outer ring
-  double arc_tolerance_uv = 0.0;  // largest chord error used (UV)
+  std::vector<Contour> contours;           // every level, including the reach (the boundary's rings)
+  std::vector<BoundaryPolygon> boundary;   // ordered by the first point of the outer ring
+  double arc_tolerance_uv = 0.0;           // largest chord error used (UV)
   std::shared_ptr<const SiteIndex> sites;  // refers to the LineSet: keep it alive
   const LineSet* line_set = nullptr;
 

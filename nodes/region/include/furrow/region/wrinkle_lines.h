@@ -28,7 +28,7 @@ struct WrinkleLine {
   double sigma = 1.0;                   // UV-to-model scale (model length / UV length), > 0
 };
 
-double reachModel(const WrinkleLine& line);                        // A, model units
+double reachModel(const WrinkleLine& line);  // A, model units
 inline double reachUv(const WrinkleLine& l) { return reachModel(l) / l.sigma; }
 inline double halfWidthUv(const WrinkleLine& l) { return l.a0 / l.sigma; }
 
