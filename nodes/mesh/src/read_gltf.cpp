@@ -215,8 +215,10 @@ std::vector<MeshFaces> facesPerMesh(const GltfContext& ctx, const detail::MeshSe
 
 // UV points covered twice name two places on the surface, and wrinkle lines are drawn in UV: say
 // so, per glTF mesh (mirrored charts) and across the meshes read (layouts sharing the unit square).
+// `whole`: the whole layout's overlap if already measured on these UVs (by the UV-tile step, when
+// it moved nothing).
 void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
-                   const TriangleMesh& mesh, Warnings& warnings) {
+                   const TriangleMesh& mesh, const std::optional<UvOverlap>& whole, Warnings& warnings) {
   constexpr double kReported = 0.01;  // below 1 % of the layout: slivers, not a second surface
   const auto percent = [](double f) { return std::to_string(static_cast<int>(std::lround(100 * f))) + "%"; };
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
@@ -232,7 +234,7 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
                          "drawn there in UV is ambiguous");
   }
   if (pick.instances.size() < 2) return;
-  const double all = measureUvOverlap(mesh.uvs, mesh.triangles).fraction();
+  const double all = (whole ? *whole : measureUvOverlap(mesh.uvs, mesh.triangles)).fraction();
   if (all >= kReported)
     warnings.push_back(ctx.path() + ": the " + std::to_string(pick.instances.size()) + " meshes' UV layouts together: " +
                        percent(all) + " covered more than once; a wrinkle line drawn there in UV is ambiguous");
@@ -240,14 +242,18 @@ void warnUvOverlap(const GltfContext& ctx, const detail::MeshSelection& pick, co
 
 // Overlapping charts moved into UV tiles (ReadOptions::uv_tiles): one warning per glTF mesh that
 // had charts moved, naming it, how many of its charts moved and to which tiles.
-void separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick, const std::vector<detail::PrimitiveData>& parts,
-                   const UvTileOptions& options, TriangleMesh& mesh, Warnings& warnings) {
-  const UvTileResult tiles = separateUvTilesOnRead(mesh, options, ctx.path(), warnings);
-  if (tiles.moved_charts == 0) return;
+// Returns the whole layout's overlap when it was measured and nothing moved (the UVs unchanged).
+std::optional<UvOverlap> separateTiles(const GltfContext& ctx, const detail::MeshSelection& pick,
+                                       const std::vector<detail::PrimitiveData>& parts, const UvTileOptions& options,
+                                       TriangleMesh& mesh, Warnings& warnings) {
+  std::optional<UvOverlap> measured;
+  const UvTileResult tiles = separateUvTilesOnRead(mesh, options, ctx.path(), warnings, &measured);
+  if (tiles.moved_charts == 0) return measured;
   for (const MeshFaces& m : facesPerMesh(ctx, pick, parts)) {
     const std::string note = describeUvTiles(tiles, m.first, m.first + m.count, m.name);
     if (!note.empty()) warnings.push_back(ctx.path() + ": " + note);
   }
+  return std::nullopt;
 }
 
 // Which vertex range of the one TriangleMesh came from which glTF mesh: what a user needs to find
@@ -329,8 +335,8 @@ LoadedMesh readGltf(const std::filesystem::path& path, const ReadOptions& option
   result.mesh = detail::concatenatePrimitives(parts, skinned);
   result.mesh_name = names;
   if (pick.instances.size() > 1) noteConcatenation(ctx, pick, parts, result.warnings);
-  separateTiles(ctx, pick, parts, options.uv_tiles, result.mesh, result.warnings);
-  warnUvOverlap(ctx, pick, parts, result.mesh, result.warnings);
+  const std::optional<UvOverlap> whole = separateTiles(ctx, pick, parts, options.uv_tiles, result.mesh, result.warnings);
+  warnUvOverlap(ctx, pick, parts, result.mesh, whole, result.warnings);
   if (skinned) {
     const int mesh_node = pick.instances.front().node;
     result.skeleton = readSkeleton(ctx, pick.skin, mesh_node);

@@ -254,9 +254,12 @@ std::string describeUvTileLimits(const UvTileResult& result, const UvTileOptions
   return "";
 }
 
-UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file,
-                                   Warnings& warnings) {
-  if (!options.enabled || measureUvOverlap(mesh.uvs, mesh.triangles).overlapped_cells == 0) return {};
+UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file, Warnings& warnings,
+                                   std::optional<UvOverlap>* measured) {
+  if (!options.enabled) return {};
+  const UvOverlap before = measureUvOverlap(mesh.uvs, mesh.triangles);
+  if (measured) *measured = before;
+  if (before.overlapped_cells == 0) return {};
   UvTileResult tiles;
   try {
     tiles = separateUvTiles(mesh, options);

@@ -4,6 +4,7 @@
 #include "furrow/mesh/mesh_checks.h"
 #include "furrow/mesh/skeleton.h"
 #include "furrow/mesh/types.h"
+#include "furrow/mesh/uv_overlap.h"
 #include "furrow/mesh/uv_tiles.h"
 #include "furrow/mesh/write_mesh.h"
 
@@ -53,7 +54,10 @@ std::uintmax_t checkMeshFile(const std::filesystem::path& path);
 /// mesh, are computed only then); else separateUvTiles, its option errors as MeshFileError
 /// naming `file`, and the warning of any limit it reached (describeUvTileLimits) appended.
 /// Returns its result (nothing moved when skipped); each reader words the per-mesh warning.
-UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file, Warnings& warnings);
+/// `measured`, when given, receives the whole layout's overlap as measured before any move (left
+/// as it was when `options.enabled` is false), so a reader warning about it need not measure again.
+UvTileResult separateUvTilesOnRead(TriangleMesh& mesh, const UvTileOptions& options, const std::string& file, Warnings& warnings,
+                                   std::optional<UvOverlap>* measured = nullptr);
 
 /// glTF 2.0 reader, .gltf (with external or data-URI buffers) or .glb.
 ///
