@@ -33,6 +33,8 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <numbers>
+#include <random>
 
 namespace furrow::nodes {
 namespace {
@@ -520,6 +522,67 @@ TEST(RestCreaseWidth, OnTheSampleBodyToo) {
   EXPECT_LE(quantile(magnitudes(e.skin), 0.5), 0.01);
   EXPECT_LE(quantile(magnitudes(e.skin), 1), 0.05);
   EXPECT_GE(quantile(magnitudes(e.uv), 1), 0.5);  // not vacuous
+}
+
+// Beyond the sample's own lines: seeded variations of the hand rig's 22 lines (each moved across
+// itself by up to 2 a0, turned by up to 12 degrees about its middle, its interior points jittered
+// by a0 / 4, its a0 scaled by 0.6-1.6), none tuned for; the same width measure at rest. A set the
+// lines stage refuses (a moved end left its UV chart) is counted and skipped.
+graph::Json variedLines(graph::Graph& g, std::mt19937& rng) {
+  const auto set = g.getObject<LineSetObject>("lines.lineSet");
+  graph::Json lines = g.get<graph::Json>("lines.lines");
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), scale(0.6, 1.6);
+  for (graph::Json& line : lines) {
+    double sigma = 0;
+    for (const auto& l : set->set.lines)
+      if (l.name == line["name"].get<std::string>()) sigma = l.sigma;
+    const double a0 = line["a0"].get<double>(), a0_uv = a0 / sigma;
+    std::vector<Eigen::Vector2d> p;
+    for (const auto& q : line["points"]) p.emplace_back(q[0].get<double>(), q[1].get<double>());
+    const Eigen::Vector2d middle = 0.5 * (p.front() + p.back()), along = (p.back() - p.front()).normalized();
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const Eigen::Rotation2Dd turn(unit(rng) * 12.0 * std::numbers::pi / 180.0);
+    const Eigen::Vector2d shift = unit(rng) * 2.0 * a0_uv * across;
+    for (size_t i = 0; i < p.size(); ++i) {
+      Eigen::Vector2d q = middle + turn * (p[i] - middle) + shift;
+      if (i > 0 && i + 1 < p.size()) q += 0.25 * a0_uv * Eigen::Vector2d(unit(rng), unit(rng));
+      line["points"][i] = {q.x(), q.y()};
+    }
+    line["a0"] = a0 * scale(rng);
+  }
+  return lines;
+}
+
+TEST(RestCreaseWidth, OnSeededVariationsOfTheHandsLines) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  std::mt19937 rng(20261224);
+  std::vector<double> errors;
+  int built = 0, refused = 0;
+  for (int variation = 0; variation < 4; ++variation) {
+    auto g = loadWithBareSkin("hand_rig.json");
+    g->setValue("lines.lines", variedLines(*g, rng));
+    try {
+      g->getObject<LineSetObject>("lines.lineSet");
+    } catch (const graph::ComputeError& e) {
+      std::printf("variation %d refused: %s\n", variation, e.what());
+      ++refused;
+      continue;
+    }
+    const std::vector<double> e = restWidthErrors(bindRig(*g));
+    std::printf("variation %d: %zu edges, |width / a0 - 1| median / p95 / max %s %%\n", variation, e.size(),
+                percentiles(magnitudes(e)).c_str());
+    errors.insert(errors.end(), e.begin(), e.end());
+    ++built;
+  }
+  std::printf("%d variations built, %d refused; all edges: %s %%\n", built, refused, percentiles(magnitudes(errors)).c_str());
+  // Measured (seed 20261224): 4 of 4 built, 2,980 edges, median 0.0 %, p95 0.7 %, worst 3.0 %: the
+  // worst are too narrow, mid-line, on lines whose a0 the variation scaled up (thenar at 1.6 a0,
+  // pinky-pip): not yet the 2 % everywhere that the sample's own lines meet (1.6 %).
+  EXPECT_GE(built, 3);
+  EXPECT_GE(errors.size(), 600u * static_cast<size_t>(built));
+  EXPECT_LE(quantile(magnitudes(errors), 0.5), 0.005);
+  EXPECT_LE(quantile(magnitudes(errors), 0.95), 0.015);
+  EXPECT_LE(quantile(magnitudes(errors), 1), 0.04);
 }
 
 // The strain-driven rig with gain 1 and no depth limit on every line: the solver then keeps the
