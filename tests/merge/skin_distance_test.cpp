@@ -40,7 +40,17 @@ double bruteForceLineDistance(const Jacobian& j, const Eigen::Vector2d& p, const
   return best;
 }
 
-TEST(SkinOffsetLength, IsTheSurfaceDistanceToTheLineUnderAnyAffineUvMap) {
+// The lifted ray from the foot q through p = q + offset, cut into `steps` steps, each counted across
+// the line's 3-D direction (J t) by acrossLineLength, as skin_placement.cpp does; on a flat
+// surface with an affine UV map J.
+double acrossRayLength(const Jacobian& j, const Eigen::Vector2d& offset, const Eigen::Vector2d* t, int steps) {
+  const Eigen::Vector3d along = t ? Eigen::Vector3d((j * *t).normalized()) : Eigen::Vector3d::Zero();
+  double sum = 0;
+  for (int k = 0; k < steps; ++k) sum += acrossLineLength(j * offset / steps, t ? &along : nullptr);
+  return sum;
+}
+
+TEST(AcrossLineLength, SummedOverTheLiftedRayIsTheSurfaceDistanceToTheLineUnderAnyAffineUvMap) {
   std::mt19937 rng(20261219);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 500; ++trial) {
@@ -49,16 +59,31 @@ TEST(SkinOffsetLength, IsTheSurfaceDistanceToTheLineUnderAnyAffineUvMap) {
     const Eigen::Vector2d normal(-t.y(), t.x());
     const Eigen::Vector2d offset = 0.3 * u(rng) * normal;  // the UV-nearest foot of p = q + offset is q
     const double expected = bruteForceLineDistance(j, q + offset, q, t);
-    EXPECT_NEAR(skinOffsetLength(j, offset, &t), expected, 1e-9 * (1 + expected)) << "trial " << trial;
+    EXPECT_NEAR(acrossRayLength(j, offset, &t, 6), expected, 1e-9 * (1 + expected)) << "trial " << trial;
     // At an end of the line the distance is to the end point itself.
-    EXPECT_NEAR(skinOffsetLength(j, offset, nullptr), (j * offset).norm(), 1e-15);
+    EXPECT_NEAR(acrossRayLength(j, offset, nullptr, 6), (j * offset).norm(), 1e-14);
   }
 }
 
-TEST(SkinOffsetLength, IsTheUvDistanceTimesTheScaleOfAConformalMap) {
+TEST(AcrossLineLength, IsTheUvDistanceTimesTheScaleOfAConformalMap) {
   const Jacobian j = 1.7 * (Jacobian() << 1, 0, 0, 0.6, 0, 0.8).finished();  // a rotation into 3-D, scaled
   const Eigen::Vector2d t(1, 0), offset(0, 0.25);
-  EXPECT_NEAR(skinOffsetLength(j, offset, &t), 1.7 * 0.25, 1e-15);
+  EXPECT_NEAR(acrossRayLength(j, offset, &t, 1), 1.7 * 0.25, 1e-15);
+}
+
+// A step along the line counts nothing; one across it counts in full; a curved path across the
+// line (a quarter circle in the plane normal to it) counts its arc length, not its chord.
+TEST(AcrossLineLength, CountsOnlyTheAcrossPartOfEachStep) {
+  const Eigen::Vector3d along(1, 0, 0);
+  EXPECT_EQ(acrossLineLength(Eigen::Vector3d(0.3, 0, 0), &along), 0.0);
+  EXPECT_NEAR(acrossLineLength(Eigen::Vector3d(0.3, 0.4, 0), &along), 0.4, 1e-15);
+  double arc = 0;
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.5 * M_PI * k / n, b = 0.5 * M_PI * (k + 1) / n;
+    arc += acrossLineLength(Eigen::Vector3d(0.01, std::sin(b) - std::sin(a), std::cos(b) - std::cos(a)), &along);
+  }
+  EXPECT_NEAR(arc, 0.5 * M_PI, 1e-6);
 }
 
 // The crease (both distances within 2 a0) uses the skin's; the region boundary (UV distance at

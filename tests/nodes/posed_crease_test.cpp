@@ -500,8 +500,8 @@ TEST(RestCreaseWidth, TheCreaseIsA0WideOnTheSkinEverywhereAlongEveryLine) {
   FURROW_REQUIRE_SAMPLE_HAND(hand);
   auto g = loadWithBareSkin("hand_rig.json");
   const WidthErrors e = restWidthErrorsBothWays(*g, "hand_rig.json");
-  // Measured: median 0.0 %, p95 0.8 %, max 1.6 % (x0 = UV * sigma: 2.8 / 14.4 / 25.4 %; x0 on the
-  // skin without placing the vertices there, skin_placement.h: 0.7 / 1.8 / 2.3 %).
+  // Measured: median 0.0 %, p95 0.1 %, max 1.6 % (x0 = UV * sigma: 2.8 / 14.4 / 25.4 %; with one
+  // Jacobian averaged over each placement ray instead of acrossLineLength per step: 0.0 / 0.8 / 1.6 %).
   EXPECT_GE(e.skin.size(), 600u);
   EXPECT_LE(quantile(magnitudes(e.skin), 1), 0.02);
   // Not vacuous: with the UV model the widths follow the UV map's stretch.
@@ -516,8 +516,9 @@ TEST(RestCreaseWidth, OnTheSampleBodyToo) {
     GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
   auto g = loadWithBareSkin("body_rig.json");
   const WidthErrors e = restWidthErrorsBothWays(*g, "body_rig.json");
-  // Measured: median 0.1 %, p95 2.3 %, max 3.8 % over 108 edges (x0 = UV * sigma: 16.5 / 116 /
-  // 133 %: the body's UV map stretches the limbs far more than the hand's).
+  // Measured: median 0.0 %, p95 0.4 %, max 3.4 % over 108 edges (x0 = UV * sigma: 16.5 / 116 /
+  // 133 %: the body's UV map stretches the limbs far more than the hand's; one Jacobian averaged
+  // over each placement ray: 0.1 / 2.3 / 3.8 %).
   EXPECT_GE(e.skin.size(), 80u);
   EXPECT_LE(quantile(magnitudes(e.skin), 0.5), 0.01);
   EXPECT_LE(quantile(magnitudes(e.skin), 1), 0.05);
@@ -575,13 +576,14 @@ TEST(RestCreaseWidth, OnSeededVariationsOfTheHandsLines) {
     ++built;
   }
   std::printf("%d variations built, %d refused; all edges: %s %%\n", built, refused, percentiles(magnitudes(errors)).c_str());
-  // Measured (seed 20261224): 4 of 4 built, 2,980 edges, median 0.0 %, p95 0.7 %, worst 3.0 %: the
-  // worst are too narrow, mid-line, on lines whose a0 the variation scaled up (thenar at 1.6 a0,
-  // pinky-pip): not yet the 2 % everywhere that the sample's own lines meet (1.6 %).
+  // Measured (seed 20261224): 4 of 4 built, 2,980 edges, median 0.0 %, p95 0.2 %, worst 2.9 % (one
+  // Jacobian averaged over each placement ray: 0.0 / 0.7 / 3.0 %). The few over 1.5 % are too
+  // narrow, mid-line, on lines whose a0 the variation scaled up (thenar at 1.6 a0, pinky-pip):
+  // not yet the 2 % everywhere that the sample's own lines meet (1.6 %).
   EXPECT_GE(built, 3);
   EXPECT_GE(errors.size(), 600u * static_cast<size_t>(built));
   EXPECT_LE(quantile(magnitudes(errors), 0.5), 0.005);
-  EXPECT_LE(quantile(magnitudes(errors), 0.95), 0.015);
+  EXPECT_LE(quantile(magnitudes(errors), 0.95), 0.005);
   EXPECT_LE(quantile(magnitudes(errors), 1), 0.04);
 }
 

@@ -5,15 +5,8 @@
 
 namespace furrow::merge {
 
-double skinOffsetLength(const Eigen::Matrix<double, 3, 2>& jacobian, const Eigen::Vector2d& offset,
-                        const Eigen::Vector2d* tangent) {
-  Eigen::Vector3d across = jacobian * offset;
-  if (tangent) {
-    const Eigen::Vector3d along = jacobian * *tangent;
-    const double n2 = along.squaredNorm();
-    if (n2 > 0) across -= (across.dot(along) / n2) * along;
-  }
-  return across.norm();
+double acrossLineLength(const Eigen::Vector3d& step, const Eigen::Vector3d* along) {
+  return along ? (step - step.dot(*along) * *along).norm() : step.norm();
 }
 
 double uvShare(double x_uv, double x_skin, double a0, double reach) {

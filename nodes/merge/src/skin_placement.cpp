@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace furrow::merge::detail {
 
@@ -71,10 +72,10 @@ double clipFadeOf(const LiftInputs& in, long i) {
   return s * s * (3.0 - 2.0 * s);
 }
 
-// The ray from a vertex's foot through its UV, lifted onto the rest surface: the arc length at
-// fractions j / kRaySteps * kRayEnd of the UV offset (kRayEnd > 1: a vertex may move out), times
-// the part of it across the line (skinOffsetLength over |J offset|, J the base triangles' UV -> 3-D
-// maps averaged at the samples up to the vertex), which removes a shear's share.
+// The ray from a vertex's foot through its UV, lifted onto the rest surface: the distance from the
+// line on the skin at fractions j / kRaySteps * kRayEnd of the UV offset (kRayEnd > 1: a vertex
+// may move out), each lifted step counted across the line's 3-D direction at the foot
+// (acrossLineLength), which removes a shear's share where it is.
 namespace {
 
 constexpr int kRaySteps = 6;
@@ -100,8 +101,7 @@ SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eig
   SkinRay ray;
   const Eigen::Vector2d offset = uv - site.foot;
   if (offset.squaredNorm() == 0) return ray;
-  Eigen::Matrix<double, 3, 2> jacobian = Eigen::Matrix<double, 3, 2>::Zero();
-  int in_offset = 0;
+  std::optional<Eigen::Vector3d> along;  // the line's 3-D direction at the foot (none at an end or corner)
   Eigen::Vector3d previous;
   for (int j = 0; j <= kRaySteps; ++j) {
     const double fraction = static_cast<double>(j) / kRaySteps * kRayEnd;
@@ -111,19 +111,21 @@ SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eig
       p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
       n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
     }
+    if (j == 0 && !site.isEndpoint()) {
+      const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
+      const size_t s = static_cast<size_t>(site.segment);
+      if (const auto jacobian = mesh::uvJacobian(in.base, loc.triangle)) {
+        const Eigen::Vector3d t3 = *jacobian * (line.points[s + 1] - line.points[s]);
+        if (t3.squaredNorm() > 0) along = t3.normalized();
+      }
+    }
     const Eigen::Vector3d point = fadedPnPoint(p, n, loc.barycentric, pn);
-    if (j > 0) ray.distance[static_cast<size_t>(j)] = ray.distance[static_cast<size_t>(j) - 1] + (point - previous).norm();
+    if (j > 0) {
+      const double across = acrossLineLength(point - previous, along ? &*along : nullptr);
+      ray.distance[static_cast<size_t>(j)] = ray.distance[static_cast<size_t>(j) - 1] + across;
+    }
     previous = point;
-    if (fraction <= 1.0) jacobian += *mesh::uvJacobian(in.base, loc.triangle), ++in_offset;  // no zero UV areas
   }
-  jacobian /= in_offset;
-  const double chord = (jacobian * offset).norm();
-  if (site.isEndpoint() || !(chord > 0)) return ray;
-  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
-  const size_t s = static_cast<size_t>(site.segment);
-  const Eigen::Vector2d tangent = line.points[s + 1] - line.points[s];
-  const double across = skinOffsetLength(jacobian, offset, &tangent) / chord;
-  for (double& d : ray.distance) d *= across;
   return ray;
 }
 

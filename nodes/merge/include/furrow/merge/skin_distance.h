@@ -7,17 +7,20 @@
 // surface instead, from each region vertex's UV offset to its line (the foot the region mesh
 // found), and keeps the region boundary where the UV region put it.
 //
-// skinOffsetLength
-//   Inputs:  J, the UV -> 3-D Jacobian (mesh/uv_jacobian.h) averaged along the UV segment from
-//            the foot q to the point p; offset = p - q (UV); tangent, the line's UV direction at
-//            a foot inside a segment, or null at an end or corner of the line.
-//   Output:  the model length of the offset on the rest surface: |J offset| at an end, and inside
-//            a segment the part of J offset perpendicular to the line's 3-D direction J tangent
-//            (the distance from p to the line on the surface; exact where J is constant on the
-//            path, whatever the UV map's scale, anisotropy or shear there).
+// acrossLineLength
+//   Inputs:  step, one 3-D step of a path on the rest surface from a point's foot on its line
+//            (the ray through the point's UV offset, lifted); along, the line's unit 3-D direction
+//            at the foot (J tangent, mesh/uv_jacobian.h), or null at an end or corner of the line.
+//   Output:  the step's length across the line: |step| less its component along `along` (all of
+//            |step| at an end). Summed over the lifted ray, the point's distance from the line on
+//            the skin: exact where the surface is flat and the UV map affine (whatever its scale,
+//            anisotropy or shear), the arc length across the line where the surface curves. Each
+//            step is projected where it lies, so a UV map whose shear changes along the ray costs
+//            nothing (one Jacobian averaged over the ray did: the sample body's p95 width error
+//            2.3 % against 0.4 % per step).
 //
 // profileDistance
-//   Inputs:  x_uv = UV distance * sigma, x_skin = skinOffsetLength, a0 > 0, reach > 2 a0.
+//   Inputs:  x_uv = UV distance * sigma, x_skin = the distance on the skin, a0 > 0, reach > 2 a0.
 //   Output:  x_skin where both are within 2 a0 (the crease and its shoulder: phi(1) = 0 is the
 //            crease's edge, phi'(2) = 0 its shoulder), x_uv at and beyond the reach (the region
 //            boundary lies at x_uv = reach, where the profile must end: phi(k) = 0), blended by a
@@ -28,8 +31,7 @@
 
 namespace furrow::merge {
 
-double skinOffsetLength(const Eigen::Matrix<double, 3, 2>& jacobian, const Eigen::Vector2d& offset,
-                        const Eigen::Vector2d* tangent);
+double acrossLineLength(const Eigen::Vector3d& step, const Eigen::Vector3d* along);
 
 double profileDistance(double x_uv, double x_skin, double a0, double reach);
 
