@@ -81,25 +81,9 @@ run_fuzz() {
   [ "${#failed[@]}" -eq 0 ] || { echo "test.sh: fuzz failed: ${failed[*]}" >&2; exit 1; }
 }
 
-# Every C/C++ file git tracks must be as clang-format-14 writes it (tools/format.sh rewrites them).
-check_format() {
-  echo "=== format (clang-format-14)"
-  command -v clang-format-14 >/dev/null || {
-    echo "test.sh: clang-format-14 is missing (apt-get install clang-format-14)" >&2; exit 1; }
-  local unformatted
-  unformatted=$(git ls-files -z '*.c' '*.cpp' '*.h' | xargs -0 clang-format-14 --dry-run 2>&1 \
-    | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: warning: code should be clang-formatted.*/\1/p' | sort -u)
-  if [ -n "$unformatted" ]; then
-    echo "$unformatted" | sed 's/^/  not formatted: /'
-    echo "test.sh: $(echo "$unformatted" | wc -l) file(s) differ from clang-format-14's output; run tools/format.sh" >&2
-    exit 1
-  fi
-  echo "  $(git ls-files '*.c' '*.cpp' '*.h' | wc -l) files formatted"
-}
-
 for step in "${steps[@]}"; do
   case "$step" in
-    format) check_format ;;
+    format) echo "=== format (clang-format-14)"; bash tools/format.sh --check ;;
     release|asan) run_preset "$step" ;;
     fuzz) run_fuzz ;;
     tsan) require_clang; run_preset tsan ;;
