@@ -41,25 +41,21 @@ concept PlugValue = requires {
 
 template <PlugValue T>
 struct Input {
-  using type = T;
   std::string_view name;
 };
 
 template <PlugValue T>
 struct Output {
-  using type = T;
   std::string_view name;
 };
 
 template <class O>
 struct ObjectInput {
-  using type = O;
   std::string_view name;
 };
 
 template <class O>
 struct ObjectOutput {
-  using type = O;
   std::string_view name;
 };
 
