@@ -56,12 +56,13 @@ void expectSameSkeleton(const Skeleton& a, const Skeleton& b) {
     EXPECT_EQ(a.joints[j].name, b.joints[j].name);
     EXPECT_EQ(a.joints[j].parent, b.joints[j].parent);
     EXPECT_EQ(a.joints[j].node, b.joints[j].node);
-    // Written as float32; read back as the exact inverse of the joint's rest transform when the
-    // float matrix is that inverse to float precision (refineInverseBindMatrices), else as written.
+    // Written as float32 and read back refined (refineInverseBindMatrices): the finger is bound at
+    // its rest pose, so every joint's matrix is the exact inverse of its rest transform again,
+    // within float precision of what was written.
     const Eigen::Matrix4d written = toFloatPrecision(a.joints[j].inverse_bind);
-    const Eigen::Matrix4d exact = jointGlobalRestTransforms(b)[static_cast<size_t>(j)].inverse();
-    const bool refined = (written - exact).cwiseAbs().maxCoeff() <= 1e-5 * std::max(1.0, written.cwiseAbs().maxCoeff());
-    EXPECT_EQ(b.joints[j].inverse_bind, refined ? exact : written) << a.joints[j].name;
+    EXPECT_EQ(b.joints[j].inverse_bind, jointGlobalRestTransforms(b)[static_cast<size_t>(j)].inverse()) << a.joints[j].name;
+    EXPECT_LE((b.joints[j].inverse_bind - written).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, written.cwiseAbs().maxCoeff()))
+        << a.joints[j].name;
     EXPECT_TRUE(a.joints[j].parent_offset.isApprox(b.joints[j].parent_offset, 1e-15));
   }
 }
