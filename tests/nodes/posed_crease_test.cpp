@@ -576,15 +576,17 @@ TEST(RestCreaseWidth, OnSeededVariationsOfTheHandsLines) {
     ++built;
   }
   std::printf("%d variations built, %d refused; all edges: %s %%\n", built, refused, percentiles(magnitudes(errors)).c_str());
-  // Measured (seed 20261224): 4 of 4 built, 2,980 edges, median 0.0 %, p95 0.2 %, worst 2.9 % (one
-  // Jacobian averaged over each placement ray: 0.0 / 0.7 / 3.0 %). The few over 1.5 % are too
-  // narrow, mid-line, on lines whose a0 the variation scaled up (thenar at 1.6 a0, pinky-pip):
-  // not yet the 2 % everywhere that the sample's own lines meet (1.6 %).
+  // Measured (seed 20261224): 4 of 4 built, 2,980 edges, median 0.0 %, p95 0.1 %, worst 1.6 %
+  // (placement distance across the foot's segment only, without the correction by the distance
+  // from the line near the jittered lines' corners: 0.0 / 0.2 / 2.9 %, crease edges 2.9 % too narrow
+  // beside corners; one Jacobian averaged over each placement ray: 0.0 / 0.7 / 3.0 %). What is
+  // left, up to 1.6 % too wide, is on the concave side of corners, where the level's outline has
+  // a corner of its own between two mesh vertices.
   EXPECT_GE(built, 3);
   EXPECT_GE(errors.size(), 600u * static_cast<size_t>(built));
   EXPECT_LE(quantile(magnitudes(errors), 0.5), 0.005);
   EXPECT_LE(quantile(magnitudes(errors), 0.95), 0.005);
-  EXPECT_LE(quantile(magnitudes(errors), 1), 0.04);
+  EXPECT_LE(quantile(magnitudes(errors), 1), 0.02);
 }
 
 // The strain-driven rig with gain 1 and no depth limit on every line: the solver then keeps the

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace furrow::merge::detail {
@@ -76,7 +77,74 @@ double clipFadeOf(const LiftInputs& in, long i) {
 // line on the skin at fractions j / kRaySteps * kRayEnd of the UV offset (kRayEnd > 1: a vertex
 // may move out), each lifted step counted across the line's 3-D direction at the foot
 // (acrossLineLength), which removes a shear's share where it is.
+//
+// Across its foot's segment is not always the distance from the LINE: the foot is the nearest
+// point in UV, and where the map is sheared or anisotropic the nearest point on the skin lies
+// elsewhere. Beside a corner of a drawn line (a jittered stroke has one every few points) a point
+// whose UV foot is the corner can lie closer to a neighbouring segment on the skin, and one whose
+// UV foot is near a segment's end can lie beyond that end on the skin (on seeded variations of the
+// hand's lines: crease edges 2.9 % too narrow and 2.6 % too wide at such corners). So each ray
+// sample's distance is corrected by the 3-D distance from the line itself (the line lifted onto the
+// smooth surface every a0 / 4, searched within a window of its arc length around the foot): the
+// across-the-segment length times (distance from the line / the same chord's length across the
+// segment), which is 1 away from corners and keeps the arc-length measure where the surface curves.
+// The correction has the vertex's PN weight (1 within 1.67 a of the line, where the lifted line
+// and the ray lie on the same surface) and fades out between 2 and 3 a0 (beyond, the placement
+// follows the UV distance anyway).
 namespace {
+
+// A line lifted onto the smooth rest surface: points every at most a0 / 4 of its UV arc.
+struct LineOnSkin {
+  std::vector<double> arc;             // UV arc length of each point
+  std::vector<Eigen::Vector3d> point;  // the lifted point (full PN weight)
+};
+
+Eigen::Vector3d liftedPoint(const LiftInputs& in, const Eigen::Vector2d& uv, double pn) {
+  const mesh::UvLocation loc = locateInChart(in, uv);
+  std::array<Eigen::Vector3d, 3> p, n;
+  for (int c = 0; c < 3; ++c) {
+    p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
+    n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
+  }
+  return fadedPnPoint(p, n, loc.barycentric, pn);
+}
+
+LineOnSkin liftLine(const LiftInputs& in, int l) {
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(l)];
+  const double piece = 0.25 * region::halfWidthUv(line);
+  LineOnSkin out;
+  double arc = 0.0;
+  for (size_t i = 0; i + 1 < line.points.size(); ++i) {
+    const Eigen::Vector2d a = line.points[i], d = line.points[i + 1] - a;
+    const double length = d.norm();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(length / piece)));
+    for (int k = i == 0 ? 0 : 1; k <= pieces; ++k) {
+      const double f = static_cast<double>(k) / pieces;
+      out.arc.push_back(arc + f * length);
+      out.point.push_back(liftedPoint(in, a + f * d, 1.0));
+    }
+    arc += length;
+  }
+  return out;
+}
+
+// Distance from q to the lifted line's pieces whose UV arc overlaps [lo, hi].
+double distanceToLine(const LineOnSkin& line, const Eigen::Vector3d& q, double lo, double hi) {
+  const size_t n = line.point.size();
+  if (n == 1) return (q - line.point[0]).norm();
+  size_t first = static_cast<size_t>(std::lower_bound(line.arc.begin(), line.arc.end(), lo) - line.arc.begin());
+  size_t last = static_cast<size_t>(std::upper_bound(line.arc.begin(), line.arc.end(), hi) - line.arc.begin());
+  first = first > 0 ? first - 1 : 0;
+  last = std::min(last, n - 1);
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = first; i < last; ++i) {
+    const Eigen::Vector3d d = line.point[i + 1] - line.point[i];
+    const double dd = d.squaredNorm();
+    const double u = dd > 0 ? std::clamp((q - line.point[i]).dot(d) / dd, 0.0, 1.0) : 0.0;
+    best = std::min(best, (line.point[i] + u * d - q).squaredNorm());
+  }
+  return std::sqrt(best);
+}
 
 constexpr int kRaySteps = 6;
 constexpr double kRayEnd = 1.5;
@@ -97,34 +165,57 @@ struct SkinRay {
   }
 };
 
-SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn) {
+// How much of the correction by the distance from the line a vertex gets (see above).
+double lineCorrectionWeight(const LiftInputs& in, long i, double pn) {
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(in.rm.site[static_cast<size_t>(i)].line)];
+  const double s = std::clamp(3.0 - in.rm.distance_model(i) / line.a0, 0.0, 1.0);
+  return pn * s * s * (3.0 - 2.0 * s);
+}
+
+// The line's 3-D direction at a segment foot, from the UV -> 3-D map of the base triangle under
+// it; none at an end or corner of the line (or on a degenerate triangle).
+std::optional<Eigen::Vector3d> lineDirectionAt(const LiftInputs& in, const region::NearestSite& site) {
+  if (site.isEndpoint()) return std::nullopt;
+  const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
+  const size_t s = static_cast<size_t>(site.segment);
+  if (const auto jacobian = mesh::uvJacobian(in.base, locateInChart(in, site.foot).triangle)) {
+    const Eigen::Vector3d t3 = *jacobian * (line.points[s + 1] - line.points[s]);
+    if (t3.squaredNorm() > 0) return t3.normalized();
+  }
+  return std::nullopt;
+}
+
+// The foot's UV arc length along its line.
+double footArc(const LiftInputs& in, const region::NearestSite& site) {
+  const auto& cum = in.cumulative[static_cast<size_t>(site.line)];
+  if (site.isEndpoint()) return cum[static_cast<size_t>(site.vertex)];
+  const size_t s = static_cast<size_t>(site.segment);
+  return cum[s] + site.t * (cum[s + 1] - cum[s]);
+}
+
+SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn,
+                const LineOnSkin* line_on_skin, double correction) {
   SkinRay ray;
   const Eigen::Vector2d offset = uv - site.foot;
   if (offset.squaredNorm() == 0) return ray;
-  std::optional<Eigen::Vector3d> along;  // the line's 3-D direction at the foot (none at an end or corner)
-  Eigen::Vector3d previous;
-  for (int j = 0; j <= kRaySteps; ++j) {
-    const double fraction = static_cast<double>(j) / kRaySteps * kRayEnd;
-    const mesh::UvLocation loc = locateInChart(in, site.foot + fraction * offset);
-    std::array<Eigen::Vector3d, 3> p, n;
-    for (int c = 0; c < 3; ++c) {
-      p[static_cast<size_t>(c)] = in.base.positions.row(in.base.triangles(loc.triangle, c)).transpose();
-      n[static_cast<size_t>(c)] = in.base.normals.row(in.base.triangles(loc.triangle, c)).transpose();
-    }
-    if (j == 0 && !site.isEndpoint()) {
-      const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(site.line)];
-      const size_t s = static_cast<size_t>(site.segment);
-      if (const auto jacobian = mesh::uvJacobian(in.base, loc.triangle)) {
-        const Eigen::Vector3d t3 = *jacobian * (line.points[s + 1] - line.points[s]);
-        if (t3.squaredNorm() > 0) along = t3.normalized();
-      }
-    }
-    const Eigen::Vector3d point = fadedPnPoint(p, n, loc.barycentric, pn);
-    if (j > 0) {
-      const double across = acrossLineLength(point - previous, along ? &*along : nullptr);
-      ray.distance[static_cast<size_t>(j)] = ray.distance[static_cast<size_t>(j) - 1] + across;
-    }
-    previous = point;
+  // 1. The ray's samples on the surface, and the line's direction at the foot.
+  std::array<Eigen::Vector3d, kRaySteps + 1> point;
+  for (int j = 0; j <= kRaySteps; ++j)
+    point[static_cast<size_t>(j)] = liftedPoint(in, site.foot + static_cast<double>(j) / kRaySteps * kRayEnd * offset, pn);
+  const std::optional<Eigen::Vector3d> along = lineDirectionAt(in, site);
+  const Eigen::Vector3d* along_ptr = along ? &*along : nullptr;
+  // 2. Each step's length across the line, summed.
+  for (size_t j = 1; j <= kRaySteps; ++j)
+    ray.distance[j] = ray.distance[j - 1] + acrossLineLength(point[j] - point[j - 1], along_ptr);
+  // 3. The correction by the distance from the line itself (see above), the line searched within
+  //    two ray lengths of the foot's arc.
+  if (!line_on_skin || !(correction > 0)) return ray;
+  const double foot = footArc(in, site), window = 2.0 * kRayEnd * offset.norm();
+  for (size_t j = 1; j <= kRaySteps; ++j) {
+    const double chord_across = acrossLineLength(point[j] - point[0], along_ptr);
+    if (!(chord_across > 0)) continue;
+    const double from_line = distanceToLine(*line_on_skin, point[j], foot - window, foot + window);
+    ray.distance[j] *= 1.0 + correction * (from_line / chord_across - 1.0);
   }
   return ray;
 }
@@ -146,8 +237,13 @@ SkinPlacement placeOnSkin(const LiftInputs& in, const std::vector<int>& kept, co
   // 1. Where each vertex would go: the point of its ray whose skin distance is the target.
   std::vector<SkinRay> rays(n);
   std::vector<double> fraction(n, 1.0);
+  std::vector<std::optional<LineOnSkin>> lines_on_skin(in.lines.lines.size());
   for (size_t k = 0; k < n; ++k) {
-    rays[k] = liftRay(in, site(k), original[k], pnWeightOf(in, kept[k]));
+    const double pn = pnWeightOf(in, kept[k]), correction = lineCorrectionWeight(in, kept[k], pn);
+    const int l = site(k).line;
+    if (correction > 0 && !lines_on_skin[static_cast<size_t>(l)]) lines_on_skin[static_cast<size_t>(l)] = liftLine(in, l);
+    rays[k] =
+        liftRay(in, site(k), original[k], pn, correction > 0 ? &*lines_on_skin[static_cast<size_t>(l)] : nullptr, correction);
     const double skin = rays[k].at(1.0);
     if (!(skin > 0)) continue;
     fraction[k] = rays[k].fractionAt(targetDistance(in, kept[k], skin));

@@ -7,7 +7,8 @@
 // so the crease's edge (phi(1) = 0) and the levels that sample phi where it bends most would sit
 // off their places. placeOnSkin moves each vertex along its UV offset from its foot on the line
 // until its distance on the skin is its level's (the ray from the foot through the vertex, lifted
-// onto the surface at 6 points out to 1.5 times the vertex's offset, and its arc length inverted),
+// onto the surface at 6 points out to 1.5 times the vertex's offset, its length across the line,
+// corrected beside the line's corners by the distance from the line itself, inverted),
 // in full within 2 a0 of the line and fading to no move at the reach (and at a clip
 // edge), so the region boundary, the band and the base stay where they are. A move that would
 // turn a kept region triangle over or squash it below a quarter of its UV area is halved for its
