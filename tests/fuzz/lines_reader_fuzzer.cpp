@@ -9,8 +9,11 @@
 //
 // Bounds of region_pipeline (the fuzzer's, to keep one execution well under a second under ASan;
 // the library's own limits are issue 16's business): at most 8 lines of at most 32 points, reach
-// <= 20 a0, a line at most 40 a0 long, and the remesh stops at 5,000 vertices. lines_reader has
-// no bounds but the input size: it runs at the reader's speed, so long runs reach tens of millions.
+// <= 20 a0, a line at most 40 a0 long, and the remesh stops at 5,000 vertices (environment
+// variable FURROW_FUZZ_REMESH_VERTICES, for long runs: meshing is what an execution costs, so a
+// smaller budget runs more line sets per second, each still built, validated and meshed up to it).
+// lines_reader has no bounds but the input size: it runs at the reader's speed, so long runs reach
+// tens of millions.
 #include "fuzz_support.h"
 
 #include <furrow/region/read_lines.h>
@@ -19,6 +22,8 @@
 #include <furrow/region/wrinkle_lines.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 using namespace furrow;
 
@@ -47,6 +52,23 @@ bool outsideBounds(const std::vector<region::WrinkleLine>& lines) {
   return false;
 }
 
+// The remesh vertex budget: 5,000, or FURROW_FUZZ_REMESH_VERTICES (a whole number >= 3).
+long remeshVertexBudget() {
+  static const long budget = [] {
+    const char* text = std::getenv("FURROW_FUZZ_REMESH_VERTICES");
+    if (!text || !*text) return 5'000L;
+    char* end = nullptr;
+    const long value = std::strtol(text, &end, 10);
+    if (*end != '\0' || value < 3) {
+      std::fprintf(stderr, "fuzz: FURROW_FUZZ_REMESH_VERTICES must be a whole number >= 3, not '%s'\n", text);
+      std::abort();
+    }
+    std::fprintf(stderr, "fuzz: remesh vertex budget %ld (FURROW_FUZZ_REMESH_VERTICES)\n", value);
+    return value;
+  }();
+  return budget;
+}
+
 void checkMesh(const region::RegionMesh& mesh) {
   if (!mesh.uv.allFinite()) fuzz::contractViolated("remeshRegion gave a non-finite vertex");
   const long n = mesh.uv.rows();
@@ -73,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const region::LineSet set = region::validateLines(std::move(parsed.lines), validation);
 #ifdef FURROW_FUZZ_REGION
     region::RemeshOptions remesh;
-    remesh.max_vertices = 5'000;
+    remesh.max_vertices = remeshVertexBudget();
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
       region::Region built;
       try {
