@@ -9,6 +9,7 @@
 #include <furrow/nodes/animation_export.h>
 #include <furrow/nodes/builtin.h>
 #include <furrow/nodes/objects.h>
+#include <furrow/region/line_stations.h>
 
 #include "furrow_test_support.h"
 #include "gltf_playback.h"
@@ -119,22 +120,31 @@ TEST_F(HandRig, PalmCreasesDeepenAndKnuckleWrinklesFlattenAsTheHandCloses) {
   }
 }
 
-// At rest a vertex on a crease line (x0 = 0, no taper) sits exactly h0 below the flat merged surface.
+// At rest a vertex on a crease line (x0 = 0, no taper) sits exactly h0 below the flat merged
+// surface: its line's h0, or near a meeting point the depth the lines share there (the mean of
+// their h0 at the meeting station, fading back to each line's own over the blend stations).
 TEST_F(HandRig, AtRestACreaseVertexSitsH0BelowTheSurfaceAlongItsNormal) {
   const auto wrinkled = posed(), bare = posed("bare.mesh");
   const auto binding = g().getObject<WrinkleBindingObject>("deformer.binding");
   const auto lines = g().getObject<LineSetObject>("lines.lineSet");
   const auto& b = binding->binding;
+  std::vector<double> h0PerLine;
+  for (const auto& line : lines->set.lines) h0PerLine.push_back(line.h0);
+  std::vector<double> restDepth = region::stationsFromLines(lines->stations, h0PerLine);
+  region::blendAtMeetings(lines->stations, restDepth);
   std::vector<int> onLine(static_cast<size_t>(b.line_count), 0);
+  int nearMeetings = 0;
   for (int v : b.vertices) {
     if (b.weight[v] != -1.0) continue;  // phi(0) * taper = -1 exactly: on the line, away from free ends
-    const double h0 = lines->set.lines[static_cast<size_t>(b.line[v])].h0;
+    const double h0 = animation::vertexDepth(b, restDepth.data(), v);
+    nearMeetings += h0 != h0PerLine[static_cast<size_t>(b.line[v])];
     const Eigen::Vector3d offset = (wrinkled->positions.row(v) - bare->positions.row(v)).transpose();
     const Eigen::Vector3d n0 = b.rest_normal.row(v).transpose();
     EXPECT_LT((offset + h0 * n0).norm(), 1e-6 * h0) << "vertex " << v;  // rest pose skinning is the identity to 4e-7
     ++onLine[static_cast<size_t>(b.line[v])];
   }
   for (int l = 0; l < b.line_count; ++l) EXPECT_GT(onLine[static_cast<size_t>(l)], 0) << binding->lineNames[l];
+  EXPECT_GT(nearMeetings, 0) << "the sample's two meetings join lines of different h0";
 }
 
 TEST_F(HandRig, PosedOffsetIsTheSkinnedRestSpaceOffsetOrTheDepthAlongTheSkinnedNormal) {

@@ -139,15 +139,27 @@ TEST_P(JunctionDepth, CreaseFloorHasNoStepWhereLinesMeet) {
     EXPECT_LT(step.atMeeting, 0.25 * step.unblendedStep);
   }
   // Not vacuous: with one depth per line (solver.depth, no blend) the floor steps by the lines'
-  // whole difference at the meeting point.
+  // whole difference at the meeting point (with the strain driver a line's one depth is from its
+  // mean S, so that difference is not the stations' beside the meeting).
   g->disconnect("deformer.depth");
   g->connect("solver.depth", "deformer.depth");
-  for (const FloorStep& step : floorSteps(g.get())) {
-    std::printf("%s with one depth per line: the floor steps by %.4f mm at the meeting point, %.2f of the bound\n",
-                GetParam().c_str(), 1e3 * step.atMeeting, step.worstRatio);
-    EXPECT_GT(step.worstRatio, 1.0);
-    EXPECT_GT(step.atMeeting, 0.5 * step.unblendedStep);
+  const auto& perLine = g->get<std::vector<double>>("solver.depth");
+  const std::vector<FloorStep> unblended = floorSteps(g.get());
+  double worstRatio = 0;
+  for (size_t i = 0; i < unblended.size(); ++i) {
+    const FloorStep& step = unblended[i];
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k : stations.meetings[i]) {
+      const double h = perLine[static_cast<size_t>(stations.line[static_cast<size_t>(k)])];
+      lo = std::min(lo, h), hi = std::max(hi, h);
+    }
+    std::printf(
+        "%s with one depth per line (%.4f mm apart): the floor steps by %.4f mm at the meeting point, %.2f of the bound\n",
+        GetParam().c_str(), 1e3 * (hi - lo), 1e3 * step.atMeeting, step.worstRatio);
+    EXPECT_GT(step.atMeeting, 0.5 * (hi - lo));
+    worstRatio = std::max(worstRatio, step.worstRatio);
   }
+  EXPECT_GT(worstRatio, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, JunctionDepth, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),

@@ -285,6 +285,28 @@ TEST(WrinkleLines, EndOnInteriorMakesTJunction) {
   EXPECT_EQ(s.junctions[0].kind, Junction::Kind::TJunction);
 }
 
+// A branch drawn from a point of another line (its end exactly on that line's interior vertex, as a
+// DCC's snapping draws it, and as the sample hand's palm-proximal-branch is) is a T-junction too,
+// at either end of the branch, whichever line comes first.
+TEST(WrinkleLines, EndExactlyOnAnotherLinesVertexMakesTJunction) {
+  for (const bool branch_first : {false, true})
+    for (const bool reversed : {false, true}) {
+      WrinkleLine bar = line("bar", {{0.3, 0.5}, {0.5, 0.5}, {0.7, 0.5}});
+      WrinkleLine leg = line("leg", {{0.5, 0.5}, {0.52, 0.4}, {0.5, 0.3}});
+      if (reversed) std::reverse(leg.points.begin(), leg.points.end());
+      const LineSet s = branch_first ? validateLines({leg, bar}) : validateLines({bar, leg});
+      const int b = branch_first ? 1 : 0, l = 1 - b;
+      const std::string at = std::string(branch_first ? "branch first" : "bar first") + (reversed ? ", reversed" : "");
+      EXPECT_EQ(s.lines[static_cast<size_t>(b)].points.size(), 3u) << at;  // the vertex was there: no split
+      ASSERT_EQ(s.junctions.size(), 1u) << at;
+      EXPECT_EQ(s.junctions[0].kind, Junction::Kind::TJunction) << at;
+      EXPECT_EQ(s.junctions[0].line, l) << at;
+      EXPECT_EQ(s.junctions[0].other_line, b) << at;
+      EXPECT_EQ(s.junctions[0].point, Eigen::Vector2d(0.5, 0.5)) << at;
+      EXPECT_EQ(s.groups.size(), 1u) << at;
+    }
+}
+
 TEST(WrinkleLines, CrossingBecomesSharedVertex) {
   const LineSet s = validateLines({line("a", {{0.3, 0.3}, {0.7, 0.7}}), line("b", {{0.3, 0.7}, {0.7, 0.3}})});
   ASSERT_EQ(s.lines[0].points.size(), 3u);

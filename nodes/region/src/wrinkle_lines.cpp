@@ -203,8 +203,13 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
       double best_vd = INFINITY, best_d = INFINITY, best_t = 0.0;
       grid.visitBox(p.array() - r, p.array() + r, [&](int k) {
         const auto& g = grid.segments()[k];
-        if (g.a == p || g.b == p) return;
         if (is_end && g.line == i) return;  // jitter at a stroke's end is not a junction
+        if (g.a == p || g.b == p) {
+          // An end exactly on another line's vertex (a branch drawn from a point of the line, as
+          // a DCC's snapping draws it) is a T-junction there, as one within the tolerance is.
+          if (is_end && best_vd > 0) best_vd = 0, best_v = g.a == p ? &g.a : &g.b, best_v_line = g.line;
+          return;
+        }
         if ((p.array() < g.a.array().min(g.b.array()) - r).any() || (p.array() > g.a.array().max(g.b.array()) + r).any())
           return;  // cheap box test first: dense strokes put hundreds of segments in a cell
         for (const Vector2d* v : {&g.a, &g.b}) {
