@@ -87,6 +87,9 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<
       << a.rest_normal.rows() << ", taper " << a.taper.size() << ")";
     throw InvalidPoseInput(m.str());
   }
+  if (a.half_width.size() != 0 && a.half_width.size() != n)
+    throw InvalidPoseInput("wrinkle: half_width needs one entry per vertex (" + std::to_string(n) + ") or none, not " +
+                           std::to_string(a.half_width.size()));
   const int line_count = static_cast<int>(lines.size());
   for (int l = 0; l < line_count; ++l) {
     try {
@@ -114,7 +117,16 @@ WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& a, const std::vector<
     if (!normal.allFinite() || !(std::abs(normal.norm() - 1.0) <= 1e-3))
       fail(vertexLabel(v) + ": rest normal must be unit", normal.transpose());
     const WrinkleLineShape& shape = lines[static_cast<size_t>(l)];
-    const double w = profile::normalizedShape(x0 / shape.half_width, shape.reach_ratio) * taper;
+    const double half_width = a.half_width.size() ? a.half_width[v] : shape.half_width;
+    double reach_ratio = shape.reach_ratio;  // A / a, the same bits where a is the line's a0
+    if (half_width != shape.half_width) {
+      const double reach = shape.reach_ratio * shape.half_width;
+      if (!(std::isfinite(half_width) && half_width > 0 && reach > 2.0 * half_width))
+        fail(vertexLabel(v) + ": half-width must be finite, > 0 and below half its line's reach " + std::to_string(reach),
+             half_width);
+      reach_ratio = reach / half_width;
+    }
+    const double w = profile::normalizedShape(x0 / half_width, reach_ratio) * taper;
     b.weight[v] = w;
     b.unit_displacement.row(v) = w * a.rest_normal.row(v);
     b.rest_normal.row(v) = a.rest_normal.row(v);

@@ -46,6 +46,12 @@ struct WrinkleVertexAttributes {
   /// Ignored where line = -1. Entries index bindWrinkles' depth_line.
   Eigen::VectorXi depth_first, depth_second;
   Eigen::VectorXd depth_fraction;
+  /// The crease's half-width a at each vertex (model units; optional: empty = its line's a0), so
+  /// that lines that meet can share one width at the meeting point (wrinkleDeformer interpolates it
+  /// between the depth stations, as the depth). The line's reach A = reach_ratio * a0 stays, so the
+  /// profile still ends at the region boundary: w = phi(x0 / a; A / a) * taper. Ignored where
+  /// line = -1; where a equals the line's a0 the weight is the same bits as without it.
+  Eigen::VectorXd half_width;
 };
 
 /// Rest cross-section of one line (model units).
@@ -91,12 +97,14 @@ inline double vertexDepth(const WrinkleBinding& b, const double* depths, int v) 
 /// Errors: InvalidPoseInput for values out of range or NaN (names the parameter and value).
 double wrinkleTaper(double distance_to_free_end, double taper_length, double clip_fade = 1.0);
 
-/// Binds the attributes: w = phi(x0/a0; k) * taper (phi from furrow::profile), u = w n.
+/// Binds the attributes: w = phi(x0/a; A/a) * taper (phi from furrow::profile; a the vertex's
+/// half_width or its line's a0, A = k a0 its line's reach), u = w n.
 /// depth_line: per depth entry its line, when the attributes give depth along the lines (empty:
 /// one entry per line). A vertex's two entries must belong to its own line.
 /// Errors: InvalidPoseInput naming the vertex (line id out of [-1, L), x0 negative or NaN, taper
 /// outside [0, 1], normal not unit within 1e-3, depth entries outside [0, E) or of another line,
-/// fraction outside [0, 1]) or the line (a0 <= 0, k <= 2, non-finite); array sizes that disagree.
+/// fraction outside [0, 1], half-width not finite, <= 0 or >= A / 2) or the line (a0 <= 0, k <= 2,
+/// non-finite); array sizes that disagree.
 /// Complexity O(N).
 WrinkleBinding bindWrinkles(const WrinkleVertexAttributes& attributes, const std::vector<WrinkleLineShape>& lines,
                             const std::vector<int>& depth_line = {});
