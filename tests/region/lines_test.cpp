@@ -307,6 +307,22 @@ TEST(WrinkleLines, EndExactlyOnAnotherLinesVertexMakesTJunction) {
     }
 }
 
+// Two lines drawn through one common interior point of both meet there (a crossing, or two
+// strokes touching at the point): one junction, so their depth and width are shared there.
+TEST(WrinkleLines, LinesThroughACommonInteriorPointMeetThere) {
+  for (const bool touching : {false, true}) {
+    // Crossing: two diagonals through (0.5, 0.5); touching: a V and an upside-down V, apex to apex.
+    const double end = touching ? 0.3 : 0.7;
+    const LineSet s =
+        validateLines({line("a", {{0.3, 0.3}, {0.5, 0.5}, {0.7, end}}), line("b", {{0.3, 0.7}, {0.5, 0.5}, {0.7, 1.0 - end}})});
+    ASSERT_EQ(s.junctions.size(), 1u) << (touching ? "touching" : "crossing");
+    EXPECT_EQ(s.junctions[0].kind, Junction::Kind::Crossing);
+    EXPECT_EQ(s.junctions[0].point, Eigen::Vector2d(0.5, 0.5));
+    EXPECT_EQ(s.lines[0].points.size(), 3u);
+    EXPECT_EQ(s.lines[1].points.size(), 3u);
+  }
+}
+
 TEST(WrinkleLines, CrossingBecomesSharedVertex) {
   const LineSet s = validateLines({line("a", {{0.3, 0.3}, {0.7, 0.7}}), line("b", {{0.3, 0.7}, {0.7, 0.3}})});
   ASSERT_EQ(s.lines[0].points.size(), 3u);

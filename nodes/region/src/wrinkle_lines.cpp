@@ -273,6 +273,8 @@ void trimDuplicatedEndSegments(std::vector<WrinkleLine>& lines, std::vector<std:
   }
 }
 
+bool isEnd(const WrinkleLine& line, const Vector2d& p) { return line.points.front() == p || line.points.back() == p; }
+
 // Step 4: proper crossings: the intersection point becomes a vertex of both segments. Collinear
 // segments that overlap are refused here (both lines named).
 Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junction>& junctions) {
@@ -291,6 +293,14 @@ Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junctio
         const Vector2d so = (s.a == shared ? s.b : s.a) - shared, uo = (u.a == shared ? u.b : u.a) - shared;
         if (std::abs(cross(so, uo)) <= 1e-12 * so.norm() * uo.norm() && so.dot(uo) > 0.0)
           overlapError(lines, s, u, " (collinear, from the shared point " + fmt(shared) + ")");
+        // Two lines through one interior point of both (drawn through a common point) meet there
+        // as a crossing does; a shared end or T-junction was recorded when it was snapped.
+        if (s.line != u.line && !isEnd(lines[s.line], shared) && !isEnd(lines[u.line], shared) &&
+            std::none_of(junctions.begin(), junctions.end(), [&](const Junction& j) {
+              return j.point == shared &&
+                     ((j.line == s.line && j.other_line == u.line) || (j.line == u.line && j.other_line == s.line));
+            }))
+          junctions.push_back({Junction::Kind::Crossing, s.line, u.line, shared});
         return;
       }
       const double o1 = orient(s.a, s.b, u.a), o2 = orient(s.a, s.b, u.b);
