@@ -63,7 +63,9 @@ std::vector<EdgeJump> creaseEdgeJumps(graph::Graph& g, mesh::Positions* output =
     std::sort(onLine[l].begin(), onLine[l].end());
     for (const auto& [s, v] : onLine[l]) chain[l].push_back(m.mesh.positions.row(v).transpose());
   }
-  const auto offset = [&](int v) { return (posed->positions.row(v) - m.mesh.positions.row(v)).dot(m.wrinkle.rest_normal.row(v)); };
+  const auto offset = [&](int v) {
+    return (posed->positions.row(v) - m.mesh.positions.row(v)).dot(m.wrinkle.rest_normal.row(v));
+  };
   std::vector<EdgeJump> out;
   for (const std::vector<int>& meeting : stations.meetings) {
     std::vector<int> meetingLines;
