@@ -9,6 +9,7 @@
 #include "test_support.h"
 
 #include <algorithm>
+#include <random>
 
 using namespace furrow::mesh;
 
@@ -259,6 +260,58 @@ TEST(UvOverlap, OverTheScanBudgetNothingIsCountedAndItSaysSo) {
   EXPECT_EQ(over.covered_cells, 0);
   options.max_scanned_grids = 0;
   EXPECT_THROW(measureUvOverlap(m.uvs, m.triangles, options), std::invalid_argument);
+}
+
+// The raster scans each triangle row by row over its span only: on seeded random layouts (slivers
+// across the square, tiny and large triangles, both orientations) it counts the same covered and
+// overlapped cells as testing every cell of every triangle's bounding box.
+TEST(UvOverlap, RowSpansCountWhatTheWholeBoundingBoxScanCounts) {
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int triangles = 1 + static_cast<int>(unit(rng) * 30), r = 8 + static_cast<int>(unit(rng) * 120);
+    Uvs uvs(3 * triangles, 2);
+    Triangles t(triangles, 3);
+    for (int f = 0; f < triangles; ++f) {
+      const Eigen::Vector2d a(unit(rng), unit(rng));
+      const int kind = trial % 3;  // 0: any triangle; 1: a sliver; 2: a small one
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Vector2d p(unit(rng), unit(rng));
+        if (kind == 1 && c == 2) p = uvs.row(3 * f + 1).transpose() + 1e-3 * Eigen::Vector2d(unit(rng), unit(rng));
+        if (kind == 2) p = a + 0.03 * Eigen::Vector2d(unit(rng), unit(rng));
+        uvs.row(3 * f + c) = p.transpose();
+        t(f, c) = 3 * f + c;
+      }
+    }
+    UvOverlapOptions options;
+    options.resolution = r;
+    options.fit_to_mesh = false;
+    options.max_scanned_grids = 4096;
+    const UvOverlap got = measureUvOverlap(uvs, t, options);
+    // Brute force: every cell centre against every triangle (strictly inside, either orientation).
+    const Eigen::Vector2d lo = uvs.colwise().minCoeff().transpose(), hi = uvs.colwise().maxCoeff().transpose();
+    const Eigen::Vector2d cell = (hi - lo) / r;
+    long long covered = 0, overlapped = 0;
+    for (int y = 0; y < r; ++y)
+      for (int x = 0; x < r; ++x) {
+        const Eigen::Vector2d p = lo + Eigen::Vector2d((x + 0.5) * cell.x(), (y + 0.5) * cell.y());
+        int count = 0;
+        for (int f = 0; f < triangles; ++f) {
+          const Eigen::Vector2d a = uvs.row(t(f, 0)).transpose(), b = uvs.row(t(f, 1)).transpose(),
+                                c = uvs.row(t(f, 2)).transpose();
+          const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+          if (area == 0) continue;
+          const double e0 = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
+          const double e1 = ((c - b).x() * (p - b).y() - (c - b).y() * (p - b).x()) / area;
+          const double e2 = ((a - c).x() * (p - c).y() - (a - c).y() * (p - c).x()) / area;
+          count += e0 > 0 && e1 > 0 && e2 > 0;
+        }
+        covered += count > 0, overlapped += count > 1;
+      }
+    ASSERT_TRUE(got.measured) << "trial " << trial;
+    EXPECT_EQ(got.covered_cells, covered) << "trial " << trial;
+    EXPECT_EQ(got.overlapped_cells, overlapped) << "trial " << trial;
+  }
 }
 
 // Found by furrow_fuzz_gltf_reader (the sample hand with mutated UVs near 1e300): two overlapping

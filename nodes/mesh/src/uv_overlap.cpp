@@ -35,7 +35,7 @@ UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvO
   grid.cell = ((hi - lo) / r).cwiseMax(Eigen::Vector2d::Constant(1e-300));
   grid.resolution = r;
   const long long budget = static_cast<long long>(options.max_scanned_grids) * r * r;
-  if (grid.boxCells(uvs, triangles, budget) > budget) {
+  if (grid.scannedCells(uvs, triangles, budget) > budget) {
     out.measured = false;
     return out;
   }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace furrow::mesh::detail {
 
@@ -31,40 +32,65 @@ struct UvGrid {
     return q >= resolution - 1 ? resolution - 1 : q >= 0 ? static_cast<int>(q) : 0;
   }
 
-  /// The cells the triangles' UV bounding boxes span (what forEachCoveredCell scans), summed;
-  /// stops counting once above `budget`, so a caller can refuse the scan before doing it.
-  long long boxCells(const Uvs& uvs, const Triangles& triangles, long long budget) const {
+  /// An upper bound of the cells forEachCoveredCell scans for the triangles, summed: per triangle
+  /// its area in cells plus its width in cells plus four per row it spans; stops counting once
+  /// above `budget`, so a caller can refuse the scan before doing it.
+  long long scannedCells(const Uvs& uvs, const Triangles& triangles, long long budget) const {
     long long total = 0;
     for (Eigen::Index f = 0; f < triangles.rows() && total <= budget; ++f) {
-      Eigen::Vector2d tlo = uvs.row(triangles(f, 0)).transpose(), thi = tlo;
-      for (int k = 1; k < 3; ++k) {
-        tlo = tlo.cwiseMin(uvs.row(triangles(f, k)).transpose());
-        thi = thi.cwiseMax(uvs.row(triangles(f, k)).transpose());
-      }
+      const Eigen::Vector2d a = uvs.row(triangles(f, 0)).transpose(), b = uvs.row(triangles(f, 1)).transpose(),
+                            c = uvs.row(triangles(f, 2)).transpose();
+      const Eigen::Vector2d tlo = a.cwiseMin(b).cwiseMin(c), thi = a.cwiseMax(b).cwiseMax(c);
       const long long nx = index(thi.x(), lo.x(), cell.x()) - index(tlo.x(), lo.x(), cell.x()) + 1;
       const long long ny = index(thi.y(), lo.y(), cell.y()) - index(tlo.y(), lo.y(), cell.y()) + 1;
-      total += nx * ny;
+      const double area = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / (cell.x() * cell.y());
+      total += std::min(nx * ny, static_cast<long long>(std::min(area, 1e15)) + nx + 4 * ny);
     }
     return total;
   }
 
   /// Calls visit(cell id = y * resolution + x) for every cell whose centre is strictly inside
-  /// triangle (a, b, c); nothing for a zero-area triangle.
+  /// triangle (a, b, c); nothing for a zero-area triangle. Row by row: only the cells of the
+  /// triangle's span on each row (plus a rounding margin) are tested, so a long thin triangle
+  /// costs its rows and cells, not its bounding box (a sliver across the layout scanned the whole
+  /// grid, which made reading fuzzed files 10x slower).
   template <class Visit>
   void forEachCoveredCell(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Visit&& visit) const {
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area == 0) return;
     const Eigen::Vector2d tlo = a.cwiseMin(b).cwiseMin(c), thi = a.cwiseMax(b).cwiseMax(c);
-    for (int y = index(tlo.y(), lo.y(), cell.y()); y <= index(thi.y(), lo.y(), cell.y()); ++y)
-      for (int x = index(tlo.x(), lo.x(), cell.x()); x <= index(thi.x(), lo.x(), cell.x()); ++x) {
-        const Eigen::Vector2d p = lo + Eigen::Vector2d((x + 0.5) * cell.x(), (y + 0.5) * cell.y());
-        // Edge functions, signed by the triangle's orientation: inside when none is negative.
-        const double e0 = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
-        const double e1 = ((c - b).x() * (p - b).y() - (c - b).y() * (p - b).x()) / area;
-        const double e2 = ((a - c).x() * (p - c).y() - (a - c).y() * (p - c).x()) / area;
+    const int x_lo = index(tlo.x(), lo.x(), cell.x()), x_hi = index(thi.x(), lo.x(), cell.x());
+    const Eigen::Vector2d* corners[3] = {&a, &b, &c};
+    // The span's rounding error is a few ulps of the coordinates involved; a margin of many more,
+    // and one cell, keeps every cell the edge test accepts.
+    const double margin = 64 * std::numeric_limits<double>::epsilon() *
+                          (std::abs(tlo.x()) + std::abs(thi.x()) + std::abs(lo.x()) + resolution * cell.x());
+    for (int y = index(tlo.y(), lo.y(), cell.y()); y <= index(thi.y(), lo.y(), cell.y()); ++y) {
+      const double py = lo.y() + (y + 0.5) * cell.y();
+      double left = INFINITY, right = -INFINITY;  // where the row's centre line meets the triangle
+      for (int e = 0; e < 3; ++e) {
+        const Eigen::Vector2d &p = *corners[e], &q = *corners[(e + 1) % 3];
+        if (!((p.y() <= py && py <= q.y()) || (q.y() <= py && py <= p.y()))) continue;
+        const double x = p.y() == q.y() ? p.x() : p.x() + (py - p.y()) / (q.y() - p.y()) * (q.x() - p.x());
+        left = std::min({left, x, p.y() == q.y() ? q.x() : x});
+        right = std::max({right, x, p.y() == q.y() ? q.x() : x});
+      }
+      if (!(left <= right)) continue;
+      const int x0 = std::max(x_lo, index(left - margin, lo.x(), cell.x()) - 1);
+      const int x1 = std::min(x_hi, index(right + margin, lo.x(), cell.x()) + 1);
+      // Edge functions, signed by the triangle's orientation: inside when none is negative. In
+      // scalars, with the row's terms hoisted: the same arithmetic as the vector form, so the same
+      // bits, at a fraction of the cost in instrumented (fuzzing) builds.
+      const double ay = py - a.y(), by = py - b.y(), cy = py - c.y();
+      for (int x = x0; x <= x1; ++x) {
+        const double px = lo.x() + (x + 0.5) * cell.x();
+        const double e0 = ((b.x() - a.x()) * ay - (b.y() - a.y()) * (px - a.x())) / area;
+        const double e1 = ((c.x() - b.x()) * by - (c.y() - b.y()) * (px - b.x())) / area;
+        const double e2 = ((a.x() - c.x()) * cy - (a.y() - c.y()) * (px - c.x())) / area;
         if (e0 <= 0 || e1 <= 0 || e2 <= 0) continue;
         visit(static_cast<long long>(y) * resolution + x);
       }
+    }
   }
 };
 

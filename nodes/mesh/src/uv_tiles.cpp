@@ -197,7 +197,7 @@ UvTileResult separateUvTiles(TriangleMesh& mesh, const UvTileOptions& options) {
   detail::UvGrid grid;
   if (pieces.size() < 2 || !layoutGrid(charts, r, grid, out.tile_width)) return out;
   const long long budget = static_cast<long long>(options.max_scanned_grids) * r * r;
-  if (grid.boxCells(mesh.uvs, mesh.triangles, budget) > budget) {
+  if (grid.scannedCells(mesh.uvs, mesh.triangles, budget) > budget) {
     out.over_budget = true;
     return out;
   }

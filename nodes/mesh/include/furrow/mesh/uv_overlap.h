@@ -15,8 +15,9 @@ struct UvOverlapOptions {
   /// A mesh of F triangles samples at most 8 sqrt(F) cells a side (at least 16), as
   /// UvTileOptions::fit_to_mesh. Default true; false samples at `resolution` whatever the mesh.
   bool fit_to_mesh = true;
-  /// At most this many grids' worth of cells are scanned (each triangle scans the cells of its
-  /// UV bounding box); a layout that would need more is not measured (UvOverlap::measured false).
+  /// At most this many grids' worth of cells are scanned (each triangle scans its span on each
+  /// grid row it crosses: about its area in cells plus a few per row); a layout that would need
+  /// more is not measured (UvOverlap::measured false).
   /// Bounds the time on dense meshes with UVs all over the square. Default 64, in [1, 4096].
   int max_scanned_grids = 64;
 };
@@ -33,7 +34,7 @@ struct UvOverlap {
 /// Samples triangles `triangles` (rows of F x 3 indices into `uvs`) on the grid. Degenerate
 /// (zero-area) UV triangles cover nothing. Deterministic. Errors: std::invalid_argument for a
 /// resolution or max_scanned_grids outside [1, 4096] or an index out of range. Complexity
-/// O(F + resolution^2 + the cells under the triangles' bounding boxes), the last at most
+/// O(F + resolution^2 + the cells and grid rows under the triangles), the last at most
 /// max_scanned_grids x resolution^2.
 UvOverlap measureUvOverlap(const Uvs& uvs, const Triangles& triangles, const UvOverlapOptions& options = {});
 

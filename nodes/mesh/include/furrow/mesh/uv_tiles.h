@@ -41,7 +41,7 @@ struct UvTileOptions {
   /// (max_tiles x resolution^2 bytes). Default 32, in [1, 1024].
   int max_tiles = 32;
   /// At most this many grids' worth of cells are scanned for the charts' triangles (each scans
-  /// the cells of its UV bounding box); a layout that would need more (a dense mesh with UVs all
+  /// its span on each grid row it crosses); a layout that would need more (a dense mesh with UVs all
   /// over the square, stacked copies) is left as it is (UvTileResult::over_budget, and the readers
   /// warn). Bounds the time (a normal layout scans about one grid). Default 64, in [1, 4096].
   int max_scanned_grids = 64;
