@@ -4,6 +4,7 @@
 #include "registration.h"
 
 #include <furrow/region/line_stations.h>
+#include <furrow/region/meeting_widths.h>
 #include <furrow/region/wrinkle_lines.h>
 
 #include <algorithm>
@@ -49,61 +50,20 @@ void bindDepthStations(const merge::MergedMesh& m, const region::LineStations& s
   }
 }
 
-// Per wrinkle vertex, the crease's half-width (attributes.half_width; left empty when every
-// vertex has its line's a0). At a meeting point the lines through it share the mean of their a0;
-// along each line the width fades back to its own a0 over `blend` a0 (smoothstep in arc length;
-// the nearest meeting point counts). The fade is longer than the depth's (junctionBlend, 1 a0):
-// the crease edges of two lines meeting at an angle theta meet a / tan(theta / 2) from the meeting
-// point along them, so a blend of 3 a0 shares the width where the edges meet down to about 37
-// degrees. A shared width of 0.4 of a line's reach or more (the profile needs A > 2a) is held at
-// 0.4 A for that line; returns a warning per line so held.
-std::vector<std::string> bindSharedWidths(const merge::MergedMesh& m, const region::LineSet& set,
-                                          const region::LineStations& stations, double blend,
-                                          animation::WrinkleVertexAttributes& attributes) {
-  struct Meeting {
-    double arc, width;  // along the line; the width shared there
-  };
-  std::vector<std::vector<Meeting>> meetings(set.lines.size());
-  std::vector<std::string> warnings;
-  for (const std::vector<int>& meeting : stations.meetings) {
-    double sum = 0.0;
-    for (int k : meeting) sum += set.lines[static_cast<size_t>(stations.line[static_cast<size_t>(k)])].a0;
-    const double mean = sum / static_cast<double>(meeting.size());
-    for (int k : meeting) {
-      const size_t l = static_cast<size_t>(stations.line[static_cast<size_t>(k)]);
-      const region::WrinkleLine& line = set.lines[l];
-      const double limit = 0.4 * region::reachModel(line);
-      double width = mean;
-      if (width != line.a0 && width >= limit) {
-        width = std::max(line.a0, limit);
-        warnings.push_back("line '" + line.name + "': the crease width shared where it meets other lines (" +
-                           std::to_string(mean) + ") is held at 0.4 of its reach (" + std::to_string(width) +
-                           ") there, so the widths differ; give it a larger reach to share it");
-      }
-      if (width != line.a0) meetings[l].push_back({stations.arc[l][static_cast<size_t>(k - stations.offset[l])], width});
-    }
-  }
+// Per wrinkle vertex, the crease's half-width where lines meet (region/meeting_widths.h); left
+// empty when no line's width varies. Returns the kernel's warnings.
+std::vector<std::string> bindMeetingWidths(const merge::MergedMesh& m, const region::LineSet& set,
+                                           const region::LineStations& stations, double blend,
+                                           animation::WrinkleVertexAttributes& attributes) {
+  const region::MeetingWidths widths(set, stations, blend);
+  if (!widths.varies()) return widths.warnings();
   const int n = m.mesh.vertexCount();
+  attributes.half_width = Eigen::VectorXd::Zero(n);
   for (int v = 0; v < n; ++v) {
     const int l = m.wrinkle.line[static_cast<size_t>(v)];
-    if (l < 0 || meetings[static_cast<size_t>(l)].empty()) continue;
-    const double a0 = set.lines[static_cast<size_t>(l)].a0;
-    double share = 0.0, width = a0;
-    for (const Meeting& meeting : meetings[static_cast<size_t>(l)]) {
-      const double t = std::min(std::abs(m.wrinkle.arc_length[v] - meeting.arc) / (blend * a0), 1.0);
-      const double here = 1.0 - t * t * (3.0 - 2.0 * t);
-      if (here > share) share = here, width = meeting.width;
-    }
-    if (share == 0.0) continue;
-    if (attributes.half_width.size() == 0) {
-      attributes.half_width = Eigen::VectorXd::Zero(n);
-      for (int u = 0; u < n; ++u)
-        if (m.wrinkle.line[static_cast<size_t>(u)] >= 0)
-          attributes.half_width[u] = set.lines[static_cast<size_t>(m.wrinkle.line[static_cast<size_t>(u)])].a0;
-    }
-    attributes.half_width[v] = a0 + share * (width - a0);
+    if (l >= 0) attributes.half_width[v] = widths.halfWidth(l, m.wrinkle.arc_length[v]);
   }
-  return warnings;
+  return widths.warnings();
 }
 
 std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const MergedMeshObject>& merged, double width_blend) {
@@ -127,7 +87,7 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
   attributes.rest_normal = m.wrinkle.rest_normal;
   attributes.taper = Eigen::VectorXd::Zero(n);
   bindDepthStations(m, stations, attributes);
-  if (width_blend > 0) result->warnings = bindSharedWidths(m, set, stations, width_blend, attributes);
+  if (width_blend > 0) result->warnings = bindMeetingWidths(m, set, stations, width_blend, attributes);
   const double inf = std::numeric_limits<double>::infinity();
   for (int v = 0; v < n; ++v) {
     const int l = m.wrinkle.line[static_cast<size_t>(v)];
