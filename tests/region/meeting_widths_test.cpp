@@ -21,7 +21,8 @@ WrinkleLine withA0(WrinkleLine l, double a0) {
 
 TEST(MeetingWidths, TJunctionSharesTheMeanAndFadesBackOverTheBlend) {
   // sigma 1: arc lengths in UV. The bar (a0 0.01) meets the leg (a0 0.006) 0.2 along it.
-  const LineSet set = validateLines({withA0(line("bar", {{0.3, 0.5}, {0.7, 0.5}}), 0.01), withA0(line("leg", {{0.5, 0.3}, {0.5, 0.5}}), 0.006)});
+  const LineSet set =
+      validateLines({withA0(line("bar", {{0.3, 0.5}, {0.7, 0.5}}), 0.01), withA0(line("leg", {{0.5, 0.3}, {0.5, 0.5}}), 0.006)});
   const LineStations st = lineStations(set);
   const MeetingWidths w(set, st, 3.0);
   EXPECT_TRUE(w.varies());
@@ -40,7 +41,8 @@ TEST(MeetingWidths, TJunctionSharesTheMeanAndFadesBackOverTheBlend) {
 TEST(MeetingWidths, EqualWidthsOrNoMeetingChangeNothing) {
   const LineSet same = validateLines({line("a", {{0.3, 0.5}, {0.5, 0.5}}), line("b", {{0.5, 0.5}, {0.7, 0.6}})});
   EXPECT_FALSE(MeetingWidths(same, lineStations(same), 3.0).varies());
-  const LineSet apart = validateLines({withA0(line("a", {{0.3, 0.5}, {0.5, 0.5}}), 0.01), withA0(line("b", {{0.3, 0.8}, {0.5, 0.8}}), 0.005)});
+  const LineSet apart =
+      validateLines({withA0(line("a", {{0.3, 0.5}, {0.5, 0.5}}), 0.01), withA0(line("b", {{0.3, 0.8}, {0.5, 0.8}}), 0.005)});
   const MeetingWidths w(apart, lineStations(apart), 3.0);
   EXPECT_FALSE(w.varies());
   EXPECT_EQ(w.halfWidth(1, 0.1), 0.005);
@@ -96,8 +98,10 @@ TEST(MeetingWidths, PropertiesOnGeneratedLineSets) {
         const double here = w.halfWidth(li, s);
         EXPECT_GE(here, lo - 1e-12 * a0) << at << " line " << l;
         EXPECT_LE(here, hi + 1e-12 * a0) << at << " line " << l;
-        EXPECT_LE(std::abs(w.halfWidth(li, s + 1e-9 * a0) - here), 1e-6 * (hi - lo) + 1e-15 * a0) << at << " line " << l << " s " << s;
-        const bool far = std::none_of(own.begin(), own.end(), [&](double x) { return std::abs(s - x) >= blend * a0 ? false : true; });
+        EXPECT_LE(std::abs(w.halfWidth(li, s + 1e-9 * a0) - here), 1e-6 * (hi - lo) + 1e-15 * a0)
+            << at << " line " << l << " s " << s;
+        const bool far =
+            std::none_of(own.begin(), own.end(), [&](double x) { return std::abs(s - x) >= blend * a0 ? false : true; });
         if (far) EXPECT_EQ(here, a0) << at << " line " << l << " s " << s;
       }
     }

@@ -54,6 +54,30 @@ TEST(RegionGenerator, NearlyStraightThreePointLine) {
   EXPECT_TRUE(r.failures.empty()) << r.failures.front();
 }
 
+// Found by furrow_fuzz_region_pipeline (tests/fuzz/regressions/region_pipeline/
+// self_touching_stroke.json): a stroke that comes back through its own second point, its end
+// 4.9e-7 beside it. The touch is noded (the point twice in the line); stroke cleaning moved one
+// occurrence by an ulp and the remesh's constraints then crossed (std::logic_error). Both
+// occurrences stay one point, and the set passes every brute-force check.
+TEST(RegionGenerator, StrokeThroughItsOwnPoint) {
+  WrinkleLine l;
+  l.name = "l1";
+  l.points = {{0.7973821688452450374656, 0.6675253432535185},
+              {0.7755939268992373, 0.656372497545869706523},
+              {0.7894619340374656, 0.6475253453231855},
+              {0.7755939268, 0.6475253432535185},
+              {0.7755939268992372, 0.6563729879799877993346}};
+  l.a0 = 0.004012881459198582;
+  l.h0 = 8.798829720452176e-05;
+  l.sigma = 0.33;
+  const LineSet set = validateLines({l});
+  const auto& p = set.lines[0].points;
+  ASSERT_EQ(p.size(), 6u);
+  EXPECT_EQ(p[1], p[4]);  // the touch, noded: one point twice
+  const test::SetResult r = test::checkLineSet({l}, 2000);
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+}
+
 // Exactly collinear interior points, and lines of different reach sharing an end point.
 TEST(RegionGenerator, CollinearPointsAndSharedEndsOfDifferentReach) {
   WrinkleLine a;

@@ -58,9 +58,10 @@ double MeetingWidths::halfWidth(int line, double s) const {
   const std::vector<Control>& c = controls_.at(static_cast<size_t>(line));
   const double a0 = a0_[static_cast<size_t>(line)];
   if (c.empty() || s <= c.front().arc || s >= c.back().arc) return a0;
-  const size_t j = static_cast<size_t>(std::upper_bound(c.begin(), c.end(), s, [](double x, const Control& k) { return x < k.arc; }) -
-                                      c.begin()) -
-                   1;
+  const size_t j =
+      static_cast<size_t>(std::upper_bound(c.begin(), c.end(), s, [](double x, const Control& k) { return x < k.arc; }) -
+                          c.begin()) -
+      1;
   if (c[j].width == c[j + 1].width) return c[j].width;
   const double t = (s - c[j].arc) / (c[j + 1].arc - c[j].arc);
   return c[j].width + t * t * (3.0 - 2.0 * t) * (c[j + 1].width - c[j].width);

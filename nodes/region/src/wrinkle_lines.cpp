@@ -367,14 +367,18 @@ void applySplits(std::vector<WrinkleLine>& lines, Splits& splits, std::vector<st
 // fixed. Fills out.max_deviation (model units) and out.dropped_points.
 void cleanLines(std::vector<WrinkleLine>& lines, std::vector<std::vector<int>>& source, const std::vector<int>& drawn_count,
                 double fraction, LineSet& out) {
-  std::map<std::pair<double, double>, std::set<size_t>> owners;
+  // How often each point occurs: a point shared with another line, or met twice by its own line
+  // (a stroke that touches itself, noded by attachToSegments), stays exactly where it is, so all
+  // its occurrences stay one point (found by furrow_fuzz_region_pipeline: cleaning moved one
+  // occurrence of a self-touch by an ulp, and the two then crossed in the remesh).
+  std::map<std::pair<double, double>, int> occurrences;
   for (size_t i = 0; i < lines.size(); ++i)
-    for (const Vector2d& p : lines[i].points) owners[{p.x(), p.y()}].insert(i);
+    for (const Vector2d& p : lines[i].points) ++occurrences[{p.x(), p.y()}];
   for (size_t i = 0; i < lines.size(); ++i) {
     auto& l = lines[i];
     std::vector<char> fixed(l.points.size(), 0);
     for (size_t j = 0; j < l.points.size(); ++j)
-      fixed[j] = source[i][j] < 0 || owners[{l.points[j].x(), l.points[j].y()}].size() > 1;
+      fixed[j] = source[i][j] < 0 || occurrences[{l.points[j].x(), l.points[j].y()}] > 1;
     const CleanedStroke c = cleanStroke(l.points, fraction * l.a0 / l.sigma, fixed);
     std::vector<int> src;
     for (int k : c.kept) src.push_back(source[i][static_cast<size_t>(k)]);
