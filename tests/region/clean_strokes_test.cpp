@@ -221,6 +221,9 @@ bool isFixed(const LineSet& s, int line, size_t k) {
     if (static_cast<int>(other) != line)
       for (const Vector2d& q : s.lines[other].points)
         if (q == pts[k]) return true;
+  // A point the line itself meets again, not next to this occurrence (a self-touch).
+  for (size_t j = 0; j < pts.size(); ++j)
+    if (pts[j] == pts[k] && (j + 1 < k || j > k + 1)) return true;
   return false;
 }
 

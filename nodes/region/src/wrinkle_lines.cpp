@@ -371,9 +371,11 @@ void cleanLines(std::vector<WrinkleLine>& lines, std::vector<std::vector<int>>& 
   // (a stroke that touches itself, noded by attachToSegments), stays exactly where it is, so all
   // its occurrences stay one point (found by furrow_fuzz_region_pipeline: cleaning moved one
   // occurrence of a self-touch by an ulp, and the two then crossed in the remesh).
+  // (A run of equal points, a drawn duplicate, counts once: cleaning merges it.)
   std::map<std::pair<double, double>, int> occurrences;
   for (size_t i = 0; i < lines.size(); ++i)
-    for (const Vector2d& p : lines[i].points) ++occurrences[{p.x(), p.y()}];
+    for (size_t j = 0; j < lines[i].points.size(); ++j)
+      if (j == 0 || lines[i].points[j] != lines[i].points[j - 1]) ++occurrences[{lines[i].points[j].x(), lines[i].points[j].y()}];
   for (size_t i = 0; i < lines.size(); ++i) {
     auto& l = lines[i];
     std::vector<char> fixed(l.points.size(), 0);
