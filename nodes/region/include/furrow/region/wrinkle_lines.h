@@ -104,7 +104,8 @@ struct LineSet {
 //   2. ends snap onto earlier ends, then onto other lines' vertices or segment interiors
 //      (T-junctions: the foot becomes a vertex of the other line);
 //   3. stroke cleaning (cleanStroke, tolerance simplify_tolerance * a0 / sigma UV) with the ends,
-//      the T-junction feet and every point shared with another line kept fixed;
+//      the T-junction feet, every point shared with another line and every point a line meets
+//      twice kept fixed;
 //   4. crossings become shared vertices of both lines;
 //   5. overlap check, groups.
 // Errors (LineError naming the line by name and index, and the field or point): fewer than 2
