@@ -60,16 +60,14 @@ TEST(RegionGenerator, NearlyStraightThreePointLine) {
 // occurrence by an ulp and the remesh's constraints then crossed (std::logic_error). Both
 // occurrences stay one point, and the set passes every brute-force check.
 TEST(RegionGenerator, StrokeThroughItsOwnPoint) {
-  WrinkleLine l;
-  l.name = "l1";
-  l.points = {{0.7973821688452450374656, 0.6675253432535185},
-              {0.7755939268992373, 0.656372497545869706523},
-              {0.7894619340374656, 0.6475253453231855},
-              {0.7755939268, 0.6475253432535185},
-              {0.7755939268992372, 0.6563729879799877993346}};
-  l.a0 = 0.004012881459198582;
+  WrinkleLine l = test::line("l1",
+                             {{0.7973821688452450374656, 0.6675253432535185},
+                              {0.7755939268992373, 0.656372497545869706523},
+                              {0.7894619340374656, 0.6475253453231855},
+                              {0.7755939268, 0.6475253432535185},
+                              {0.7755939268992372, 0.6563729879799877993346}},
+                             0.004012881459198582, 0.33);
   l.h0 = 8.798829720452176e-05;
-  l.sigma = 0.33;
   const LineSet set = validateLines({l});
   const auto& p = set.lines[0].points;
   ASSERT_EQ(p.size(), 6u);
