@@ -3,6 +3,7 @@
 // overrides); the long run is the furrow_region_stress program.
 #include "line_set_generator.h"
 #include "region_set_checks.h"
+#include "region_test_util.h"
 
 #include <gtest/gtest.h>
 
