@@ -33,7 +33,8 @@ struct UvGrid {
   }
 
   /// An upper bound of the cells forEachCoveredCell scans for the triangles, summed: per triangle
-  /// its area in cells plus its width in cells plus four per row it spans; stops counting once
+  /// its area in cells plus its width in cells plus four per row it spans, at most its bounding
+  /// box's cells; stops counting once
   /// above `budget`, so a caller can refuse the scan before doing it.
   long long scannedCells(const Uvs& uvs, const Triangles& triangles, long long budget) const {
     long long total = 0;
@@ -44,7 +45,9 @@ struct UvGrid {
       const long long nx = index(thi.x(), lo.x(), cell.x()) - index(tlo.x(), lo.x(), cell.x()) + 1;
       const long long ny = index(thi.y(), lo.y(), cell.y()) - index(tlo.y(), lo.y(), cell.y()) + 1;
       const double area = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / (cell.x() * cell.y());
-      total += std::min(nx * ny, static_cast<long long>(std::min(area, 1e15)) + nx + 4 * ny);
+      // The box bounds it too; and is the bound where the area overflows (or is NaN) in doubles.
+      const long long box = nx * ny;
+      total += area < static_cast<double>(box) ? std::min(box, static_cast<long long>(area) + nx + 4 * ny) : box;
     }
     return total;
   }
