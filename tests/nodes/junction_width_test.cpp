@@ -147,6 +147,20 @@ TEST(JunctionWidth, LinesThatMeetShareTheirWidthAtTheMeetingPoint) {
     EXPECT_LE(withSharing[i].jump, 0.5 * without[i].jump);
   }
   EXPECT_GE(differentWidths, 1) << "palm-proximal (1.0 mm) and its branch (0.8 mm)";
+  // A bad widthBlend is refused naming the plug, and the graph works again once it is fixed.
+  try {
+    g->setValue("deformer.widthBlend", std::nan(""));
+    ADD_FAILURE() << "a NaN widthBlend accepted";
+  } catch (const std::exception& e) { EXPECT_NE(std::string(e.what()).find("widthBlend"), std::string::npos) << e.what(); }
+  for (const double bad : {-1.0, 1e4}) {
+    g->setValue("deformer.widthBlend", bad);
+    try {
+      g->getObject<WrinkleBindingObject>("deformer.binding");
+      ADD_FAILURE() << "widthBlend " << bad << " accepted";
+    } catch (const graph::ComputeError& e) { EXPECT_NE(std::string(e.what()).find("widthBlend"), std::string::npos) << e.what(); }
+  }
+  g->setValue("deformer.widthBlend", 0.0);
+  EXPECT_EQ(g->getObject<PosedMeshObject>("restSkin.mesh")->positions, own);
   // Local: only vertices near a meeting point move differently with and without sharing.
   int same = 0, differ = 0;
   for (int v = 0; v < shared.rows(); ++v) (shared.row(v) == own.row(v) ? same : differ)++;
