@@ -183,6 +183,7 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
   Splits splits = emptySplits(lines);
   const detail::SegmentGrid grid = buildGrid(lines);
   std::map<std::pair<double, double>, Vector2d> moved;            // end clusters move together
+  std::map<std::pair<double, double>, Vector2d> interior_moved;   // interior vertices noded onto earlier ones
   std::map<std::pair<double, double>, std::set<int>> end_owners;  // shared ends (snapEnds) stay
   for (int i = 0; i < L; ++i)
     for (const Vector2d& e : {lines[i].points.front(), lines[i].points.back()}) end_owners[{e.x(), e.y()}].insert(i);
@@ -215,11 +216,24 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
         for (const Vector2d* v : {&g.a, &g.b}) {
           const double dv = (*v - p).norm();
           if (is_end && g.line != i && dv <= r && dv < best_vd) best_vd = dv, best_v = v, best_v_line = g.line;
+          // An interior vertex within 1e-12 of another vertex (of another line, or of its own
+          // beyond its neighbours) becomes that vertex: two points an ulp apart with segments
+          // through both would cross in the remesh (found by furrow_fuzz_region_pipeline).
+          // The earlier vertex (line, then index) stays; the later one moves onto it.
+          const int v_index = g.segment + (v == &g.b ? 1 : 0);
+          const bool earlier = g.line < i || (g.line == i && v_index < j - 1);
+          if (!is_end && earlier && dv <= r && dv < best_vd) best_vd = dv, best_v = v, best_v_line = g.line;
         }
         double t = 0.0;
         const double d = pointSegmentDistance(p, g.a, g.b, &t);
         if (d <= r && d < best_d && (g.a - p).norm() > r && (g.b - p).norm() > r) best_d = d, best_k = k, best_t = t;
       });
+      if (best_v && !is_end) {  // onto the other vertex (where it went, if it moved itself)
+        const auto target = interior_moved.find({best_v->x(), best_v->y()});
+        lines[i].points[j] = target != interior_moved.end() ? target->second : *best_v;
+        interior_moved[key] = lines[i].points[j];
+        continue;
+      }
       if (best_v) {
         moved[key] = *best_v;
         lines[i].points[j] = *best_v;
