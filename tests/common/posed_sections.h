@@ -154,6 +154,17 @@ struct SectionCurve {
   }
 };
 
+/// The 3-D distance from p to a polyline (the nearest point of any of its segments).
+inline double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double u = d.squaredNorm() > 0 ? std::clamp((p - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (line[i] + u * d - p).norm());
+  }
+  return best;
+}
+
 /// The side of line `l` UV point `uv` lies on (+1 left of the line's UV direction, -1 right),
 /// 0 when its nearest site is on another line.
 inline double sideOfLine(const region::Region& region, int l, const Eigen::Vector2d& uv) {

@@ -12,6 +12,7 @@
 #include <furrow/nodes/objects.h>
 
 #include "furrow_test_support.h"
+#include "posed_sections.h"
 #include "sample_rigs.h"
 
 #include <gtest/gtest.h>
@@ -33,16 +34,6 @@ struct EdgeJump {
   double jump = 0;
   int points = 0, pairs = 0;
 };
-
-double distanceToChain(const std::vector<Eigen::Vector3d>& chain, const Eigen::Vector3d& p) {
-  double best = INFINITY;
-  for (size_t i = 0; i + 1 < chain.size(); ++i) {
-    const Eigen::Vector3d d = chain[i + 1] - chain[i];
-    const double u = d.squaredNorm() > 0 ? std::clamp((p - chain[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    best = std::min(best, (chain[i] + u * d - p).norm());
-  }
-  return best;
-}
 
 std::vector<EdgeJump> creaseEdgeJumps(graph::Graph& g, mesh::Positions* output = nullptr) {
   const auto lines = g.getObject<LineSetObject>("lines.lineSet");
@@ -101,7 +92,7 @@ std::vector<EdgeJump> creaseEdgeJumps(graph::Graph& g, mesh::Positions* output =
         if ((z - at).norm() > 2.5 * a0mean) continue;
         EdgePoint e{z, -1, INFINITY};
         for (int l : meetingLines) {
-          const double d = distanceToChain(chain[static_cast<size_t>(l)], z);
+          const double d = test_support::distanceToPolyline(chain[static_cast<size_t>(l)], z);
           if (d < e.width) e.width = d, e.line = l;
         }
         points.push_back(e);

@@ -39,6 +39,7 @@
 namespace furrow::nodes {
 namespace {
 
+using test_support::distanceToPolyline;
 using test_support::SectionCurve;
 
 using test_support::loadWithBareSkin;
@@ -426,16 +427,6 @@ std::vector<Eigen::Vector3d> liftedLine(const Rig& r, const mesh::UvLocator& loc
         points.push_back(at(r.m->mesh.positions, t, *loc));
   }
   return points;
-}
-
-double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const Eigen::Vector3d d = line[i + 1] - line[i];
-    const double u = d.squaredNorm() > 0 ? std::clamp((p - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    best = std::min(best, (line[i] + u * d - p).norm());
-  }
-  return best;
 }
 
 std::vector<double> restWidthErrors(const Rig& r) {

@@ -63,10 +63,8 @@ void liftVertex(const LiftInputs& in, long i, const SkinPlacement& placed, long 
                        ? profileDistance(x_uv, placed.distance[o], line.a0, region::reachModel(line))
                        : x_uv;
   const auto& cum = in.cumulative[static_cast<size_t>(site.line)];
-  if (site.segment >= 0 && static_cast<size_t>(site.segment) + 1 < cum.size()) {
-    const size_t s = static_cast<size_t>(site.segment);
-    wa.arc_length(k) = (cum[s] + site.t * (cum[s + 1] - cum[s])) * line.sigma;
-  }
+  if (site.segment >= 0 && static_cast<size_t>(site.segment) + 1 < cum.size())
+    wa.arc_length(k) = footArcUv(in, site) * line.sigma;
   wa.clip_fade(k) = clipFadeOf(in, i);
 }
 

@@ -55,6 +55,12 @@ mesh::UvLocation locateInChart(const LiftInputs& in, const Eigen::Vector2d& uv) 
   return loc ? *loc : *in.index.locator.nearest(uv, in.chart);
 }
 
+double footArcUv(const LiftInputs& in, const region::NearestSite& site) {
+  const auto& cum = in.cumulative[static_cast<size_t>(site.line)];
+  const size_t s = static_cast<size_t>(site.segment);
+  return cum[s] + site.t * (cum[s + 1] - cum[s]);
+}
+
 double pnWeightOf(const LiftInputs& in, long i) {
   if (in.options.lift != LiftMode::PnTriangles) return 0.0;
   const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(in.rm.site[static_cast<size_t>(i)].line)];
@@ -185,14 +191,6 @@ std::optional<Eigen::Vector3d> lineDirectionAt(const LiftInputs& in, const regio
   return std::nullopt;
 }
 
-// The foot's UV arc length along its line.
-double footArc(const LiftInputs& in, const region::NearestSite& site) {
-  const auto& cum = in.cumulative[static_cast<size_t>(site.line)];
-  if (site.isEndpoint()) return cum[static_cast<size_t>(site.vertex)];
-  const size_t s = static_cast<size_t>(site.segment);
-  return cum[s] + site.t * (cum[s + 1] - cum[s]);
-}
-
 SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eigen::Vector2d& uv, double pn,
                 const LineOnSkin* line_on_skin, double correction) {
   SkinRay ray;
@@ -210,7 +208,7 @@ SkinRay liftRay(const LiftInputs& in, const region::NearestSite& site, const Eig
   // 3. The correction by the distance from the line itself (see above), the line searched within
   //    two ray lengths of the foot's arc.
   if (!line_on_skin || !(correction > 0)) return ray;
-  const double foot = footArc(in, site), window = 2.0 * kRayEnd * offset.norm();
+  const double foot = footArcUv(in, site), window = 2.0 * kRayEnd * offset.norm();
   for (size_t j = 1; j <= kRaySteps; ++j) {
     const double chord_across = acrossLineLength(point[j] - point[0], along_ptr);
     if (!(chord_across > 0)) continue;

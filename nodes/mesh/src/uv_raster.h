@@ -34,8 +34,8 @@ struct UvGrid {
 
   /// An upper bound of the cells forEachCoveredCell scans for the triangles, summed: per triangle
   /// its area in cells plus its width in cells plus four per row it spans, at most its bounding
-  /// box's cells; stops counting once
-  /// above `budget`, so a caller can refuse the scan before doing it.
+  /// box's cells; stops counting once above `budget`, so a caller can refuse the scan before
+  /// doing it.
   long long scannedCells(const Uvs& uvs, const Triangles& triangles, long long budget) const {
     long long total = 0;
     for (Eigen::Index f = 0; f < triangles.rows() && total <= budget; ++f) {

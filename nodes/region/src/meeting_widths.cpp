@@ -6,7 +6,7 @@
 
 namespace furrow::region {
 
-MeetingWidths::MeetingWidths(const LineSet& set, const LineStations& stations, double blend) : blend_(blend) {
+MeetingWidths::MeetingWidths(const LineSet& set, const LineStations& stations, double blend) {
   if (!(std::isfinite(blend) && blend > 0))
     throw std::invalid_argument("MeetingWidths: blend must be finite and > 0, not " + std::to_string(blend));
   if (stations.arc.size() != set.lines.size())

@@ -47,10 +47,11 @@ struct WrinkleVertexAttributes {
   Eigen::VectorXi depth_first, depth_second;
   Eigen::VectorXd depth_fraction;
   /// The crease's half-width a at each vertex (model units; optional: empty = its line's a0), so
-  /// that lines that meet can share one width at the meeting point (wrinkleDeformer interpolates it
-  /// between the depth stations, as the depth). The line's reach A = reach_ratio * a0 stays, so the
-  /// profile still ends at the region boundary: w = phi(x0 / a; A / a) * taper. Ignored where
-  /// line = -1; where a equals the line's a0 the weight is the same bits as without it.
+  /// that lines that meet can share one width at the meeting point (wrinkleDeformer takes it from
+  /// furrow/region/meeting_widths.h at the vertex's arc length). The line's reach
+  /// A = reach_ratio * a0 stays, so the profile still ends at the region boundary:
+  /// w = phi(x0 / a; A / a) * taper. Ignored where line = -1; where a equals the line's a0 the
+  /// weight is the same bits as without it.
   Eigen::VectorXd half_width;
 };
 

@@ -5,9 +5,9 @@
 //     h_l(t) * phi(x0 / a(v); A_l / a(v)) * taper(v) * n0(v)
 // with h_l from wrinkleSolver, a(v) the REST half-width (the line's a0; near a point where lines
 // meet, the mean of their a0 there, fading back to each line's own over widthBlend a0 along it),
-// A_l the line's reach,
-// n0 the rest normal and taper the smoothstep fade over the line's taper length at free line ends
-// (ends not joined to another line) times the merge's clip fade at chart clips.
+// A_l the line's reach, n0 the rest normal and taper the smoothstep fade over the line's taper
+// length at free line ends (ends not joined to another line) times the merge's clip fade at
+// chart clips.
 //
 // Reads:    merged (MergedMesh: per-vertex line, x0, rest normal, arc length, clip fade; its line
 //           set gives a0, reach, taper, the junctions and the depth stations), depth (h per depth
@@ -18,15 +18,16 @@
 //           (default 3: lines that meet share their crease width at the meeting point, fading
 //           back over 3 a0; 0: off).
 // Computes: binding (WrinkleBinding: w = phi taper and u = w n0 per vertex, normal deltas; depends
-//           on `merged` and `widthBlend` only), deformation (WrinkleDeformation: binding + depths + mode, which the
-//           skin node applies in the same pass as skinning, in the order `mode` says), maxDepth.
+//           on `merged` and `widthBlend` only), deformation (WrinkleDeformation: binding + depths
+//           + mode, which the skin node applies in the same pass as skinning, in the order `mode`
+//           says), maxDepth.
 // Affects:  merged, widthBlend -> everything; depth and mode -> deformation, maxDepth.
 // Warnings: a line whose shared width would reach 0.4 of its reach keeps that much there.
-// Caching:  the binding is reused from the previous compute while `merged` is the same object, so
-//           a pose change costs O(lines) here.
-// Errors:   widthBlend negative, NaN or above 1000; a depth array whose size is neither the station count nor the line count,
-// negative
-//           or NaN depths (naming the line); binding errors (naming the vertex).
+// Caching:  the binding is reused from the previous compute while `merged` is the same object and
+//           `widthBlend` the same value, so a pose change costs O(lines) here.
+// Errors:   widthBlend negative, NaN or above 1000; a depth array whose size is neither the
+//           station count nor the line count, negative or NaN depths (naming the line); binding
+//           errors (naming the vertex).
 // Threading: compute is const; one compute per graph at a time (graph.h).
 #include <furrow/graph/node.h>
 

@@ -45,7 +45,6 @@ class MeetingWidths {
   };
   std::vector<double> a0_;
   std::vector<std::vector<Control>> controls_;  // per line, ascending: where the width is set
-  double blend_;
   bool varies_ = false;
   std::vector<std::string> warnings_;
 };
