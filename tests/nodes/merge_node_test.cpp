@@ -1,5 +1,6 @@
 // The whole bind-time chain in a graph on a skinned finger: lines measured on the mesh, region,
-// remesh and merge. The merged mesh is watertight and keeps the base vertices bit for bit.
+// remesh and merge. The merged mesh is watertight and keeps the base vertices bit for bit; lengths
+// along a line are its lengths on the skin, however the UV layout stretches.
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/mesh/edge_topology.h>
 #include <furrow/mesh/procedural_finger.h>
@@ -8,6 +9,9 @@
 #include <furrow/nodes/objects.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
 
 namespace furrow::nodes {
 namespace {
@@ -60,6 +64,49 @@ TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
   g.setValue("remesh.growth", 0.8);
   g.get<graph::Int>("merge.vertexCount");
   EXPECT_EQ(g.computedNodes(), (std::vector<std::string>{"merge", "remesh"}));
+}
+
+// The finger's side chart is 3x anisotropic (one UV unit is the circumference, 50 mm, around and
+// 160 mm along), so a line along the finger is 1.79x longer on the skin than its UV length times
+// the isotropic scale sigma. Its free ends taper the crease over `taper` = 8 mm of skin: on the
+// line, the deformer's weight per unit depth (-phi(0) taper = taper) against smoothstep(d / 8 mm),
+// d the 3-D distance of the vertex from the nearer end along the finger's axis.
+TEST(MergeNode, FreeEndTaperIsMeasuredOnTheSkinAlongTheLine) {
+  const auto finger = mesh::makeProceduralFinger();
+  graph::Graph g(builtinRegistry());
+  for (auto [type, name] : {std::pair{"wrinkleLines", "lines"},
+                            {"voronoiRegion", "region"},
+                            {"remesh", "remesh"},
+                            {"merge", "merge"},
+                            {"wrinkleDeformer", "deformer"}})
+    g.addNode(type, name);
+  g.setValue("lines.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
+  g.setValue("merge.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
+  g.connect("lines.lineSet", "region.lineSet");
+  g.connect("region.regions", "remesh.regions");
+  g.connect("remesh.regionMeshes", "merge.regionMeshes");
+  g.connect("merge.merged", "deformer.merged");
+  const double taper = 0.008, y0 = 0.15 * 0.16, y1 = 0.35 * 0.16;  // v = y / (2 length)
+  g.setValue(
+      "lines.lines",
+      Json::array(
+          {{{"name", "along"}, {"points", {{0.5, 0.15}, {0.5, 0.35}}}, {"a0", 0.0008}, {"h0", 0.0003}, {"taper", taper}}}));
+  const auto binding = g.getObject<WrinkleBindingObject>("deformer.binding");
+  const auto merged = g.getObject<MergedMeshObject>("merge.merged");
+  ASSERT_TRUE(binding && merged);
+  const auto& m = merged->merged;
+  int onLine = 0;
+  double worst = 0;
+  for (int v = 0; v < m.mesh.vertexCount(); ++v) {
+    if (m.wrinkle.line[static_cast<size_t>(v)] != 0 || m.wrinkle.distance[v] != 0.0) continue;
+    const double y = m.mesh.positions(v, 1), d = std::max(0.0, std::min(y - y0, y1 - y));
+    const double t = std::min(1.0, d / taper), expected = t * t * (3 - 2 * t);
+    worst = std::max(worst, std::abs(-binding->binding.weight[v] - expected));
+    ++onLine;
+  }
+  EXPECT_GT(onLine, 20);
+  EXPECT_LT(worst, 0.01) << "taper off by " << worst << " of the depth over " << onLine << " line vertices";
+  std::printf("free-end taper on a line along the finger: %d line vertices, worst %.4f of the depth\n", onLine, worst);
 }
 
 }  // namespace

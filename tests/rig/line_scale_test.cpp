@@ -48,6 +48,34 @@ TEST(LineScale, StretchedGridReportsAnisotropy) {
   EXPECT_NEAR(s.anisotropy, 4.0, 1e-12);
 }
 
+TEST(LineScale, StretchedGridHasItsOwnScaleAlongTheLine) {
+  const auto m = grid(0.08, 0.02);
+  const mesh::UvLocator locator(m.uvs, m.triangles);
+  EXPECT_NEAR(estimateLineScale(m, locator, {}, "crease", {{0.1, 0.5}, {0.9, 0.5}}).along, 0.08, 1e-12);
+  EXPECT_NEAR(estimateLineScale(m, locator, {}, "crease", {{0.5, 0.1}, {0.5, 0.9}}).along, 0.02, 1e-12);
+  // A repeated point adds nothing.
+  EXPECT_NEAR(estimateLineScale(m, locator, {}, "crease", {{0.1, 0.5}, {0.1, 0.5}, {0.9, 0.5}}).along, 0.08, 1e-12);
+}
+
+// On a sheared, stretched layout (an affine UV-to-3-D map J), against brute force: the lifted
+// polyline's 3-D length over its UV length.
+TEST(LineScale, AlongIsTheLiftedLinesLengthOnAShearedLayout) {
+  auto m = grid(1, 1);
+  Eigen::Matrix<double, 3, 2> J;
+  J << 0.05, 0.03, 0.01, 0.04, 0.02, -0.01;
+  for (int v = 0; v < m.vertexCount(); ++v) m.positions.row(v) = (J * m.uvs.row(v).transpose()).transpose();
+  const mesh::UvLocator locator(m.uvs, m.triangles);
+  const std::vector<Eigen::Vector2d> polyline{{0.2, 0.2}, {0.8, 0.3}, {0.5, 0.9}, {0.1, 0.6}};
+  double uv = 0, model = 0;
+  for (size_t k = 0; k + 1 < polyline.size(); ++k) {
+    uv += (polyline[k + 1] - polyline[k]).norm();
+    model += (J * (polyline[k + 1] - polyline[k])).norm();
+  }
+  const auto s = estimateLineScale(m, locator, {}, "crease", polyline);
+  EXPECT_NEAR(s.along, model / uv, 1e-12);
+  EXPECT_GT(std::abs(s.along - s.sigma), 0.1 * s.sigma);  // the isotropic scale is not it
+}
+
 TEST(LineScale, LineOutsideTheChartIsNamed) {
   const auto m = grid(1, 1);
   const mesh::UvLocator locator(m.uvs, m.triangles);

@@ -84,13 +84,14 @@ const mesh::Positions& deformedPositions(const graph::Object& deformed, const gr
 }
 
 // S at each depth station of line l: the smoothed samples interpolated linearly in arc length.
-// Stations are placed in the merge's arc length (UV arc times sigma), so the samples' positions
-// are measured the same way here (their own 3-D arc differs by the UV layout's stretch).
+// Stations are placed in the merge's arc length (UV arc times the line's along scale), so the
+// samples' positions are measured the same way here (their own 3-D arc differs where the UV
+// layout's stretch varies along the line).
 void appendStationShrink(const mesh::StrainLineBinding& samples, const mesh::LineStrainShrink& measured,
                          const region::WrinkleLine& line, const std::vector<double>& stations, std::vector<double>& out) {
   std::vector<double> arc(samples.samples.size(), 0.0);
   for (size_t k = 1; k < arc.size(); ++k)
-    arc[k] = arc[k - 1] + (samples.samples[k].uv - samples.samples[k - 1].uv).norm() * line.sigma;
+    arc[k] = arc[k - 1] + (samples.samples[k].uv - samples.samples[k - 1].uv).norm() * region::alongScale(line);
   for (double s : stations) {
     const region::StationBracket at = region::bracketArc(arc, s);
     const size_t k = static_cast<size_t>(at.station);

@@ -42,7 +42,7 @@ void WrinkleLines::declare(graph::NodeTypeBuilder& t) {
   t.objectOutput(Plugs::lineSet).doc("Validated, noded, grouped lines.");
   t.output(Plugs::groupCount).doc("Number of line groups (one region each).");
   t.output(Plugs::lineNames).doc("Line names, in line order.");
-  t.output(Plugs::lineSigma).doc("UV-to-model scale per line.");
+  t.output(Plugs::lineSigma).doc("UV-to-model scale per line (its region's scale).");
   t.output(Plugs::anisotropy).doc("UV layout anisotropy under each line.");
   t.output(Plugs::lineDeviation).doc("Per line: largest distance (model units) of a drawn point from the cleaned line.");
   t.output(Plugs::droppedPoints).doc("Per line: drawn points removed by stroke cleaning.");
@@ -123,14 +123,17 @@ region::LinesDocument parseLineRecords(graph::ComputeContext& c, const Json& rec
 }
 
 // Measures each line on the base mesh: its chart, anisotropy (warned above 1.5) and, unless its
-// record gives one, its sigma; then widens the rectangle test to the mesh's UV box.
+// record gives a sigma, its isotropic scale and its scale along it; then widens the rectangle
+// test to the mesh's UV box.
 void measureLinesOnMesh(graph::ComputeContext& c, const BaseUv& uv, const Json& records, region::LinesDocument& parsed,
                         std::vector<int>& chart, std::vector<double>& anisotropy, region::LineValidationOptions& options) {
   for (size_t i = 0; i < parsed.lines.size(); ++i) {
     auto& line = parsed.lines[i];
     const rig::LineScale scale = rig::estimateLineScale(uv.base, uv.locator, uv.charts.triangle_chart, line.name, line.points,
                                                         scaleSamplesPerSegment(line.points.size()));
-    if (!records[i].contains("sigma")) line.sigma = scale.sigma;
+    // One isotropic scale sizes the region (UV distances); arc lengths along the line use the
+    // line's own 3-D length per UV length.
+    if (!records[i].contains("sigma")) line.sigma = scale.sigma, line.sigma_along = scale.along;
     chart[i] = scale.chart;
     anisotropy[i] = scale.anisotropy;
     if (scale.anisotropy > 1.5) {

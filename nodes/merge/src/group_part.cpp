@@ -64,7 +64,7 @@ void liftVertex(const LiftInputs& in, long i, const SkinPlacement& placed, long 
                        : x_uv;
   const auto& cum = in.cumulative[static_cast<size_t>(site.line)];
   if (site.segment >= 0 && static_cast<size_t>(site.segment) + 1 < cum.size())
-    wa.arc_length(k) = footArcUv(in, site) * line.sigma;
+    wa.arc_length(k) = footArcUv(in, site) * region::alongScale(line);
   wa.clip_fade(k) = clipFadeOf(in, i);
 }
 

@@ -93,7 +93,7 @@ std::vector<double> pointArcLengths(const WrinkleLine& line) {
   double uv = 0.0;
   for (size_t k = 1; k < line.points.size(); ++k) {
     uv += (line.points[k] - line.points[k - 1]).norm();
-    arcs[k] = uv * line.sigma;
+    arcs[k] = uv * alongScale(line);
   }
   return arcs;
 }

@@ -104,6 +104,7 @@ json regionResultJson(const LineSet& lines, const std::vector<Region>& regions, 
     summary["lines"].push_back({{"name", line.name},
                                 {"group", lines.group_of_line[l]},
                                 {"sigma", line.sigma},
+                                {"sigma_along", alongScale(line)},
                                 {"a_uv", halfWidthUv(line)},
                                 {"reach_uv", reachUv(line)}});
   }

@@ -72,6 +72,9 @@ void checkParameters(const WrinkleLine& l, int i, double diagonal) {
       param(f.key, *v, inLineFieldRange(f, *v, l.a0),
             relative ? std::string(f.range.rule) + " = " + fmt(lineFieldLowerBound(f, l.a0)) : std::string(f.range.rule));
     }
+  // Set by the wrinkleLines node from the mesh, never read from a record: a bad value is a bug.
+  if (!(std::isfinite(l.sigma_along) && l.sigma_along >= 0))
+    fail(l, i, "sigma_along = " + fmt(l.sigma_along) + " must be finite and >= 0 (0: sigma)");
   const double reach = reachModel(l);
   const std::string sig = " (sigma = " + fmt(l.sigma) + ")";
   const double a_uv = l.a0 / l.sigma, reach_uv = reach / l.sigma, taper_uv = l.taper / l.sigma;

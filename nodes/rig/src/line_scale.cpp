@@ -24,11 +24,13 @@ LineScale estimateLineScale(const mesh::TriangleMesh& mesh, const mesh::UvLocato
   const std::string where = "line '" + line_name + "'";
   if (points.size() < 2) throw std::invalid_argument(where + ": needs at least 2 points");
   if (samples_per_segment < 1) throw std::invalid_argument("samples_per_segment must be >= 1");
-  double weight = 0, sigma = 0, anisotropy = 0;
+  double weight = 0, sigma = 0, anisotropy = 0, along = 0;
   int chart = -1;
   for (size_t s = 0; s + 1 < points.size(); ++s) {
     const Eigen::Vector2d a = points[s], b = points[s + 1];
     const double pieceLength = (b - a).norm() / samples_per_segment;
+    if (!(pieceLength > 0)) continue;  // a repeated point
+    const Eigen::Vector2d t = (b - a).normalized();
     for (int k = 0; k < samples_per_segment; ++k) {
       const Eigen::Vector2d p = a + (b - a) * ((k + 0.5) / samples_per_segment);
       const auto located = locator.locate(p);
@@ -53,11 +55,15 @@ LineScale estimateLineScale(const mesh::TriangleMesh& mesh, const mesh::UvLocato
       if (!(singular[1] > 0)) { throw std::invalid_argument(where + ": triangle " + std::to_string(f) + " has zero 3-D area"); }
       sigma += pieceLength * std::sqrt(singular[0] * singular[1]);
       anisotropy += pieceLength * singular[0] / singular[1];
+      along += pieceLength * (*jacobian * t).norm();
       weight += pieceLength;
     }
   }
   if (!(weight > 0)) throw std::invalid_argument(where + ": has zero length");
-  return {sigma / weight, anisotropy / weight, chart};
+  LineScale scale;
+  scale.sigma = sigma / weight, scale.anisotropy = anisotropy / weight, scale.chart = chart;
+  scale.along = along / weight;
+  return scale;
 }
 
 }  // namespace furrow::rig

@@ -3,7 +3,8 @@
 //
 // A wrinkle line is a polyline drawn in UV space. Its profile parameters (a0, h0, reach A, taper)
 // are in MODEL units; sigma (model length per UV length around the line) converts them to UV,
-// so the line's region is built in UV with radius A / sigma (docs/method.md#units-and-sigma).
+// so the line's region is built in UV with radius A / sigma, and sigma_along converts arc lengths
+// along it (docs/method.md#units-and-sigma).
 // Method: docs/method.md#wrinkle-lines-and-stroke-cleaning
 #include <Eigen/Core>
 
@@ -25,12 +26,18 @@ struct WrinkleLine {
   std::string parentJoint;              // the joint it bends against ("" = the skeleton's parent)
   double gain = 1.0;                    // driver gain g >= 0: S_eff = 1 - g (1 - S)
   double depthLimit = 0.0;              // smooth depth limit (model units), 0 = none
-  double sigma = 1.0;                   // UV-to-model scale (model length / UV length), > 0
+  double sigma = 1.0;                   // UV-to-model scale across the line (model length / UV length), > 0
+  // UV-to-model scale along the line (its 3-D length / its UV length); 0 = sigma. Measured on the
+  // base mesh by wrinkleLines (rig/line_scale.h), where the UV layout may stretch one way more
+  // than the other; a record's own "sigma" sets both.
+  double sigma_along = 0.0;
 };
 
 double reachModel(const WrinkleLine& line);  // A, model units
 inline double reachUv(const WrinkleLine& l) { return reachModel(l) / l.sigma; }
 inline double halfWidthUv(const WrinkleLine& l) { return l.a0 / l.sigma; }
+// Model length per UV length along the line: arc lengths of its points, stations and feet.
+inline double alongScale(const WrinkleLine& l) { return l.sigma_along > 0 ? l.sigma_along : l.sigma; }
 
 // True when `a` and `b` agree in every field a region (buildRegion), its mesh (remeshRegion) and
 // the merge (mergeRegions: chart and error messages) read from the line set a region was built

@@ -8,12 +8,17 @@
 // of the triangles it crosses, averaged with the UV length of the line inside each. Anisotropy
 // (the largest over the smallest singular value of J, averaged the same way) says how far the
 // UV layout is from conformal there: distances across the line are off by up to that factor.
+// `along` is the scale along the line itself, |J t| for its UV direction t averaged the same way
+// (the lifted line's 3-D length over its UV length): the scale of arc lengths along it, which
+// sigma gets wrong by up to sqrt(anisotropy) (on the sample body's inner elbows sigma is 1.39x
+// it). (A scale across the line, |J t x J n| / |J t|, sized the hand's regions better but the
+// body's worse, where it varies 2-2.6x along a line: measured, not used.)
 //
 // Inputs:  mesh (positions N x 3, uvs N x 2, triangles F x 3), its UvLocator (built on the same
 //          uvs/triangles, labels = UV chart per triangle), the line's UV points (>= 2),
 //          `samples_per_segment` points per segment (midpoints of equal sub-segments).
-// Outputs: LineScale: sigma (model units per UV unit), anisotropy (>= 1), chart (the UV chart
-//          every sample lies in).
+// Outputs: LineScale: sigma and along (model units per UV unit), anisotropy (>= 1), chart (the UV
+//          chart every sample lies in).
 // Errors:  std::invalid_argument naming the line and point: a sample outside every triangle of
 //          the mesh ("outside the UV chart"), samples in different charts (the line crosses a
 //          seam), a degenerate (zero-area) triangle under the line.
@@ -32,6 +37,7 @@ struct LineScale {
   double sigma = 1.0;
   double anisotropy = 1.0;
   int chart = -1;
+  double along = 1.0;
 };
 
 LineScale estimateLineScale(const mesh::TriangleMesh& mesh, const mesh::UvLocator& locator,
