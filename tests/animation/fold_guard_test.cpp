@@ -1,12 +1,19 @@
 // The fold guard kernel (furrow/animation/fold_guard.h) on a flat sheet with a crease along x:
 // a displacement straight out of the sheet turns nothing over and is left alone; one that leans
 // the crease walls over each other is capped until no triangle is turned over, only at the
-// depth entries of the turned triangles; a triangle bare skinning itself folds is left alone.
+// depth entries of the turned triangles; a triangle bare skinning itself folds is left alone, and
+// one it squeezes towards a fold holds the depth down less and less, so the limit does not jump
+// where it folds.
 #include "furrow/animation/fold_guard.h"
+#include "furrow/animation/errors.h"
 
 #include "test_support.h"
 
 #include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 using namespace furrow;
 using namespace furrow::animation;
@@ -100,7 +107,7 @@ int turnedOver(const Sheet& s, const FoldGuard& guard, const Frame& f, const Eig
 // A 20 x 20 sheet, its guard and a frame whose walls lean by `lean`.
 struct Guarded {
   explicit Guarded(double lean)
-      : sheet(makeSheet(20)), guard(sheet.binding, sheet.triangles), frame(frameOf(sheet, guard, lean)) {}
+      : sheet(makeSheet(20)), guard(sheet.binding, sheet.bare, sheet.triangles), frame(frameOf(sheet, guard, lean)) {}
   FoldGuardResult cap(Eigen::VectorXd& depths) const {
     return guard.cap(frame.bare.data(), frame.unit.data(), frame.normals.data(), depths);
   }
@@ -145,7 +152,7 @@ TEST(FoldGuard, LeaningWallsAreCappedUntilNothingIsTurnedOver) {
 
 TEST(FoldGuard, ATriangleFoldedByBareSkinningIsLeftAlone) {
   Sheet s = makeSheet(4);
-  const FoldGuard guard(s.binding, s.triangles);
+  const FoldGuard guard(s.binding, s.bare, s.triangles);
   Frame f = frameOf(s, guard, 3.0);
   // Every normal points down: bare skinning "folds" every triangle, the guard leaves them.
   for (size_t k = 2; k < f.normals.size(); k += 3) f.normals[k] = -1.0;
@@ -154,4 +161,56 @@ TEST(FoldGuard, ATriangleFoldedByBareSkinningIsLeftAlone) {
   const FoldGuardResult r = guard.cap(f.bare.data(), f.unit.data(), f.normals.data(), depths);
   EXPECT_EQ(r.capped_entries, 0);
   EXPECT_EQ(depths[1], 0.5);
+}
+
+// Bare skinning folds the wall of the crease during a "bend": the row of vertices at y = 0.5 (no
+// wrinkle weight) moves down across the line (y = 0, pushed up by the leaning wall), so the
+// triangles between the two collapse at t = 0.5 and fold over after it. The capped depth at each
+// step of the bend; with release_area_ratio 0 (held down fully until the fold) it drops to 0 at
+// the collapse and jumps back to the full depth once the triangles have folded.
+std::vector<double> cappedDepthOverAFold(const FoldGuardOptions& options) {
+  const Sheet s = makeSheet(4);
+  const FoldGuard guard(s.binding, s.bare, s.triangles, options);
+  std::vector<double> capped;
+  for (int step = 0; step <= 400; ++step) {
+    Frame f = frameOf(s, guard, 3.0);
+    for (size_t k = 0; k < guard.vertices().size(); ++k)
+      if (s.bare(guard.vertices()[k], 1) == 0.5) f.bare[3 * k + 1] = 0.5 - step / 400.0;
+    Eigen::VectorXd depths(2);
+    depths << 0.05, 0.05;
+    guard.cap(f.bare.data(), f.unit.data(), f.normals.data(), depths);
+    capped.push_back(depths.maxCoeff());
+  }
+  return capped;
+}
+
+double largestStep(const std::vector<double>& v) {
+  double step = 0;
+  for (size_t i = 1; i < v.size(); ++i) step = std::max(step, std::abs(v[i] - v[i - 1]));
+  return step;
+}
+
+TEST(FoldGuard, TheLimitDoesNotJumpWhereBareSkinningFoldsATriangle) {
+  const std::vector<double> released = cappedDepthOverAFold({});
+  FoldGuardOptions held;
+  held.release_area_ratio = 0;
+  const std::vector<double> jumping = cappedDepthOverAFold(held);
+  EXPECT_EQ(released.front(), 0.05);  // the gap 0.5 leaves room for the wall's 3 h = 0.15
+  EXPECT_EQ(released.back(), 0.05);   // folded: left alone
+  EXPECT_LT(*std::min_element(released.begin(), released.end()), 0.8 * 0.05);  // capped on the way
+  EXPECT_LT(largestStep(released), 0.05 / 20);
+  EXPECT_LT(*std::min_element(jumping.begin(), jumping.end()), 1e-3);
+  EXPECT_GT(largestStep(jumping), 0.9 * 0.05);
+  std::printf("capped depth over a fold: largest step per 1/400 of the bend %.5f (held down until the fold: %.5f)\n",
+              largestStep(released), largestStep(jumping));
+}
+
+TEST(FoldGuard, RefusesRestPositionsOfAnotherMeshAndABadReleaseRatio) {
+  const Sheet s = makeSheet(4);
+  EXPECT_THROW(FoldGuard(s.binding, mesh::Positions(s.bare.topRows(3)), s.triangles), InvalidPoseInput);
+  for (const double bad : {-0.5, 1.5, std::nan("")}) {
+    FoldGuardOptions options;
+    options.release_area_ratio = bad;
+    EXPECT_THROW(FoldGuard(s.binding, s.bare, s.triangles, options), InvalidPoseInput) << bad;
+  }
 }

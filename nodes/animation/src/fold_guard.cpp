@@ -1,9 +1,12 @@
 #include "furrow/animation/fold_guard.h"
 
+#include "furrow/animation/errors.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace furrow::animation {
 
@@ -40,8 +43,15 @@ double firstRootOrOne(double a, double b, double c) {
 
 }  // namespace
 
-FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Triangles& t, const FoldGuardOptions& options) : options_(options) {
+FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Positions& rest, const mesh::Triangles& t,
+                     const FoldGuardOptions& options)
+    : options_(options) {
   const Eigen::Index n = b.line.size();
+  if (rest.rows() != n)
+    throw InvalidPoseInput("FoldGuard: " + std::to_string(rest.rows()) + " rest positions for a binding of " + std::to_string(n) +
+                           " vertices");
+  if (!(options.release_area_ratio >= 0 && options.release_area_ratio <= 1))
+    throw InvalidPoseInput("FoldGuard: release_area_ratio " + std::to_string(options.release_area_ratio) + " outside [0, 1]");
   std::vector<int> slot(static_cast<size_t>(n), -1);
   std::vector<int> kept;
   for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
@@ -73,10 +83,13 @@ FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Triangles& t, const Fo
       }
     }
     triangles_.push_back(slots);
+    const V3 r0 = rest.row(t(f, 0)).transpose();
+    rest_area_.push_back((rest.row(t(f, 1)).transpose() - r0).cross(rest.row(t(f, 2)).transpose() - r0).norm());
   }
 }
 
-double FoldGuard::limitOf(const std::array<int, 3>& tri, const double* frame, const double* normals) const {
+double FoldGuard::limitOf(int triangle, const double* frame, const double* normals, bool first_pass) const {
+  const std::array<int, 3>& tri = triangles_[static_cast<size_t>(triangle)];
   const double* c0 = frame + 6 * tri[0];
   const double* c1 = frame + 6 * tri[1];
   const double* c2 = frame + 6 * tri[2];
@@ -91,7 +104,14 @@ double FoldGuard::limitOf(const std::array<int, 3>& tri, const double* frame, co
   if (lambda >= 1.0) return 1.0;
   // Folded by bare skinning itself (its face against its corners' skinned normals): left alone.
   const V3 normalSum = at(normals, tri[0]) + at(normals, tri[1]) + at(normals, tri[2]);
-  return n.dot(normalSum) < 0 ? 1.0 : lambda;
+  const double along = n.dot(normalSum);
+  if (along < 0) return 1.0;
+  // Squeezed towards that fold: its say fades out on the way there.
+  const double release = options_.release_area_ratio * rest_area_[static_cast<size_t>(triangle)] * normalSum.norm();
+  if (!(along < release)) return lambda;
+  if (!first_pass) return 1.0;
+  const double x = along / release, say = x * x * (3 - 2 * x);
+  return 1.0 - (1.0 - lambda) * say;
 }
 
 FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths,
@@ -131,7 +151,7 @@ FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const dou
     int turned = 0;
     for (int t : check) {
       const auto& tri = triangles_[static_cast<size_t>(t)];
-      const double lambda = limitOf(tri, frame.data(), normals);
+      const double lambda = limitOf(t, frame.data(), normals, pass == 0);
       if (lambda >= 1.0) continue;
       ++turned;
       for (int slot : tri) {

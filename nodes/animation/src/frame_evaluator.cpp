@@ -122,7 +122,7 @@ FrameEvaluator::FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton,
     }
   }
   if (options_.fold_guard && !binding_.vertices.empty()) {
-    guard_.emplace(binding_, rest_.triangles, options_.fold_guard_options);
+    guard_.emplace(binding_, rest_.positions, rest_.triangles, options_.fold_guard_options);
     const size_t count = 3 * guard_->vertices().size();
     guard_bare_.resize(count);
     guard_unit_.resize(count);

@@ -22,7 +22,8 @@ struct SkinEvaluatorCache {
                const std::shared_ptr<const WrinkleBindingObject>& b, const animation::FrameEvaluatorOptions& o) const {
     return rest == r && skeleton == s && binding == b && options.skinning == o.skinning &&
            options.wrinkle_mode == o.wrinkle_mode && options.wrinkle_normals == o.wrinkle_normals &&
-           options.fold_guard == o.fold_guard;
+           options.fold_guard == o.fold_guard &&
+           options.fold_guard_options.release_area_ratio == o.fold_guard_options.release_area_ratio;
   }
 };
 
@@ -36,11 +37,18 @@ void Skin::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::wrinkleNormals, true).doc("Tilt the normals with the wrinkle's slope (shading).");
   t.input(Plugs::foldGuard, true)
       .doc("Lower the depth where the wrinkle would turn over a triangle that bare skinning leaves the right way up.");
+  t.input(Plugs::foldRelease, animation::FoldGuardOptions{}.release_area_ratio)
+      .minimum(0.0)
+      .maximum(1.0)
+      .doc(
+          "A triangle that bare skinning squeezes below this share of its rest area holds the depth down less and less "
+          "as it nears its fold (and may be turned over by the wrinkle just before bare skinning turns it over), so the "
+          "depth does not jump in the frame it folds; 0: held down fully until then.");
   t.objectOutput(Plugs::mesh).doc("The posed, wrinkled mesh.");
   t.output(Plugs::foldGuardCapped).doc("Depth stations the fold guard lowered this frame.");
-  t.affects(
-      {Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method, Plugs::wrinkleNormals, Plugs::foldGuard},
-      {Plugs::mesh, Plugs::foldGuardCapped});
+  t.affects({Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method, Plugs::wrinkleNormals,
+             Plugs::foldGuard, Plugs::foldRelease},
+            {Plugs::mesh, Plugs::foldGuardCapped});
 }
 
 void Skin::compute(graph::ComputeContext& c) const {
@@ -59,6 +67,11 @@ void Skin::compute(graph::ComputeContext& c) const {
       c.get(Plugs::method) == "dqs" ? animation::SkinningMethod::DualQuaternion : animation::SkinningMethod::LinearBlend;
   options.wrinkle_mode = deformation ? deformation->mode : animation::WrinkleMode::RestSpace;
   options.fold_guard = c.get(Plugs::foldGuard);
+  const double release = c.get(Plugs::foldRelease);
+  if (!(release >= 0 && release <= 1))
+    throw std::invalid_argument("input 'foldRelease' must be in [0, 1] (a share of a triangle's rest area), not " +
+                                std::to_string(release));
+  options.fold_guard_options.release_area_ratio = release;
   options.wrinkle_normals = c.get(Plugs::wrinkleNormals);
   const auto binding = deformation ? deformation->binding : nullptr;
 

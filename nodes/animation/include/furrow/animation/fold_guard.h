@@ -14,11 +14,20 @@
 // triangles); a few passes settle entries shared by triangles with different limits.
 // Triangles that bare skinning itself turns over (their bare face against the mean of their
 // corners' skinned normals) or that have no area are left alone: the wrinkle cannot unfold them.
+// So that the depth does not jump in the frame where bare skinning folds a triangle (its limit
+// went from near 0 to none: the sample fist's finger creases popped from 0.04 to 0.57 mm in one
+// frame), a triangle bare skinning has squeezed below release_area_ratio of its rest area (its
+// bare face's component along those normals, against its rest face) has its say faded out as it
+// nears the fold: its limit is 1 - (1 - lambda_t) smoothstep(squeezed area / release ratio), taken
+// on the first pass only (later passes would compound it). Such a triangle may then be turned
+// over by the wrinkle, just before bare skinning turns it over itself.
 // The depth is so limited per depth station, so a glTF export of the capped depths plays the
 // guarded mesh exactly; the limit is continuous in the pose (roots of a quadratic).
 //
-// Inputs: the binding and the mesh's triangles (construction); per frame, for vertices() in
+// Inputs: the binding, the rest positions and the mesh's triangles (construction); per frame, for vertices() in
 // order, B, D and the skinned normals (3 doubles each), and the entries' depths.
+// Errors: InvalidPoseInput for rest positions of another vertex count or a release_area_ratio
+// outside [0, 1].
 // Outputs: the depths, capped in place; the number of entries capped and of triangles still
 // turned over after the passes (0 in every test so far).
 // Complexity: O(triangles touching wrinkle vertices) for the first pass, then O(triangles of the
@@ -35,7 +44,11 @@ namespace furrow::animation {
 
 struct FoldGuardOptions {
   double min_area_ratio = 1e-3;  ///< a guarded triangle keeps at least this share of its bare face
-  int passes = 8;                ///< at most this many capping passes (each followed by a check)
+  /// Below this share of its rest area (squeezed by bare skinning towards a fold) a triangle's
+  /// limit fades out, to none at the fold. 0: full limit until the fold (the depth then jumps
+  /// there).
+  double release_area_ratio = 0.25;
+  int passes = 8;  ///< at most this many capping passes (each followed by a check)
 };
 
 struct FoldGuardResult {
@@ -54,7 +67,9 @@ struct FoldGuardWorkspace {
 
 class FoldGuard {
  public:
-  FoldGuard(const WrinkleBinding& binding, const mesh::Triangles& triangles, const FoldGuardOptions& options = {});
+  /// rest_positions: the rest mesh's, one row per vertex of the binding.
+  FoldGuard(const WrinkleBinding& binding, const mesh::Positions& rest_positions, const mesh::Triangles& triangles,
+            const FoldGuardOptions& options = {});
 
   /// The vertices whose bare positions, unit displacements and skinned normals cap() reads, ascending.
   const std::vector<int>& vertices() const { return vertices_; }
@@ -73,13 +88,15 @@ class FoldGuard {
     int first = -1, second = -1;  // depth entries (-1: not a wrinkle vertex)
     double fraction = 0.0;
   };
-  // lambda_t of one triangle (corners as indices into vertices(); 1 = nothing to cap) from the
-  // guard vertices' bare positions and displacements h_v D_v, 6 doubles per vertex.
-  double limitOf(const std::array<int, 3>& triangle, const double* frame, const double* normals) const;
+  // lambda_t of triangle `triangle` (its corners index vertices(); 1 = nothing to cap) from the
+  // guard vertices' bare positions and displacements h_v D_v, 6 doubles per vertex. A triangle
+  // squeezed below the release ratio is limited on the first pass only.
+  double limitOf(int triangle, const double* frame, const double* normals, bool first_pass) const;
 
   std::vector<int> vertices_;
   std::vector<VertexDepth> vertex_depth_;          // per guard vertex
   std::vector<std::array<int, 3>> triangles_;      // corners as indices into vertices()
+  std::vector<double> rest_area_;                  // per triangle, |rest face| (twice its area)
   std::vector<std::vector<int>> entry_triangles_;  // per depth entry, the triangles that interpolate it
   FoldGuardOptions options_;
 };

@@ -8,7 +8,10 @@
 //           skinning), method (lbs: linear blend, what glTF viewers play; dqs: dual quaternions),
 //           wrinkleNormals (perturb the normals by the wrinkle's slope), foldGuard (default on:
 //           lower the depth of the depth stations around any triangle the wrinkle would turn over
-//           while bare skinning leaves it the right way up; furrow/animation/fold_guard.h).
+//           while bare skinning leaves it the right way up; furrow/animation/fold_guard.h),
+//           foldRelease (default 0.25, in [0, 1]: a triangle bare skinning squeezes below this
+//           share of its rest area holds the depth down less and less as it nears its fold, so the
+//           depth does not jump when it folds; 0: held down fully until it folds).
 // Computes: mesh (PosedMesh: N x 3 positions and unit normals over the rest mesh's topology, UVs
 //           and skin, which it shares; the pose and deformation that made it, and the depths
 //           applied after the fold guard, which an animated export plays); foldGuardCapped (depth
@@ -17,9 +20,10 @@
 // Affects:  every input affects `mesh`.
 // Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
 //           previous compute while mesh, skeleton, binding, method and wrinkleNormals are the
-//           same, so a pose change costs FK + one pass over the vertices; the previous frame's
+//           same (and foldGuard, foldRelease), so a pose change costs FK + one pass over the vertices; the previous frame's
 //           position / normal arrays are reused when no one but the graph holds that frame.
-// Errors:   a mesh without skin or normals, a joint index outside the skeleton, a deformation
+// Errors:   foldRelease outside [0, 1] (naming the plug), a mesh without skin or normals, a joint index outside the skeleton, a
+// deformation
 //           bound to another mesh, an invalid pose (NaN, non-unit rotation: naming the joint).
 // Threading: compute is const; the cached evaluator is used under a mutex (graph.h: one compute
 //           per graph at a time; the lock guards graphs that share published objects).
@@ -43,6 +47,7 @@ class Skin final : public graph::Node {
     static constexpr graph::Input<std::string> method{"method"};
     static constexpr graph::Input<bool> wrinkleNormals{"wrinkleNormals"};
     static constexpr graph::Input<bool> foldGuard{"foldGuard"};
+    static constexpr graph::Input<double> foldRelease{"foldRelease"};
     static constexpr graph::ObjectOutput<PosedMeshObject> mesh{"mesh"};
     static constexpr graph::Output<graph::Int> foldGuardCapped{"foldGuardCapped"};
   };
