@@ -23,18 +23,22 @@ int boundaryEdgesAfterWeld(const mesh::TriangleMesh& m) {
   return mesh::countEdges(m.triangles, weld.class_id).boundary_edges;
 }
 
-TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
-  const auto finger = mesh::makeProceduralFinger();
-  graph::Graph g(builtinRegistry());
+// The bind-time chain (lines -> region -> remesh -> merge) on `base`.
+void addBindTimeChain(graph::Graph& g, const mesh::TriangleMesh& base) {
   for (auto [type, name] :
-       {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"}, {"merge", "merge"}}) {
+       {std::pair{"wrinkleLines", "lines"}, {"voronoiRegion", "region"}, {"remesh", "remesh"}, {"merge", "merge"}})
     g.addNode(type, name);
-  }
-  g.setValue("lines.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
-  g.setValue("merge.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
+  g.setValue("lines.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(base)));
+  g.setValue("merge.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(base)));
   g.connect("lines.lineSet", "region.lineSet");
   g.connect("region.regions", "remesh.regions");
   g.connect("remesh.regionMeshes", "merge.regionMeshes");
+}
+
+TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
+  const auto finger = mesh::makeProceduralFinger();
+  graph::Graph g(builtinRegistry());
+  addBindTimeChain(g, finger.mesh);
   // A crease across the middle of the finger's side chart (u around, v along; v in [0, 0.5]).
   g.setValue(
       "lines.lines",
@@ -74,17 +78,8 @@ TEST(MergeNode, FingerCreaseMergesWatertightThroughTheGraph) {
 TEST(MergeNode, FreeEndTaperIsMeasuredOnTheSkinAlongTheLine) {
   const auto finger = mesh::makeProceduralFinger();
   graph::Graph g(builtinRegistry());
-  for (auto [type, name] : {std::pair{"wrinkleLines", "lines"},
-                            {"voronoiRegion", "region"},
-                            {"remesh", "remesh"},
-                            {"merge", "merge"},
-                            {"wrinkleDeformer", "deformer"}})
-    g.addNode(type, name);
-  g.setValue("lines.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
-  g.setValue("merge.mesh", graph::ObjectPtr(std::make_shared<MeshObject>(finger.mesh)));
-  g.connect("lines.lineSet", "region.lineSet");
-  g.connect("region.regions", "remesh.regions");
-  g.connect("remesh.regionMeshes", "merge.regionMeshes");
+  addBindTimeChain(g, finger.mesh);
+  g.addNode("wrinkleDeformer", "deformer");
   g.connect("merge.merged", "deformer.merged");
   const double taper = 0.008, y0 = 0.15 * 0.16, y1 = 0.35 * 0.16;  // v = y / (2 length)
   g.setValue(
