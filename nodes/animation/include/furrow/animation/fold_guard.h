@@ -1,5 +1,6 @@
 #pragma once
-// The fold guard: a wrinkle never turns over a triangle that bare skinning leaves the right way up.
+// The fold guard: a wrinkle never turns over a triangle that bare skinning leaves the right way up
+// (and unsqueezed: see release_area_ratio).
 // Method: docs/method.md#fold-guard
 //
 // Per frame, with B_v the bare skinned position of vertex v, D_v its skinned displacement per
@@ -24,12 +25,13 @@
 // The depth is so limited per depth station, so a glTF export of the capped depths plays the
 // guarded mesh exactly; the limit is continuous in the pose (roots of a quadratic).
 //
-// Inputs: the binding, the rest positions and the mesh's triangles (construction); per frame, for vertices() in
-// order, B, D and the skinned normals (3 doubles each), and the entries' depths.
+// Inputs: the binding, the rest positions and the mesh's triangles (construction); per frame, for
+// vertices() in order, B, D and the skinned normals (3 doubles each), and the entries' depths.
 // Errors: InvalidPoseInput for rest positions of another vertex count or a release_area_ratio
 // outside [0, 1].
 // Outputs: the depths, capped in place; the number of entries capped and of triangles still
-// turned over after the passes (0 in every test so far).
+// turned over after the passes (0 in every test so far; squeezed triangles, limited on the first
+// pass only, are not counted).
 // Complexity: O(triangles touching wrinkle vertices) for the first pass, then O(triangles of the
 // entries the last pass changed) per pass. Deterministic.
 // Threading: const after construction; cap() may run on several threads with their own workspaces.
