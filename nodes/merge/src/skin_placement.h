@@ -44,8 +44,8 @@ struct LiftInputs {
 // the chart's edge).
 mesh::UvLocation locateInChart(const LiftInputs& in, const Eigen::Vector2d& uv);
 
-// The UV arc length along its line of a site's foot (the merge's per-vertex arc length is this
-// times sigma).
+// The UV arc length along its line of a found site's foot (segment >= 0; the merge's per-vertex
+// arc length is this times the line's alongScale).
 double footArcUv(const LiftInputs& in, const region::NearestSite& site);
 
 // Region vertex i's PN weight (surface_lift.h) and clip fade in [0, 1] (0 on a clip edge, rising

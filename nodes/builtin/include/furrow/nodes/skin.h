@@ -19,12 +19,13 @@
 //           triangles' vertices for the guard (furrow::animation::FrameEvaluator).
 // Affects:  every input affects `mesh`.
 // Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
-//           previous compute while mesh, skeleton, binding, method and wrinkleNormals are the
-//           same (and foldGuard, foldRelease), so a pose change costs FK + one pass over the vertices; the previous frame's
-//           position / normal arrays are reused when no one but the graph holds that frame.
-// Errors:   foldRelease outside [0, 1] (naming the plug), a mesh without skin or normals, a joint index outside the skeleton, a
-// deformation
-//           bound to another mesh, an invalid pose (NaN, non-unit rotation: naming the joint).
+//           previous compute while mesh, skeleton, binding, method, wrinkleNormals, foldGuard and
+//           foldRelease are the same, so a pose change costs FK + one pass over the vertices; the
+//           previous frame's position / normal arrays are reused when no one but the graph holds
+//           that frame.
+// Errors:   foldRelease outside [0, 1] (naming the plug; also when connected), a mesh without
+//           skin or normals, a joint index outside the skeleton, a deformation bound to another
+//           mesh, an invalid pose (NaN, non-unit rotation: naming the joint).
 // Threading: compute is const; the cached evaluator is used under a mutex (graph.h: one compute
 //           per graph at a time; the lock guards graphs that share published objects).
 #include <furrow/graph/node.h>

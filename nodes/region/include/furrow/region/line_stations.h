@@ -4,8 +4,9 @@
 // Method: docs/method.md#depth-along-the-line
 //
 // A station is a point of a line at arc length s (model units: UV arc length times the line's
-// along scale, alongScale(line), which the merge's per-vertex arc lengths use too). Between stations the depth is linear
-// in s; it is constant beyond the ends. Every line has a station at each end and
+// along scale, alongScale(line), which the merge's per-vertex arc lengths use too). Between
+// stations the depth is linear in s; it is constant beyond the ends. Every line has a station at
+// each end and
 //   - uniform interior stations, at most `spacing * reach` apart;
 //   - at every meeting point (a shared end, a T-junction, a crossing: LineSet::junctions, whose
 //     points are noded points of every line through them) a meeting station, and blend stations

@@ -26,7 +26,7 @@ struct WrinkleLine {
   std::string parentJoint;              // the joint it bends against ("" = the skeleton's parent)
   double gain = 1.0;                    // driver gain g >= 0: S_eff = 1 - g (1 - S)
   double depthLimit = 0.0;              // smooth depth limit (model units), 0 = none
-  double sigma = 1.0;                   // UV-to-model scale across the line (model length / UV length), > 0
+  double sigma = 1.0;                   // UV-to-model scale around the line (model length / UV length), > 0
   // UV-to-model scale along the line (its 3-D length / its UV length); 0 = sigma. Measured on the
   // base mesh by wrinkleLines (rig/line_scale.h), where the UV layout may stretch one way more
   // than the other; a record's own "sigma" sets both.
@@ -44,8 +44,9 @@ inline double alongScale(const WrinkleLine& l) { return l.sigma_along > 0 ? l.si
 // from: name, points (exactly), a0, reach (as authored: unset differs from an explicit value) and
 // sigma. A region built from `b` is then valid for `a` (VoronoiRegion reuses it; mergeRegions
 // accepts it beside the current set). The fields read only from the current set downstream (h0,
-// taper, joint, parentJoint, gain, depthLimit: solver, driver, deformer) are not compared, so
-// editing them rebuilds no region. Exact comparison: NaN never compares equal. Pure.
+// taper, joint, parentJoint, gain, depthLimit: solver, driver, deformer; sigma_along: the merge's
+// and the stations' arc lengths) are not compared, so editing them rebuilds no region. Exact
+// comparison: NaN never compares equal. Pure.
 inline bool sameRegionInputs(const WrinkleLine& a, const WrinkleLine& b) {
   return a.name == b.name && a.points == b.points && a.a0 == b.a0 && a.reach == b.reach && a.sigma == b.sigma;
 }
