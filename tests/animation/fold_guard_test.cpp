@@ -1,9 +1,9 @@
 // The fold guard kernel (furrow/animation/fold_guard.h) on a flat sheet with a crease along x:
 // a displacement straight out of the sheet turns nothing over and is left alone; one that leans
 // the crease walls over each other is capped until no triangle is turned over, only at the
-// depth entries of the turned triangles; a triangle bare skinning itself folds is left alone, and
-// one it squeezes towards a fold holds the depth down less and less, so the limit does not jump
-// where it folds.
+// depth entries of the turned triangles; so is one that turns a face against its corners'
+// skinned normals; a triangle bare skinning itself folds is left alone, and one it squeezes
+// towards a fold holds the depth down less and less, so the limit does not jump where it folds.
 #include "furrow/animation/fold_guard.h"
 #include "furrow/animation/errors.h"
 
@@ -148,6 +148,42 @@ TEST(FoldGuard, LeaningWallsAreCappedUntilNothingIsTurnedOver) {
   EXPECT_GT(turnedOver(s, guard, f, 1.25 * depths), 0);
   std::printf("leaning walls: %d triangles turned over unguarded; depths capped to %.4f, %.4f\n", unguarded, depths[0],
               depths[1]);
+}
+
+// The sheet flat, its skinned normals leaning 60 degrees towards +y (bare skinning has turned the
+// surface under the crease without turning any face over). A displacement straight down (no
+// lean) makes the y > 0 wall's faces tilt towards -y by atan(2 h): past 30 degrees they are
+// against the normals while still within 90 degrees of their bare faces. The guard caps the depth
+// there, h <= tan(30 degrees) / 2, and not much lower.
+TEST(FoldGuard, AFaceIsNotTurnedAgainstItsCornersNormalsEither) {
+  Guarded g(0.0);
+  const Eigen::Vector3d normal(0, std::sin(M_PI / 3), std::cos(M_PI / 3));
+  for (size_t k = 0; k < g.frame.normals.size(); k += 3)
+    for (int c = 0; c < 3; ++c) g.frame.normals[k + static_cast<size_t>(c)] = normal[c];
+  const auto againstNormals = [&](const Eigen::VectorXd& depths) {
+    int against = 0;
+    for (int t = 0; t < g.sheet.triangles.rows(); ++t) {
+      Eigen::Vector3d q[3];
+      for (int c = 0; c < 3; ++c) {
+        const int v = g.sheet.triangles(t, c);
+        q[c] = g.sheet.bare.row(v).transpose();
+        if (g.sheet.binding.line[v] >= 0) q[c].z() -= vertexDepth(g.sheet.binding, depths.data(), v) * g.sheet.binding.weight[v];
+      }
+      against += (q[1] - q[0]).cross(q[2] - q[0]).dot(normal) < 0;
+    }
+    return against;
+  };
+  Eigen::VectorXd depths = Eigen::Vector2d(0.5, 0.5);
+  EXPECT_GT(againstNormals(depths), 10);
+  EXPECT_EQ(turnedOver(g.sheet, g.guard, g.frame, depths), 0);  // none against its bare face
+  const FoldGuardResult r = g.cap(depths);
+  EXPECT_EQ(r.unresolved_triangles, 0);
+  EXPECT_GT(r.capped_entries, 0);
+  EXPECT_EQ(againstNormals(depths), 0);
+  const double bound = std::tan(M_PI / 6) / 2;
+  EXPECT_LE(depths.maxCoeff(), bound);
+  EXPECT_GT(depths.minCoeff(), 0.99 * bound);
+  EXPECT_GT(againstNormals(1.02 * depths), 0);
 }
 
 TEST(FoldGuard, ATriangleFoldedByBareSkinningIsLeftAlone) {

@@ -7,9 +7,10 @@
 // foldRelease of its rest area along its normals) is turned over by the wrinkle, at any frame, in
 // both wrinkle modes, and the wrinkled mesh has no more folded triangles than bare skinning; with
 // foldRelease 0 no triangle bare skinning leaves the right way up is turned at all; with the guard
-// off, thousands are. (Region by region the wrinkled mesh has up to a few more triangles against
-// their normals than bare skinning, in either setting: printed, not yet held.) And the depth the
-// guard leaves does not jump between frames.
+// off, thousands are. With foldRelease 0, region by region too, the wrinkled mesh has no more
+// triangles against their normals than bare skinning; with the release, the squeezed triangles it
+// lets go leave up to a few more in one region (printed). And the depth the guard leaves does not
+// jump between frames.
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/nodes/builtin.h>
 #include <furrow/nodes/objects.h>
@@ -69,7 +70,7 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
   const double defaultRelease = g->get<double>("skin.foldRelease");
   ASSERT_GT(defaultRelease, 0.0);
   // (guard, foldRelease): the default; held down fully until the fold; no guard.
-  for (const auto [guard, release] : {std::pair{true, defaultRelease}, {true, 0.0}, {false, defaultRelease}}) {
+  for (const auto& [guard, release] : {std::pair{true, defaultRelease}, {true, 0.0}, {false, defaultRelease}}) {
     g->setValue("skin.foldGuard", guard);
     g->setValue("skin.foldRelease", release);
     for (const std::string mode : {"restSpace", "skinnedNormal"}) {
@@ -87,8 +88,12 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
         total.turnedUnsqueezed += last.turnedUnsqueezed;
         if (!guard) continue;
         EXPECT_EQ(last.turnedUnsqueezed, 0) << mode << " frame " << frame;
-        if (release == 0) EXPECT_EQ(last.turnedByWrinkle, 0) << mode << " frame " << frame;
-        for (const auto& [group, folded] : last.perRegion) worstExcess = std::max(worstExcess, folded.second - folded.first);
+        if (release == 0) { EXPECT_EQ(last.turnedByWrinkle, 0) << mode << " frame " << frame; }
+        for (const auto& [group, folded] : last.perRegion) {
+          worstExcess = std::max(worstExcess, folded.second - folded.first);
+          // Held down until the fold, no region has more folded triangles than bare skinning.
+          if (release == 0) { EXPECT_LE(folded.second, folded.first) << mode << " frame " << frame << " region " << group; }
+        }
       }
       std::printf(
           "%s %s, fold guard %s (foldRelease %.2f): over frames 0..48 (every 4th) region triangles folded by bare "
@@ -96,9 +101,9 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
           "depth stations capped at one frame <= %d; a region's folded triangles beyond bare skinning's <= %d\n",
           GetParam().c_str(), mode.c_str(), guard ? "on" : "off", release, total.bareFolded, total.wrinkledFolded,
           total.turnedByWrinkle, last.turnedByWrinkle, total.turnedUnsqueezed, capped, worstExcess);
-      if (guard) EXPECT_LE(total.wrinkledFolded, total.bareFolded) << mode;
+      if (guard) { EXPECT_LE(total.wrinkledFolded, total.bareFolded) << mode; }
       // Not vacuous: unguarded, the fist's creases turn triangles over.
-      if (!guard) EXPECT_GT(total.turnedUnsqueezed, 100) << mode;
+      if (!guard) { EXPECT_GT(total.turnedUnsqueezed, 100) << mode; }
     }
   }
 }

@@ -14,8 +14,6 @@ namespace {
 
 using V3 = Eigen::Vector3d;
 
-V3 at(const double* rows, int slot) { return Eigen::Map<const V3>(rows + 3 * slot); }
-
 // The largest lambda in [0, 1] with a + b x + c x^2 >= 0 on [0, lambda], given a > 0.
 double firstRootOrOne(double a, double b, double c) {
   // On [0, 1], b x >= min(b, 0) and c x^2 >= min(c, 0): when even their sum leaves a above 0, g
@@ -88,24 +86,30 @@ FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Positions& rest, const
   }
 }
 
-double FoldGuard::limitOf(int triangle, const double* frame, const double* normals, bool first_pass) const {
+double FoldGuard::limitOf(int triangle, const double* frame, bool first_pass) const {
   const std::array<int, 3>& tri = triangles_[static_cast<size_t>(triangle)];
-  const double* c0 = frame + 6 * tri[0];
-  const double* c1 = frame + 6 * tri[1];
-  const double* c2 = frame + 6 * tri[2];
+  const double* c0 = frame + kFrameStride * tri[0];
+  const double* c1 = frame + kFrameStride * tri[1];
+  const double* c2 = frame + kFrameStride * tri[2];
   const V3 p0 = Eigen::Map<const V3>(c0), d0 = Eigen::Map<const V3>(c0 + 3);
   const V3 e1 = Eigen::Map<const V3>(c1) - p0, e2 = Eigen::Map<const V3>(c2) - p0;
   const V3 f1 = Eigen::Map<const V3>(c1 + 3) - d0, f2 = Eigen::Map<const V3>(c2 + 3) - d0;
   const V3 n = e1.cross(e2);
   const double a = n.squaredNorm();
   if (!(a > 0)) return 1.0;  // degenerate
+  const V3 linear = e1.cross(f2) + f1.cross(e2), quadratic = f1.cross(f2);
   const double floor = options_.min_area_ratio * a;
-  const double lambda = firstRootOrOne(a - floor, (e1.cross(f2) + f1.cross(e2)).dot(n), f1.cross(f2).dot(n));
-  if (lambda >= 1.0) return 1.0;
+  const double against_face = firstRootOrOne(a - floor, linear.dot(n), quadratic.dot(n));
   // Folded by bare skinning itself (its face against its corners' skinned normals): left alone.
-  const V3 normalSum = at(normals, tri[0]) + at(normals, tri[1]) + at(normals, tri[2]);
+  const V3 normalSum = Eigen::Map<const V3>(c0 + 6) + Eigen::Map<const V3>(c1 + 6) + Eigen::Map<const V3>(c2 + 6);
   const double along = n.dot(normalSum);
   if (along < 0) return 1.0;
+  // Nor turned against those normals, the reference a fold is counted against: a face that bare
+  // skinning leaves leaning can turn past them while staying within 90 degrees of its bare face.
+  const double against_normals =
+      firstRootOrOne((1 - options_.min_area_ratio) * along, linear.dot(normalSum), quadratic.dot(normalSum));
+  const double lambda = std::min(against_face, against_normals);
+  if (lambda >= 1.0) return 1.0;
   // Squeezed towards that fold: its say fades out on the way there.
   const double release = options_.release_area_ratio * rest_area_[static_cast<size_t>(triangle)] * normalSum.norm();
   if (!(along < release)) return lambda;
@@ -125,16 +129,19 @@ FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const dou
   std::vector<int>& check = work.check;
   limit.assign(entries, 1.0), capped.assign(entries, 0), changed.assign(entries, 0);
   stamp.assign(triangles_.size(), -1);
-  // Per guard vertex, interleaved so a triangle corner is one read: B_v, then h_v D_v.
+  // Per guard vertex, interleaved so a triangle corner is one read: B_v, h_v D_v, the skinned normal.
   std::vector<double>& frame = work.frame;
-  frame.resize(6 * vertices_.size());
+  frame.resize(kFrameStride * vertices_.size());
   for (size_t k = 0; k < vertices_.size(); ++k)
-    for (size_t c = 0; c < 3; ++c) frame[6 * k + c] = bare[3 * k + c];
+    for (size_t c = 0; c < 3; ++c) {
+      frame[kFrameStride * k + c] = bare[3 * k + c];
+      frame[kFrameStride * k + 6 + c] = normals[3 * k + c];
+    }
   for (int pass = 0;; ++pass) {
     for (size_t k = 0; k < vertices_.size(); ++k) {
       const VertexDepth& v = vertex_depth_[k];
       const double h = v.first < 0 ? 0.0 : interpolateDepth(depths[v.first], depths[v.second], v.fraction);
-      for (size_t c = 0; c < 3; ++c) frame[6 * k + 3 + c] = h * unit[3 * k + c];
+      for (size_t c = 0; c < 3; ++c) frame[kFrameStride * k + 3 + c] = h * unit[3 * k + c];
     }
     // Pass 0 checks every triangle; later passes only those whose depths the last pass changed.
     check.clear();
@@ -151,7 +158,7 @@ FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const dou
     int turned = 0;
     for (int t : check) {
       const auto& tri = triangles_[static_cast<size_t>(t)];
-      const double lambda = limitOf(t, frame.data(), normals, pass == 0);
+      const double lambda = limitOf(t, frame.data(), pass == 0);
       if (lambda >= 1.0) continue;
       ++turned;
       for (int slot : tri) {

@@ -9,12 +9,15 @@
 // (i, j, k) has edges e(lambda) = (B_j - B_i) + lambda (h_j D_j - h_i D_i) (and likewise for k)
 // when its depths are scaled by lambda. Its orientation against the bare face n = (B_j - B_i) x
 // (B_k - B_i) is the quadratic g(lambda) = (e1 x e2) . n, with g(0) = |n|^2 > 0. A triangle is
-// turned over when g(1) < min_area_ratio |n|^2. The guard finds the largest lambda_t in [0, 1]
-// with g >= min_area_ratio |n|^2 on [0, lambda_t] and scales the depth of every depth entry the
-// triangle's corners interpolate by at most lambda_t (an entry takes the smallest over its
-// triangles); a few passes settle entries shared by triangles with different limits.
-// Triangles that bare skinning itself turns over (their bare face against the mean of their
-// corners' skinned normals) or that have no area are left alone: the wrinkle cannot unfold them.
+// turned over when g(1) < min_area_ratio |n|^2, or when its wrinkled face turns against N, the
+// sum of its corners' skinned normals (the reference a fold is counted against; a face that bare
+// skinning leaves leaning can pass it while within 90 degrees of its bare face):
+// g_N(lambda) = (e1 x e2) . N below min_area_ratio of g_N(0). The guard finds the largest lambda_t
+// in [0, 1] with both above their floors on [0, lambda_t] and scales the depth of every depth
+// entry the triangle's corners interpolate by at most lambda_t (an entry takes the smallest over
+// its triangles); a few passes settle entries shared by triangles with different limits.
+// Triangles that bare skinning itself turns over (their bare face against N) or that have no
+// area are left alone: the wrinkle cannot unfold them.
 // So that the depth does not jump in the frame where bare skinning folds a triangle (its limit
 // went from near 0 to none: the sample fist's finger creases popped from 0.04 to 0.57 mm in one
 // frame), a triangle bare skinning has squeezed below release_area_ratio of its rest area (its
@@ -61,7 +64,7 @@ struct FoldGuardResult {
 
 /// What cap() works in: sized on first use, kept between frames so a frame allocates nothing.
 struct FoldGuardWorkspace {
-  std::vector<double> frame;  // per guard vertex: B_v, then h_v D_v
+  std::vector<double> frame;  // per guard vertex: B_v, h_v D_v, the skinned normal
   std::vector<double> limit;  // per depth entry
   std::vector<char> capped, changed;
   std::vector<int> stamp, check;
@@ -90,10 +93,12 @@ class FoldGuard {
     int first = -1, second = -1;  // depth entries (-1: not a wrinkle vertex)
     double fraction = 0.0;
   };
+  static constexpr int kFrameStride = 9;  // doubles per guard vertex in the workspace's frame
   // lambda_t of triangle `triangle` (its corners index vertices(); 1 = nothing to cap) from the
-  // guard vertices' bare positions and displacements h_v D_v, 6 doubles per vertex. A triangle
-  // squeezed below the release ratio is limited on the first pass only.
-  double limitOf(int triangle, const double* frame, const double* normals, bool first_pass) const;
+  // guard vertices' bare positions, displacements h_v D_v and skinned normals, kFrameStride
+  // doubles per vertex. A triangle squeezed below the release ratio is limited on the first pass
+  // only.
+  double limitOf(int triangle, const double* frame, bool first_pass) const;
 
   std::vector<int> vertices_;
   std::vector<VertexDepth> vertex_depth_;          // per guard vertex
