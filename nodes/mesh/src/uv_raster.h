@@ -82,14 +82,17 @@ struct UvGrid {
       const int x0 = std::max(x_lo, index(left - margin, lo.x(), cell.x()) - 1);
       const int x1 = std::min(x_hi, index(right + margin, lo.x(), cell.x()) + 1);
       // Edge functions, signed by the triangle's orientation: inside when none is negative. In
-      // scalars, with the row's terms hoisted: the same arithmetic as the vector form, so the same
-      // bits, at a fraction of the cost in instrumented (fuzzing) builds.
+      // scalars, with the row's and the triangle's terms hoisted into locals: the same arithmetic
+      // as the vector form, so the same bits, at a fraction of the cost in instrumented (fuzzing)
+      // builds, where every Eigen accessor in this loop was an instrumented call.
       const double ay = py - a.y(), by = py - b.y(), cy = py - c.y();
+      const double ax = a.x(), bx = b.x(), cx = c.x(), abx = bx - ax, bcx = cx - bx, cax = ax - cx;
+      const double aby = b.y() - a.y(), bcy = c.y() - b.y(), cay = a.y() - c.y(), lox = lo.x(), cellx = cell.x();
       for (int x = x0; x <= x1; ++x) {
-        const double px = lo.x() + (x + 0.5) * cell.x();
-        const double e0 = ((b.x() - a.x()) * ay - (b.y() - a.y()) * (px - a.x())) / area;
-        const double e1 = ((c.x() - b.x()) * by - (c.y() - b.y()) * (px - b.x())) / area;
-        const double e2 = ((a.x() - c.x()) * cy - (a.y() - c.y()) * (px - c.x())) / area;
+        const double px = lox + (x + 0.5) * cellx;
+        const double e0 = (abx * ay - aby * (px - ax)) / area;
+        const double e1 = (bcx * by - bcy * (px - bx)) / area;
+        const double e2 = (cax * cy - cay * (px - cx)) / area;
         if (e0 <= 0 || e1 <= 0 || e2 <= 0) continue;
         visit(static_cast<long long>(y) * resolution + x);
       }

@@ -111,9 +111,14 @@ std::vector<int> assignTiles(const TriangleMesh& mesh, const std::vector<std::ve
     size_t k = 0;
     for (; k < static_cast<size_t>(max_tiles); ++k) {
       if (k == tiles.size()) tiles.emplace_back(cells, 0);  // an empty tile always takes the piece
+      // Counted until it is over the allowance: a piece that overlaps many tiles costs the cells
+      // it needs to be refused by each, not all its cells in every tile.
+      const std::vector<unsigned char>& tile = tiles[k];
       long long taken = 0;
-      for (long long id : own) taken += tiles[k][static_cast<size_t>(id)];
-      if (static_cast<double>(taken) <= allowed) break;
+      bool fits = true;
+      for (size_t i = 0; i < own.size() && fits; ++i)
+        fits = static_cast<double>(taken += tile[static_cast<size_t>(own[i])]) <= allowed;
+      if (fits) break;
     }
     if (k == static_cast<size_t>(max_tiles)) {  // every tile taken under it: it stays overlapping
       ++unplaced;
