@@ -1,7 +1,10 @@
 // UV locator queries against a brute-force scan measured in the same run (the ratio is the
-// counter to read), and chart / weld computation on the procedural finger and the sample hand.
+// counter to read), chart / weld computation on the procedural finger and the sample hand, and
+// building a surface projector (what mapping a drawn stroke costs first) on a finger of ~98k
+// triangles, the size of the merged sample hand.
 #include "furrow/mesh/procedural_finger.h"
 #include "furrow/mesh/read_mesh.h"
+#include "furrow/mesh/surface_strokes.h"
 #include "furrow/mesh/uv_charts.h"
 #include "furrow/mesh/uv_locator.h"
 
@@ -16,7 +19,15 @@ using namespace furrow::mesh;
 
 namespace {
 
+// 0: the procedural finger (6k triangles); 1: the sample hand if present (else 0); 2: a finger
+// of 98k triangles.
 TriangleMesh benchMesh(int which) {
+  if (which == 2) {
+    FingerOptions o;
+    o.around = 256;
+    o.along = 192;
+    return makeProceduralFinger(o).mesh;
+  }
   if (which == 1) {
     const char* src = std::getenv("FURROW_SOURCE_DIR");
     const auto path = std::filesystem::path(src ? src : ".") / "samples/assets/left.glb";
@@ -90,7 +101,31 @@ void BM_UvCharts(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(computeUvCharts(mesh));
   state.counters["triangles"] = mesh.triangleCount();
 }
-BENCHMARK(BM_UvCharts)->Arg(0)->Arg(1);
+BENCHMARK(BM_UvCharts)->Arg(0)->Arg(1)->Arg(2);
+
+// The projector's build (charts, then CGAL's AABB tree with its distance-query kd-tree) and,
+// in the same run, the charts alone: `charts_share` is the part of the build the charts take.
+void BM_SurfaceProjectorBuild(benchmark::State& state) {
+  const TriangleMesh mesh = benchMesh(2);
+  using Clock = std::chrono::steady_clock;
+  double projector = 0, charts = 0;
+  for (auto _ : state) {
+    auto t0 = Clock::now();
+    benchmark::DoNotOptimize(SurfaceProjector(mesh));
+    auto t1 = Clock::now();
+    projector += std::chrono::duration<double>(t1 - t0).count();
+    t0 = Clock::now();
+    benchmark::DoNotOptimize(computeUvCharts(mesh));
+    t1 = Clock::now();
+    charts += std::chrono::duration<double>(t1 - t0).count();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["triangles"] = mesh.triangleCount();
+  state.counters["projector_ms"] = 1e3 * projector / n;
+  state.counters["charts_ms"] = 1e3 * charts / n;
+  state.counters["charts_share"] = charts / projector;
+}
+BENCHMARK(BM_SurfaceProjectorBuild)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

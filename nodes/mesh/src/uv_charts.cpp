@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -110,19 +111,62 @@ void assignUvVertices(const Uvs& uvs, double uv_tolerance, UvCharts& r) {
   for (const auto& list : reps) r.seam_positions += list.size() > 1 ? 1 : 0;
 }
 
-using UvEdges = std::map<std::array<int, 2>, std::vector<int>>;  // UV-vertex ids lo, hi -> triangles
-using Edges3d = std::map<std::array<int, 2>, int>;               // 3-D class ids lo, hi -> use count
+using EdgeKey = std::array<int, 2>;  // vertex ids lo, hi
+
+// The triangles on each UV edge (UV-vertex ids lo, hi), grouped by edge in key order; within an
+// edge in file order (triangle, then its edge). Sorted arrays rather than a map: the 96k-triangle
+// merged hand has 290k edge uses, and a tree node per use made building charts (every surface
+// projector, every file read) spend most of its time allocating and walking the tree.
+struct UvEdges {
+  std::vector<EdgeKey> keys;  // sorted, unique
+  std::vector<int> first;     // keys.size() + 1 offsets into triangles
+  std::vector<int> triangles;
+  size_t size() const { return keys.size(); }
+  int count(size_t e) const { return first[e + 1] - first[e]; }
+  int triangle(size_t e, int i) const { return triangles[static_cast<size_t>(first[e] + i)]; }
+};
+
+// How many triangle edges use each 3-D edge (3-D class ids lo, hi), sorted by key.
+struct Edges3d {
+  std::vector<EdgeKey> keys;
+  std::vector<int> uses;
+  int usesOf(const EdgeKey& key) const {
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+    return it != keys.end() && *it == key ? uses[static_cast<size_t>(it - keys.begin())] : 0;
+  }
+};
 
 // Every triangle edge keyed in UV-vertex ids and in 3-D class ids (degenerate keys left out).
 void collectEdges(const Triangles& triangles, const UvCharts& r, UvEdges& uv_edges, Edges3d& edges_3d) {
+  std::vector<std::pair<EdgeKey, int>> uv_uses;  // (key, triangle), pushed in file order
+  std::vector<EdgeKey> uses_3d;
+  uv_uses.reserve(static_cast<size_t>(3 * triangles.rows()));
+  uses_3d.reserve(static_cast<size_t>(3 * triangles.rows()));
   for (int f = 0; f < static_cast<int>(triangles.rows()); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = triangles(f, k), b = triangles(f, (k + 1) % 3);
       const int ua = r.uv_vertex[a], ub = r.uv_vertex[b];
       const int ca = r.weld.class_id[a], cb = r.weld.class_id[b];
-      if (ua != ub) uv_edges[{std::min(ua, ub), std::max(ua, ub)}].push_back(f);
-      if (ca != cb) ++edges_3d[{std::min(ca, cb), std::max(ca, cb)}];
+      if (ua != ub) uv_uses.push_back({{std::min(ua, ub), std::max(ua, ub)}, f});
+      if (ca != cb) uses_3d.push_back({std::min(ca, cb), std::max(ca, cb)});
     }
+  std::stable_sort(uv_uses.begin(), uv_uses.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (size_t i = 0; i < uv_uses.size(); ++i) {
+    if (i == 0 || uv_uses[i].first != uv_uses[i - 1].first) {
+      uv_edges.keys.push_back(uv_uses[i].first);
+      uv_edges.first.push_back(static_cast<int>(i));
+    }
+    uv_edges.triangles.push_back(uv_uses[i].second);
+  }
+  uv_edges.first.push_back(static_cast<int>(uv_uses.size()));
+  std::sort(uses_3d.begin(), uses_3d.end());
+  for (size_t i = 0; i < uses_3d.size(); ++i) {
+    if (i == 0 || uses_3d[i] != uses_3d[i - 1]) {
+      edges_3d.keys.push_back(uses_3d[i]);
+      edges_3d.uses.push_back(0);
+    }
+    ++edges_3d.uses.back();
+  }
 }
 
 // Charts: triangles joined through shared UV edges, numbered by smallest triangle (triangle_chart,
@@ -130,9 +174,9 @@ void collectEdges(const Triangles& triangles, const UvCharts& r, UvEdges& uv_edg
 void numberCharts(int nf, const UvEdges& uv_edges, UvCharts& r) {
   std::vector<int> parent(static_cast<size_t>(nf));
   std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& [edge, tris] : uv_edges)
-    for (size_t i = 1; i < tris.size(); ++i) {
-      const int a = findRoot(parent, tris[0]), b = findRoot(parent, tris[i]);
+  for (size_t e = 0; e < uv_edges.size(); ++e)
+    for (int i = 1; i < uv_edges.count(e); ++i) {
+      const int a = findRoot(parent, uv_edges.triangle(e, 0)), b = findRoot(parent, uv_edges.triangle(e, i));
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
   r.triangle_chart.assign(static_cast<size_t>(nf), -1);
@@ -190,18 +234,18 @@ void measureCharts(const Positions& positions, const Uvs& uvs, const Triangles& 
 // is used twice or more, chained into each chart's loops; the sorted seam edges.
 void chartBoundaries(const Uvs& uvs, const Triangles& triangles, const UvEdges& uv_edges, const Edges3d& edges_3d, UvCharts& r) {
   std::vector<std::vector<BoundaryEdge>> boundary(r.charts.size());
-  std::vector<std::array<int, 2>> seams;
-  for (const auto& [edge, tris] : uv_edges) {
-    if (tris.size() != 1) continue;
-    const int f = tris[0];
+  std::vector<EdgeKey> seams;
+  for (size_t e = 0; e < uv_edges.size(); ++e) {
+    if (uv_edges.count(e) != 1) continue;
+    const EdgeKey& edge = uv_edges.keys[e];
+    const int f = uv_edges.triangle(e, 0);
     for (int k = 0; k < 3; ++k) {
       const int a = triangles(f, k), b = triangles(f, (k + 1) % 3);
       const int ua = r.uv_vertex[a], ub = r.uv_vertex[b];
       if (std::min(ua, ub) != edge[0] || std::max(ua, ub) != edge[1]) continue;
       const int ca = r.weld.class_id[a], cb = r.weld.class_id[b];
-      const std::array<int, 2> key{std::min(ca, cb), std::max(ca, cb)};
-      const auto it = edges_3d.find(key);
-      const bool on_seam = it != edges_3d.end() && it->second >= 2;
+      const EdgeKey key{std::min(ca, cb), std::max(ca, cb)};
+      const bool on_seam = edges_3d.usesOf(key) >= 2;
       if (on_seam) seams.push_back(key);
       boundary[r.triangle_chart[f]].push_back({ua, ub, on_seam});
       break;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -24,9 +25,19 @@ struct UnionFind {
   }
 };
 
+// Each coordinate goes through a full 64-bit mixer (splitmix64's finaliser): the cells of a
+// regular mesh lie on a lattice, and with a linear hash of them (XOR of products) the charts of
+// a 98k-triangle procedural finger took 119 ms (89 ms with the mixer; furrow_mesh_bench).
 struct CellHash {
+  static uint64_t mix(uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
   size_t operator()(const std::array<long long, 3>& c) const {
-    return static_cast<size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+    return static_cast<size_t>(
+        mix(mix(mix(static_cast<uint64_t>(c[0])) ^ static_cast<uint64_t>(c[1])) ^ static_cast<uint64_t>(c[2])));
   }
 };
 
@@ -49,23 +60,41 @@ WeldResult weldByPosition(const Positions& p, double tolerance) {
       if (key(order[i]) == key(order[i - 1])) uf.unite(order[i], order[i - 1]);
   } else {
     // Cell size = tolerance: partners of a vertex lie in its own or the 26 neighbouring cells.
-    // Pairs are tested in a fixed order; union-find makes the classes independent of that order.
-    std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> grid;
-    std::vector<std::array<long long, 3>> cell(static_cast<size_t>(n));
-    for (int v = 0; v < n; ++v) {
+    // The vertices sorted by cell, each cell a run of them; every pair of neighbouring cells is
+    // visited once (a cell and the 13 neighbours after it in (x, y, z) order), so a cell costs
+    // 13 lookups (27 per vertex before) and nothing is allocated per cell. Union-find makes the classes independent of
+    // the order pairs are tested in.
+    using Cell = std::array<long long, 3>;
+    std::vector<Cell> cell(static_cast<size_t>(n));
+    for (int v = 0; v < n; ++v)
       for (int k = 0; k < 3; ++k) cell[v][k] = static_cast<long long>(std::floor(p(v, k) / tolerance));
-      grid[cell[v]].push_back(v);
+    std::vector<int> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return cell[a] != cell[b] ? cell[a] < cell[b] : a < b; });
+    std::unordered_map<Cell, std::pair<int, int>, CellHash> runs;  // cell -> [begin, end) in order
+    runs.reserve(static_cast<size_t>(n));
+    for (int i = 0; i < n;) {
+      int j = i + 1;
+      while (j < n && cell[order[j]] == cell[order[i]]) ++j;
+      runs.emplace(cell[order[i]], std::pair{i, j});
+      i = j;
     }
     const double tol2 = tolerance * tolerance;
-    for (int v = 0; v < n; ++v)
-      for (long long dx = -1; dx <= 1; ++dx)
-        for (long long dy = -1; dy <= 1; ++dy)
-          for (long long dz = -1; dz <= 1; ++dz) {
-            const auto it = grid.find({cell[v][0] + dx, cell[v][1] + dy, cell[v][2] + dz});
-            if (it == grid.end()) continue;
-            for (int w : it->second)
-              if (w > v && (p.row(v) - p.row(w)).squaredNorm() <= tol2) uf.unite(v, w);
+    const auto near = [&](int v, int w) { return (p.row(v) - p.row(w)).squaredNorm() <= tol2; };
+    for (const auto& [c, run] : runs) {
+      for (int i = run.first; i < run.second; ++i)
+        for (int j = i + 1; j < run.second; ++j)
+          if (near(order[i], order[j])) uf.unite(order[i], order[j]);
+      for (long long dx = 0; dx <= 1; ++dx)
+        for (long long dy = dx == 0 ? 0 : -1; dy <= 1; ++dy)
+          for (long long dz = dx == 0 && dy == 0 ? 1 : -1; dz <= 1; ++dz) {
+            const auto it = runs.find({c[0] + dx, c[1] + dy, c[2] + dz});
+            if (it == runs.end()) continue;
+            for (int i = run.first; i < run.second; ++i)
+              for (int j = it->second.first; j < it->second.second; ++j)
+                if (near(order[i], order[j])) uf.unite(order[i], order[j]);
           }
+    }
   }
   WeldResult r;
   r.canonical.resize(static_cast<size_t>(n));
