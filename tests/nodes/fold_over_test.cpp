@@ -4,13 +4,12 @@
 // normals (the sample fist's LBS does so to ~10,000 of them near the knuckles); the wrinkle turns
 // a triangle over when its wrinkled face points against its bare face. With the skin node's fold
 // guard on, no triangle that bare skinning leaves the right way up and unsqueezed (at least
-// foldRelease of its rest area along its normals) is turned over by the wrinkle, at any frame, in
-// both wrinkle modes, and the wrinkled mesh has no more folded triangles than bare skinning; with
-// foldRelease 0 no triangle bare skinning leaves the right way up is turned at all; with the guard
-// off, thousands are. With foldRelease 0, region by region too, the wrinkled mesh has no more
-// triangles against their normals than bare skinning; with the release, the squeezed triangles it
-// lets go leave up to a few more in one region (printed). And the depth the guard leaves does not
-// jump between frames.
+// foldRelease of its rest area along its normals) is turned over by the wrinkle, against its bare
+// face or against its normals, at any frame, in both wrinkle modes, and the wrinkled mesh has no
+// more folded triangles than bare skinning; with foldRelease 0 no triangle bare skinning leaves
+// the right way up is turned at all; with the guard off, thousands are. With foldRelease 0, region by region too, the wrinkled
+// mesh has no more triangles against their normals than bare skinning; with the release, the squeezed triangles it lets go leave
+// up to a few more in one region (printed). And the depth the guard leaves does not jump between frames.
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/nodes/builtin.h>
 #include <furrow/nodes/objects.h>
@@ -32,6 +31,7 @@ struct FlipCounts {
   int wrinkledFolded = 0;    // the same count on the wrinkled mesh
   int turnedByWrinkle = 0;   // right way up in bare skinning, turned over by the wrinkle
   int turnedUnsqueezed = 0;  // of those, the ones bare skinning keeps above the release share of their rest area
+  int foldedUnsqueezed = 0;  // right way up and unsqueezed in bare skinning, against the normals wrinkled
   std::map<int, std::pair<int, int>> perRegion;  // group -> (bare folded, wrinkled folded)
 };
 
@@ -55,6 +55,7 @@ FlipCounts countFlips(const merge::MergedMesh& m, const PosedMeshObject& wrinkle
     counts.wrinkledFolded += wrinkledFolded;
     counts.turnedByWrinkle += turned;
     counts.turnedUnsqueezed += turned && !squeezed;
+    counts.foldedUnsqueezed += !bareFolded && wrinkledFolded && !squeezed;
     auto& region = counts.perRegion[origin.index];
     region.first += bareFolded, region.second += wrinkledFolded;
   }
@@ -88,6 +89,7 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
         total.turnedUnsqueezed += last.turnedUnsqueezed;
         if (!guard) continue;
         EXPECT_EQ(last.turnedUnsqueezed, 0) << mode << " frame " << frame;
+        EXPECT_EQ(last.foldedUnsqueezed, 0) << mode << " frame " << frame;
         if (release == 0) { EXPECT_EQ(last.turnedByWrinkle, 0) << mode << " frame " << frame; }
         for (const auto& [group, folded] : last.perRegion) {
           worstExcess = std::max(worstExcess, folded.second - folded.first);
