@@ -115,8 +115,9 @@ using EdgeKey = std::array<int, 2>;  // vertex ids lo, hi
 
 // The triangles on each UV edge (UV-vertex ids lo, hi), grouped by edge in key order; within an
 // edge in file order (triangle, then its edge). Sorted arrays rather than a map: the 96k-triangle
-// merged hand has 290k edge uses, and a tree node per use made building charts (every surface
-// projector, every file read) spend most of its time allocating and walking the tree.
+// merged hand has 290k edge uses, and a tree node with its own vector per edge made building
+// charts (every surface projector, every file read) spend most of its time allocating and
+// walking the tree.
 struct UvEdges {
   std::vector<EdgeKey> keys;  // sorted, unique
   std::vector<int> first;     // keys.size() + 1 offsets into triangles
