@@ -1,4 +1,4 @@
-"""furrow.SurfaceProjector and furrow.lines on the sample rig: strokes drawn on the surface become
+"""furrow.SurfaceProjector, furrow.UvLocator and furrow.lines on the sample rig: strokes drawn on the surface become
 lines, mirror equals `furrow lines mirror`, edits are refused with the kernel's message."""
 import json
 import os
@@ -39,6 +39,25 @@ class Lines(unittest.TestCase):
             self.assertLess(error, 1e-9, self.records[index]["name"])
             self.assertLess(mapped["max_distance"], 1e-9)
             self.assertEqual(mapped["chart"], self.charts[index])
+
+    def test_a_uv_locator_places_points_as_the_projector_does(self):
+        # The merged mesh (what the Blender overlay locates the lines on): every line's points and
+        # points between them, located by both, give the same triangles and weights; a point
+        # outside the layout still gets its nearest triangle; bad arrays are refused.
+        merged = self.g.mesh("skin.mesh")
+        locator = furrow.UvLocator(merged.uvs, merged.triangles)
+        projector = furrow.SurfaceProjector(merged.positions, merged.uvs, merged.triangles)
+        points = np.concatenate([np.array(r["points"]) for r in self.records])
+        points = np.concatenate([points, 0.5 * (points[1:] + points[:-1]), [[-5.0, -5.0]]])
+        ours, theirs = locator.locate(points), projector.locate(points)
+        np.testing.assert_array_equal(ours["triangle"], theirs["triangle"])
+        np.testing.assert_array_equal(ours["barycentric"], theirs["barycentric"])
+        self.assertGreater(ours["barycentric"].min(), -1e-12)
+        np.testing.assert_allclose(ours["barycentric"].sum(axis=1), 1.0, atol=1e-12)
+        with self.assertRaises(furrow.StrokeError):
+            furrow.UvLocator(merged.uvs, np.array([[0, 1, len(merged.uvs)]]))
+        with self.assertRaises(furrow.StrokeError):
+            locator.locate(np.array([[np.nan, 0.5]]))
 
     def test_added_strokes_get_uv_points_defaults_and_the_authored_joints_of_finger_creases(self):
         # Every line removed, then drawn again from its lifted 3-D points with no joint given.

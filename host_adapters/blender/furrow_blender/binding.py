@@ -220,8 +220,9 @@ class Binding:
     def overlay_segments(self, samples_per_segment=8):
         """The rig's lines on the mesh as it is now, for drawing: (2k, 3) float32 armature-space
         end points of k segments (GPU 'LINES'). Each line's UV polyline, subdivided, is located
-        once per topology on the merged mesh's UV layout (triangle + barycentric,
-        SurfaceProjector.locate) and interpolated on the current (posed, wrinkled) positions."""
+        once per topology on the merged mesh's UV layout (triangle + barycentric, a
+        furrow.UvLocator: no 3-D tree or charts to build) and interpolated on the current (posed,
+        wrinkled) positions."""
         m = self.mesh()
         key = (m.vertex_count, m.triangle_count, len(self.lines()), repr(self.lines()))
         if self._overlay_key != key:
@@ -234,13 +235,13 @@ class Binding:
         return self.armature_positions(points[pairs.ravel()]).reshape(-1, 3)
 
     def _locate_lines(self, m, samples_per_segment):
-        projector = furrow.SurfaceProjector(m.positions, m.uvs, m.triangles)
+        locator = furrow.UvLocator(m.uvs, m.triangles)
         triangles, barycentric, pairs, start = [], [], [], 0
         for record in self.lines():
             uv = np.asarray(record["points"], dtype=float)
             t = np.linspace(0.0, 1.0, samples_per_segment, endpoint=False)
             dense = np.concatenate([a + t[:, None] * (b - a) for a, b in zip(uv[:-1], uv[1:])] + [uv[-1:]])
-            located = projector.locate(dense)
+            located = locator.locate(dense)
             triangles.append(located["triangle"])
             barycentric.append(located["barycentric"])
             pairs.extend((start + i, start + i + 1) for i in range(len(dense) - 1))

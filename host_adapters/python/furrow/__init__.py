@@ -33,10 +33,10 @@ _preload_bundled_libraries()
 
 from ._furrow import (  # noqa: E402
     ComputeError, Error, Graph, GraphError, Mesh, Node, Object, Plug, PluginError, RigLoadError,
-    StrokeError, SurfaceProjector, describe_node_type, line_fields, load_rig, load_rig_text, node_types,
-    sdk_version, _bench_eval_frames)
+    StrokeError, SurfaceProjector, UvLocator, describe_node_type, line_fields, load_rig, load_rig_text,
+    node_types, sdk_version, _bench_eval_frames)
 from . import lines  # noqa: E402
 
 __all__ = ["ComputeError", "Error", "Graph", "GraphError", "Mesh", "Node", "Object", "Plug",
-           "PluginError", "RigLoadError", "StrokeError", "SurfaceProjector", "describe_node_type",
+           "PluginError", "RigLoadError", "StrokeError", "SurfaceProjector", "UvLocator", "describe_node_type",
            "line_fields", "lines", "load_rig", "load_rig_text", "node_types", "sdk_version"]

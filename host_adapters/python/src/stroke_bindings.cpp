@@ -62,6 +62,38 @@ py::dict pointDict(const mesh::SurfacePoint& p) {
 }
 
 // The projector with the mesh it was built on (for lift) and a chart locator built on first use.
+// Per UV point, UvLocator::nearest among the triangles labelled `label` (-1: any): {'triangle'
+// (n,), 'barycentric' (n, 3)}. Shared by SurfaceProjector.locate and UvLocator.locate.
+py::dict locateAll(const mesh::UvLocator& locator, const Doubles& uv_points, int label) {
+  const auto m = matrixOf<mesh::Uvs>(uv_points, 2, "locate: UV points");
+  const auto n = static_cast<py::ssize_t>(m.rows());
+  py::array_t<int> triangle(n);
+  py::array_t<double> barycentric({n, py::ssize_t(3)});
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const auto at = locator.nearest(m.row(i).transpose(), label);
+    if (!at) throw StrokeError("locate: no UV triangle of chart " + std::to_string(label));
+    triangle.mutable_at(i) = at->triangle;
+    for (int j = 0; j < 3; ++j) barycentric.mutable_at(i, j) = at->barycentric[j];
+  }
+  py::dict d;
+  d["triangle"] = triangle, d["barycentric"] = barycentric;
+  return d;
+}
+
+// UV queries alone (no 3-D tree, no charts): what a host needs to place UV polylines on a mesh
+// whose positions change, e.g. the Blender add-on's line overlay after every topology change.
+class Locator {
+ public:
+  Locator(const Doubles& uvs, const py::array_t<int, py::array::c_style | py::array::forcecast>& triangles)
+      : locator_(refusing([&] {
+          return mesh::UvLocator(matrixOf<mesh::Uvs>(uvs, 2, "uvs"), matrixOf<mesh::Triangles>(triangles, 3, "triangles"));
+        })) {}
+  py::dict locate(const Doubles& uv_points) const { return locateAll(locator_, uv_points, -1); }
+
+ private:
+  mesh::UvLocator locator_;
+};
+
 class Projector {
  public:
   Projector(const Doubles& positions, const Doubles& uvs,
@@ -119,23 +151,9 @@ class Projector {
   }
 
   // Per UV point, the nearest UV triangle of `chart` (-1: any) and the barycentric coordinates of
-  // the nearest point in it (UvLocator::nearest): what lift interpolates, for a host that
-  // re-evaluates the points on posed positions of the same topology.
-  py::dict locate(const Doubles& uv_points, int chart) {
-    const auto m = matrixOf<mesh::Uvs>(uv_points, 2, "locate: UV points");
-    const auto n = static_cast<py::ssize_t>(m.rows());
-    py::array_t<int> triangle(n);
-    py::array_t<double> barycentric({n, py::ssize_t(3)});
-    for (py::ssize_t i = 0; i < n; ++i) {
-      const auto at = chartLocator().nearest(m.row(i).transpose(), chart);
-      if (!at) throw StrokeError("locate: no UV triangle of chart " + std::to_string(chart));
-      triangle.mutable_at(i) = at->triangle;
-      for (int j = 0; j < 3; ++j) barycentric.mutable_at(i, j) = at->barycentric[j];
-    }
-    py::dict d;
-    d["triangle"] = triangle, d["barycentric"] = barycentric;
-    return d;
-  }
+  // the nearest point in it: what lift interpolates, for a host that re-evaluates the points on
+  // posed positions of the same topology.
+  py::dict locate(const Doubles& uv_points, int chart) { return locateAll(chartLocator(), uv_points, chart); }
 
   double distanceLimit(double max_distance) const {
     mesh::SurfaceStrokeOptions options;
@@ -189,6 +207,13 @@ void bindStrokes(py::module_& m) {
       .def("distance_limit", &Projector::distanceLimit, py::arg("max_distance") = 0.0)
       .def_property_readonly("bounding_box_diagonal", &Projector::diagonal)
       .def_property_readonly("chart_count", &Projector::chartCount);
+
+  py::class_<Locator>(m, "UvLocator", "Nearest-UV-triangle queries on one UV layout (furrow/mesh/uv_locator.h).")
+      .def(py::init<const Doubles&, const py::array_t<int, py::array::c_style | py::array::forcecast>&>(), py::arg("uvs"),
+           py::arg("triangles"), "Builds the UV grid (copied in): uvs (N, 2), triangles (F, 3).")
+      .def("locate", &Locator::locate, py::arg("uv_points"),
+           "UV points (n, 2) -> {'triangle' (n,), 'barycentric' (n, 3)}: the nearest UV triangle, as "
+           "SurfaceProjector.locate with chart -1.");
 }
 
 }  // namespace furrow::python
