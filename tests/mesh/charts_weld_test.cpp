@@ -7,6 +7,7 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <random>
 #include <set>
 
 using namespace furrow::mesh;
@@ -25,6 +26,53 @@ TEST(MeshWeld, ClassesAreTransitiveAndNumberedBySmallestMember) {
   const WeldResult exact = weldByPosition(p, 0.0);
   EXPECT_EQ(exact.class_count, 5);
   EXPECT_THROW(weldByPosition(p, -1.0), std::invalid_argument);
+}
+
+// Brute force: every pair within the tolerance joined, classes numbered by smallest member.
+std::vector<int> bruteForceWeld(const Positions& p, double tolerance) {
+  const int n = static_cast<int>(p.rows());
+  std::vector<int> parent(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) parent[v] = v;
+  const auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v];
+    return v;
+  };
+  for (int v = 0; v < n; ++v)
+    for (int w = v + 1; w < n; ++w)
+      if ((p.row(v) - p.row(w)).squaredNorm() <= tolerance * tolerance) {
+        const int a = find(v), b = find(w);
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+  std::vector<int> canonical(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) canonical[v] = find(v);
+  return canonical;
+}
+
+// Clusters of points (duplicates, partners just inside and just outside the tolerance) at
+// scales and offsets from the unit box to coordinates near 1e300, with tolerances from 1e-3 of
+// the extent down to far below a cell coordinate's range (p / tolerance once overflowed a long
+// long: a fuzzed OBJ far from the origin against its size). Seeded; against brute force.
+TEST(MeshWeld, AgreesWithBruteForceAtEveryScaleAndOffset) {
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int cases = 0;
+  for (const double scale : {1e-3, 1.0, 1e6, 1e150})
+    for (const double offset : {0.0, 1e3, 1e12, 1e20})
+      for (const double relative_tolerance : {1e-3, 1e-9, 1e-16, 1e-25}) {
+        const double tolerance = relative_tolerance * scale;
+        Positions p(60, 3);
+        for (int v = 0; v < 20; ++v) p.row(v) = Eigen::RowVector3d(unit(rng), unit(rng), unit(rng)) * scale;
+        for (int v = 20; v < 60; ++v) {
+          const Eigen::RowVector3d direction = Eigen::RowVector3d(unit(rng), unit(rng), unit(rng)).normalized();
+          const double step = v % 4 == 0 ? 0.0 : v % 4 == 1 ? 0.5 : v % 4 == 2 ? 0.999 : 1.5;  // of the tolerance
+          p.row(v) = p.row(v % 20) + step * tolerance * direction;
+        }
+        p.col(0).array() += offset * scale;
+        EXPECT_EQ(weldByPosition(p, tolerance).canonical, bruteForceWeld(p, tolerance))
+            << "scale " << scale << " offset " << offset << " tolerance " << tolerance;
+        ++cases;
+      }
+  EXPECT_EQ(cases, 64);
 }
 
 TEST(MeshWeld, JitterBelowToleranceIsWeldedAboveIsNot) {

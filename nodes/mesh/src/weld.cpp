@@ -58,16 +58,24 @@ WeldResult weldByPosition(const Positions& p, double tolerance) {
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
     for (size_t i = 1; i < order.size(); ++i)
       if (key(order[i]) == key(order[i - 1])) uf.unite(order[i], order[i - 1]);
-  } else {
-    // Cell size = tolerance: partners of a vertex lie in its own or the 26 neighbouring cells.
-    // The vertices sorted by cell, each cell a run of them; every pair of neighbouring cells is
-    // visited once (a cell and the 13 neighbours after it in (x, y, z) order), so a cell costs
-    // 13 lookups (27 per vertex before) and nothing is allocated per cell. Union-find makes the classes independent of
-    // the order pairs are tested in.
+  } else if (n > 0) {
+    // Cells at least the tolerance wide, so the partners of a vertex lie in its own or the 26
+    // neighbouring cells. The vertices sorted by cell, each cell a run of them; every pair of
+    // neighbouring cells is visited once (a cell and the 13 neighbours after it in (x, y, z)
+    // order), so a cell costs 13 lookups (27 per vertex before) and nothing is allocated per
+    // cell. Union-find makes the classes independent of the order pairs are tested in.
+    // Cells are counted from the lowest corner and are at least 2^-39 of the half extent, so a
+    // cell coordinate stays below 2^40 whatever the coordinates (p / tolerance overflowed a long
+    // long for a mesh far from the origin against its size: found by furrow_fuzz_obj_reader);
+    // halves keep p - lo finite. The 1.001 keeps a pair within the tolerance in neighbouring
+    // cells despite the division's rounding (below 1e-3 of a cell at 2^40).
     using Cell = std::array<long long, 3>;
+    const Eigen::RowVector3d half_lo = 0.5 * p.colwise().minCoeff(), half_hi = 0.5 * p.colwise().maxCoeff();
+    const double cell_size = 1.001 * std::max(tolerance, 0x1p-39 * (half_hi - half_lo).maxCoeff());
     std::vector<Cell> cell(static_cast<size_t>(n));
     for (int v = 0; v < n; ++v)
-      for (int k = 0; k < 3; ++k) cell[v][k] = static_cast<long long>(std::floor(p(v, k) / tolerance));
+      for (int k = 0; k < 3; ++k)
+        cell[v][k] = static_cast<long long>(std::floor(2.0 * ((0.5 * p(v, k) - half_lo[k]) / cell_size)));
     std::vector<int> order(static_cast<size_t>(n));
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return cell[a] != cell[b] ? cell[a] < cell[b] : a < b; });
