@@ -111,6 +111,23 @@ TEST(MeshUvLocator, NearestAgreesWithBruteForceAndRespectsLabels) {
   }
 }
 
+// Query points far outside the layout (up to 1e300 away, where a cell index no int holds) find
+// the nearest triangle as brute force does (the cell was cast to int before it was clamped).
+TEST(MeshUvLocator, FarPointsFindTheirNearestTriangle) {
+  const TriangleMesh mesh = makeProceduralFinger().mesh;
+  const UvLocator locator(mesh.uvs, mesh.triangles);
+  for (const double far : {1e3, 1e12, 1e30, 1e300})
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(far, 0.5), Eigen::Vector2d(-far, -far), Eigen::Vector2d(0.3, far)}) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int f = 0; f < mesh.triangleCount(); ++f) best = std::min(best, bruteDistance(mesh, f, p));
+      const auto hit = locator.nearest(p);
+      ASSERT_TRUE(hit) << p.transpose();
+      ASSERT_GE(hit->triangle, 0);
+      // At 1e300 the squared distances overflow for both: only the answer's existence is checked.
+      if (std::isfinite(best)) { EXPECT_NEAR(hit->distance, best, 1e-12 * best) << p.transpose(); }
+    }
+}
+
 TEST(MeshUvLocator, LabelRestrictsLocate) {
   const TriangleMesh mesh = makeProceduralFinger().mesh;
   const UvCharts charts = computeUvCharts(mesh);

@@ -42,8 +42,9 @@ UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int
   }
   Eigen::Vector2d extent = (hi - lo).cwiseMax(1e-12 * std::max(1.0, (hi - lo).maxCoeff()));
   const double cells = std::max(1.0, options.cells_per_triangle * usable);
-  nx_ = std::clamp(static_cast<int>(std::ceil(std::sqrt(cells * extent.x() / extent.y()))), 1, 4096);
-  ny_ = std::clamp(static_cast<int>(std::ceil(cells / nx_)), 1, 4096);
+  // Clamped in double, then cast: a huge mesh of extreme aspect would overflow an int first.
+  nx_ = static_cast<int>(std::clamp(std::ceil(std::sqrt(cells * extent.x() / extent.y())), 1.0, 4096.0));
+  ny_ = static_cast<int>(std::clamp(std::ceil(cells / nx_), 1.0, 4096.0));
   origin_ = lo;
   cell_size_ = Eigen::Vector2d(extent.x() / nx_, extent.y() / ny_);
   // Two passes (count, fill) into one flat array; triangles enter cells in index order.
@@ -71,9 +72,16 @@ UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int
   }
 }
 
+namespace {
+// floor(t) clamped to [0, n - 1], compared in double before the cast: a query point far outside
+// the layout (a UV of 1e30) gives a t no int holds, and casting first is undefined behaviour.
+// NaN gives 0.
+int clampedCell(double t, int n) { return t >= n - 1 ? n - 1 : t >= 0 ? static_cast<int>(t) : 0; }
+}  // namespace
+
 void UvLocator::cellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int& x0, int& y0, int& x1, int& y1) const {
   // Widened by one cell's rounding so that points on a cell border find triangles on both sides.
-  auto index = [](double t, int n) { return std::clamp(static_cast<int>(std::floor(t)), 0, n - 1); };
+  auto index = [](double t, int n) { return clampedCell(t, n); };
   x0 = index((lo.x() - origin_.x()) / cell_size_.x() - 1e-9, nx_);
   y0 = index((lo.y() - origin_.y()) / cell_size_.y() - 1e-9, ny_);
   x1 = index((hi.x() - origin_.x()) / cell_size_.x() + 1e-9, nx_);
@@ -149,8 +157,7 @@ std::optional<UvLocation> UvLocator::nearest(const Eigen::Vector2d& p, int label
   if (auto hit = locate(p, label)) return hit;
   if (cell_triangles_.empty()) return std::nullopt;
   const Eigen::Vector2d rel = (p - origin_).cwiseQuotient(cell_size_);
-  const int cx = std::clamp(static_cast<int>(std::floor(rel.x())), 0, nx_ - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor(rel.y())), 0, ny_ - 1);
+  const int cx = clampedCell(rel.x(), nx_), cy = clampedCell(rel.y(), ny_);
   std::optional<UvLocation> best;
   for (int r = 0;; ++r) {
     const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
