@@ -79,25 +79,33 @@ TEST(RegionGenerator, StrokeThroughItsOwnPoint) {
 
 // Found by the same fuzz run after that fix (regressions/region_pipeline/
 // stroke_through_its_point_off_by_ulps.json): a stroke whose fifth point lies 8.7e-15 from its
-// second. The later one is noded onto the earlier (within 1e-12), so the two are one point.
+// second; and by a later run (stroke_end_on_its_point_off_by_ulps.json): a stroke whose END lies
+// 1.4e-13 from its second point (an end was never attached to its own line). The later point is
+// noded onto the earlier (within 1e-12), so no two points of a stroke are an ulp apart.
 TEST(RegionGenerator, StrokeThroughItsOwnPointOffByUlps) {
-  WrinkleLine l = test::line("l[",
-                             {{0.7973821688452494, 0.6497540223212774},
-                              {0.7894619350374566, 0.6675253432535185},
-                              {0.7755939268992375, 0.656372497545869706523},
-                              {0.789471934031688452494, 0.6497545869704136},
-                              {0.7894619350374656, 0.6675253432535185},
-                              {0.77559392689974656, 0.6475253432535185},
-                              {0.7755939268992372, 0.6563700000001625696513}},
-                             0.004012881459198582, 0.33);
-  l.h0 = 8.798829720452176e-05;
-  const LineSet set = validateLines({l});
-  const auto& p = set.lines[0].points;
-  for (size_t a = 0; a < p.size(); ++a)
-    for (size_t b = a + 2; b < p.size(); ++b)
-      EXPECT_TRUE(p[a] == p[b] || (p[a] - p[b]).norm() > 1e-12) << a << " and " << b << " are distinct points an ulp apart";
-  const test::SetResult r = test::checkLineSet({l}, 2000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  const std::vector<std::vector<Eigen::Vector2d>> strokes = {{{0.7973821688452494, 0.6497540223212774},
+                                                              {0.7894619350374566, 0.6675253432535185},
+                                                              {0.7755939268992375, 0.656372497545869706523},
+                                                              {0.789471934031688452494, 0.6497545869704136},
+                                                              {0.7894619350374656, 0.6675253432535185},
+                                                              {0.77559392689974656, 0.6475253432535185},
+                                                              {0.7755939268992372, 0.6563700000001625696513}},
+                                                             {{0.7973821688452494, 0.6193403746504136},
+                                                              {0.7894619350374656, 0.6675253432535185},
+                                                              {0.7700001438295437, 0.656372497545869706523},
+                                                              {0.789471934031688452494, 0.6497545869704136},
+                                                              {0.7894619350374656, 0.6675253432536563700000001625696513}}};
+  for (const auto& points : strokes) {
+    WrinkleLine l = test::line("l[", points, 0.004012881459198582, 0.33);
+    l.h0 = 8.798829720452176e-05;
+    const LineSet set = validateLines({l});
+    const auto& p = set.lines[0].points;
+    for (size_t a = 0; a < p.size(); ++a)
+      for (size_t b = a + 2; b < p.size(); ++b)
+        EXPECT_TRUE(p[a] == p[b] || (p[a] - p[b]).norm() > 1e-12) << a << " and " << b << " are distinct points an ulp apart";
+    const test::SetResult r = test::checkLineSet({l}, 2000);
+    EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  }
 }
 
 // Exactly collinear interior points, and lines of different reach sharing an end point.

@@ -203,11 +203,23 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
       }
       if (is_end && end_owners[key].size() > 1) continue;
       const Vector2d* best_v = nullptr;
+      const Vector2d* own_v = nullptr;  // the last end on an earlier vertex of its own line
       int best_v_line = -1, best_k = -1;
-      double best_vd = INFINITY, best_d = INFINITY, best_t = 0.0;
+      double best_vd = INFINITY, best_d = INFINITY, best_t = 0.0, own_d = INFINITY;
       grid.visitBox(p.array() - r, p.array() + r, [&](int k) {
         const auto& g = grid.segments()[k];
-        if (is_end && g.line == i) return;  // jitter at a stroke's end is not a junction
+        if (is_end && g.line == i) {
+          // Jitter at a stroke's end is not a junction, except that an end within 1e-12 of a
+          // vertex of its own beyond its neighbour is that vertex (a stroke returning onto its own
+          // point: two points an ulp apart with segments through both would cross in the remesh;
+          // found by furrow_fuzz_region_pipeline, its end 1.4e-13 from its second point).
+          for (const Vector2d* v : {&g.a, &g.b}) {
+            const int v_index = g.segment + (v == &g.b ? 1 : 0);
+            const double dv = (*v - p).norm();
+            if (j == n - 1 && v_index < j - 1 && dv <= 1e-12 && dv < own_d) own_d = dv, own_v = v;
+          }
+          return;
+        }
         if (g.a == p || g.b == p) {
           // An end exactly on another line's vertex (a branch drawn from a point of the line, as
           // a DCC's snapping draws it) is a T-junction there, as one within the tolerance is.
@@ -231,6 +243,12 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
         const double d = pointSegmentDistance(p, g.a, g.b, &t);
         if (d <= r && d < best_d && (g.a - p).norm() > r && (g.b - p).norm() > r) best_d = d, best_k = k, best_t = t;
       });
+      if (own_v) {  // onto its own earlier vertex (where it went, if it moved itself)
+        const auto target = interior_moved.find({own_v->x(), own_v->y()});
+        lines[i].points[j] = target != interior_moved.end() ? target->second : *own_v;
+        moved[key] = lines[i].points[j];
+        continue;
+      }
       if (best_v && !is_end) {  // onto the other vertex (where it went, if it moved itself)
         const auto target = interior_moved.find({best_v->x(), best_v->y()});
         lines[i].points[j] = target != interior_moved.end() ? target->second : *best_v;
