@@ -1,5 +1,7 @@
 #include "furrow/mesh/uv_locator.h"
 
+#include "grid_cell.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -72,20 +74,12 @@ UvLocator::UvLocator(const Uvs& uvs, const Triangles& triangles, std::vector<int
   }
 }
 
-namespace {
-// floor(t) clamped to [0, n - 1], compared in double before the cast: a query point far outside
-// the layout (a UV of 1e30) gives a t no int holds, and casting first is undefined behaviour.
-// NaN gives 0.
-int clampedCell(double t, int n) { return t >= n - 1 ? n - 1 : t >= 0 ? static_cast<int>(t) : 0; }
-}  // namespace
-
 void UvLocator::cellRange(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, int& x0, int& y0, int& x1, int& y1) const {
   // Widened by one cell's rounding so that points on a cell border find triangles on both sides.
-  auto index = [](double t, int n) { return clampedCell(t, n); };
-  x0 = index((lo.x() - origin_.x()) / cell_size_.x() - 1e-9, nx_);
-  y0 = index((lo.y() - origin_.y()) / cell_size_.y() - 1e-9, ny_);
-  x1 = index((hi.x() - origin_.x()) / cell_size_.x() + 1e-9, nx_);
-  y1 = index((hi.y() - origin_.y()) / cell_size_.y() + 1e-9, ny_);
+  x0 = detail::clampedCell((lo.x() - origin_.x()) / cell_size_.x() - 1e-9, nx_);
+  y0 = detail::clampedCell((lo.y() - origin_.y()) / cell_size_.y() - 1e-9, ny_);
+  x1 = detail::clampedCell((hi.x() - origin_.x()) / cell_size_.x() + 1e-9, nx_);
+  y1 = detail::clampedCell((hi.y() - origin_.y()) / cell_size_.y() + 1e-9, ny_);
 }
 
 bool UvLocator::barycentric(int f, const Eigen::Vector2d& p, Eigen::Vector3d& out) const {
@@ -157,7 +151,7 @@ std::optional<UvLocation> UvLocator::nearest(const Eigen::Vector2d& p, int label
   if (auto hit = locate(p, label)) return hit;
   if (cell_triangles_.empty()) return std::nullopt;
   const Eigen::Vector2d rel = (p - origin_).cwiseQuotient(cell_size_);
-  const int cx = clampedCell(rel.x(), nx_), cy = clampedCell(rel.y(), ny_);
+  const int cx = detail::clampedCell(rel.x(), nx_), cy = detail::clampedCell(rel.y(), ny_);
   std::optional<UvLocation> best;
   for (int r = 0;; ++r) {
     const int x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;

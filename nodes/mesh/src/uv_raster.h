@@ -5,6 +5,8 @@
 
 #include "furrow/mesh/types.h"
 
+#include "grid_cell.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,10 +29,7 @@ struct UvGrid {
   int resolution = 1;
 
   /// The cell of x along one axis, clamped to the grid in double before the cast.
-  int index(double x, double origin, double size) const {
-    const double q = std::floor((x - origin) / size);
-    return q >= resolution - 1 ? resolution - 1 : q >= 0 ? static_cast<int>(q) : 0;
-  }
+  int index(double x, double origin, double size) const { return clampedCell(std::floor((x - origin) / size), resolution); }
 
   /// An upper bound of the cells forEachCoveredCell scans for the triangles, summed: per triangle
   /// its area in cells plus its width in cells plus four per row it spans, at most its bounding

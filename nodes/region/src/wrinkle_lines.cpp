@@ -243,16 +243,12 @@ Splits attachToSegments(std::vector<WrinkleLine>& lines, double tol, std::vector
         const double d = pointSegmentDistance(p, g.a, g.b, &t);
         if (d <= r && d < best_d && (g.a - p).norm() > r && (g.b - p).norm() > r) best_d = d, best_k = k, best_t = t;
       });
-      if (own_v) {  // onto its own earlier vertex (where it went, if it moved itself)
-        const auto target = interior_moved.find({own_v->x(), own_v->y()});
-        lines[i].points[j] = target != interior_moved.end() ? target->second : *own_v;
-        moved[key] = lines[i].points[j];
-        continue;
-      }
-      if (best_v && !is_end) {  // onto the other vertex (where it went, if it moved itself)
-        const auto target = interior_moved.find({best_v->x(), best_v->y()});
-        lines[i].points[j] = target != interior_moved.end() ? target->second : *best_v;
-        interior_moved[key] = lines[i].points[j];
+      // Noded onto an earlier vertex (an interior vertex onto any line's, the last end onto its
+      // own line's): where that vertex went, if it moved itself.
+      if (const Vector2d* onto = is_end ? own_v : best_v) {
+        const auto target = interior_moved.find({onto->x(), onto->y()});
+        lines[i].points[j] = target != interior_moved.end() ? target->second : *onto;
+        (is_end ? moved : interior_moved)[key] = lines[i].points[j];
         continue;
       }
       if (best_v) {
