@@ -3,7 +3,9 @@
 // linear blend skinning of the same merged mesh (the kernel alone, skinning matrices precomputed,
 // output buffers reused), interleaved in one loop and timed in thread CPU time. Two rigs:
 // samples/hand_rig.json (the fist, frames 0-48) and samples/body_rig.json (body_bend, frames 0-24).
-// Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard). Skips without the asset.
+// Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard). Each wrinkle mode of the
+// hand (the rig's restSpace, skinnedNormal, posedDistance), the body in restSpace and
+// posedDistance. Skips without the asset.
 //
 // BM_SampleRigBind: the bind of the sample hand rig (lines -> voronoiRegion -> remesh -> merge, the
 // mesh already read) from a freshly loaded graph, with merge.distance = skin (the default, region
@@ -35,13 +37,14 @@ std::string meshSourceOf(const graph::Graph& g) {
   return "";
 }
 
-void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame) {
+void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame, const char* mode) {
   const std::filesystem::path rig = std::filesystem::path(FURROW_SOURCE_DIR "/samples") / rigFile;
   if (!std::filesystem::exists(std::filesystem::path(FURROW_SOURCE_DIR "/samples/assets") / asset)) {
     state.SkipWithError((std::string("samples/assets/") + asset + " missing: run samples/fetch_sample.sh").c_str());
     return;
   }
   auto g = graph::loadRig(rig, nodes::builtinRegistry());
+  g->setValue("deformer.mode", std::string(mode));
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto skeleton = g->getObject<nodes::SkeletonObject>(meshSourceOf(*g) + ".skeleton");
   const mesh::TriangleMesh& m = merged->merged.mesh;
@@ -104,6 +107,22 @@ void BM_SampleRigBind(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_SampleRigBind)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, hand, "hand_rig.json", "left.glb", 48)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_RigFrameVersusBareLbs, body, "body_rig.json", "body.glb", 24)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+// Each rig and wrinkle mode (name, rig, asset, last frame, mode), registered with the same settings.
+struct RigFrameCase {
+  const char *name, *rig, *asset;
+  int lastFrame;
+  const char* mode;
+};
+const bool kRigFramesRegistered = [] {
+  for (const RigFrameCase& c : {RigFrameCase{"hand", "hand_rig.json", "left.glb", 48, "restSpace"},
+                                {"hand_skinnedNormal", "hand_rig.json", "left.glb", 48, "skinnedNormal"},
+                                {"hand_posedDistance", "hand_rig.json", "left.glb", 48, "posedDistance"},
+                                {"body", "body_rig.json", "body.glb", 24, "restSpace"},
+                                {"body_posedDistance", "body_rig.json", "body.glb", 24, "posedDistance"}})
+    benchmark::RegisterBenchmark((std::string("BM_RigFrameVersusBareLbs/") + c.name).c_str(), BM_RigFrameVersusBareLbs, c.rig,
+                                 c.asset, c.lastFrame, c.mode)
+        ->Unit(benchmark::kMicrosecond)
+        ->MinTime(2.0);
+  return true;
+}();
 BENCHMARK_MAIN();

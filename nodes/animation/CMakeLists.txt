@@ -14,6 +14,7 @@ furrow_add_library(NAME animation
     src/wrinkle_displacement.cpp
     src/wrinkle_morph_targets.cpp
     src/fold_guard.cpp
+    src/posed_distance.cpp
     src/frame_evaluator.cpp
   PUBLIC_DEPS Furrow::mesh
   PRIVATE_DEPS Furrow::profile nlohmann_json::nlohmann_json)

@@ -37,6 +37,14 @@ cmp "$out/eval/fist.glb" "$out/demo/hand_fist.glb"
 for f in 0046 0047 0048; do [ -s "$out/eval/fist_$f.obj" ] || { echo "eval did not write fist_$f.obj"; exit 1; }; done
 "$furrow" eval "$source/samples/hand_rig.json" --pose "$source/samples/poses/fist.json" --frames 48 --out "$out/eval/one.obj" --quiet
 cmp "$out/eval/one.obj" "$out/eval/fist_0048.obj"
+# The posedDistance mode: deterministic, differs from the rig's restSpace, and an animated glTF of it warns
+# that a viewer plays restSpace.
+"$furrow" eval "$source/samples/hand_rig.json" --mode posedDistance --frames 48 --out "$out/eval/posed.obj" --quiet
+"$furrow" eval "$source/samples/hand_rig.json" --mode posedDistance --frames 48 --out "$out/eval/posed2.obj" --quiet
+cmp "$out/eval/posed.obj" "$out/eval/posed2.obj"
+! cmp -s "$out/eval/posed.obj" "$out/eval/one.obj"
+"$furrow" eval "$source/samples/hand_rig.json" --mode posedDistance --frames 47:48 --out "$out/eval/posed.glb" --quiet 2> "$out/posed.err"
+grep -q "evaluates posedDistance" "$out/posed.err"
 # The strain rig has two skin nodes (one skins the base mesh for its strainDriver): eval writes the
 # one whose mesh no node reads, without --output.
 "$furrow" eval "$source/samples/hand_rig_strain.json" --frames 0:1 --out "$out/eval/strain.glb" --quiet

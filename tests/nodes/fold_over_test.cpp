@@ -74,7 +74,7 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
   for (const auto& [guard, release] : {std::pair{true, defaultRelease}, {true, 0.0}, {false, defaultRelease}}) {
     g->setValue("skin.foldGuard", guard);
     g->setValue("skin.foldRelease", release);
-    for (const std::string mode : {"restSpace", "skinnedNormal"}) {
+    for (const std::string mode : {"restSpace", "skinnedNormal", "posedDistance"}) {
       g->setValue("deformer.mode", mode);
       FlipCounts total, last;
       int capped = 0, worstExcess = 0;  // most wrinkled-folded triangles beyond bare skinning's in one region

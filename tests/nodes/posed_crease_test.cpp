@@ -341,11 +341,11 @@ Stats measureFrame(graph::Graph& g, const Rig& r, const std::string& plug) {
   return measureAll(r, fr);
 }
 
-// The rig's graph at `frame`, measured in both modes; `check` sees each mode's stats.
+// The rig's graph at `frame`, measured in each wrinkle mode; `check` sees each mode's stats.
 template <class Check>
 void eachMode(graph::Graph& g, const Rig& r, const char* rig, int frame, Check&& check) {
   g.setContext(graph::EvaluationContext::atFrame(frame));
-  for (const std::string mode : {"restSpace", "skinnedNormal"}) {
+  for (const std::string mode : {"restSpace", "skinnedNormal", "posedDistance"}) {
     g.setValue("deformer.mode", mode);
     const Stats s = measureFrame(g, r, "skin.mesh");
     std::printf("%s %s frame %d: %s\n", rig, mode.c_str(), frame, summary(s).c_str());
@@ -372,6 +372,7 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
   EXPECT_GE(rest.count[kMeasured], 300);
   EXPECT_LE(quantile(rest.deviation, 1), 0.04);
   EXPECT_LE(quantile(rest.material, 1), 0.01);
+  double skinnedNormalP95 = 0;  // this frame's, for posedDistance's comparison (modes run in order)
   for (int frame = 0; frame <= 48; frame += 12)
     eachMode(*g, r, rig, frame, [&](const std::string& mode, const Stats& s) {
       const std::string at = mode + " frame " + std::to_string(frame);
@@ -387,6 +388,20 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
       EXPECT_LE(quantile(s.deviation, 0.5), 0.05) << at;
       EXPECT_LE(quantile(s.deviation, 0.95), 0.15) << at;
       if (mode == "skinnedNormal") EXPECT_LE(quantile(s.material, 0.95), 0.02) << at;
+      // posedDistance evaluates the profile at the posed distance with the posed skin's own S
+      // (posed_distance.h): the 5 % holds for 95 % of the sections at every frame (p95 2.2 - 4.2
+      // %, median 0.8 - 1.8 %, against skinnedNormal's p95 up to 7.7 %). Its worst, 24 - 31 % at
+      // frames 36 - 48, are palm-distal sections stretched 1.5x on one side and 1.0x on the other.
+      if (mode == "posedDistance") {
+        EXPECT_LE(quantile(s.deviation, 0.5), 0.02) << at;
+        EXPECT_LE(quantile(s.deviation, 0.95), 0.05) << at;
+        // Not vacuous: where LBS compresses unevenly, well under skinnedNormal's p95 (7.3 - 7.7 %).
+        if (frame == 24 || frame == 36) {
+          EXPECT_GT(skinnedNormalP95, 0.06) << at;
+          EXPECT_LE(quantile(s.deviation, 0.95), 0.6 * skinnedNormalP95) << at;
+        }
+      }
+      if (mode == "skinnedNormal") skinnedNormalP95 = quantile(s.deviation, 0.95);
       // Not vacuous: the same sections against the uncompressed profile h phi(x / a0) are off by
       // 13.7 - 15.4 % (median) at frame 24, 4 - 10x the compressed one.
       if (frame == 24) EXPECT_GE(quantile(s.uncompressed, 0.5), 3 * quantile(s.deviation, 0.5)) << at;

@@ -23,10 +23,17 @@ struct FrameInputs {
   const int* depth_first;
   const int* depth_second;
   const double* depth_fraction;
+  // PosedDistance only: 6 doubles per wrinkle vertex, written by the first pass.
+  double* raw_normals;
 };
 
-template <bool kDqs, bool kRestSpace>
+// kMode PosedDistance is this pass's first half: bare positions and normals, and per wrinkle
+// vertex the unnormalised skinned normal and normal delta (raw_normals, 6 doubles), which
+// displacePosedDistance completes once the frame's weights are known.
+template <bool kDqs, WrinkleMode kMode>
 void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::Normals& normals) {
+  constexpr bool kRestSpace = kMode == WrinkleMode::RestSpace;
+  constexpr bool kPosed = kMode == WrinkleMode::PosedDistance;
   const int n = in.rest.vertexCount();
   // Raw pointers in locals: the stores to the outputs cannot then force reloads of the inputs.
   const int* const lines = in.binding.line.data();
@@ -41,6 +48,7 @@ void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::N
   const int* depth_second = in.depth_second;
   const double* depth_fraction = in.depth_fraction;
   const double* const depths = in.depths;
+  double* raw_normals = in.raw_normals;
   double* const out_positions = positions.data();
   double* const out_normals = normals.data();
   Eigen::Matrix4d m;
@@ -50,15 +58,19 @@ void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::N
     Eigen::Vector3d nrm = n0;
     const int line = lines[v];
     double h = 0.0, hw = 0.0;
+    const double* vertex_delta = nullptr;
     if (line >= 0) {
-      h = interpolateDepth(depths[*depth_first++], depths[*depth_second++], *depth_fraction++);
-      hw = h * *weight++;
+      if constexpr (!kPosed) {
+        h = interpolateDepth(depths[*depth_first++], depths[*depth_second++], *depth_fraction++);
+        hw = h * *weight++;
+      }
       // The same operations as displaceRestSpace, so the fused pass matches it bit for bit.
       if (kRestSpace) p += h * Eigen::Map<const Eigen::Vector3d>(u);
       u += 3;
       // Not normalised here: both normal maps below are linear and renormalise at the end.
       if (delta) {
-        nrm += h * Eigen::Map<const Eigen::Vector3d>(delta);
+        vertex_delta = delta;
+        if constexpr (!kPosed) nrm += h * Eigen::Map<const Eigen::Vector3d>(delta);
         delta += 3;
       }
     }
@@ -67,13 +79,41 @@ void evaluateVertices(const FrameInputs& in, mesh::Positions& positions, mesh::N
       const RigidBlend b = blendDualQuaternions(in.dual_quaternions, joints + 4 * v, weights + 4 * v);
       out_p = b.rotation * p + b.translation;
       out_n = (b.rotation * nrm).normalized();
-      if (!kRestSpace && line >= 0) out_p += hw * (b.rotation * n0).normalized();
+      if (!kRestSpace && !kPosed && line >= 0) out_p += hw * (b.rotation * n0).normalized();
+      if (kPosed && line >= 0) {
+        Eigen::Map<Eigen::Vector3d> raw_normal(raw_normals), raw_delta(raw_normals + 3);
+        raw_normal = b.rotation * n0;
+        raw_delta = vertex_delta ? Eigen::Vector3d(b.rotation * Eigen::Map<const Eigen::Vector3d>(vertex_delta))
+                                 : Eigen::Vector3d::Zero();
+        raw_normals += 6;
+      }
     } else {
       blendMatrices(in.skinning, joints + 4 * v, weights + 4 * v, m);
       out_p = transformPoint(m, p);
       out_n = transformNormal(m, nrm, n0);
-      if (!kRestSpace && line >= 0) out_p += hw * transformNormal(m, n0, n0).normalized();
+      if (!kRestSpace && !kPosed && line >= 0) out_p += hw * transformNormal(m, n0, n0).normalized();
+      if (kPosed && line >= 0) {
+        Eigen::Map<Eigen::Vector3d> raw_normal(raw_normals), raw_delta(raw_normals + 3);
+        raw_normal = transformNormalUnnormalized(m, n0);
+        raw_delta = vertex_delta ? transformNormalUnnormalized(m, Eigen::Map<const Eigen::Vector3d>(vertex_delta))
+                                 : Eigen::Vector3d::Zero();
+        raw_normals += 6;
+      }
     }
+  }
+}
+
+// The posedDistance pass's second half, on the wrinkle vertices: p += h w n_s with the frame's
+// weights, n = normalize(n_s + h delta_s) (the raw normals of the first half).
+void displacePosedDistance(const FrameInputs& in, const std::vector<int>& vertices, const double* frame_weights, bool perturb,
+                           mesh::Positions& positions, mesh::Normals& normals) {
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const int v = vertices[i];
+    const double h = interpolateDepth(in.depths[in.depth_first[i]], in.depths[in.depth_second[i]], in.depth_fraction[i]);
+    const Eigen::Vector3d n0 = in.rest.normals.row(v).transpose();
+    const Eigen::Map<const Eigen::Vector3d> raw_normal(in.raw_normals + 6 * i), raw_delta(in.raw_normals + 6 * i + 3);
+    positions.row(v) += (h * frame_weights[i]) * normalizedOr(raw_normal, n0).transpose();
+    if (perturb) normals.row(v) = normalizedOr(raw_normal + h * raw_delta, n0).transpose();
   }
 }
 
@@ -121,13 +161,40 @@ FrameEvaluator::FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton,
       if (with_deltas) compact_delta_.push_back(binding_.normal_delta(v, c));
     }
   }
+  if (options_.wrinkle_mode == WrinkleMode::PosedDistance) preparePosedDistance();
   if (options_.fold_guard && !binding_.vertices.empty()) {
     guard_.emplace(binding_, rest_.positions, rest_.triangles, options_.fold_guard_options);
     const size_t count = 3 * guard_->vertices().size();
     guard_bare_.resize(count);
     guard_unit_.resize(count);
     guard_normals_.resize(count);
+    if (options_.wrinkle_mode == WrinkleMode::PosedDistance) {
+      std::vector<int> compact(static_cast<size_t>(n), -1);
+      for (size_t i = 0; i < binding_.vertices.size(); ++i)
+        compact[static_cast<size_t>(binding_.vertices[i])] = static_cast<int>(i);
+      for (const int v : guard_->vertices()) guard_compact_.push_back(compact[static_cast<size_t>(v)]);
+    }
   }
+}
+
+// The posedDistance mode's binding must be there and cover the binding's wrinkle vertices in order.
+void FrameEvaluator::preparePosedDistance() {
+  const PosedDistanceBinding& pd = binding_.posed_distance;
+  if (pd.vertex != binding_.vertices)
+    throw InvalidPoseInput("FrameEvaluator: the posedDistance wrinkle mode needs the binding's posed-distance data for its " +
+                           std::to_string(binding_.vertices.size()) + " wrinkle vertices (it has " +
+                           std::to_string(pd.vertex.size()) + "; wrinkleDeformer's binding has it)");
+  validatePosedDistanceBinding(pd, rest_.vertexCount());
+  posed_weights_.resize(binding_.vertices.size());
+  raw_normals_.resize(6 * binding_.vertices.size());
+}
+
+// The weight guard vertex k (mesh vertex v) has this frame: the bind-time one, or in posedDistance
+// mode the frame's (0 for a vertex that is not a wrinkle vertex).
+double FrameEvaluator::guardWeight(size_t k, int v) const {
+  if (options_.wrinkle_mode != WrinkleMode::PosedDistance) return binding_.weight[v];
+  const int i = guard_compact_[k];
+  return i >= 0 ? posed_weights_[static_cast<size_t>(i)] : 0.0;
 }
 
 // Bare skinned position, displacement per unit depth and skinned normal of every vertex the fold
@@ -148,12 +215,12 @@ void FrameEvaluator::skinGuardVertices() {
           detail::blendDualQuaternions(dual_quaternions_.data(), rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v);
       bare = b.rotation * p0 + b.translation;
       normal = (b.rotation * n0).normalized();
-      unit = rest_space ? Eigen::Vector3d(b.rotation * u) : Eigen::Vector3d(binding_.weight[v] * normal);
+      unit = rest_space ? Eigen::Vector3d(b.rotation * u) : Eigen::Vector3d(guardWeight(k, v) * normal);
     } else {
       detail::blendMatrices(skinning_, rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v, m);
       bare = detail::transformPoint(m, p0);
       normal = detail::transformNormal(m, n0, n0);
-      unit = rest_space ? Eigen::Vector3d(m.topLeftCorner<3, 3>() * u) : Eigen::Vector3d(binding_.weight[v] * normal);
+      unit = rest_space ? Eigen::Vector3d(m.topLeftCorner<3, 3>() * u) : Eigen::Vector3d(guardWeight(k, v) * normal);
     }
   }
 }
@@ -169,19 +236,12 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   if (dqs)
     for (size_t k = 0; k < skinning_.size(); ++k)
       detail::toDualQuaternion(skinning_[k], static_cast<int>(k), options_.rigidity_tolerance, dual_quaternions_.data() + 8 * k);
-  applied_depths_ = no_depths ? Eigen::VectorXd::Zero(binding_.depthCount()) : depths;
-  last_guard_ = {};
-  if (guard_ && !no_depths) {
-    skinGuardVertices();
-    last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_, guard_work_);
-  }
-  for (size_t e = 0; e < depth_table_.size(); ++e) depth_table_[e] = applied_depths_[static_cast<Eigen::Index>(e)];
-
   const int n = rest_.vertexCount();
   positions.resize(n, 3);
   normals.resize(n, 3);
   const bool perturb = options_.wrinkle_normals && binding_.normal_delta.rows() == n;
-  const bool rest_space = options_.wrinkle_mode == WrinkleMode::RestSpace;
+  const WrinkleMode mode = options_.wrinkle_mode;
+  const bool posed = mode == WrinkleMode::PosedDistance;
   const detail::FrameInputs in{rest_,
                                binding_,
                                skinning_,
@@ -192,14 +252,34 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
                                compact_weight_.data(),
                                compact_depth_first_.data(),
                                compact_depth_second_.data(),
-                               compact_depth_fraction_.data()};
+                               compact_depth_fraction_.data(),
+                               raw_normals_.data()};
+  // posedDistance skins first (its weights are measured on the bare posed mesh), then guards and
+  // displaces; the other modes guard first and skin and displace in one pass.
+  if (posed) {
+    dqs ? detail::evaluateVertices<true, WrinkleMode::PosedDistance>(in, positions, normals)
+        : detail::evaluateVertices<false, WrinkleMode::PosedDistance>(in, positions, normals);
+    posedDistanceWeights(binding_.posed_distance, positions.data(), posed_work_, posed_weights_.data());
+  }
+  applied_depths_ = no_depths ? Eigen::VectorXd::Zero(binding_.depthCount()) : depths;
+  last_guard_ = {};
+  if (guard_ && !no_depths) {
+    skinGuardVertices();
+    last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_, guard_work_);
+  }
+  for (size_t e = 0; e < depth_table_.size(); ++e) depth_table_[e] = applied_depths_[static_cast<Eigen::Index>(e)];
+  if (posed) {
+    detail::displacePosedDistance(in, binding_.vertices, posed_weights_.data(), perturb, positions, normals);
+    return;
+  }
   // The loop is instantiated per (method, mode), so the per-vertex work has no invariant branches.
+  const bool rest_space = mode == WrinkleMode::RestSpace;
   if (dqs)
-    rest_space ? detail::evaluateVertices<true, true>(in, positions, normals)
-               : detail::evaluateVertices<true, false>(in, positions, normals);
+    rest_space ? detail::evaluateVertices<true, WrinkleMode::RestSpace>(in, positions, normals)
+               : detail::evaluateVertices<true, WrinkleMode::SkinnedNormal>(in, positions, normals);
   else
-    rest_space ? detail::evaluateVertices<false, true>(in, positions, normals)
-               : detail::evaluateVertices<false, false>(in, positions, normals);
+    rest_space ? detail::evaluateVertices<false, WrinkleMode::RestSpace>(in, positions, normals)
+               : detail::evaluateVertices<false, WrinkleMode::SkinnedNormal>(in, positions, normals);
 }
 
 }  // namespace furrow::animation

@@ -35,15 +35,25 @@ inline Eigen::Vector3d transformPoint(const Eigen::Matrix4d& m, const Eigen::Vec
   return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
 }
 
-/// normalize(A^-T n) for A = m's 3x3 part, as sign(det A) * cofactor(A) n (finite when A is singular).
-/// Returns `fallback` if the result has no direction.
-inline Eigen::Vector3d transformNormal(const Eigen::Matrix4d& m, const Eigen::Vector3d& n, const Eigen::Vector3d& fallback) {
+/// sign(det A) * cofactor(A) n for A = m's 3x3 part: A^-T n up to a positive factor (finite when
+/// A is singular), linear in n.
+inline Eigen::Vector3d transformNormalUnnormalized(const Eigen::Matrix4d& m, const Eigen::Vector3d& n) {
   const Eigen::Vector3d a0 = m.block<3, 1>(0, 0), a1 = m.block<3, 1>(0, 1), a2 = m.block<3, 1>(0, 2);
   const Eigen::Vector3d c0 = a1.cross(a2);
   Eigen::Vector3d r = n.x() * c0 + n.y() * a2.cross(a0) + n.z() * a0.cross(a1);
   if (a0.dot(c0) < 0) r = -r;
+  return r;
+}
+
+/// r / |r|, or `fallback` if r has no direction.
+inline Eigen::Vector3d normalizedOr(const Eigen::Vector3d& r, const Eigen::Vector3d& fallback) {
   const double len = r.norm();
   return len > 0 && std::isfinite(len) ? Eigen::Vector3d(r / len) : fallback;
+}
+
+/// normalize(A^-T n) for A = m's 3x3 part; `fallback` if the result has no direction.
+inline Eigen::Vector3d transformNormal(const Eigen::Matrix4d& m, const Eigen::Vector3d& n, const Eigen::Vector3d& fallback) {
+  return normalizedOr(transformNormalUnnormalized(m, n), fallback);
 }
 
 /// A unit dual quaternion as 8 doubles: real (x, y, z, w), dual (x, y, z, w).

@@ -1,6 +1,7 @@
 #include "furrow/nodes/wrinkle_deformer.h"
 
 #include "furrow/nodes/objects.h"
+#include "posed_distance_binding.h"
 #include "registration.h"
 
 #include <furrow/region/line_stations.h>
@@ -102,6 +103,7 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
   }
   result->binding = animation::bindWrinkles(attributes, shapes, stations.line);
   animation::computeWrinkleNormalDeltas(result->binding, m.mesh.positions, m.mesh.triangles);
+  detail::bindPosedDistance(m, set, attributes, result->binding);
   result->merged = merged;
   result->widthBlend = width_blend;
   return result;
@@ -117,8 +119,10 @@ void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::depth, std::vector<double>{})
       .doc("h per depth station (wrinkleSolver.stationDepth) or per line (wrinkleSolver.depth); empty = all 0.");
   t.input(Plugs::mode, "restSpace")
-      .choices({"restSpace", "skinnedNormal"})
-      .doc("restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal.");
+      .choices({"restSpace", "skinnedNormal", "posedDistance"})
+      .doc(
+          "restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal; "
+          "posedDistance: along the skinned normal, the profile at the posed distance from the line.");
   t.input(Plugs::widthBlend, 3.0)
       .doc(
           "Lines that meet share one crease width at the meeting point (the mean of their a0), fading back to each "
@@ -144,8 +148,10 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   const int lineCount = binding->binding.line_count;
   auto deformation = std::make_shared<WrinkleDeformationObject>();
   deformation->binding = binding;
-  deformation->mode =
-      c.get(Plugs::mode) == "skinnedNormal" ? animation::WrinkleMode::SkinnedNormal : animation::WrinkleMode::RestSpace;
+  const std::string& mode = c.get(Plugs::mode);
+  deformation->mode = mode == "skinnedNormal"   ? animation::WrinkleMode::SkinnedNormal
+                      : mode == "posedDistance" ? animation::WrinkleMode::PosedDistance
+                                                : animation::WrinkleMode::RestSpace;
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
   const std::vector<double> perStation = depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
                                          : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count()

@@ -35,13 +35,16 @@ class FrameEvaluator {
   /// for none; rows of vertices with line -1 are ignored.
   /// Errors: InvalidPoseInput if the mesh has no skin or no normals, if a joint index is outside
   /// the skeleton, if the binding's vertex count differs from the mesh's or a line id is outside
-  /// [-1, line_count). A WrinkleBinding{} (no vertices) gets one depth entry per line.
+  /// [-1, line_count), or in PosedDistance mode if the binding's posed_distance does not cover its
+  /// wrinkle vertices (validatePosedDistanceBinding). A WrinkleBinding{} (no vertices) gets one
+  /// depth entry per line.
   FrameEvaluator(mesh::TriangleMesh rest, mesh::Skeleton skeleton, WrinkleBinding binding,
                  const FrameEvaluatorOptions& options = {});
 
   /// Per frame. Positions (model units) and unit normals, N x 3 each:
   ///   RestSpace:     p = S(p0 + h u),          n = S_n(normalize(n0 + h delta))
   ///   SkinnedNormal: p = S(p0) + h w S_n(n0),  n = S_n(normalize(n0 + h delta))
+  ///   PosedDistance: as SkinnedNormal with w measured on the bare posed mesh (posed_distance.h)
   /// S = the chosen skinning with the pose's skinning matrices, S_n its (renormalised) normal map.
   /// depths: one per depth entry of the binding (validateWrinkleDepths: one per line, or per depth
   /// station); an empty vector means all zero. With the fold guard on, the depths applied are
@@ -77,6 +80,14 @@ class FrameEvaluator {
   Eigen::VectorXd applied_depths_;
   FoldGuardResult last_guard_;
 
+  // posedDistance mode only: the frame's weights and raw skinned normals per wrinkle vertex, and
+  // per guard vertex its index among the wrinkle vertices (-1: none).
+  std::vector<double> posed_weights_, raw_normals_;
+  PosedDistanceWorkspace posed_work_;
+  std::vector<int> guard_compact_;
+
+  void preparePosedDistance();
+  double guardWeight(size_t guard_vertex, int vertex) const;
   void skinGuardVertices();
 };
 

@@ -21,7 +21,13 @@
 // 2. Along the skinned normal, after skinning (WrinkleMode::SkinnedNormal): p = skin(p0) + h w n_s
 //    with n_s the skinned, renormalised normal: exactly depth h*w, whatever the blend, but glTF
 //    cannot express it (a viewer playing the export shows mode 1).
+// 3. At the posed distance (WrinkleMode::PosedDistance): as mode 2, but w is evaluated each frame
+//    at the vertex's posed distance from its line, with the width the posed skin's own
+//    compression across it (posed_distance.h), so the posed section is the profile whatever the
+//    blend does within the reach. Needs WrinkleBinding::posed_distance (wrinkleDeformer builds
+//    it); glTF cannot express it either.
 
+#include "furrow/animation/posed_distance.h"
 #include "furrow/mesh/types.h"
 
 #include <Eigen/Core>
@@ -31,7 +37,7 @@
 
 namespace furrow::animation {
 
-enum class WrinkleMode { RestSpace, SkinnedNormal };
+enum class WrinkleMode { RestSpace, SkinnedNormal, PosedDistance };
 
 /// Per-vertex wrinkle attributes, from the region / merge stage. N = vertex count.
 struct WrinkleVertexAttributes {
@@ -77,6 +83,9 @@ struct WrinkleBinding {
   /// computeWrinkleNormalDeltas); the displaced normal is normalize(n + h * delta).
   mesh::Displacements normal_delta;
   std::vector<int> vertices;  ///< the wrinkle vertices (line >= 0), ascending
+  /// What WrinkleMode::PosedDistance reads (its vertex order is `vertices`); empty: the mode is
+  /// not available for this binding.
+  PosedDistanceBinding posed_distance;
 
   int depthCount() const { return static_cast<int>(depth_line.size()); }
 };

@@ -14,10 +14,13 @@
 //           station, or per line: the same h at all its stations), mode (restSpace:
 //           added in rest space before skinning — what the glTF export's morph targets play;
 //           skinnedNormal: added after skinning along the skinned, renormalised normal, exactly
-//           h phi deep whatever the skin blend, but no glTF viewer can play it), widthBlend
+//           h phi deep whatever the skin blend, but no glTF viewer can play it; posedDistance: as
+//           skinnedNormal with phi evaluated each frame at the posed distance from the line and
+//           the posed skin's own compression across it, animation/posed_distance.h), widthBlend
 //           (default 3: lines that meet share their crease width at the meeting point, fading
 //           back over 3 a0; 0: off).
-// Computes: binding (WrinkleBinding: w = phi taper and u = w n0 per vertex, normal deltas; depends
+// Computes: binding (WrinkleBinding: w = phi taper and u = w n0 per vertex, normal deltas, the
+//           posedDistance mode's line samples and anchors located on the region; depends
 //           on `merged` and `widthBlend` only), deformation (WrinkleDeformation: binding + depths
 //           + mode, which the skin node applies in the same pass as skinning, in the order `mode`
 //           says), maxDepth.
