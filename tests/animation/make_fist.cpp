@@ -28,22 +28,14 @@ struct Chain {
 };
 
 Eigen::Vector3d origin(const animation::JointTransforms& g, int j) { return g[static_cast<size_t>(j)].topRightCorner<3, 1>(); }
-Eigen::Vector3d axis(const animation::JointTransforms& g, int j, int c) { return g[static_cast<size_t>(j)].block<3, 1>(0, c); }
 
-/// Flexes the chain by fraction s of its full angles.
+/// Flexes the chain by fraction `progress` of its full angles.
 void flex(animation::Pose& pose, const mesh::Skeleton& s, const Chain& chain, double progress) {
   std::vector<int> ids;
   for (const auto& name : chain.joints) ids.push_back(animation::requireJoint(s, name));
-  for (size_t k = 0; k + 1 < ids.size(); ++k) {
-    const animation::JointTransforms g = animation::globalJointTransforms(s, pose);
-    const int j = ids[k];
-    const Eigen::Vector3d x = axis(g, j, 0), palm_side = -axis(g, j, 1);
-    const Eigen::Vector3d bone = origin(g, ids[k + 1]) - origin(g, j);
-    const double sign = x.cross(bone).dot(palm_side) > 0 ? 1.0 : -1.0;
-    const double angle = sign * progress * chain.angles_deg[k] * std::numbers::pi / 180.0;
-    animation::rotateJointsRigidly(pose, s, std::vector<int>(ids.begin() + static_cast<long>(k), ids.end()), origin(g, j), x,
-                                   angle);
-  }
+  std::vector<double> angles;
+  for (const double degrees : chain.angles_deg) angles.push_back(progress * degrees * std::numbers::pi / 180.0);
+  animation::flexJointChain(pose, s, ids, angles);
 }
 
 }  // namespace

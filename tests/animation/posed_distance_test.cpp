@@ -2,9 +2,9 @@
 // y at x = 0 (a0 = 1, k = 20/3), bound by hand; the sheet is then moved by maps whose compression
 // across the line is known, and the weights are checked against the profile at the MAPPED
 // distance, h phi(X / (S a0)), S read off the map (not off the kernel's chords).
+#include "furrow/animation/posed_distance.h"
 #include "furrow/animation/errors.h"
 #include "furrow/animation/frame_evaluator.h"
-#include "furrow/animation/posed_distance.h"
 #include "furrow/profile/shape_function.h"
 #include "test_support.h"
 #include "wrinkled_finger.h"
@@ -90,9 +90,11 @@ std::vector<double> weightsOn(const Sheet& s, const mesh::Positions& posed) {
 
 TEST(PosedDistance, AtRestAndUnderARigidMotionTheWeightsAreTheBindTimeOnes) {
   const Sheet s = makeSheet();
-  const Eigen::Affine3d rigid = Eigen::Translation3d(0.3, -2.0, 5.0) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  const Eigen::Affine3d rigid =
+      Eigen::Translation3d(0.3, -2.0, 5.0) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
   for (const bool moved : {false, true}) {
-    const std::vector<double> w = weightsOn(s, moved ? mapped(s.rest, [&](const Eigen::Vector3d& p) { return rigid * p; }) : s.rest);
+    const std::vector<double> w =
+        weightsOn(s, moved ? mapped(s.rest, [&](const Eigen::Vector3d& p) { return rigid * p; }) : s.rest);
     for (size_t i = 0; i < w.size(); ++i)
       ASSERT_NEAR(w[i], s.binding.rest_weight[i], 1e-12) << "moved " << moved << " at x " << s.grid[i].x();
   }
@@ -105,7 +107,8 @@ TEST(PosedDistance, AUniformCompressionAcrossAndAStretchAlongKeepTheWeights) {
   for (const double S : {0.6, 0.85, 1.2}) {
     const std::vector<double> w =
         weightsOn(s, mapped(s.rest, [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(S * p.x(), 1.4 * p.y(), 0.0); }));
-    for (size_t i = 0; i < w.size(); ++i) ASSERT_NEAR(w[i], s.binding.rest_weight[i], 1e-12) << "S " << S << " x " << s.grid[i].x();
+    for (size_t i = 0; i < w.size(); ++i)
+      ASSERT_NEAR(w[i], s.binding.rest_weight[i], 1e-12) << "S " << S << " x " << s.grid[i].x();
   }
 }
 
@@ -136,8 +139,8 @@ TEST(PosedDistance, AnUnevenCompressionGivesTheProfileAtThePosedDistance) {
 // the wrinkle stays continuous where the region meets unwrinkled skin whatever the posed reach.
 TEST(PosedDistance, TheWeightFadesIntoTheBindTimeOneAtTheReach) {
   const Sheet s = makeSheet();
-  const std::vector<double> w =
-      weightsOn(s, mapped(s.rest, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x() < 0 ? 0.5 * p.x() : p.x(), p.y(), 0); }));
+  const std::vector<double> w = weightsOn(
+      s, mapped(s.rest, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x() < 0 ? 0.5 * p.x() : p.x(), p.y(), 0); }));
   double largestStep = 0;
   for (size_t i = 0; i < w.size(); ++i) {
     const double x = std::abs(s.grid[i].x());

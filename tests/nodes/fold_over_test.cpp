@@ -15,6 +15,7 @@
 #include <furrow/nodes/objects.h>
 
 #include "furrow_test_support.h"
+#include "random_hand_poses.h"
 #include "sample_rigs.h"
 
 #include <gtest/gtest.h>
@@ -137,6 +138,53 @@ TEST_P(FoldOver, TheGuardedDepthDoesNotJumpBetweenFrames) {
               GetParam().c_str(), 1e3 * released, 1e3 * heldDown, 1e3 * unguarded);
   EXPECT_LT(released, 0.5 * heldDown);
   EXPECT_LT(released, 0.2e-3);
+}
+
+// The same guarantees on poses the fist is not (tests/common/random_hand_poses.h: every finger
+// and the thumb flexed by its own random angle, from hyperextension to past a fist), each wrinkle
+// mode, the default release and 0. With foldRelease 0, region by region, no more folded triangles
+// than bare skinning. With the default release, squeezed triangles the release lets go may fold
+// (by design: the depth does not jump when bare skinning folds them), and in the milder poses
+// nothing offsets them: pose 5 has 11 (restSpace), 16 - 20 (skinnedNormal) and 39 - 40
+// (posedDistance) more than bare skinning's 155, in one region (printed).
+TEST_P(FoldOver, RandomHandPosesTurnNoTriangleOverThatBareSkinningLeavesTheRightWayUp) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  auto g = test_support::loadWithBareSkin(GetParam());
+  const auto merged = g->getObject<MergedMeshObject>("merge.merged");
+  const test_support::TempDir dir;
+  const auto poses =
+      test_support::writeRandomHandPoses(g->getObject<SkeletonObject>("hand.skeleton")->skeleton, 20261225, 6, dir.path());
+  const double defaultRelease = g->get<double>("skin.foldRelease");
+  int bareFolded = 0, worstExcess = 0;
+  for (const auto& pose : poses) {
+    g->setValue("pose.file", pose.string());
+    for (const double release : {defaultRelease, 0.0}) {
+      g->setValue("skin.foldRelease", release);
+      for (const std::string mode : {"restSpace", "skinnedNormal", "posedDistance"}) {
+        g->setValue("deformer.mode", mode);
+        const FlipCounts c = countFlips(merged->merged, *g->getObject<PosedMeshObject>("skin.mesh"),
+                                        *g->getObject<PosedMeshObject>("bare.mesh"), release);
+        const std::string at = pose.filename().string() + " " + mode + " foldRelease " + std::to_string(release);
+        EXPECT_EQ(c.turnedUnsqueezed, 0) << at;
+        EXPECT_EQ(c.foldedUnsqueezed, 0) << at;
+        if (release == 0) {
+          EXPECT_EQ(c.turnedByWrinkle, 0) << at;
+          EXPECT_LE(c.wrinkledFolded, c.bareFolded) << at;
+        }
+        for (const auto& [group, folded] : c.perRegion) {
+          if (release == 0) { EXPECT_LE(folded.second, folded.first) << at << " region " << group; }
+          if (release > 0) worstExcess = std::max(worstExcess, folded.second - folded.first);
+        }
+        bareFolded += c.bareFolded;
+      }
+    }
+  }
+  std::printf(
+      "%s, %zu random poses x 3 modes x 2 releases: region triangles folded by bare skinning %d in all; a region's "
+      "folded triangles beyond bare skinning's <= %d (default release)\n",
+      GetParam().c_str(), poses.size(), bareFolded, worstExcess);
+  // Not vacuous: the poses bend the hand far enough for bare skinning to fold triangles.
+  EXPECT_GT(bareFolded, 1000);
 }
 
 TEST(FoldRelease, OutsideZeroToOneIsRefusedNamingThePlugAndAFixRecovers) {

@@ -26,6 +26,7 @@
 
 #include "furrow_test_support.h"
 #include "posed_sections.h"
+#include "random_hand_poses.h"
 #include "sample_rigs.h"
 
 #include <gtest/gtest.h>
@@ -418,6 +419,37 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
   std::printf("%s frame 48 without the deformation: %s\n", rig, summary(none).c_str());
   EXPECT_GE(quantile(none.deviation, 0.5), 0.5);
   EXPECT_GE(quantile(none.realisedArc, 0.95), 0.1);
+}
+
+// Poses the fist is not (tests/common/random_hand_poses.h), the sections of each wrinkle mode.
+// posedDistance's median stays within 1.0 - 1.6 % of h and its p95 is never above skinnedNormal's:
+// strain driver 2.5 - 4.6 % (skinnedNormal 3.0 - 7.1 %, restSpace 7.1 - 12.0 %), joint driver 2.7 -
+// 8.2 % (3.0 - 8.3 %). The joint driver's p95 above 5 % (poses 1 and 3) is the same sections in
+// every mode: palm-proximal near where its branch and the thenar line meet it, where the lines'
+// depths differ and their profiles add up (the crease floor 0.83 - 0.92 h, another line's bulge
+// 0.09 h at 5.5 a0: not one line's profile).
+TEST_P(PosedCrease, RandomHandPosesFollowTheCompressedProfile) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  auto g = loadWithBareSkin(GetParam());
+  const Rig r = bindRig(*g);
+  const test_support::TempDir dir;
+  const auto poses =
+      test_support::writeRandomHandPoses(g->getObject<SkeletonObject>("hand.skeleton")->skeleton, 20261225, 6, dir.path());
+  for (const auto& pose : poses) {
+    g->setValue("pose.file", pose.string());
+    double skinnedNormalP95 = NAN;
+    for (const std::string mode : {"restSpace", "skinnedNormal", "posedDistance"}) {
+      g->setValue("deformer.mode", mode);
+      const Stats s = measureFrame(*g, r, "skin.mesh");
+      const std::string at = pose.filename().string() + " " + mode;
+      std::printf("%s %s: %s\n", GetParam().c_str(), at.c_str(), summary(s).c_str());
+      EXPECT_GE(s.count[kMeasured], 80) << at;
+      if (mode == "skinnedNormal") skinnedNormalP95 = quantile(s.deviation, 0.95);
+      if (mode != "posedDistance") continue;
+      EXPECT_LE(quantile(s.deviation, 0.5), 0.02) << at;
+      EXPECT_LE(quantile(s.deviation, 0.95), skinnedNormalP95 + 0.002) << at;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),

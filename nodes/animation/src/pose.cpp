@@ -111,6 +111,27 @@ void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::
   }
 }
 
+void flexJointChain(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& chain,
+                    const std::vector<double>& angles) {
+  if (angles.size() + 1 != chain.size())
+    throw InvalidPoseInput("flexJointChain: " + std::to_string(angles.size()) + " angles for a chain of " +
+                           std::to_string(chain.size()) + " joints (one per joint but the last)");
+  for (int j : chain) requireIndex(skeleton, j, "flexJointChain");
+  for (size_t k = 0; k < angles.size(); ++k) {
+    if (!std::isfinite(angles[k])) throw InvalidPoseInput("flexJointChain: angle " + std::to_string(k) + " is not finite");
+    const JointTransforms g = globalJointTransforms(skeleton, pose);
+    const Eigen::Matrix4d& at = g[static_cast<size_t>(chain[k])];
+    const Eigen::Vector3d origin = at.topRightCorner<3, 1>(), x = at.block<3, 1>(0, 0), flexing_side = -at.block<3, 1>(0, 1);
+    const Eigen::Vector3d bone = g[static_cast<size_t>(chain[k + 1])].topRightCorner<3, 1>() - origin;
+    if (!(bone.norm() > 0))
+      throw InvalidPoseInput("flexJointChain: joint '" + skeleton.joints[static_cast<size_t>(chain[k + 1])].name +
+                             "' coincides with '" + skeleton.joints[static_cast<size_t>(chain[k])].name + "'");
+    const double sign = x.cross(bone).dot(flexing_side) > 0 ? 1.0 : -1.0;
+    rotateJointsRigidly(pose, skeleton, std::vector<int>(chain.begin() + static_cast<long>(k), chain.end()), origin, x,
+                        sign * angles[k]);
+  }
+}
+
 void setModelSpaceJoints(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<ModelSpaceJointPose>& targets) {
   if (pose.joints.size() != skeleton.joints.size()) throw InvalidPoseInput("setModelSpaceJoints: pose has the wrong size");
   std::vector<const ModelSpaceJointPose*> target(skeleton.joints.size(), nullptr);

@@ -93,9 +93,9 @@ void validatePosedDistanceBinding(const PosedDistanceBinding& b, int vertex_coun
     }
   }
   const size_t n = b.vertex.size();
-  for (const size_t size : {b.sample_first.size(), b.sample_second.size(), b.fraction.size(), b.to_point.size(),
-                            b.rest_chord.size(), b.rest_distance.size(), b.half_width.size(), b.reach_ratio.size(),
-                            b.taper.size(), b.rest_weight.size()})
+  for (const size_t size :
+       {b.sample_first.size(), b.sample_second.size(), b.fraction.size(), b.to_point.size(), b.rest_chord.size(),
+        b.rest_distance.size(), b.half_width.size(), b.reach_ratio.size(), b.taper.size(), b.rest_weight.size()})
     if (size != n) fail("per-vertex arrays need one entry per wrinkle vertex (" + std::to_string(n) + ")");
   if (!(b.fade_start > 0 && b.fade_start < 1)) fail("fade_start must be in (0, 1), not " + std::to_string(b.fade_start));
   for (size_t i = 0; i < n; ++i) {
@@ -104,8 +104,7 @@ void validatePosedDistanceBinding(const PosedDistanceBinding& b, int vertex_coun
     for (const int s : {b.sample_first[i], b.sample_second[i]})
       if (s < 0 || static_cast<size_t>(s) >= samples) fail(label + ": sample " + std::to_string(s) + " out of range");
     if (!(b.fraction[i] >= 0 && b.fraction[i] <= 1)) fail(label + ": fraction must be in [0, 1]");
-    if (!(std::isfinite(b.rest_chord[i]) && b.rest_chord[i] >= 0 && std::isfinite(b.rest_distance[i]) &&
-          b.rest_distance[i] >= 0))
+    if (!(std::isfinite(b.rest_chord[i]) && b.rest_chord[i] >= 0 && std::isfinite(b.rest_distance[i]) && b.rest_distance[i] >= 0))
       fail(label + ": rest chord and distance must be finite and >= 0");
     if (!(std::isfinite(b.half_width[i]) && b.half_width[i] > 0 && std::isfinite(b.reach_ratio[i]) && b.reach_ratio[i] > 2))
       fail(label + ": half-width must be > 0 and the reach ratio > 2");

@@ -70,9 +70,9 @@ struct Sampler {
     const int label = set.group_of_line[static_cast<size_t>(l)] + 1;
     const mesh::Triangles& t = m.mesh.triangles;
     const Eigen::Vector2d a = line.points[s], b = line.points[s + 1];
-    const double length = (blend(m.mesh.positions, surfacePoint(t, locate(b, label))) -
-                           blend(m.mesh.positions, surfacePoint(t, locate(a, label))))
-                              .norm();
+    const double length =
+        (blend(m.mesh.positions, surfacePoint(t, locate(b, label))) - blend(m.mesh.positions, surfacePoint(t, locate(a, label))))
+            .norm();
     const int count = static_cast<int>(std::clamp(std::ceil(length / (0.5 * line.a0)), 1.0, double(kMaxPiecesPerSegment)));
     const int base = out.sampleCount();
     first[static_cast<size_t>(l)].push_back(base);

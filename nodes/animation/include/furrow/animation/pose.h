@@ -58,6 +58,15 @@ void rotateJoint(Pose& pose, const mesh::Skeleton& skeleton, int joint, const Ei
 void rotateJointsRigidly(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& joints, const Eigen::Vector3d& pivot,
                          const Eigen::Vector3d& axis, double angle);
 
+/// Curls a chain of joints (proximal to tip) the way a finger flexes, whatever the hierarchy:
+/// for k = 0, 1, ..., the joints from k on rotate rigidly (rotateJointsRigidly) by angles[k]
+/// radians about joint k's posed x axis through its origin, in the sense that moves joint k + 1
+/// towards joint k's -y side (the WebXR hand's joint frames: x the flexion axis, +y out of the back
+/// of the hand); a negative angle extends. angles: one per joint but the last.
+/// Errors: InvalidPoseInput for a joint out of range, angles of the wrong count or not finite, or
+/// a joint that coincides with the next one (no bone to flex). O(chain x joints).
+void flexJointChain(Pose& pose, const mesh::Skeleton& skeleton, const std::vector<int>& chain, const std::vector<double>& angles);
+
 /// A joint's target in MODEL space (the skin's space, where joints' global transforms live):
 /// its global rotation (without the rest scale) and / or the global position of its origin.
 struct ModelSpaceJointPose {
