@@ -108,6 +108,29 @@ TEST(ForwardKinematics, RotateJointsRigidlyMovesTheSetAsOneBody) {
   EXPECT_LT((after[2] - rot * before[2]).norm(), 1e-13);
 }
 
+// Bones along +z of each joint frame, flexion axis x: flexing joint k by theta moves the joints
+// after it on the circle about joint k's x axis, towards -y.
+TEST(ForwardKinematics, FlexJointChainCurlsTowardsMinusYAboutEachJointsX) {
+  mesh::RestTransform second, third;
+  second.translation = Eigen::Vector3d(0, 0, 2);
+  third.translation = Eigen::Vector3d(0, 0, 1);
+  const mesh::Skeleton s = mesh::makeSkeleton({{"root", -1, {}}, {"second", 0, second}, {"third", 1, third}});
+  Pose pose = restPose(s);
+  const double theta = 0.6, phi = 0.9;
+  flexJointChain(pose, s, {0, 1, 2}, {theta, phi});
+  const JointTransforms g = globalJointTransforms(s, pose);
+  const Eigen::Vector3d p1 = g[1].topRightCorner<3, 1>(), p2 = g[2].topRightCorner<3, 1>();
+  // Joint 1 at 2 (0, -sin theta, cos theta); joint 2 one further along the direction turned by theta + phi.
+  EXPECT_LT((p1 - 2 * Eigen::Vector3d(0, -std::sin(theta), std::cos(theta))).norm(), 1e-12);
+  EXPECT_LT((p2 - p1 - Eigen::Vector3d(0, -std::sin(theta + phi), std::cos(theta + phi))).norm(), 1e-12);
+  Pose extended = restPose(s);
+  flexJointChain(extended, s, {0, 1, 2}, {-theta, 0.0});  // a negative angle extends
+  EXPECT_GT(globalJointTransforms(s, extended)[1](1, 3), 0);
+  EXPECT_THROW_WITH(flexJointChain(pose, s, {0, 1, 2}, {0.1}), InvalidPoseInput, "1 angles for a chain of 3");
+  EXPECT_THROW_WITH(flexJointChain(pose, s, {0, 1, 2}, {0.1, NAN}), InvalidPoseInput, "angle 1");
+  EXPECT_THROW_WITH(flexJointChain(pose, s, {0, 7}, {0.1}), InvalidPoseInput, "7");
+}
+
 TEST(LinearBlendSkinning, BindPoseGivesRestPositions) {
   const mesh::ProceduralFinger finger = mesh::makeProceduralFinger();
   const mesh::TriangleMesh skinned = skinMesh(finger.mesh, skinningMatrices(finger.skeleton, restPose(finger.skeleton)));
