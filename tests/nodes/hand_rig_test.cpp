@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fstream>
 #include <iterator>
 
@@ -243,6 +245,44 @@ TEST_F(HandRig, ExportedGltfReplaysTheEvaluationAtEveryFrame) {
   }
   EXPECT_LT(worstPose, 1e-5 * size);  // float keys in the file
   g().setValue("pose.file", std::string("poses/fist.json"));
+}
+
+// The export of a rig in skinnedNormal or posedDistance mode plays as restSpace does (glTF has no
+// other order): what a viewer shows differs from what the rig evaluates by the numbers printed
+// here (README, "Wrinkle modes"): per mode, the largest vertex distance over the fist's frames
+// and where it is, against the deepest applied depth.
+TEST_F(HandRig, AViewerPlaysTheOtherModesExportAsRestSpaceAndTheDifferenceIsMeasured) {
+  const test_support::TempDir dir;
+  for (const std::string mode : {"skinnedNormal", "posedDistance"}) {
+    g().setValue("deformer.mode", mode);
+    std::vector<std::shared_ptr<const PosedMeshObject>> frames;
+    for (int f = 0; f <= 48; ++f) {
+      setFrame(g(), f);
+      frames.push_back(posed());
+    }
+    writeAnimatedGltf(dir / (mode + ".glb"), frames);
+    const test_support::GltfPlayback viewer(dir / (mode + ".glb"));
+    double worst = 0, deepest = 0, median48 = 0;
+    int worstFrame = 0;
+    for (int f = 0; f <= 48; ++f) {
+      const Eigen::VectorXd gap = (viewer.play(f / 24.0) - frames[static_cast<size_t>(f)]->positions).rowwise().norm();
+      if (gap.maxCoeff() > worst) worst = gap.maxCoeff(), worstFrame = f;
+      deepest = std::max(deepest, frames[static_cast<size_t>(f)]->appliedDepths.maxCoeff());
+      if (f == 48) {
+        std::vector<double> moved;  // the wrinkle vertices' gaps at the last frame
+        for (int v : frames.front()->deformation->binding->binding.vertices) moved.push_back(gap[v]);
+        std::nth_element(moved.begin(), moved.begin() + static_cast<long>(moved.size() / 2), moved.end());
+        median48 = moved[moved.size() / 2];
+      }
+    }
+    std::printf(
+        "%s: a viewer playing the export is off by up to %.3f mm (frame %d; the deepest applied depth %.3f mm), "
+        "median over the wrinkle vertices at frame 48 %.4f mm\n",
+        mode.c_str(), 1e3 * worst, worstFrame, 1e3 * deepest, 1e3 * median48);
+    EXPECT_GT(worst, 1e-5);           // it does not reproduce the mode
+    EXPECT_LT(worst, 1.5 * deepest);  // but it is the same crease, offset within about a depth
+  }
+  g().setValue("deformer.mode", std::string("restSpace"));
 }
 
 TEST_F(HandRig, TheSameRigAndPoseGiveBitIdenticalMeshes) {
