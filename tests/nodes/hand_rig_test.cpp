@@ -2,6 +2,7 @@
 // hand's own skeleton closes it to a fist (samples/poses/fist.json) through pose -> wrinkleDriver
 // -> wrinkleSolver -> wrinkleDeformer -> skin, and the glTF export replays what the graph computed.
 #include <furrow/animation/forward_kinematics.h>
+#include <furrow/animation/pose_file.h>
 #include <furrow/animation/wrinkle_morph_targets.h>
 #include <furrow/graph/furrow_graph.h>
 #include <furrow/mesh/edge_topology.h>
@@ -17,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include <fstream>
 #include <iterator>
@@ -283,6 +285,34 @@ TEST_F(HandRig, AViewerPlaysTheOtherModesExportAsRestSpaceAndTheDifferenceIsMeas
     EXPECT_LT(worst, 1.5 * deepest);  // but it is the same crease, offset within about a depth
   }
   g().setValue("deformer.mode", std::string("restSpace"));
+}
+
+// posedDistance measures the skin's posed distances and compression: under a rigid motion of the
+// whole hand (every joint rotated about one axis) they are the rest ones, so it gives
+// skinnedNormal's mesh, with either skinning; at the fist it does not.
+TEST_F(HandRig, UnderARigidMotionPosedDistanceIsSkinnedNormal) {
+  const test_support::TempDir dir;
+  const mesh::Skeleton& skeleton = g().getObject<SkeletonObject>("hand.skeleton")->skeleton;
+  animation::Pose rigid = animation::restPose(skeleton);
+  std::vector<int> all(skeleton.joints.size());
+  std::iota(all.begin(), all.end(), 0);
+  animation::rotateJointsRigidly(rigid, skeleton, all, Eigen::Vector3d(0.01, -0.02, 0.03), Eigen::Vector3d(1, 2, 3), 0.9);
+  animation::writePose(dir / "rigid.json", rigid, skeleton);
+  g().setValue("pose.file", (dir / "rigid.json").string());
+  const auto meshOf = [&](const std::string& mode) {
+    g().setValue("deformer.mode", mode);
+    return posed()->positions;
+  };
+  for (const std::string method : {"lbs", "dqs"}) {
+    g().setValue("skin.method", method);
+    const mesh::Positions along = meshOf("skinnedNormal"), posedDistance = meshOf("posedDistance");
+    EXPECT_LT((along - posedDistance).rowwise().norm().maxCoeff(), 1e-12) << method;
+    EXPECT_GT((along - meshOf("restSpace")).rowwise().norm().maxCoeff(), 0) << method;  // a mode that differs, differs
+  }
+  g().setValue("skin.method", std::string("lbs"));
+  g().setValue("pose.file", std::string("poses/fist.json"));
+  setFrame(g(), 48);
+  EXPECT_GT((meshOf("skinnedNormal") - meshOf("posedDistance")).rowwise().norm().maxCoeff(), 1e-4);
 }
 
 TEST_F(HandRig, TheSameRigAndPoseGiveBitIdenticalMeshes) {
