@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace furrow::nodes::detail {
 namespace {
@@ -61,7 +63,9 @@ struct Sampler {
 
   mesh::UvLocation locate(const Eigen::Vector2d& uv, int label) const {
     if (const auto at = locator.locate(uv, label)) return *at;
-    return *locator.nearest(uv, label);  // a line point on its region's edge, off by rounding
+    if (const auto at = locator.nearest(uv, label)) return *at;  // a line point on its region's edge, off by rounding
+    throw std::logic_error("wrinkleDeformer: region group " + std::to_string(label - 1) +
+                           " has no triangles in the merged mesh to place its lines on (internal error)");
   }
 
   // Step: the samples of one segment, their tangent samples and anchors.
