@@ -117,9 +117,10 @@ TEST(GeneratedLinesOnTheHand, EveryModeBindsPosesAndTurnsNoTriangleOver) {
     }
     g->setValue("deformer.mode", std::string("restSpace"));
   }
-  std::printf("%d of %d generated line sets built on the palm (%d wrinkle vertices in all); region triangles folded by "
-              "bare skinning over the frames and modes: %d\n",
-              built, kSets, wrinkleVertices, bareFolded);
+  std::printf(
+      "%d of %d generated line sets built on the palm (%d wrinkle vertices in all); region triangles folded by "
+      "bare skinning over the frames and modes: %d\n",
+      built, kSets, wrinkleVertices, bareFolded);
   EXPECT_EQ(built, kSets);
   EXPECT_GT(wrinkleVertices, 1000);  // not vacuous: the sets made regions
 }

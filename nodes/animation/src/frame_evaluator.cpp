@@ -189,12 +189,20 @@ void FrameEvaluator::preparePosedDistance() {
   raw_normals_.resize(6 * binding_.vertices.size());
 }
 
-// The weight guard vertex k (mesh vertex v) has this frame: the bind-time one, or in posedDistance
-// mode the frame's (0 for a vertex that is not a wrinkle vertex).
-double FrameEvaluator::guardWeight(size_t k, int v) const {
-  if (options_.wrinkle_mode != WrinkleMode::PosedDistance) return binding_.weight[v];
-  const int i = guard_compact_[k];
-  return i >= 0 ? posed_weights_[static_cast<size_t>(i)] : 0.0;
+// posedDistance: what skinGuardVertices computes, from the first pass, which has skinned every
+// vertex bare with the same operations; the unit displacement takes the frame's weight (0 for a
+// vertex that is not a wrinkle vertex).
+void FrameEvaluator::copyGuardVertices(const mesh::Positions& bare_positions, const mesh::Normals& bare_normals) {
+  const std::vector<int>& vertices = guard_->vertices();
+  for (size_t k = 0; k < vertices.size(); ++k) {
+    const int v = vertices[k], i = guard_compact_[k];
+    const double weight = i >= 0 ? posed_weights_[static_cast<size_t>(i)] : 0.0;
+    for (int c = 0; c < 3; ++c) {
+      guard_bare_[3 * k + c] = bare_positions(v, c);
+      guard_normals_[3 * k + c] = bare_normals(v, c);
+      guard_unit_[3 * k + c] = weight * bare_normals(v, c);
+    }
+  }
 }
 
 // Bare skinned position, displacement per unit depth and skinned normal of every vertex the fold
@@ -215,12 +223,12 @@ void FrameEvaluator::skinGuardVertices() {
           detail::blendDualQuaternions(dual_quaternions_.data(), rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v);
       bare = b.rotation * p0 + b.translation;
       normal = (b.rotation * n0).normalized();
-      unit = rest_space ? Eigen::Vector3d(b.rotation * u) : Eigen::Vector3d(guardWeight(k, v) * normal);
+      unit = rest_space ? Eigen::Vector3d(b.rotation * u) : Eigen::Vector3d(binding_.weight[v] * normal);
     } else {
       detail::blendMatrices(skinning_, rest_.joints.data() + 4 * v, rest_.weights.data() + 4 * v, m);
       bare = detail::transformPoint(m, p0);
       normal = detail::transformNormal(m, n0, n0);
-      unit = rest_space ? Eigen::Vector3d(m.topLeftCorner<3, 3>() * u) : Eigen::Vector3d(guardWeight(k, v) * normal);
+      unit = rest_space ? Eigen::Vector3d(m.topLeftCorner<3, 3>() * u) : Eigen::Vector3d(binding_.weight[v] * normal);
     }
   }
 }
@@ -264,7 +272,7 @@ void FrameEvaluator::evaluate(const Pose& pose, const Eigen::VectorXd& depths, m
   applied_depths_ = no_depths ? Eigen::VectorXd::Zero(binding_.depthCount()) : depths;
   last_guard_ = {};
   if (guard_ && !no_depths) {
-    skinGuardVertices();
+    posed ? copyGuardVertices(positions, normals) : skinGuardVertices();
     last_guard_ = guard_->cap(guard_bare_.data(), guard_unit_.data(), guard_normals_.data(), applied_depths_, guard_work_);
   }
   for (size_t e = 0; e < depth_table_.size(); ++e) depth_table_[e] = applied_depths_[static_cast<Eigen::Index>(e)];

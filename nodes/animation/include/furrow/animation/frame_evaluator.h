@@ -87,7 +87,7 @@ class FrameEvaluator {
   std::vector<int> guard_compact_;
 
   void preparePosedDistance();
-  double guardWeight(size_t guard_vertex, int vertex) const;
+  void copyGuardVertices(const mesh::Positions& bare_positions, const mesh::Normals& bare_normals);
   void skinGuardVertices();
 };
 
