@@ -31,7 +31,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -195,6 +199,8 @@ struct SectionResult {
   double sideShrink[2] = {NAN, NAN};  // S over [-a0, 0] and [0, a0]
   double sidedDeviation = 0;          // the profile deviation with a = S_side a0 on each side
   int samples = 0;                    // bare samples whose normal meets the wrinkled section
+  // Per sample, when measure() is asked to keep them: signed x / a0, offset / h, model / h.
+  std::vector<std::array<double, 3>> profile;
 };
 
 // Triangles of the curves within |x0| <= window: a bare fold, or a capped depth entry.
@@ -224,7 +230,7 @@ Skip foldOrCap(const Rig& r, const Frame& fr, const SectionCurve& bare, const Se
 // The realised profile: from each bare sample within the window, along the bare normal to the
 // wrinkled section, against h phi(x / (S a0)) (and the variants of SectionResult).
 void compareProfile(const Rig& r, const Rig::Site& s, const Frame& fr, const SectionCurve& bare, const SectionCurve& wrinkled,
-                    double window, double h, SectionResult& out) {
+                    double window, double h, bool keep, SectionResult& out) {
   const region::WrinkleLine& line = r.lines->lines[static_cast<size_t>(s.line)];
   const double a0 = line.a0, k = reachOf(line) / a0, s0 = bare.arcAt(0.0), S = out.shrink;
   const Eigen::Vector3d planeNormal = planeNormalAt(r, s, *fr.bare);
@@ -244,6 +250,7 @@ void compareProfile(const Rig& r, const Rig::Site& s, const Frame& fr, const Sec
     out.deviation = std::max(out.deviation, deviation(hit.t, hi, x, S * a0));
     out.uncompressedDeviation = std::max(out.uncompressedDeviation, deviation(hit.t, hi, x, a0));
     out.sidedDeviation = std::max(out.sidedDeviation, deviation(hit.t, hi, x, side * a0));
+    if (keep) out.profile.push_back({(bare.arc[j] - s0) / a0, hit.t / h, hi / h * profile::normalizedShape(x / (S * a0), k)});
     ++out.samples;
   }
   // What the deformer meant, per material point: (W - B) . n against h phi(x0 / a0).
@@ -258,7 +265,7 @@ void compareProfile(const Rig& r, const Rig::Site& s, const Frame& fr, const Sec
   }
 }
 
-SectionResult measure(const Rig& r, const Rig::Site& s, const Frame& fr) {
+SectionResult measure(const Rig& r, const Rig::Site& s, const Frame& fr, bool keepProfile = false) {
   SectionResult out;
   const region::WrinkleLine& line = r.lines->lines[static_cast<size_t>(s.line)];
   const double a0 = line.a0, A0 = reachOf(line), k = A0 / a0;
@@ -274,7 +281,7 @@ SectionResult measure(const Rig& r, const Rig::Site& s, const Frame& fr) {
   const double s0 = bare.arcAt(0.0);
   out.shrink = (bare.arcAt(a0) - bare.arcAt(-a0)) / (2 * a0);
   out.sideShrink[0] = (s0 - bare.arcAt(-a0)) / a0, out.sideShrink[1] = (bare.arcAt(a0) - s0) / a0;
-  compareProfile(r, s, fr, bare, wrinkled, window, h, out);
+  compareProfile(r, s, fr, bare, wrinkled, window, h, keepProfile, out);
   if (out.samples < 16) return out.skip = kMissed, out;
   if (covers(wrinkled, A0) && std::isfinite(s.restArc)) out.arcError = (wrinkled.arcAt(A0) - wrinkled.arcAt(-A0)) / s.restArc - 1;
   if (covers(bare, A0) && std::isfinite(s.rho)) {
@@ -334,12 +341,84 @@ Stats measureAll(const Rig& r, const Frame& fr) {
   return stats;
 }
 
+// The picture in README ("Wrinkle modes"): the section of the fist at frame 36 where the bare
+// skin's compression differs most between the two sides of its line, each mode's offset against
+// h phi(x / (S a0)), written as SVG to `path` (FURROW_SECTION_SVG; not written otherwise).
+void writeSectionPicture(graph::Graph& g, const Rig& r, const std::string& path);
+
 Stats measureFrame(graph::Graph& g, const Rig& r, const std::string& plug) {
   const auto wrinkled = g.getObject<PosedMeshObject>(plug), bare = g.getObject<PosedMeshObject>("bare.mesh");
   Frame fr{&wrinkled->positions, &bare->positions, &bare->normals, wrinkled->appliedDepths,
            g.getObject<WrinkleDeformationObject>("deformer.deformation")->depths};
   if (fr.applied.size() == 0) fr.applied = fr.requested;  // no deformation on `plug`: what it should have shown
   return measureAll(r, fr);
+}
+
+// measure() of one site in `mode` at the graph's current frame, its profile kept.
+SectionResult measureSite(graph::Graph& g, const Rig& r, const Rig::Site& site, const std::string& mode) {
+  g.setValue("deformer.mode", mode);
+  const auto wrinkled = g.getObject<PosedMeshObject>("skin.mesh"), bare = g.getObject<PosedMeshObject>("bare.mesh");
+  const Frame fr{&wrinkled->positions, &bare->positions, &bare->normals, wrinkled->appliedDepths,
+                 g.getObject<WrinkleDeformationObject>("deformer.deformation")->depths};
+  return measure(r, site, fr, true);
+}
+
+void writeSectionPicture(graph::Graph& g, const Rig& r, const std::string& path) {
+  g.setContext(graph::EvaluationContext::atFrame(36));
+  size_t best = 0;
+  double asymmetry = -1;
+  for (size_t i = 0; i < r.sites.size(); ++i) {
+    const SectionResult q = measureSite(g, r, r.sites[i], "skinnedNormal");
+    if (q.skip == kMeasured && std::abs(q.sideShrink[0] - q.sideShrink[1]) > asymmetry)
+      asymmetry = std::abs(q.sideShrink[0] - q.sideShrink[1]), best = i;
+  }
+  const char* const modes[] = {"restSpace", "skinnedNormal", "posedDistance"};
+  const char* const colours[] = {"#9a9a9a", "#e07b00", "#1f5fbf"};
+  std::vector<SectionResult> results;
+  for (const char* mode : modes) results.push_back(measureSite(g, r, r.sites[best], mode));
+  const auto px = [](double x) { return 60 + (x + 3.0) / 6.0 * 560; };
+  const auto py = [](double y) { return 30 + (0.35 - y) / 1.5 * 300; };
+  std::ofstream svg(path);
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='760' height='400' font-family='sans-serif' font-size='13'>\n"
+      << "<rect width='760' height='400' fill='white'/>\n";
+  for (const double y : {-1.0, -0.5, 0.0})
+    svg << "<line x1='60' x2='620' y1='" << py(y) << "' y2='" << py(y) << "' stroke='#ddd'/><text x='52' y='" << py(y) + 4
+        << "' text-anchor='end'>" << y << " h</text>\n";
+  for (const double x : {-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0})
+    svg << "<line y1='30' y2='330' x1='" << px(x) << "' x2='" << px(x) << "' stroke='#eee'/><text y='348' x='" << px(x)
+        << "' text-anchor='middle'>" << x << "</text>\n";
+  svg << "<text x='340' y='368' text-anchor='middle'>posed distance from the line / a0 (arc length along the bare "
+         "section)</text>\n";
+  const auto polyline = [&](const SectionResult& q, int column, const char* colour, const char* dash) {
+    svg << "<polyline fill='none' stroke='" << colour << "' stroke-width='2' " << dash << " points='";
+    for (const auto& p : q.profile)
+      if (std::abs(p[0]) <= 3) svg << px(p[0]) << "," << py(p[column]) << " ";
+    svg << "'/>\n";
+  };
+  for (size_t m = 0; m < results.size(); ++m) polyline(results[m], 1, colours[m], m == 0 ? "stroke-dasharray='2,3'" : "");
+  polyline(results.back(), 2, "black", "stroke-dasharray='5,4'");
+  const SectionResult& q = results.back();
+  char title[256], subtitle[256];
+  std::snprintf(title, sizeof title, "%s at frame 36 of the fist: one plane section of the output mesh, each wrinkle mode",
+                r.lines->lines[static_cast<size_t>(r.sites[best].line)].name.c_str());
+  std::snprintf(subtitle, sizeof subtitle,
+                "the bare skin compressed by S = %.3f across the line: %.3f on one side, %.3f on the other", q.shrink,
+                q.sideShrink[0], q.sideShrink[1]);
+  svg << "<text x='380' y='14' text-anchor='middle'>" << title << "</text>\n";
+  svg << "<text x='380' y='28' text-anchor='middle' fill='#555'>" << subtitle << "</text>\n";
+  const std::string legend[] = {"restSpace", "skinnedNormal", "posedDistance", "h phi(x / (S a0)), the model"};
+  for (int m = 0; m < 4; ++m) {
+    const std::string worst =
+        m < 3 ? " (" + std::to_string(std::lround(100 * results[static_cast<size_t>(m)].deviation)) + " % of h at worst)" : "";
+    svg << "<line x1='430' x2='460' y1='" << 250 + 18 * m << "' y2='" << 250 + 18 * m << "' stroke='"
+        << (m < 3 ? colours[m] : "black") << "' stroke-width='2'"
+        << (m == 3   ? " stroke-dasharray='5,4'"
+            : m == 0 ? " stroke-dasharray='2,3'"
+                     : "")
+        << "/><text x='466' y='" << 254 + 18 * m << "'>" << legend[m] << worst << "</text>\n";
+  }
+  svg << "</svg>\n";
+  std::printf("wrote %s (%s; %s)\n", path.c_str(), title, subtitle);
 }
 
 // The rig's graph at `frame`, measured in each wrinkle mode; `check` sees each mode's stats.
@@ -414,7 +493,10 @@ TEST_P(PosedCrease, SectionsOfTheFistFollowTheCompressedProfile) {
       EXPECT_LE(quantile(s.realisedArc, 0.95), 0.03) << at;
       if (frame == 0) EXPECT_LE(quantile(s.arcError, 1), 0.02) << at;
     });
+  if (const char* svg = std::getenv("FURROW_SECTION_SVG"); svg && GetParam() == "hand_rig.json") writeSectionPicture(*g, r, svg);
   // Not vacuous: the bare mesh in place of the wrinkled one fails both measures.
+  g->setContext(graph::EvaluationContext::atFrame(48));
+  g->setValue("deformer.mode", std::string("posedDistance"));
   const Stats none = measureFrame(*g, r, "bare.mesh");
   std::printf("%s frame 48 without the deformation: %s\n", rig, summary(none).c_str());
   EXPECT_GE(quantile(none.deviation, 0.5), 0.5);
@@ -448,6 +530,7 @@ TEST_P(PosedCrease, RandomHandPosesFollowTheCompressedProfile) {
       if (mode != "posedDistance") continue;
       EXPECT_LE(quantile(s.deviation, 0.5), 0.02) << at;
       EXPECT_LE(quantile(s.deviation, 0.95), skinnedNormalP95 + 0.002) << at;
+      if (GetParam() == "hand_rig_strain.json") EXPECT_LE(quantile(s.deviation, 0.95), 0.05) << at;
     }
   }
 }
