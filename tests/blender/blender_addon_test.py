@@ -17,6 +17,9 @@ Checked, with tolerances relative to the mesh size (its largest extent):
      mesh time is printed; the drawn line's record has the fields of furrow.line_fields() only;
      Delete line; Mirror lines onto right.glb equals `furrow lines mirror`; the overlay lies on
      the shown mesh.
+  E. The panel's Wrinkle mode and Skinning: posedDistance, then dual quaternions, give the mesh
+     `furrow eval --mode ... --skinning ...` gives for the same pose (1e-5); the choice survives a
+     rebind (a .blend reopened), and "As the rig" brings back the rig file's own mesh.
 """
 import argparse
 import json
@@ -323,6 +326,48 @@ def cli_mirror(args, records, right):
     return lines_of(out) if run.returncode == 0 else None
 
 
+def evaluation_choices(args, obj, ui, rig, pose_file, frame, shown, tolerance):
+    """E. The panel's choices against `furrow eval` with the same flags, at `frame` (the current
+    one, whose mesh `shown` holds). Returns the binding, which a rebind here replaces."""
+    def cli_mesh(*flags):
+        pattern = os.path.join(args.work_dir, "choice_%04d.obj")
+        run = subprocess.run([args.cli, "eval", rig, "--pose", pose_file, "--frames", f"{frame}:{frame}",
+                              "--fps", str(bpy.context.scene.render.fps), "--out", pattern, "--quiet", *flags],
+                             capture_output=True, text=True)
+        check(run.returncode == 0, f"furrow eval {' '.join(flags)} ran ({run.stderr.strip()[:300]})")
+        return read_obj_positions(pattern % frame) @ GLTF_TO_BLENDER.T if run.returncode == 0 else None
+
+    def expect_cli(flags, what):
+        evaluated, held = cli_mesh(*flags), world_coordinates(obj)
+        ok = evaluated is not None and evaluated.shape == held.shape
+        error = np.abs(evaluated - held).max() if ok else float("inf")
+        check(obj.furrow.error == "" and error < tolerance,
+              f"E. {what}: the Blender mesh is furrow eval {' '.join(flags)}'s (max error {error:.2e}; {obj.furrow.error})")
+        return held
+
+    check(obj.furrow.wrinkle_mode == "RIG" and obj.furrow.skinning == "RIG", "a new binding evaluates as the rig says")
+    obj.furrow.wrinkle_mode = "posedDistance"
+    check(ui._bindings[obj.name].choice("mode") == "posedDistance", "the panel's Wrinkle mode reached the deformer")
+    posed = expect_cli(("--mode", "posedDistance"), "Wrinkle mode posedDistance")
+    moved = np.abs(posed - shown).max()
+    check(moved > 1e-4 * np.ptp(shown, axis=0).max(), f"posedDistance moves the bent creases ({moved:.2e})")
+    del ui._bindings[obj.name]  # as after reopening a .blend: the binding is made again from the settings
+    ui.evaluate(obj, force=True)
+    check(ui._bindings[obj.name].choice("mode") == "posedDistance", "the Wrinkle mode survives a rebind")
+    expect_cli(("--mode", "posedDistance"), "after the rebind")
+    obj.furrow.skinning = "dqs"
+    check(ui._bindings[obj.name].choice("method") == "dqs", "the panel's Skinning reached the skin node")
+    dual = expect_cli(("--mode", "posedDistance", "--skinning", "dqs"), "Skinning dqs")
+    moved = np.abs(dual - posed).max()
+    check(moved > 1e-4 * np.ptp(shown, axis=0).max(), f"dual quaternions move the bent fingers ({moved:.2e})")
+    obj.furrow.wrinkle_mode = obj.furrow.skinning = "RIG"
+    binding = ui._bindings[obj.name]
+    check((binding.choice("mode"), binding.choice("method")) == ("restSpace", "lbs"), "As the rig brings back its values")
+    error = np.abs(world_coordinates(obj) - shown).max()
+    check(error < tolerance, f"E. As the rig: the rig's own mesh again (max error {error:.2e})")
+    return binding
+
+
 def expect_mesh_is_the_rigs(obj, graph, size, what):
     shown = graph.mesh("skin.mesh")
     held = world_coordinates(obj)
@@ -429,6 +474,8 @@ def main():
             error = np.abs(evaluated - held[frame]).max()
             check(error < tolerance, f"frame {frame}: B. furrow eval at all {len(evaluated)} vertices, "
                   f"max error {error:.2e} (tolerance {tolerance:.2e})")
+    binding = evaluation_choices(args, obj, ui, rig, pose_file, FRAMES[-1], held[FRAMES[-1]], tolerance)
+    graph = binding.graph
 
     # C1. A pose edit without a frame change: the depsgraph handler updates the mesh.
     before = world_coordinates(obj)

@@ -84,6 +84,10 @@ def _node_of_type(graph, node_type, preferred):
     return names[-1] if names else None
 
 
+def _plug_of(graph, node, plug):
+    return f"{node}.{plug}" if node else None
+
+
 class Binding:
     """A rig graph driven by one armature. Raises furrow.Error (RigLoadError, GraphError,
     ComputeError) with the graph's message when the rig cannot be loaded or evaluated."""
@@ -99,6 +103,10 @@ class Binding:
         if skin is None and merge is None:
             raise furrow.GraphError(f"{rig_path}: the rig has no skin or merge node to show")
         self.mesh_plug = f"{skin}.mesh" if skin else f"{merge}.merged"
+        # The evaluation choices the panel offers, and the rig file's own values to go back to.
+        self._choice_plugs = {"mode": _plug_of(g, _node_of_type(g, "wrinkleDeformer", "deformer"), "mode"),
+                              "method": _plug_of(g, skin, "method")}
+        self._rig_choices = {kind: g.get(plug) for kind, plug in self._choice_plugs.items() if plug}
         self.joint_names, self.bind_pose = [], np.zeros((0, 4, 4))
         if self.pose_node:
             g.set(f"{self.pose_node}.file", "")  # the armature drives the pose from now on
@@ -155,6 +163,22 @@ class Binding:
         if self.pose_node:
             rotations, translations = self.pose_targets(pose_bones)
             self.graph.set_pose(rotations, translations, node=self.pose_node, space="model")
+
+    # ----- evaluation choices
+    def choice(self, kind):
+        """The value the rig evaluates with: kind 'mode' (wrinkleDeformer.mode: restSpace,
+        skinnedNormal, posedDistance) or 'method' (skin.method: lbs, dqs); None without the node."""
+        plug = self._choice_plugs[kind]
+        return self.graph.get(plug) if plug else None
+
+    def set_choice(self, kind, value=None):
+        """Sets an evaluation choice (see choice); value None brings back the rig file's own.
+        Raises furrow.GraphError naming the plug when the rig lacks the node or refuses the value."""
+        plug = self._choice_plugs[kind]
+        if plug is None:
+            node_type = "wrinkleDeformer" if kind == "mode" else "skin"
+            raise furrow.GraphError(f"{self.rig_path}: the rig has no {node_type} node to set the {kind} of")
+        self.graph.set(plug, self._rig_choices[kind] if value is None else value)
 
     # ----- mesh
     def mesh(self):

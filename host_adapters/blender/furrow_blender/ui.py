@@ -28,6 +28,9 @@ def binding_of(obj):
         binding = Binding(bpy.path.abspath(settings.rig_path), settings.armature)
         if settings.lines_json:
             binding.set_lines(json.loads(settings.lines_json))  # the lines as last edited here
+        for prop, kind in _CHOICES.items():
+            if getattr(settings, prop) != "RIG":
+                binding.set_choice(kind, getattr(settings, prop))  # as chosen here
         _bindings[obj.name] = binding
     return binding
 
@@ -145,6 +148,29 @@ def _line_changed(item, context):
         obj.furrow.error = str(error)
 
 
+# The panel's evaluation choices: settings property -> Binding.choice kind.
+_CHOICES = {"wrinkle_mode": "mode", "skinning": "method"}
+_AS_THE_RIG = ("RIG", "As the rig", "The rig file's own setting")
+
+
+def _choice_changed(prop):
+    def update(settings, context):
+        if _syncing:
+            return
+        started = time.perf_counter()
+        obj = settings.id_data
+        try:
+            binding = binding_of(obj)
+            if binding is None:
+                return
+            value = getattr(settings, prop)
+            binding.set_choice(_CHOICES[prop], None if value == "RIG" else value)
+            refresh(obj, started)
+        except furrow.Error as error:
+            settings.error = str(error)
+    return update
+
+
 class FurrowLine(bpy.types.PropertyGroup):
     index: bpy.props.IntProperty(options={"HIDDEN"})
     a0: bpy.props.FloatProperty(name="a0", description="Rest half-width (model units)", min=1e-9,
@@ -166,6 +192,19 @@ class FurrowSettings(bpy.types.PropertyGroup):
     active_line: bpy.props.IntProperty()
     lines_json: bpy.props.StringProperty(options={"HIDDEN"}, description="The rig's line records as edited here")
     error: bpy.props.StringProperty(options={"HIDDEN"})
+    wrinkle_mode: bpy.props.EnumProperty(
+        name="Wrinkle mode", description="How the wrinkle offset is applied (wrinkleDeformer.mode)",
+        items=[_AS_THE_RIG,
+               ("restSpace", "Rest space", "Offset added before skinning: what a glTF viewer plays of the export"),
+               ("skinnedNormal", "Skinned normal", "Offset along the skinned normal: full depth at bent joints"),
+               ("posedDistance", "Posed distance",
+                "The profile at each vertex's posed distance from its line: the posed section is the model's")],
+        update=_choice_changed("wrinkle_mode"))
+    skinning: bpy.props.EnumProperty(
+        name="Skinning", description="How the rig skins the mesh (skin.method)",
+        items=[_AS_THE_RIG, ("lbs", "Linear blend", "What Blender's armature modifier and glTF viewers do"),
+               ("dqs", "Dual quaternion", "Keeps volume at twisted and bent joints")],
+        update=_choice_changed("skinning"))
     # Defaults of lines added from annotation strokes.
     new_name: bpy.props.StringProperty(name="Name", default="line", description="Name of new lines (made unique)")
     new_a0: bpy.props.FloatProperty(name="a0", description="Half-width of new lines; 0 = 1/200 of the mesh's diagonal",
@@ -491,6 +530,9 @@ class FURROW_PT_panel(bpy.types.Panel):
         row = layout.row()
         row.operator(FURROW_OT_update.bl_idname)
         row.operator(FURROW_OT_rebuild.bl_idname)
+        column = layout.column(align=True)
+        column.prop(settings, "wrinkle_mode")
+        column.prop(settings, "skinning")
         layout.prop(settings, "show_overlay")
         layout.template_list("FURROW_UL_lines", "", settings, "lines", settings, "active_line")
         row = layout.row(align=True)
