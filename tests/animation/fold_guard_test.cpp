@@ -249,4 +249,32 @@ TEST(FoldGuard, RefusesRestPositionsOfAnotherMeshAndABadReleaseRatio) {
     options.release_area_ratio = bad;
     EXPECT_THROW(FoldGuard(s.binding, s.bare, s.triangles, options), InvalidPoseInput) << bad;
   }
+  for (const auto& [passes, uniform_after] : {std::pair{-1, 8}, std::pair{16, -1}}) {
+    FoldGuardOptions options;
+    options.passes = passes, options.uniform_after = uniform_after;
+    EXPECT_THROW(FoldGuard(s.binding, s.bare, s.triangles, options), InvalidPoseInput) << passes << " " << uniform_after;
+  }
+}
+
+// Scaling a triangle's entries alike keeps it within its own limit: with every pass uniform the
+// leaning walls still end with nothing turned over, and capped no lower than the limit of the
+// deepest-reaching triangle allows (the two lines' entries are linked here: both are scaled by it).
+TEST(FoldGuard, UniformPassesSettleAtOnce) {
+  const Guarded plain(3.0);
+  Eigen::VectorXd plainDepths(2), uniformDepths(2);
+  plainDepths << 0.01, 0.5;
+  uniformDepths = plainDepths;
+  ASSERT_EQ(plain.cap(plainDepths).unresolved_triangles, 0);
+  FoldGuardOptions options;
+  options.uniform_after = 0;
+  const FoldGuard uniform(plain.sheet.binding, plain.sheet.bare, plain.sheet.triangles, options);
+  const FoldGuardResult r =
+      uniform.cap(plain.frame.bare.data(), plain.frame.unit.data(), plain.frame.normals.data(), uniformDepths);
+  EXPECT_EQ(r.unresolved_triangles, 0);
+  EXPECT_LE(r.passes, 2);
+  EXPECT_EQ(turnedOver(plain.sheet, uniform, plain.frame, uniformDepths), 0);
+  EXPECT_LE(uniformDepths.maxCoeff(), plainDepths.maxCoeff() + 1e-12);
+  EXPECT_GT(uniformDepths.maxCoeff(), 0.5 * plainDepths.maxCoeff());
+  std::printf("uniform passes: depths %.4f, %.4f after %d passes (plain: %.4f, %.4f)\n", uniformDepths[0], uniformDepths[1],
+              r.passes, plainDepths[0], plainDepths[1]);
 }

@@ -3,7 +3,8 @@
 // close parallels, near-collinear points, tiny segments, near-coincident ends) drawn on the palm
 // of the sample hand in place of its own lines (the generator's unit square mapped into a box of
 // the palm's UV chart, widths with it), then region, remesh, merge, the wrinkle binding and the
-// fist at frames 24 and 48 in every wrinkle mode. Measured on the output mesh: every position
+// fist at frames 24 and 48 and three seeded random hand poses (tests/common/random_hand_poses.h) in
+// every wrinkle mode. Measured on the output mesh: every position
 // finite, no triangle bare skinning leaves the right way up and unsqueezed is turned over by the
 // wrinkle, and at the fist's first frame (the rest pose, up to rounding) posedDistance gives
 // skinnedNormal's mesh. Skipped without the hand.
@@ -13,11 +14,16 @@
 
 #include "../region/line_set_generator.h"
 #include "furrow_test_support.h"
+#include "random_hand_poses.h"
 #include "sample_rigs.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace furrow::nodes {
 namespace {
@@ -83,6 +89,13 @@ TEST(GeneratedLinesOnTheHand, EveryModeBindsPosesAndTurnsNoTriangleOver) {
   const double handSigma = g->getObject<LineSetObject>("lines.lineSet")->set.lines.front().sigma;
   const double release = g->get<double>("skin.foldRelease");
   region::test::LineSetGenerator generator(2026122501);
+  // The fist's frames 0, 24, 48, then each random pose (a single-pose file: any frame).
+  const test_support::TempDir dir;
+  const std::string fist = g->get<std::string>("pose.file");
+  std::vector<std::pair<std::string, int>> poses{{fist, 0}, {fist, 24}, {fist, 48}};
+  for (const auto& file :
+       test_support::writeRandomHandPoses(g->getObject<SkeletonObject>("hand.skeleton")->skeleton, 2026122502, 3, dir.path()))
+    poses.emplace_back(file.string(), 0);
   int built = 0, wrinkleVertices = 0, bareFolded = 0;
   for (int k = 0; k < kSets; ++k) {
     const region::test::GeneratedSet set = generator.next();
@@ -98,28 +111,32 @@ TEST(GeneratedLinesOnTheHand, EveryModeBindsPosesAndTurnsNoTriangleOver) {
     }
     ++built;
     wrinkleVertices += static_cast<int>(g->getObject<WrinkleBindingObject>("deformer.binding")->binding.vertices.size());
-    for (const int frame : {0, 24, 48}) {
+    for (const auto& [file, frame] : poses) {
+      g->setValue("pose.file", file);
       g->setContext(graph::EvaluationContext::atFrame(frame));
+      const bool rest = file == fist && frame == 0;
       std::shared_ptr<const PosedMeshObject> alongNormal;
       for (const std::string mode : {"restSpace", "skinnedNormal", "posedDistance"}) {
         g->setValue("deformer.mode", mode);
         const auto wrinkled = g->getObject<PosedMeshObject>("skin.mesh");
         const auto bare = g->getObject<PosedMeshObject>("bare.mesh");
-        const std::string at = label + " " + mode + " frame " + std::to_string(frame);
+        const std::string at =
+            label + " " + mode + " " + std::filesystem::path(file).filename().string() + " frame " + std::to_string(frame);
         EXPECT_TRUE(wrinkled->positions.allFinite()) << at;
         const Turned t = turnedOver(merged->merged, *wrinkled, *bare, release);
         EXPECT_EQ(t.unsqueezed, 0) << at;
         bareFolded += t.bareFolded;
         if (mode == "skinnedNormal") alongNormal = wrinkled;
-        if (mode == "posedDistance" && frame == 0)
+        if (mode == "posedDistance" && rest)
           EXPECT_LT((wrinkled->positions - alongNormal->positions).rowwise().norm().maxCoeff(), 1e-12) << at;
       }
     }
     g->setValue("deformer.mode", std::string("restSpace"));
+    g->setValue("pose.file", fist);
   }
   std::printf(
       "%d of %d generated line sets built on the palm (%d wrinkle vertices in all); region triangles folded by "
-      "bare skinning over the frames and modes: %d\n",
+      "bare skinning over the poses and modes: %d\n",
       built, kSets, wrinkleVertices, bareFolded);
   EXPECT_EQ(built, kSets);
   EXPECT_GT(wrinkleVertices, 1000);  // not vacuous: the sets made regions

@@ -50,6 +50,9 @@ FoldGuard::FoldGuard(const WrinkleBinding& b, const mesh::Positions& rest, const
                            " vertices");
   if (!(options.release_area_ratio >= 0 && options.release_area_ratio <= 1))
     throw InvalidPoseInput("FoldGuard: release_area_ratio " + std::to_string(options.release_area_ratio) + " outside [0, 1]");
+  if (options.passes < 0 || options.uniform_after < 0)
+    throw InvalidPoseInput("FoldGuard: passes " + std::to_string(options.passes) + " and uniform_after " +
+                           std::to_string(options.uniform_after) + " must not be negative");
   std::vector<int> slot(static_cast<size_t>(n), -1);
   std::vector<int> kept;
   for (int f = 0; f < static_cast<int>(t.rows()); ++f) {
@@ -118,6 +121,20 @@ double FoldGuard::limitOf(int triangle, const double* frame, bool first_pass) co
   return 1.0 - (1.0 - lambda) * say;
 }
 
+void FoldGuard::scaleLinkedEntriesAlike(const std::vector<int>& turned, std::vector<double>& limit) const {
+  // Limits only fall, to values already present: this settles in at most turned.size() sweeps.
+  for (bool spread = true; spread;) {
+    spread = false;
+    for (int t : turned) {
+      double smallest = 1.0;
+      forEachEntry(t, [&](int e) { smallest = std::min(smallest, limit[static_cast<size_t>(e)]); });
+      forEachEntry(t, [&](int e) {
+        if (limit[static_cast<size_t>(e)] > smallest) limit[static_cast<size_t>(e)] = smallest, spread = true;
+      });
+    }
+  }
+}
+
 FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const double* normals, Eigen::VectorXd& depths,
                                FoldGuardWorkspace& work) const {
   FoldGuardResult result;
@@ -155,22 +172,18 @@ FoldGuardResult FoldGuard::cap(const double* bare, const double* unit, const dou
       }
     }
     std::fill(limit.begin(), limit.end(), 1.0);
-    int turned = 0;
+    std::vector<int>& turned = work.turned;
+    turned.clear();
     for (int t : check) {
-      const auto& tri = triangles_[static_cast<size_t>(t)];
       const double lambda = limitOf(t, frame.data(), pass == 0);
       if (lambda >= 1.0) continue;
-      ++turned;
-      for (int slot : tri) {
-        const VertexDepth& k = vertex_depth_[static_cast<size_t>(slot)];
-        if (k.first < 0) continue;
-        limit[static_cast<size_t>(k.first)] = std::min(limit[static_cast<size_t>(k.first)], lambda);
-        limit[static_cast<size_t>(k.second)] = std::min(limit[static_cast<size_t>(k.second)], lambda);
-      }
+      turned.push_back(t);
+      forEachEntry(t, [&](int e) { limit[static_cast<size_t>(e)] = std::min(limit[static_cast<size_t>(e)], lambda); });
     }
-    result.unresolved_triangles = turned;
+    if (pass >= options_.uniform_after) scaleLinkedEntriesAlike(turned, limit);
+    result.unresolved_triangles = static_cast<int>(turned.size());
     result.passes = pass;
-    if (turned == 0 || pass == options_.passes) break;
+    if (turned.empty() || pass == options_.passes) break;
     for (size_t e = 0; e < entries; ++e) {
       changed[e] = limit[e] < 1.0;
       if (!changed[e]) continue;

@@ -15,7 +15,12 @@
 // g_N(lambda) = (e1 x e2) . N below min_area_ratio of g_N(0). The guard finds the largest lambda_t
 // in [0, 1] with both above their floors on [0, lambda_t] and scales the depth of every depth
 // entry the triangle's corners interpolate by at most lambda_t (an entry takes the smallest over
-// its triangles); a few passes settle entries shared by triangles with different limits.
+// its triangles); a few passes settle entries shared by triangles with different limits. A
+// triangle's limit holds when its corners' depths scale alike, which the entries' minimum breaks,
+// so a few triangles can stay a hair below the floor pass after pass (a shared-end branch on a
+// posed palm cycled past 64 passes). So from pass `uniform_after` on, the entries of the triangles
+// still turned over are scaled alike, group by group (entries linked through such triangles take
+// the smallest limit among them): each of those triangles is then within its own limit.
 // Triangles that bare skinning itself turns over (their bare face against N) or that have no
 // area are left alone: the wrinkle cannot unfold them.
 // So that the depth does not jump in the frame where bare skinning folds a triangle (its limit
@@ -31,7 +36,7 @@
 // Inputs: the binding, the rest positions and the mesh's triangles (construction); per frame, for
 // vertices() in order, B, D and the skinned normals (3 doubles each), and the entries' depths.
 // Errors: InvalidPoseInput for rest positions of another vertex count or a release_area_ratio
-// outside [0, 1].
+// outside [0, 1], or negative passes / uniform_after.
 // Outputs: the depths, capped in place; the number of entries capped and of triangles still
 // turned over after the passes (0 in every test so far; squeezed triangles, limited on the first
 // pass only, are not counted).
@@ -53,7 +58,9 @@ struct FoldGuardOptions {
   /// limit fades out, to none at the fold. 0: full limit until the fold (the depth then jumps
   /// there).
   double release_area_ratio = 0.25;
-  int passes = 8;  ///< at most this many capping passes (each followed by a check)
+  int passes = 16;  ///< at most this many capping passes (each followed by a check)
+  /// From this pass on, entries linked through triangles still turned over are scaled alike.
+  int uniform_after = 8;
 };
 
 struct FoldGuardResult {
@@ -67,7 +74,7 @@ struct FoldGuardWorkspace {
   std::vector<double> frame;  // per guard vertex: B_v, h_v D_v, the skinned normal
   std::vector<double> limit;  // per depth entry
   std::vector<char> capped, changed;
-  std::vector<int> stamp, check;
+  std::vector<int> stamp, check, turned;
 };
 
 class FoldGuard {
@@ -99,6 +106,17 @@ class FoldGuard {
   // doubles per vertex. A triangle squeezed below the release ratio is limited on the first pass
   // only.
   double limitOf(int triangle, const double* frame, bool first_pass) const;
+  // Calls f(entry) for each depth entry the triangle's corners interpolate (repeats possible).
+  template <class F>
+  void forEachEntry(int triangle, F&& f) const {
+    for (int slot : triangles_[static_cast<size_t>(triangle)]) {
+      const VertexDepth& k = vertex_depth_[static_cast<size_t>(slot)];
+      if (k.first < 0) continue;
+      f(k.first), f(k.second);
+    }
+  }
+  // Entries linked through the `turned` triangles all take the smallest limit among them.
+  void scaleLinkedEntriesAlike(const std::vector<int>& turned, std::vector<double>& limit) const;
 
   std::vector<int> vertices_;
   std::vector<VertexDepth> vertex_depth_;          // per guard vertex
