@@ -30,7 +30,10 @@ def binding_of(obj):
             binding.set_lines(json.loads(settings.lines_json))  # the lines as last edited here
         for prop, kind in _CHOICES.items():
             if getattr(settings, prop) != "RIG":
-                binding.set_choice(kind, getattr(settings, prop))  # as chosen here
+                try:
+                    binding.set_choice(kind, getattr(settings, prop))  # as chosen here
+                except furrow.Error as error:  # e.g. the rig file lost its deformer: shown, the rest still binds
+                    settings.error = str(error)
         _bindings[obj.name] = binding
     return binding
 
