@@ -3,7 +3,7 @@
 // close parallels, near-collinear points, tiny segments, near-coincident ends) drawn on the palm
 // of the sample hand in place of its own lines (the generator's unit square mapped into a box of
 // the palm's UV chart, widths with it), then region, remesh, merge, the wrinkle binding and the
-// fist at frames 24 and 48 and three seeded random hand poses (tests/common/random_hand_poses.h) in
+// fist at frames 24 and 48 and six seeded random hand poses (tests/common/random_hand_poses.h) in
 // every wrinkle mode. Measured on the output mesh: every position
 // finite, no triangle bare skinning leaves the right way up and unsqueezed is turned over by the
 // wrinkle, and at the fist's first frame (the rest pose, up to rounding) posedDistance gives
@@ -94,7 +94,7 @@ TEST(GeneratedLinesOnTheHand, EveryModeBindsPosesAndTurnsNoTriangleOver) {
   const std::string fist = g->get<std::string>("pose.file");
   std::vector<std::pair<std::string, int>> poses{{fist, 0}, {fist, 24}, {fist, 48}};
   for (const auto& file :
-       test_support::writeRandomHandPoses(g->getObject<SkeletonObject>("hand.skeleton")->skeleton, 2026122502, 3, dir.path()))
+       test_support::writeRandomHandPoses(g->getObject<SkeletonObject>("hand.skeleton")->skeleton, 2026122502, 6, dir.path()))
     poses.emplace_back(file.string(), 0);
   int built = 0, wrinkleVertices = 0, bareFolded = 0;
   for (int k = 0; k < kSets; ++k) {
