@@ -84,6 +84,7 @@ TEST_P(FoldOver, AWrinkleTurnsOverNoTriangleThatBareSkinningLeavesTheRightWayUp)
         last = countFlips(merged->merged, *g->getObject<PosedMeshObject>("skin.mesh"),
                           *g->getObject<PosedMeshObject>("bare.mesh"), release);
         capped = std::max<int>(capped, static_cast<int>(g->get<graph::Int>("skin.foldGuardCapped")));
+        EXPECT_EQ(g->get<graph::Int>("skin.foldGuardUnresolved"), 0) << "frame " << frame;
         total.bareFolded += last.bareFolded;
         total.wrinkledFolded += last.wrinkledFolded;
         total.turnedByWrinkle += last.turnedByWrinkle;

@@ -125,6 +125,7 @@ TEST(GeneratedLinesOnTheHand, EveryModeBindsPosesAndTurnsNoTriangleOver) {
         EXPECT_TRUE(wrinkled->positions.allFinite()) << at;
         const Turned t = turnedOver(merged->merged, *wrinkled, *bare, release);
         EXPECT_EQ(t.unsqueezed, 0) << at;
+        EXPECT_EQ(g->get<graph::Int>("skin.foldGuardUnresolved"), 0) << at;
         bareFolded += t.bareFolded;
         if (mode == "skinnedNormal") alongNormal = wrinkled;
         if (mode == "posedDistance" && rest)

@@ -46,9 +46,11 @@ void Skin::declare(graph::NodeTypeBuilder& t) {
           "depth does not jump in the frame it folds; 0: held down fully until then.");
   t.objectOutput(Plugs::mesh).doc("The posed, wrinkled mesh.");
   t.output(Plugs::foldGuardCapped).doc("Depth stations the fold guard lowered this frame.");
+  t.output(Plugs::foldGuardUnresolved)
+      .doc("Triangles the fold guard's passes left turned over this frame (0 expected; above 0 it warns).");
   t.affects({Plugs::restMesh, Plugs::skeleton, Plugs::pose, Plugs::deformation, Plugs::method, Plugs::wrinkleNormals,
              Plugs::foldGuard, Plugs::foldRelease},
-            {Plugs::mesh, Plugs::foldGuardCapped});
+            {Plugs::mesh, Plugs::foldGuardCapped, Plugs::foldGuardUnresolved});
 }
 
 void Skin::compute(graph::ComputeContext& c) const {
@@ -111,7 +113,13 @@ void Skin::compute(graph::ComputeContext& c) const {
     cache->evaluator->evaluate(pose->pose, deformation ? deformation->depths : Eigen::VectorXd(), result->positions,
                                result->normals);
     if (deformation) result->appliedDepths = cache->evaluator->appliedDepths();
-    c.set(Plugs::foldGuardCapped, graph::Int(cache->evaluator->lastFoldGuard().capped_entries));
+    const animation::FoldGuardResult& guard = cache->evaluator->lastFoldGuard();
+    c.set(Plugs::foldGuardCapped, graph::Int(guard.capped_entries));
+    c.set(Plugs::foldGuardUnresolved, graph::Int(guard.unresolved_triangles));
+    if (guard.unresolved_triangles > 0)
+      c.warn("fold guard: " + std::to_string(guard.unresolved_triangles) +
+             " triangle(s) still turned over by the wrinkle after " + std::to_string(guard.passes) +
+             " passes at this pose (please report the rig and pose)");
   }
   result->evaluatorCache = std::move(cache);
   c.set(Plugs::mesh, std::move(result));

@@ -15,7 +15,8 @@
 // Computes: mesh (PosedMesh: N x 3 positions and unit normals over the rest mesh's topology, UVs
 //           and skin, which it shares; the pose and deformation that made it, and the depths
 //           applied after the fold guard, which an animated export plays); foldGuardCapped (depth
-//           stations lowered this frame). One fused pass per frame, plus one over the wrinkle
+//           stations lowered this frame); foldGuardUnresolved (triangles the guard's passes left
+//           turned over, 0 in every test; above 0 it also warns). One fused pass per frame, plus one over the wrinkle
 //           triangles' vertices for the guard (furrow::animation::FrameEvaluator).
 // Affects:  every input affects `mesh`.
 // Caching:  the prepared evaluator (rest data, compacted wrinkle arrays) is reused from the
@@ -51,6 +52,7 @@ class Skin final : public graph::Node {
     static constexpr graph::Input<double> foldRelease{"foldRelease"};
     static constexpr graph::ObjectOutput<PosedMeshObject> mesh{"mesh"};
     static constexpr graph::Output<graph::Int> foldGuardCapped{"foldGuardCapped"};
+    static constexpr graph::Output<graph::Int> foldGuardUnresolved{"foldGuardUnresolved"};
   };
   static void declare(graph::NodeTypeBuilder& type);
   void compute(graph::ComputeContext& context) const override;
