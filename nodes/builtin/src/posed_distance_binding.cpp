@@ -1,11 +1,13 @@
 #include "posed_distance_binding.h"
 
+#include <furrow/mesh/uv_jacobian.h>
 #include <furrow/mesh/uv_locator.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,18 +41,11 @@ Eigen::Vector3d blend(const Rows& rows, const animation::SurfacePoint& p) {
 // The UV step that moves a point of triangle f by `step` (3-D, in its plane): J^+ step, J the
 // triangle's UV -> 3-D Jacobian. Zero for a triangle degenerate in UV or 3-D.
 Eigen::Vector2d uvStep(const merge::MergedMesh& m, int f, const Eigen::Vector3d& step) {
-  const mesh::Triangles& t = m.mesh.triangles;
-  const Eigen::Vector2d u0 = m.mesh.uvs.row(t(f, 0)).transpose();
-  Eigen::Matrix2d du;
-  du << m.mesh.uvs.row(t(f, 1)).transpose() - u0, m.mesh.uvs.row(t(f, 2)).transpose() - u0;
-  Eigen::Matrix<double, 3, 2> dp;
-  const Eigen::Vector3d p0 = m.mesh.positions.row(t(f, 0)).transpose();
-  dp << m.mesh.positions.row(t(f, 1)).transpose() - p0, m.mesh.positions.row(t(f, 2)).transpose() - p0;
-  if (!(std::abs(du.determinant()) > 0)) return Eigen::Vector2d::Zero();
-  const Eigen::Matrix<double, 3, 2> jacobian = dp * du.inverse();
-  const Eigen::Matrix2d normal = jacobian.transpose() * jacobian;
+  const std::optional<mesh::UvJacobian> jacobian = mesh::uvJacobian(m.mesh, f);
+  if (!jacobian) return Eigen::Vector2d::Zero();
+  const Eigen::Matrix2d normal = jacobian->transpose() * *jacobian;
   if (!(std::abs(normal.determinant()) > 0)) return Eigen::Vector2d::Zero();
-  return normal.ldlt().solve(jacobian.transpose() * step);
+  return normal.ldlt().solve(jacobian->transpose() * step);
 }
 
 struct Sampler {
