@@ -158,7 +158,7 @@ void runEval(const EvalOptions& o) {
     const auto& d = frames.front()->deformation;
     if (d && d->mode != animation::WrinkleMode::RestSpace)
       std::cerr << "warning: the glTF plays the restSpace wrinkle mode; this rig evaluates "
-                << (d->mode == animation::WrinkleMode::SkinnedNormal ? "skinnedNormal" : "posedDistance") << "\n";
+                << animation::wrinkleModeName(d->mode) << "\n";
     size_t targets = 0;
     writeStaged(files, o.out, [&](const fs::path& staged) { targets = nodes::writeAnimatedGltf(staged, frames, {loop.fps}); });
     files.commit();
@@ -210,7 +210,7 @@ void addEvalCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--output", o->output, "Plug to evaluate (default: the skin node's mesh)");
   cmd->add_option("--mode", o->mode, "Wrinkle mode on every wrinkleDeformer")
-      ->check(CLI::IsMember({"restSpace", "skinnedNormal", "posedDistance"}));
+      ->check(CLI::IsMember(animation::wrinkleModeNames()));
   cmd->add_option("--skinning", o->skinning, "Skinning method on every skin node")->check(CLI::IsMember({"lbs", "dqs"}));
   cmd->add_option("--fps", o->fps, "Frames per second of the context (default: the rig's, 24)")->check(decimalNumber());
   cmd->add_flag("--stats", o->stats, "Print compute time per node");

@@ -225,4 +225,19 @@ void displaceAlongSkinnedNormals(const WrinkleBinding& b, const Eigen::VectorXd&
   }
 }
 
+const std::vector<std::string>& wrinkleModeNames() {
+  static const std::vector<std::string> names{"restSpace", "skinnedNormal", "posedDistance"};
+  return names;
+}
+
+const std::string& wrinkleModeName(WrinkleMode mode) { return wrinkleModeNames()[static_cast<size_t>(mode)]; }
+
+WrinkleMode wrinkleModeNamed(const std::string& name) {
+  const std::vector<std::string>& names = wrinkleModeNames();
+  const auto at = std::find(names.begin(), names.end(), name);
+  if (at == names.end())
+    throw InvalidPoseInput("unknown wrinkle mode '" + name + "' (restSpace, skinnedNormal or posedDistance)");
+  return static_cast<WrinkleMode>(at - names.begin());
+}
+
 }  // namespace furrow::animation

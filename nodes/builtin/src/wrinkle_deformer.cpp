@@ -119,7 +119,7 @@ void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::depth, std::vector<double>{})
       .doc("h per depth station (wrinkleSolver.stationDepth) or per line (wrinkleSolver.depth); empty = all 0.");
   t.input(Plugs::mode, "restSpace")
-      .choices({"restSpace", "skinnedNormal", "posedDistance"})
+      .choices(animation::wrinkleModeNames())
       .doc(
           "restSpace: before skinning, as the glTF export plays it; skinnedNormal: along the skinned normal; "
           "posedDistance: along the skinned normal, the profile at the posed distance from the line.");
@@ -148,10 +148,7 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   const int lineCount = binding->binding.line_count;
   auto deformation = std::make_shared<WrinkleDeformationObject>();
   deformation->binding = binding;
-  const std::string& mode = c.get(Plugs::mode);
-  deformation->mode = mode == "skinnedNormal"   ? animation::WrinkleMode::SkinnedNormal
-                      : mode == "posedDistance" ? animation::WrinkleMode::PosedDistance
-                                                : animation::WrinkleMode::RestSpace;
+  deformation->mode = animation::wrinkleModeNamed(c.get(Plugs::mode));  // the plug's choices checked it
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
   const std::vector<double> perStation = depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
                                          : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count()

@@ -39,6 +39,12 @@ namespace furrow::animation {
 
 enum class WrinkleMode { RestSpace, SkinnedNormal, PosedDistance };
 
+/// The modes as wrinkleDeformer's `mode` plug and `furrow eval --mode` spell them, in enum order.
+const std::vector<std::string>& wrinkleModeNames();
+const std::string& wrinkleModeName(WrinkleMode mode);
+/// The mode of one of wrinkleModeNames(). Errors: InvalidPoseInput naming any other name.
+WrinkleMode wrinkleModeNamed(const std::string& name);
+
 /// Per-vertex wrinkle attributes, from the region / merge stage. N = vertex count.
 struct WrinkleVertexAttributes {
   Eigen::VectorXi line;           ///< N: line id in [0, L), -1 = not a wrinkle vertex
