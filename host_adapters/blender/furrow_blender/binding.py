@@ -84,7 +84,7 @@ def _node_of_type(graph, node_type, preferred):
     return names[-1] if names else None
 
 
-def _plug_of(graph, node, plug):
+def _plug_of(node, plug):
     return f"{node}.{plug}" if node else None
 
 
@@ -104,8 +104,8 @@ class Binding:
             raise furrow.GraphError(f"{rig_path}: the rig has no skin or merge node to show")
         self.mesh_plug = f"{skin}.mesh" if skin else f"{merge}.merged"
         # The evaluation choices the panel offers, and the rig file's own values to go back to.
-        self._choice_plugs = {"mode": _plug_of(g, _node_of_type(g, "wrinkleDeformer", "deformer"), "mode"),
-                              "method": _plug_of(g, skin, "method")}
+        self._choice_plugs = {"mode": _plug_of(_node_of_type(g, "wrinkleDeformer", "deformer"), "mode"),
+                              "method": _plug_of(skin, "method")}
         self._rig_choices = {kind: g.get(plug) for kind, plug in self._choice_plugs.items() if plug}
         self.joint_names, self.bind_pose = [], np.zeros((0, 4, 4))
         if self.pose_node:
