@@ -3,8 +3,10 @@
 // linear blend skinning of the same merged mesh (the kernel alone, skinning matrices precomputed,
 // output buffers reused), interleaved in one loop and timed in thread CPU time. Two rigs:
 // samples/hand_rig.json (the fist, frames 0-48) and samples/body_rig.json (body_bend, frames 0-24).
-// Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard). Each wrinkle mode of the
-// hand (the rig's restSpace, skinnedNormal, posedDistance), the body in restSpace and
+// Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard), and rig_over_base_lbs
+// against bare LBS of the ORIGINAL mesh (the base mesh the regions were merged into). Each wrinkle
+// mode of the hand (the rig's restSpace, skinnedNormal, posedDistance), the hand with anisotropic
+// region meshes (remesh.anisotropic) in restSpace and posedDistance, the body in restSpace and
 // posedDistance. Skips without the asset.
 //
 // BM_SampleRigBind: the bind of the sample hand rig (lines -> voronoiRegion -> remesh -> merge, the
@@ -37,7 +39,8 @@ std::string meshSourceOf(const graph::Graph& g) {
   return "";
 }
 
-void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame, const char* mode) {
+void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame, const char* mode,
+                              bool anisotropic) {
   const std::filesystem::path rig = std::filesystem::path(FURROW_SOURCE_DIR "/samples") / rigFile;
   if (!std::filesystem::exists(std::filesystem::path(FURROW_SOURCE_DIR "/samples/assets") / asset)) {
     state.SkipWithError((std::string("samples/assets/") + asset + " missing: run samples/fetch_sample.sh").c_str());
@@ -45,17 +48,19 @@ void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, cons
   }
   auto g = graph::loadRig(rig, nodes::builtinRegistry());
   g->setValue("deformer.mode", std::string(mode));
+  if (anisotropic) g->setValue("remesh.anisotropic", true);
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto skeleton = g->getObject<nodes::SkeletonObject>(meshSourceOf(*g) + ".skeleton");
   const mesh::TriangleMesh& m = merged->merged.mesh;
+  const auto base = g->getObject<nodes::MeshObject>(meshSourceOf(*g) + ".mesh");
   std::vector<animation::JointTransforms> skinning;
   for (int f = 0; f <= lastFrame; ++f) {
     setFrame(*g, f);
     skinning.push_back(animation::skinningMatrices(skeleton->skeleton, g->getObject<nodes::PoseObject>("pose.pose")->pose));
   }
-  mesh::Positions p;
-  mesh::Normals n;
-  double lbs = 0, rigTime = 0;
+  mesh::Positions p, pb;
+  mesh::Normals n, nb;
+  double lbs = 0, rigTime = 0, baseLbs = 0;
   int f = 0;
   for (auto _ : state) {
     const double t0 = threadNanoseconds();
@@ -66,8 +71,13 @@ void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, cons
     const auto posed = g->get<graph::ObjectPtr>("skin.mesh");
     benchmark::DoNotOptimize(posed.get());
     const double t2 = threadNanoseconds();
+    const mesh::TriangleMesh& b = base->mesh;
+    animation::linearBlendSkinning(b.positions, b.normals, b.joints, b.weights, skinning[static_cast<size_t>(f)], pb, nb);
+    benchmark::DoNotOptimize(pb.data());
+    const double t3 = threadNanoseconds();
     lbs += t1 - t0;
     rigTime += t2 - t1;
+    baseLbs += t3 - t2;
     f = (f + 1) % (lastFrame + 1);
   }
   const double frames = static_cast<double>(state.iterations());
@@ -75,6 +85,7 @@ void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, cons
   state.counters["lbs_us"] = lbs / frames / 1e3;
   state.counters["rig_us"] = rigTime / frames / 1e3;
   state.counters["rig_over_lbs"] = rigTime / lbs;
+  state.counters["rig_over_base_lbs"] = rigTime / baseLbs;
 }
 
 // Seconds (thread CPU) to bind a freshly loaded sample hand rig with merge.distance = `distance`.
@@ -112,15 +123,18 @@ struct RigFrameCase {
   const char *name, *rig, *asset;
   int lastFrame;
   const char* mode;
+  bool anisotropic = false;
 };
 const bool kRigFramesRegistered = [] {
   for (const RigFrameCase& c : {RigFrameCase{"hand", "hand_rig.json", "left.glb", 48, "restSpace"},
                                 {"hand_skinnedNormal", "hand_rig.json", "left.glb", 48, "skinnedNormal"},
                                 {"hand_posedDistance", "hand_rig.json", "left.glb", 48, "posedDistance"},
                                 {"body", "body_rig.json", "body.glb", 24, "restSpace"},
-                                {"body_posedDistance", "body_rig.json", "body.glb", 24, "posedDistance"}})
+                                {"body_posedDistance", "body_rig.json", "body.glb", 24, "posedDistance"},
+                                {"hand_anisotropic", "hand_rig.json", "left.glb", 48, "restSpace", true},
+                                {"hand_posedDistance_anisotropic", "hand_rig.json", "left.glb", 48, "posedDistance", true}})
     benchmark::RegisterBenchmark((std::string("BM_RigFrameVersusBareLbs/") + c.name).c_str(), BM_RigFrameVersusBareLbs, c.rig,
-                                 c.asset, c.lastFrame, c.mode)
+                                 c.asset, c.lastFrame, c.mode, c.anisotropic)
         ->Unit(benchmark::kMicrosecond)
         ->MinTime(2.0);
   return true;

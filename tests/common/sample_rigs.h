@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -21,12 +22,41 @@ inline std::filesystem::path sampleFile(const std::string& name) {
   return std::filesystem::path(src ? src : ".") / "samples" / name;
 }
 
-/// samples/<rig> plus a skin node `skin` of merge.merged posed by the pose node `pose` (the rig's,
-/// or a new one at the rest pose if the rig has no node of that name) and, when `deformation` is
-/// non-empty, deformed by that plug.
+/// A sample rig "file.json", optionally followed by " node.plug=value" settings (true / false,
+/// a number, else a string), e.g. "hand_rig.json remesh.anisotropic=true": the rig as a user
+/// would set it in a host, tested without a copy of the rig file.
+inline std::unique_ptr<graph::Graph> loadSampleRig(const std::string& spec) {
+  std::istringstream words(spec);
+  std::string file, setting;
+  words >> file;
+  auto g = graph::loadRig(sampleFile(file), nodes::builtinRegistry());
+  while (words >> setting) {
+    const size_t eq = setting.find('=');
+    if (eq == std::string::npos) throw std::runtime_error(spec + ": setting '" + setting + "' is not plug=value");
+    const std::string plug = setting.substr(0, eq), value = setting.substr(eq + 1);
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (value == "true" || value == "false") g->setValue(plug, value == "true");
+    else if (!value.empty() && end && *end == '\0') g->setValue(plug, number);
+    else g->setValue(plug, value);
+  }
+  return g;
+}
+
+/// The test-name suffix of a sample rig spec: JointDriver (hand_rig.json), StrainDriver
+/// (hand_rig_strain.json), plus Anisotropic with remesh.anisotropic=true.
+inline std::string sampleRigTestName(const std::string& spec) {
+  std::string name = spec.rfind("hand_rig_strain.json", 0) == 0 ? "StrainDriver" : "JointDriver";
+  if (spec.find("remesh.anisotropic=true") != std::string::npos) name += "Anisotropic";
+  return name;
+}
+
+/// samples/<rig> (a spec as for loadSampleRig) plus a skin node `skin` of merge.merged posed by the
+/// pose node `pose` (the rig's, or a new one at the rest pose if the rig has no node of that name)
+/// and, when `deformation` is non-empty, deformed by that plug.
 inline std::unique_ptr<graph::Graph> loadWithExtraSkin(const std::string& rig, const std::string& skin, const std::string& pose,
                                                        const std::string& deformation = "") {
-  auto g = graph::loadRig(sampleFile(rig), nodes::builtinRegistry());
+  auto g = loadSampleRig(rig);
   const auto names = g->nodeNames();
   // The mesh source by type: the hand rigs call it `hand`, the body rig `body`.
   const auto source =

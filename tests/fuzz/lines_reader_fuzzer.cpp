@@ -1,6 +1,6 @@
 // Fuzz targets: the wrinkle-lines reader (lines_reader), and the reader with the region stage
 // (region_pipeline, built with FURROW_FUZZ_REGION). JSON text -> parseLinesJson -> validateLines
-// [-> buildRegion and remeshRegion of every group].
+// [-> buildRegion and remeshRegion of every group, isotropic and anisotropic].
 // Contract checked: malformed JSON is refused by the parser; the reader and validateLines either
 // succeed or throw LineError; buildRegion never fails on a set validateLines accepted (issue 11);
 // remeshRegion succeeds or refuses the vertex budget (std::invalid_argument up front,
@@ -103,10 +103,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       } catch (const std::exception& e) {
         fuzz::contractViolated((std::string("buildRegion failed on validated lines: ") + e.what()).c_str());
       }
-      try {
-        checkMesh(region::remeshRegion(built, remesh));
-      } catch (const std::invalid_argument&) {  // over the vertex budget, refused up front
-      } catch (const std::runtime_error&) {     // the refinement guard
+      for (const bool anisotropic : {false, true}) {
+        remesh.anisotropic = anisotropic;
+        try {
+          checkMesh(region::remeshRegion(built, remesh));
+        } catch (const std::invalid_argument&) {  // over the vertex budget, refused up front
+        } catch (const std::runtime_error&) {     // the refinement guard
+        }
       }
     }
 #else

@@ -203,9 +203,9 @@ TEST(FoldRelease, OutsideZeroToOneIsRefusedNamingThePlugAndAFixRecovers) {
   EXPECT_TRUE(g->getObject<PosedMeshObject>("skin.mesh"));
 }
 
-INSTANTIATE_TEST_SUITE_P(SampleRigs, FoldOver, ::testing::Values("hand_rig.json", "hand_rig_strain.json"), [](const auto& info) {
-  return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver");
-});
+INSTANTIATE_TEST_SUITE_P(SampleRigs, FoldOver,
+                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=true"),
+                         [](const auto& info) { return test_support::sampleRigTestName(info.param); });
 
 }  // namespace
 }  // namespace furrow::nodes

@@ -535,10 +535,9 @@ TEST_P(PosedCrease, RandomHandPosesFollowTheCompressedProfile) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease, ::testing::Values("hand_rig.json", "hand_rig_strain.json"),
-                         [](const auto& info) {
-                           return info.param == "hand_rig.json" ? std::string("JointDriver") : std::string("StrainDriver");
-                         });
+INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease,
+                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=true"),
+                         [](const auto& info) { return test_support::sampleRigTestName(info.param); });
 
 // Issue 12 item 1: the crease is a0 wide on the skin, however the UV map stretches. At rest,
 // every a0 along every line, the crease's edge (phi(1) = 0: where the rest wrinkled surface's

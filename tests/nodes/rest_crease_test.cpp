@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <map>
+#include <memory>
 
 namespace furrow::nodes {
 namespace {
@@ -21,32 +23,35 @@ std::filesystem::path rigFile() {
   return std::filesystem::path(src ? src : ".") / "samples" / "hand_rig.json";
 }
 
-class RestCrease : public ::testing::Test {
+// The sample rig as authored (isotropic region meshes) or with remesh.anisotropic on, plus a `bare`
+// skin node, at rest; one graph per mode, kept for the tests.
+graph::Graph& restRig(bool anisotropic) {
+  // Never destroyed: the graphs must not outlive the node registry at exit (reachable, so no leak).
+  static auto* graphs = new std::map<bool, std::unique_ptr<graph::Graph>>;
+  std::unique_ptr<graph::Graph>& slot = (*graphs)[anisotropic];
+  if (slot) return *slot;
+  slot = graph::loadRig(rigFile(), builtinRegistry());
+  slot->addNode("skin", "bare");  // the same skinning without the wrinkle
+  slot->connect("merge.merged", "bare.restMesh");
+  slot->connect("hand.skeleton", "bare.skeleton");
+  slot->connect("pose.pose", "bare.pose");
+  slot->setContext(graph::EvaluationContext::atFrame(0));
+  slot->setValue("deformer.mode", std::string("restSpace"));
+  slot->setValue("remesh.anisotropic", anisotropic);
+  return *slot;
+}
+
+class RestCrease : public ::testing::TestWithParam<bool> {
  protected:
-  static void SetUpTestSuite() {
-    if (test_support::sampleHand().empty()) return;
-    graph_ = graph::loadRig(rigFile(), builtinRegistry()).release();
-    graph_->addNode("skin", "bare");  // the same skinning without the wrinkle
-    graph_->connect("merge.merged", "bare.restMesh");
-    graph_->connect("hand.skeleton", "bare.skeleton");
-    graph_->connect("pose.pose", "bare.pose");
-    graph_->setContext(graph::EvaluationContext::atFrame(0));
-    graph_->setValue("deformer.mode", std::string("restSpace"));
-  }
-  static void TearDownTestSuite() {
-    delete graph_;
-    graph_ = nullptr;
-  }
   void SetUp() override { FURROW_REQUIRE_SAMPLE_HAND(hand); }
-  static graph::Graph& g() { return *graph_; }
+  static graph::Graph& g() { return restRig(GetParam()); }
+  static const char* mode() { return GetParam() ? "anisotropic" : "isotropic"; }
   static std::shared_ptr<const PosedMeshObject> posed(const std::string& plug) {
     return std::dynamic_pointer_cast<const PosedMeshObject>(g().get<graph::ObjectPtr>(plug));
   }
-  static graph::Graph* graph_;
 };
-graph::Graph* RestCrease::graph_ = nullptr;
 
-TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePercentOfH) {
+TEST_P(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePercentOfH) {
   const auto merged = g().getObject<MergedMeshObject>("merge.merged");
   const auto binding = g().getObject<WrinkleBindingObject>("deformer.binding");
   const auto regions = g().getObject<RegionsObject>("region.regions");
@@ -58,9 +63,10 @@ TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePerce
   for (const auto& group : regions->groups) c.group_region.push_back(group.region.get());
   c.depth = g().get<std::vector<double>>("solver.depth");
   const test_support::SectionDeviation dev = test_support::crossSectionDeviation(c, 0.5);
-  std::printf("sample rig at rest: %d sections, %ld samples, worst deviation %.3f %% of h (line %s, x = %.3f a0)\n", dev.sections,
-              dev.samples, 100 * dev.worst,
-              dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
+  std::printf(
+      "sample rig at rest, %s region meshes: %d sections, %ld samples, worst deviation %.3f %% of h (line %s, x = %.3f a0)\n",
+      mode(), dev.sections, dev.samples, 100 * dev.worst,
+      dev.worst_line >= 0 ? lines->set.lines[static_cast<size_t>(dev.worst_line)].name.c_str() : "-", dev.worst_x_over_a);
   EXPECT_GE(dev.sections, 10 * static_cast<int>(lines->set.lines.size()));
   // Measured 0.77 % (0.73 % with x0 = UV * sigma, the metric the region placed its levels in;
   // 1.28 % with x0 on the skin but the vertices left at their UV places, where the levels lie r
@@ -68,7 +74,7 @@ TEST_F(RestCrease, SectionsThroughTheEvaluatedHandFollowTheProfileWithinOnePerce
   EXPECT_LE(dev.worst, 0.01);
 }
 
-TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBaseMesh) {
+TEST_P(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBaseMesh) {
   const auto merged = g().getObject<MergedMeshObject>("merge.merged");
   const auto base = g().getObject<MeshObject>("hand.mesh");
   const auto wrinkled = posed("skin.mesh");
@@ -80,9 +86,9 @@ TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBa
   const test_support::BoundaryDihedrals b =
       test_support::regionBoundaryDihedrals(base->mesh, merged->merged, wrinkled->positions, on_base);
   std::printf(
-      "sample rig at rest: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
-      "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
-      b.edges, b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
+      "sample rig at rest, %s region meshes: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the "
+      "base), %.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
+      mode(), b.edges, b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
       b.cut_worst_excess_deg);
   EXPECT_GT(b.edges, 1000);
   EXPECT_LE(b.worst_excess_deg, 1.0);
@@ -102,6 +108,28 @@ TEST_F(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBa
   EXPECT_EQ(degenerate, 0);
   EXPECT_EQ(flipped, 0);
 }
+
+// Anisotropic region meshes (remesh.anisotropic): long edges along the lines, the level gaps
+// across them; the same sections and boundary at under 55 % of the isotropic mesh's added vertices.
+TEST(RestCreaseMesh, AnisotropicRegionMeshesAddFewerVerticesPerA0OfLine) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  const auto lines = restRig(true).getObject<LineSetObject>("lines.lineSet");
+  double length_over_a0 = 0;
+  for (size_t l = 0; l < lines->set.lines.size(); ++l) {
+    const region::WrinkleLine& line = lines->set.lines[l];
+    double uv = 0;
+    for (size_t k = 0; k + 1 < line.points.size(); ++k) uv += (line.points[k + 1] - line.points[k]).norm();
+    length_over_a0 += uv * region::alongScale(line) / line.a0;
+  }
+  const auto added = [](graph::Graph& graph) { return static_cast<double>(graph.get<graph::Int>("remesh.vertexCount")); };
+  const double iso = added(restRig(false)), aniso = added(restRig(true));
+  std::printf("sample rig, %.0f a0 of lines: region vertices %.0f isotropic (%.1f per a0), %.0f anisotropic (%.1f per a0)\n",
+              length_over_a0, iso, iso / length_over_a0, aniso, aniso / length_over_a0);
+  EXPECT_LT(aniso, 0.55 * iso);
+}
+
+INSTANTIATE_TEST_SUITE_P(RegionMeshes, RestCrease, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Anisotropic" : "Isotropic"; });
 
 }  // namespace
 }  // namespace furrow::nodes

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 namespace furrow::region {
 namespace {
@@ -21,16 +23,22 @@ struct Built {
   std::vector<RegionMesh> meshes;
 };
 
-// One build per case, shared by the tests of that case (the mesh is the expensive part).
-const Built& built(const test::Case& c) {
-  static std::map<std::string, Built> cache;
-  auto it = cache.find(c.name);
+RemeshOptions anisotropicOptions() {
+  RemeshOptions o;
+  o.anisotropic = true;
+  return o;
+}
+
+// One build per case and mode, shared by the tests of that case (the mesh is the expensive part).
+const Built& built(const test::Case& c, bool anisotropic = false) {
+  static std::map<std::pair<std::string, bool>, Built> cache;
+  auto it = cache.find({c.name, anisotropic});
   if (it != cache.end()) return it->second;
-  Built& b = cache[c.name];
+  Built& b = cache[{c.name, anisotropic}];
   b.set = validateLines(test::caseLines(c));
   for (int g = 0; g < static_cast<int>(b.set.groups.size()); ++g) {
     b.regions.push_back(buildRegion(b.set, g));
-    b.meshes.push_back(remeshRegion(b.regions.back()));
+    b.meshes.push_back(remeshRegion(b.regions.back(), anisotropic ? anisotropicOptions() : RemeshOptions{}));
   }
   return b;
 }
@@ -40,10 +48,15 @@ double angleDeg(const Vector2d& p, const Vector2d& q, const Vector2d& r) {
   return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)) * 180.0 / std::numbers::pi;
 }
 
-class RemeshCase : public ::testing::TestWithParam<test::Case> {};
+// Every case in both modes: isotropic Delaunay refinement (the default) and anisotropic.
+class RemeshCase : public ::testing::TestWithParam<std::tuple<test::Case, bool>> {
+ protected:
+  static bool anisotropic() { return std::get<1>(GetParam()); }
+  static const Built& mesh() { return built(std::get<0>(GetParam()), anisotropic()); }
+};
 
 TEST_P(RemeshCase, VertexDistanceAndSiteAgreeWithBruteForce) {
-  const Built& b = built(GetParam());
+  const Built& b = mesh();
   for (size_t g = 0; g < b.meshes.size(); ++g) {
     const RegionMesh& m = b.meshes[g];
     ASSERT_GT(m.uv.rows(), 0);
@@ -67,7 +80,7 @@ TEST_P(RemeshCase, VertexDistanceAndSiteAgreeWithBruteForce) {
 }
 
 TEST_P(RemeshCase, TrianglesAreValidAndMinAngleIsReported) {
-  const Built& b = built(GetParam());
+  const Built& b = mesh();
   for (const RegionMesh& m : b.meshes) {
     double min_angle = 180.0;
     int below = 0;
@@ -83,15 +96,17 @@ TEST_P(RemeshCase, TrianglesAreValidAndMinAngleIsReported) {
       for (int k = 0; k < 3; ++k) ++directed[{m.triangles(f, k), m.triangles(f, (k + 1) % 3)}];
     }
     EXPECT_NEAR(m.min_angle_deg, min_angle, 1e-9);
-    EXPECT_GT(m.min_angle_deg, 1.0);
-    // Delaunay refinement reaches 20.7 degrees except next to small input angles.
-    EXPECT_LT(below, std::max<Eigen::Index>(1, m.triangles.rows() / 20)) << below << " of " << m.triangles.rows();
+    if (!anisotropic()) {
+      EXPECT_GT(m.min_angle_deg, 1.0);
+      // Delaunay refinement reaches 20.7 degrees except next to small input angles.
+      EXPECT_LT(below, std::max<Eigen::Index>(1, m.triangles.rows() / 20)) << below << " of " << m.triangles.rows();
+    }
     for (const auto& [e, count] : directed) ASSERT_EQ(count, 1) << "edge used twice in one direction";
   }
 }
 
 TEST_P(RemeshCase, MeshCoversTheRegionPolygon) {
-  const Built& b = built(GetParam());
+  const Built& b = mesh();
   for (size_t g = 0; g < b.meshes.size(); ++g) {
     double poly_area = 0.0, mesh_area = 0.0;
     for (const auto& poly : b.regions[g].boundary) {
@@ -109,7 +124,7 @@ TEST_P(RemeshCase, MeshCoversTheRegionPolygon) {
 }
 
 TEST_P(RemeshCase, EveryLineSegmentIsAChainOfMeshEdges) {
-  const Built& b = built(GetParam());
+  const Built& b = mesh();
   for (size_t g = 0; g < b.meshes.size(); ++g) {
     const RegionMesh& m = b.meshes[g];
     std::map<std::pair<int, int>, bool> edges;
@@ -140,7 +155,7 @@ TEST_P(RemeshCase, EveryLineSegmentIsAChainOfMeshEdges) {
 }
 
 TEST_P(RemeshCase, EveryContourLevelHasVertices) {
-  const Built& b = built(GetParam());
+  const Built& b = mesh();
   for (size_t g = 0; g < b.meshes.size(); ++g) {
     const Region& r = b.regions[g];
     const RegionMesh& m = b.meshes[g];
@@ -152,8 +167,86 @@ TEST_P(RemeshCase, EveryContourLevelHasVertices) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, RemeshCase, ::testing::ValuesIn(test::allCases()),
+// Anisotropic: no triangle spans more than one band between contour levels (its corners lie on
+// one level or on two neighbouring ones; the line is level 0), so every section through it is the
+// piecewise-linear profile between levels, as in the isotropic mesh.
+class AnisotropicRemeshCase : public ::testing::TestWithParam<test::Case> {};
+
+TEST_P(AnisotropicRemeshCase, TrianglesSpanOneBandBetweenLevels) {
+  const Built& b = built(GetParam(), true);
+  for (size_t g = 0; g < b.meshes.size(); ++g) {
+    const Region& r = b.regions[g];
+    const RegionMesh& m = b.meshes[g];
+    // Level index of a vertex: 0 on a line, k + 1 on level k, whose ring lies at x / a = over_a
+    // (or the reach) from SOME line of the group, each line with its own a (within the rings'
+    // chord error: points that split a ring's chord lie inside its arc); -1 between levels.
+    auto levelOf = [&](int v) {
+      if (m.site[static_cast<size_t>(v)].distance <= 1e-12) return 0;
+      const Vector2d p = m.uv.row(v).transpose();
+      for (int l : r.lines) {
+        const WrinkleLine& line = b.set.lines[static_cast<size_t>(l)];
+        const double d = test::bruteNearest(b.set, p, {l}).distance;
+        for (size_t k = 0; k < r.levels.size(); ++k) {
+          const double radius = r.levels[k].is_reach ? reachUv(line) : r.levels[k].over_a * halfWidthUv(line);
+          if (std::abs(d - radius) <= r.arc_tolerance_uv + 1e-9 * radius) return static_cast<int>(k) + 1;
+        }
+      }
+      return -1;
+    };
+    int between = 0, wide = 0;
+    for (Eigen::Index f = 0; f < m.triangles.rows(); ++f) {
+      int lo = 1 << 30, hi = -1;
+      for (int k = 0; k < 3; ++k) {
+        const int level = levelOf(m.triangles(f, k));
+        if (level < 0) {
+          ++between;
+          continue;
+        }
+        lo = std::min(lo, level), hi = std::max(hi, level);
+      }
+      wide += hi - lo > 1;
+    }
+    // Vertices off every level exist only where a contour ring was moved aside by
+    // separateConstraints (a twentieth of the spacing) or where rings of two lines meet.
+    EXPECT_LE(between, m.triangles.rows() / 50) << "group " << g;
+    EXPECT_LE(wide, m.triangles.rows() / 50) << "group " << g;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, AnisotropicRemeshCase, ::testing::ValuesIn(test::allCases()),
                          [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Cases, RemeshCase, ::testing::Combine(::testing::ValuesIn(test::allCases()), ::testing::Bool()),
+                         [](const auto& info) {
+                           return std::get<0>(info.param).name + (std::get<1>(info.param) ? "_anisotropic" : "");
+                         });
+
+// Anisotropic: edges along a straight line as long as the spacing (a0 by default), across it the
+// level gaps; far fewer vertices than the isotropic mesh; deterministic.
+TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
+  const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
+  const Region r = buildRegion(set, 0);
+  const RegionMesh iso = remeshRegion(r), aniso = remeshRegion(r, anisotropicOptions());
+  const double a = halfWidthUv(set.lines[0]);
+  // Edges between two vertices on the line: one a0 long (the default spacing).
+  double longest_on_line = 0;
+  int on_line_edges = 0;
+  for (Eigen::Index f = 0; f < aniso.triangles.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int v = aniso.triangles(f, k), w = aniso.triangles(f, (k + 1) % 3);
+      if (aniso.site[static_cast<size_t>(v)].distance > 1e-12 || aniso.site[static_cast<size_t>(w)].distance > 1e-12) continue;
+      longest_on_line = std::max(longest_on_line, (aniso.uv.row(v) - aniso.uv.row(w)).norm());
+      ++on_line_edges;
+    }
+  std::printf("straight line 20 a0 long: %ld vertices isotropic, %ld anisotropic; edges on the line up to %.3f a0\n",
+              static_cast<long>(iso.uv.rows()), static_cast<long>(aniso.uv.rows()), longest_on_line / a);
+  EXPECT_LE(longest_on_line, 1.0 * a * (1 + 1e-9));
+  EXPECT_GE(longest_on_line, 0.5 * a);
+  EXPECT_GT(on_line_edges, 0);
+  EXPECT_LT(aniso.uv.rows(), iso.uv.rows() / 2);
+  const RegionMesh again = remeshRegion(r, anisotropicOptions());
+  EXPECT_EQ(again.uv, aniso.uv);
+  EXPECT_EQ(again.triangles, aniso.triangles);
+}
 
 TEST(Remesh, SpacingAlongTheLineFollowsA0) {
   const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});

@@ -9,7 +9,8 @@ namespace furrow::nodes {
 namespace {
 
 bool sameOptions(const region::RemeshOptions& a, const region::RemeshOptions& b) {
-  return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size && a.angle_bound == b.angle_bound;
+  return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size && a.angle_bound == b.angle_bound &&
+         a.anisotropic == b.anisotropic;
 }
 
 // Refuses, before meshing anything, a rig whose meshes would pass the budget.
@@ -36,16 +37,20 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
       "Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
       "(paper section 3.3, Fig. 4).");
   t.objectInput(Plugs::regions).doc("Regions (voronoiRegion.regions).");
-  t.input(Plugs::spacing, 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2.");
+  t.input(Plugs::spacing, 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2 (a0 when anisotropic).");
   t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
   t.input(Plugs::maxSize, 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
   t.input(Plugs::angleBound, 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
+  t.input(Plugs::anisotropic, false)
+      .doc(
+          "Edges along the lines and contours as long as 'spacing' (growing away from the line), across them the "
+          "gaps between contour levels; off: isotropic Delaunay refinement to 'angleBound'.");
   t.objectOutput(Plugs::regionMeshes).doc("Mesh of every group's region.");
   t.output(Plugs::vertexCount).doc("Vertices over all groups.");
   t.output(Plugs::triangleCount).doc("Triangles over all groups.");
   t.output(Plugs::minAngle).doc("Smallest triangle angle (degrees).");
   t.output(Plugs::rebuiltGroups).doc("Groups meshed anew by the last evaluation.");
-  t.affects({Plugs::regions, Plugs::spacing, Plugs::growth, Plugs::maxSize, Plugs::angleBound},
+  t.affects({Plugs::regions, Plugs::spacing, Plugs::growth, Plugs::maxSize, Plugs::angleBound, Plugs::anisotropic},
             {Plugs::regionMeshes, Plugs::vertexCount, Plugs::triangleCount, Plugs::minAngle, Plugs::rebuiltGroups});
 }
 
@@ -56,6 +61,7 @@ void Remesh::compute(graph::ComputeContext& c) const {
   options.growth = c.get(Plugs::growth);
   options.max_size = c.get(Plugs::maxSize);
   options.angle_bound = c.get(Plugs::angleBound);
+  options.anisotropic = c.get(Plugs::anisotropic);
   std::shared_ptr<const RegionMeshesObject> previous = c.previous(Plugs::regionMeshes);
   if (previous && !sameOptions(previous->options, options)) previous = nullptr;
   auto result = std::make_shared<RegionMeshesObject>();

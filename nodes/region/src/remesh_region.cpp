@@ -37,17 +37,45 @@ static_assert(CGAL::internal::Has_timestamp<Tds::Vertex>::value && CGAL::interna
 // floating point (the tag throws Intersection_of_constraints_exception).
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
 
-// Edge-length bound at a point: spacing of its nearest line, growing with distance.
+// Edge-length bound at a point: spacing of its nearest line, growing with distance. Anisotropic
+// meshes also grade it down towards the places where the crease changes along its line (line
+// ends, junctions, corners: `features`), to a0 / 2 there, growing by half the distance from them.
 struct SizeField {
+  static constexpr double kFeatureSize = 0.25, kFeatureGrading = 0.25;
   const Region* region;
   std::vector<double> spacing, half_width;  // per line id (UV)
   double growth, max_size;
+  std::vector<Vector2d> features;  // UV; empty for isotropic meshes
   double operator()(const Vector2d& p) const {
     const NearestSite s = region->nearest(p);
     double h = spacing[s.line] * (1.0 + growth * s.distance / half_width[s.line]);
+    if (!features.empty()) {
+      double d = INFINITY;
+      for (const Vector2d& f : features) d = std::min(d, (p - f).norm());
+      h = std::min(h, kFeatureSize * half_width[s.line] + kFeatureGrading * d);
+    }
     return max_size > 0.0 ? std::min(h, max_size) : h;
   }
 };
+
+// Turning angle of a line above which its point is a feature of the anisotropic size field.
+constexpr double kFeatureTurnRadians = 3.0 * std::numbers::pi / 180.0;
+
+// Junction points and corners of the region's lines.
+std::vector<Vector2d> crossLineFeatures(const Region& region) {
+  const LineSet& ls = *region.line_set;
+  std::vector<Vector2d> out;
+  for (int l : region.lines) {
+    const auto& pts = ls.lines[static_cast<size_t>(l)].points;
+    for (size_t i = 1; i + 1 < pts.size(); ++i) {
+      const Vector2d u = pts[i] - pts[i - 1], v = pts[i + 1] - pts[i];
+      if (std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)) > kFeatureTurnRadians) out.push_back(pts[i]);
+    }
+  }
+  for (const Junction& j : ls.junctions)
+    if (std::find(region.lines.begin(), region.lines.end(), j.line) != region.lines.end()) out.push_back(j.point);
+  return out;
+}
 
 // Delaunay_mesh_size_criteria_2 with a size field instead of one bound (MeshingCriteria_2).
 class ProfileCriteria {
@@ -141,16 +169,21 @@ void checkOptions(const RemeshOptions& o) {
     throw std::invalid_argument("RemeshOptions::max_vertices = " + std::to_string(o.max_vertices) + " is invalid");
 }
 
+// Edge length along the lines of an anisotropic mesh, per a0, when RemeshOptions::spacing is 0.
+constexpr double kAnisotropicSpacing = 1.0;
+
 SizeField makeSizeField(const Region& region, const RemeshOptions& o) {
   const LineSet& ls = *region.line_set;
-  SizeField field{&region, {}, {}, o.growth, o.max_size};
+  SizeField field{&region, {}, {}, o.growth, o.max_size, {}};
   field.spacing.assign(ls.lines.size(), 0.0);
   field.half_width.assign(ls.lines.size(), 1.0);
   for (int l : region.lines) {
     const WrinkleLine& line = ls.lines[static_cast<size_t>(l)];
-    field.spacing[l] = (o.spacing > 0.0 ? o.spacing : 0.5 * line.a0) / line.sigma;
+    const double default_spacing = (o.anisotropic ? kAnisotropicSpacing : 0.5) * line.a0;
+    field.spacing[l] = (o.spacing > 0.0 ? o.spacing : default_spacing) / line.sigma;
     field.half_width[l] = halfWidthUv(line);
   }
+  if (o.anisotropic) field.features = crossLineFeatures(region);
   return field;
 }
 
@@ -177,12 +210,37 @@ std::vector<std::vector<Vector2d>> splitLines(const Region& region, const SizeFi
   return out;
 }
 
+// Appends the points strictly between a and b that halve [a, b] until no piece is longer than the
+// size field at its midpoint (the anisotropic mesh's along-contour edges: nothing refines them
+// later). Depth-bounded: 2^20 pieces of one segment at most.
+void appendBisection(const Vector2d& a, const Vector2d& b, const SizeField& field, int depth, std::vector<Vector2d>& out) {
+  const Vector2d m = 0.5 * (a + b);
+  if (depth >= 20 || !((b - a).norm() > field(m))) return;
+  appendBisection(a, m, field, depth + 1, out);
+  out.push_back(m);
+  appendBisection(m, b, field, depth + 1, out);
+}
+
+// A polyline with every segment bisected to the size field.
+std::vector<Vector2d> splitPolyline(const std::vector<Vector2d>& poly, bool closed, const SizeField& field) {
+  std::vector<Vector2d> out;
+  const size_t n = poly.size(), segments = closed ? n : n - 1;
+  for (size_t s = 0; s < segments && n > 1; ++s) {
+    out.push_back(poly[s]);
+    appendBisection(poly[s], poly[(s + 1) % n], field, 0, out);
+  }
+  if (!closed && n > 0) out.push_back(poly.back());
+  return out;
+}
+
 // Lines first (their points kept exactly), then every contour ring (the boundary's among them),
 // cleaned into a planar straight-line graph (separate_constraints.h) before the triangulation
-// sees them.
-int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, double region_size) {
+// sees them. Anisotropic: rings split at the size field too, and the separation of contours from
+// other constraints follows the finest level gap's scale (a0 / 2) rather than the along spacing.
+int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, double region_size, bool anisotropic) {
   double min_spacing = std::numeric_limits<double>::infinity();
-  for (int l : region.lines) min_spacing = std::min(min_spacing, field.spacing[l]);
+  for (int l : region.lines)
+    min_spacing = std::min(min_spacing, anisotropic ? std::min(field.spacing[l], 0.5 * field.half_width[l]) : field.spacing[l]);
   PointSnapper snap(std::max(1e-6 * min_spacing, 4e-9 * region_size));
   std::vector<ConstraintPolyline> polylines;
   // Fixed polylines (lines, then the boundary) keep their points exactly; contour points merge
@@ -193,11 +251,16 @@ int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, do
     polylines.push_back(std::move(c));
   };
   auto isBoundary = [&](const Contour& c) { return region.levels[static_cast<size_t>(c.level)].is_reach; };
-  for (const auto& line : splitLines(region, field)) add(line, false, true);
+  auto ring = [&](const Contour& c) { return anisotropic ? splitPolyline(c.points, c.closed, field) : c.points; };
+  if (anisotropic)
+    for (int l : region.lines)
+      add(splitPolyline(region.line_set->lines[static_cast<size_t>(l)].points, false, field), false, true);
+  else
+    for (const auto& line : splitLines(region, field)) add(line, false, true);
   for (const Contour& c : region.contours)
-    if (isBoundary(c)) add(c.points, c.closed, true);
+    if (isBoundary(c)) add(ring(c), c.closed, true);
   for (const Contour& c : region.contours)
-    if (!isBoundary(c)) add(c.points, c.closed, false);
+    if (!isBoundary(c)) add(ring(c), c.closed, false);
   // Contours kept a twentieth of the finest spacing from every other constraint.
   const SeparatedConstraints clean = separateConstraints(polylines, 0.05 * min_spacing);
   int count = 0;
@@ -352,20 +415,29 @@ RegionMesh remeshRegion(const Region& region, const RemeshOptions& o) {
     for (const auto& p : poly.outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const double region_size = (hi - lo).norm();
   CDT cdt;
-  const int constraints = insertConstraints(cdt, region, field, region_size);
+  const int constraints = insertConstraints(cdt, region, field, region_size, o.anisotropic);
   // 3. Refinement, step by step, so a pathological input fails loudly instead of refining forever.
-  CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
-  mesher.init();
-  // The estimate is within about 4x on the generator and the sample (denser levels push it up);
-  // a mesh far above it means an input feature (constraints meeting at a tiny angle or
-  // distance) forces triangles far below the spacing: stop with an error instead of refining on.
-  const double runaway = std::min(static_cast<double>(o.max_vertices), 16.0 * estimate + 50000.0);
-  while (mesher.step_by_step_refine_mesh())
-    if (static_cast<double>(cdt.number_of_vertices()) > runaway)
-      throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + ": refinement passed " +
-                               std::to_string(static_cast<long long>(runaway)) + " vertices (estimate " +
-                               std::to_string(static_cast<long long>(estimate)) +
-                               "): constraints meet at a tiny angle or distance somewhere in the group");
+  // Anisotropic meshes are the constrained triangulation itself: every band between two contour
+  // levels is triangulated from its two rings' points (Delaunay refinement would split each ring
+  // edge its neighbour ring encroaches, down to the level gap, i.e. an isotropic mesh again).
+  if (o.anisotropic && static_cast<double>(cdt.number_of_vertices()) > static_cast<double>(o.max_vertices))
+    throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + ": the anisotropic mesh has " +
+                             std::to_string(cdt.number_of_vertices()) + " vertices, over the budget of " +
+                             std::to_string(o.max_vertices) + " (RemeshOptions::max_vertices)");
+  if (!o.anisotropic) {
+    CGAL::Delaunay_mesher_2<CDT, ProfileCriteria> mesher(cdt, ProfileCriteria(o.angle_bound, &field));
+    mesher.init();
+    // The estimate is within about 4x on the generator and the sample (denser levels push it up);
+    // a mesh far above it means an input feature (constraints meeting at a tiny angle or
+    // distance) forces triangles far below the spacing: stop with an error instead of refining on.
+    const double runaway = std::min(static_cast<double>(o.max_vertices), 16.0 * estimate + 50000.0);
+    while (mesher.step_by_step_refine_mesh())
+      if (static_cast<double>(cdt.number_of_vertices()) > runaway)
+        throw std::runtime_error("remeshRegion: group " + std::to_string(region.group) + ": refinement passed " +
+                                 std::to_string(static_cast<long long>(runaway)) + " vertices (estimate " +
+                                 std::to_string(static_cast<long long>(estimate)) +
+                                 "): constraints meet at a tiny angle or distance somewhere in the group");
+  }
   // 4. The faces inside the boundary, with their vertices' sites.
   RegionMesh mesh = extractMesh(cdt, region, insideFaces(cdt, region, region_size));
   mesh.constraint_count = constraints;

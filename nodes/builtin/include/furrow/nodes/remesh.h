@@ -4,7 +4,9 @@
 // Reads:    regions (Regions), spacing (edge length along the lines, model units; 0 = a0 / 2 of
 //           each line), growth (how fast triangles grow away from the line, per unit of x / a),
 //           maxSize (upper bound of edge length in UV; 0 = none), angleBound (CGAL's bound B on
-//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees).
+//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees), anisotropic (off: isotropic
+//           Delaunay refinement; on: edges along the lines `spacing` long, default a0, across them
+//           the level gaps, about half the vertices: docs/method.md#region-mesh).
 // Computes: regionMeshes (a RegionMeshes object: per group UV vertices, triangles, per-vertex
 //           nearest site and distance in UV and model units; furrow::region::remeshRegion), and
 //           vertexCount, triangleCount, minAngle over all groups, rebuiltGroups.
@@ -33,6 +35,7 @@ class Remesh final : public graph::Node {
     static constexpr graph::Input<double> growth{"growth"};
     static constexpr graph::Input<double> maxSize{"maxSize"};
     static constexpr graph::Input<double> angleBound{"angleBound"};
+    static constexpr graph::Input<bool> anisotropic{"anisotropic"};
     static constexpr graph::ObjectOutput<RegionMeshesObject> regionMeshes{"regionMeshes"};
     static constexpr graph::Output<graph::Int> vertexCount{"vertexCount"};
     static constexpr graph::Output<graph::Int> triangleCount{"triangleCount"};

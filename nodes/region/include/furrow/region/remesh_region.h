@@ -11,6 +11,9 @@
 // tolerance is merged earlier, by the region stage, so grid-rounding debris never
 // drives refinement. Faces are kept when they lie inside the region boundary polygon (flood fill
 // that switches sides only across constrained edges on a boundary ring).
+// Anisotropic (options.anisotropic): no refinement; lines and rings are bisected to the size field
+// (spacing default a0, graded down to a0 / 4 at junctions and line corners), so triangles are long
+// along the lines and as wide as the level gaps across them (docs/method.md#region-mesh).
 // Before anything is allocated, the vertex count is estimated and a mesh over the budget is refused.
 // So an edge loop lies exactly on every line (the crease is a kink) and vertices lie on every
 // contour level. Per vertex, the nearest site and distance are recomputed after refinement.
@@ -24,7 +27,8 @@
 namespace furrow::region {
 
 struct RemeshOptions {
-  // Edge length along the lines, MODEL units; 0 = a0 / 2 of each line. Converted with sigma.
+  // Edge length along the lines, MODEL units; 0 = a0 / 2 of each line (a0 when anisotropic).
+  // Converted with sigma.
   double spacing = 0.0;
   // Growth of the size bound with the distance from the line (in units of a). Default 0.5.
   double growth = 0.5;
@@ -36,6 +40,9 @@ struct RemeshOptions {
   // Vertex budget of one group's mesh: a mesh whose estimate (estimateRemeshVertices) is larger is
   // refused at once; refinement that still passes it stops with std::runtime_error.
   long max_vertices = 2'000'000;
+  // Anisotropic: edges along the lines and contours as long as the size field, across them as
+  // long as the gaps between contour levels (no Delaunay refinement; angle_bound unused).
+  bool anisotropic = false;
 };
 
 struct RegionMesh {
@@ -53,10 +60,10 @@ struct RegionMesh {
 // Complexity: O(m log m) for m output vertices (Delaunay refinement), m ~ area / local size^2.
 RegionMesh remeshRegion(const Region& region, const RemeshOptions& options = {});
 
-// Vertices the mesh of `region` would have (measured: the real count is up to about 4x this on the
-// generator's sets and the sample rig with the default levels): the integral of the
-// vertex density 2 / (sqrt(3) size^2) over the region, size the size field bounded by twice the
-// gap between contour levels. O(lines * levels); allocates nothing proportional to the estimate.
+// Vertices the isotropic mesh of `region` would have, an upper bound for the anisotropic one (measured: the real count is up to
+// about 4x this on the generator's sets and the sample rig with the default levels): the integral of the vertex density 2 /
+// (sqrt(3) size^2) over the region, size the size field bounded by twice the gap between contour levels. O(lines * levels);
+// allocates nothing proportional to the estimate.
 double estimateRemeshVertices(const Region& region, const RemeshOptions& options = {});
 
 }  // namespace furrow::region
