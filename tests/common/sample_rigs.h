@@ -23,7 +23,7 @@ inline std::filesystem::path sampleFile(const std::string& name) {
 }
 
 /// A sample rig "file.json", optionally followed by " node.plug=value" settings (true / false,
-/// a number, else a string), e.g. "hand_rig.json remesh.anisotropic=true": the rig as a user
+/// a number, else a string), e.g. "hand_rig.json remesh.anisotropic=false": the rig as a user
 /// would set it in a host, tested without a copy of the rig file.
 inline std::unique_ptr<graph::Graph> loadSampleRig(const std::string& spec) {
   std::istringstream words(spec);
@@ -44,10 +44,10 @@ inline std::unique_ptr<graph::Graph> loadSampleRig(const std::string& spec) {
 }
 
 /// The test-name suffix of a sample rig spec: JointDriver (hand_rig.json), StrainDriver
-/// (hand_rig_strain.json), plus Anisotropic with remesh.anisotropic=true.
+/// (hand_rig_strain.json), plus Isotropic with remesh.anisotropic=false.
 inline std::string sampleRigTestName(const std::string& spec) {
   std::string name = spec.rfind("hand_rig_strain.json", 0) == 0 ? "StrainDriver" : "JointDriver";
-  if (spec.find("remesh.anisotropic=true") != std::string::npos) name += "Anisotropic";
+  if (spec.find("remesh.anisotropic=false") != std::string::npos) name += "Isotropic";
   return name;
 }
 

@@ -204,7 +204,7 @@ TEST(FoldRelease, OutsideZeroToOneIsRefusedNamingThePlugAndAFixRecovers) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, FoldOver,
-                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=true"),
+                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=false"),
                          [](const auto& info) { return test_support::sampleRigTestName(info.param); });
 
 }  // namespace

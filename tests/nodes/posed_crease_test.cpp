@@ -536,7 +536,7 @@ TEST_P(PosedCrease, RandomHandPosesFollowTheCompressedProfile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleRigs, PosedCrease,
-                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=true"),
+                         ::testing::Values("hand_rig.json", "hand_rig_strain.json", "hand_rig.json remesh.anisotropic=false"),
                          [](const auto& info) { return test_support::sampleRigTestName(info.param); });
 
 // Issue 12 item 1: the crease is a0 wide on the skin, however the UV map stretches. At rest,

@@ -29,6 +29,12 @@ RemeshOptions anisotropicOptions() {
   return o;
 }
 
+RemeshOptions isotropicOptions() {
+  RemeshOptions o;
+  o.anisotropic = false;
+  return o;
+}
+
 // One build per case and mode, shared by the tests of that case (the mesh is the expensive part).
 const Built& built(const test::Case& c, bool anisotropic = false) {
   static std::map<std::pair<std::string, bool>, Built> cache;
@@ -38,7 +44,7 @@ const Built& built(const test::Case& c, bool anisotropic = false) {
   b.set = validateLines(test::caseLines(c));
   for (int g = 0; g < static_cast<int>(b.set.groups.size()); ++g) {
     b.regions.push_back(buildRegion(b.set, g));
-    b.meshes.push_back(remeshRegion(b.regions.back(), anisotropic ? anisotropicOptions() : RemeshOptions{}));
+    b.meshes.push_back(remeshRegion(b.regions.back(), anisotropic ? anisotropicOptions() : isotropicOptions()));
   }
   return b;
 }
@@ -220,8 +226,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, RemeshCase, ::testing::Combine(::testing::Values
                            return std::get<0>(info.param).name + (std::get<1>(info.param) ? "_anisotropic" : "");
                          });
 
-// Anisotropic: edges along a straight line as long as the spacing (a0 by default), across it the
-// level gaps; far fewer vertices than the isotropic mesh; deterministic.
+// Anisotropic: edges along a straight line as long as the spacing (0.75 a0 by default), across it
+// the level gaps; far fewer vertices than the isotropic mesh; deterministic.
 TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
   const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
   const Region r = buildRegion(set, 0);
@@ -239,7 +245,7 @@ TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
     }
   std::printf("straight line 20 a0 long: %ld vertices isotropic, %ld anisotropic; edges on the line up to %.3f a0\n",
               static_cast<long>(iso.uv.rows()), static_cast<long>(aniso.uv.rows()), longest_on_line / a);
-  EXPECT_LE(longest_on_line, 1.0 * a * (1 + 1e-9));
+  EXPECT_LE(longest_on_line, 0.75 * a * (1 + 1e-9));
   EXPECT_GE(longest_on_line, 0.5 * a);
   EXPECT_GT(on_line_edges, 0);
   EXPECT_LT(aniso.uv.rows(), iso.uv.rows() / 2);
@@ -248,10 +254,10 @@ TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
   EXPECT_EQ(again.triangles, aniso.triangles);
 }
 
-TEST(Remesh, SpacingAlongTheLineFollowsA0) {
+TEST(Remesh, IsotropicSpacingAlongTheLineFollowsA0) {
   const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
   const Region r = buildRegion(set, 0);
-  const RegionMesh m = remeshRegion(r);
+  const RegionMesh m = remeshRegion(r, isotropicOptions());
   auto onLine = [](const RegionMesh& mesh) {
     int n = 0;
     for (const auto& s : mesh.site) n += s.distance <= 1e-12;
@@ -259,7 +265,7 @@ TEST(Remesh, SpacingAlongTheLineFollowsA0) {
   };
   // Default spacing a0/2 in model units = 0.005 UV: the 0.4-long line carries >= 80 edges.
   EXPECT_GE(onLine(m), 81);
-  RemeshOptions fine;
+  RemeshOptions fine = isotropicOptions();
   fine.spacing = 0.0025;  // model units -> 0.00125 UV: >= 320 edges
   const RegionMesh f = remeshRegion(r, fine);
   EXPECT_GE(onLine(f), 321);

@@ -90,8 +90,9 @@ double clipFadeOf(const LiftInputs& in, long i) {
 // whose UV foot is the corner can lie closer to a neighbouring segment on the skin, and one whose
 // UV foot is near a segment's end can lie beyond that end on the skin (on seeded variations of the
 // hand's lines: crease edges 2.9 % too narrow and 2.6 % too wide at such corners). So each ray
-// sample's distance is corrected by the 3-D distance from the line itself (the line lifted onto the
-// smooth surface every a0 / 4, searched within a window of its arc length around the foot): the
+// sample's distance is corrected by the 3-D distance from the line itself (the line's vertices in
+// the region mesh lifted onto the smooth surface, LineOnSkin, searched within a window of its arc
+// length around the foot): the
 // across-the-segment length times (distance from the line / the same chord's length across the
 // segment), which is 1 away from corners and keeps the arc-length measure where the surface curves.
 // The correction has the vertex's PN weight (1 within 1.67 a of the line, where the lifted line
@@ -99,7 +100,11 @@ double clipFadeOf(const LiftInputs& in, long i) {
 // follows the UV distance anyway).
 namespace {
 
-// A line lifted onto the smooth rest surface: points every at most a0 / 4 of its UV arc.
+// A line as the merged mesh will show it: its vertices in the region mesh (the line's own points
+// and the points the remesh split it at), lifted onto the smooth rest surface, in arc order. The
+// crease's floor between two of them is the straight edge joining them, not the curve the UV line
+// makes on the skin: the distance from the line is measured from that edge, so the crease's edge
+// lies a0 from its floor on the mesh however long the edges along the line are.
 struct LineOnSkin {
   std::vector<double> arc;             // UV arc length of each point
   std::vector<Eigen::Vector3d> point;  // the lifted point (full PN weight)
@@ -117,19 +122,21 @@ Eigen::Vector3d liftedPoint(const LiftInputs& in, const Eigen::Vector2d& uv, dou
 
 LineOnSkin liftLine(const LiftInputs& in, int l) {
   const region::WrinkleLine& line = in.lines.lines[static_cast<size_t>(l)];
-  const double piece = 0.25 * region::halfWidthUv(line);
+  const auto& cum = in.cumulative[static_cast<size_t>(l)];
+  std::vector<std::pair<double, Eigen::Vector2d>> on_line;
+  for (size_t i = 0; i < line.points.size(); ++i) on_line.push_back({cum[i], line.points[i]});
+  for (long v = 0; v < in.rm.uv.rows(); ++v) {
+    const region::NearestSite& site = in.rm.site[static_cast<size_t>(v)];
+    // On the line: the remesh's split points are midpoints in floating point, a rounding off it.
+    if (site.line == l && site.distance <= 1e-9 * region::halfWidthUv(line) && !site.isEndpoint())
+      on_line.push_back({footArcUv(in, site), in.rm.uv.row(v).transpose()});
+  }
+  std::sort(on_line.begin(), on_line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   LineOnSkin out;
-  double arc = 0.0;
-  for (size_t i = 0; i + 1 < line.points.size(); ++i) {
-    const Eigen::Vector2d a = line.points[i], d = line.points[i + 1] - a;
-    const double length = d.norm();
-    const int pieces = std::max(1, static_cast<int>(std::ceil(length / piece)));
-    for (int k = i == 0 ? 0 : 1; k <= pieces; ++k) {
-      const double f = static_cast<double>(k) / pieces;
-      out.arc.push_back(arc + f * length);
-      out.point.push_back(liftedPoint(in, a + f * d, 1.0));
-    }
-    arc += length;
+  for (const auto& [arc, uv] : on_line) {
+    if (!out.arc.empty() && arc <= out.arc.back()) continue;
+    out.arc.push_back(arc);
+    out.point.push_back(liftedPoint(in, uv, 1.0));
   }
   return out;
 }

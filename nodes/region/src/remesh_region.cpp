@@ -170,7 +170,7 @@ void checkOptions(const RemeshOptions& o) {
 }
 
 // Edge length along the lines of an anisotropic mesh, per a0, when RemeshOptions::spacing is 0.
-constexpr double kAnisotropicSpacing = 1.0;
+constexpr double kAnisotropicSpacing = 0.75;
 
 SizeField makeSizeField(const Region& region, const RemeshOptions& o) {
   const LineSet& ls = *region.line_set;
