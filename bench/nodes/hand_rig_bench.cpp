@@ -5,9 +5,9 @@
 // samples/hand_rig.json (the fist, frames 0-48) and samples/body_rig.json (body_bend, frames 0-24).
 // Counter rig_over_lbs (the hand's goal was <= 1.2 before the fold guard), and rig_over_base_lbs
 // against bare LBS of the ORIGINAL mesh (the base mesh the regions were merged into). Each wrinkle
-// mode of the hand (the rig's restSpace, skinnedNormal, posedDistance), the hand with anisotropic
-// region meshes (remesh.anisotropic) in restSpace and posedDistance, the body in restSpace and
-// posedDistance. Skips without the asset.
+// mode of the hand (the rig's restSpace, skinnedNormal, posedDistance; its anisotropic region
+// meshes), the hand with isotropic region meshes (remesh.anisotropic = false) in restSpace and
+// posedDistance, the body in restSpace and posedDistance. Skips without the asset.
 //
 // BM_SampleRigBind: the bind of the sample hand rig (lines -> voronoiRegion -> remesh -> merge, the
 // mesh already read) from a freshly loaded graph, with merge.distance = skin (the default, region
@@ -40,7 +40,7 @@ std::string meshSourceOf(const graph::Graph& g) {
 }
 
 void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, const char* asset, int lastFrame, const char* mode,
-                              bool anisotropic) {
+                              bool isotropic) {
   const std::filesystem::path rig = std::filesystem::path(FURROW_SOURCE_DIR "/samples") / rigFile;
   if (!std::filesystem::exists(std::filesystem::path(FURROW_SOURCE_DIR "/samples/assets") / asset)) {
     state.SkipWithError((std::string("samples/assets/") + asset + " missing: run samples/fetch_sample.sh").c_str());
@@ -48,7 +48,7 @@ void BM_RigFrameVersusBareLbs(benchmark::State& state, const char* rigFile, cons
   }
   auto g = graph::loadRig(rig, nodes::builtinRegistry());
   g->setValue("deformer.mode", std::string(mode));
-  if (anisotropic) g->setValue("remesh.anisotropic", true);
+  if (isotropic) g->setValue("remesh.anisotropic", false);
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto skeleton = g->getObject<nodes::SkeletonObject>(meshSourceOf(*g) + ".skeleton");
   const mesh::TriangleMesh& m = merged->merged.mesh;
@@ -123,7 +123,7 @@ struct RigFrameCase {
   const char *name, *rig, *asset;
   int lastFrame;
   const char* mode;
-  bool anisotropic = false;
+  bool isotropic = false;  // remesh.anisotropic = false (the hand rigs mesh anisotropically)
 };
 const bool kRigFramesRegistered = [] {
   for (const RigFrameCase& c : {RigFrameCase{"hand", "hand_rig.json", "left.glb", 48, "restSpace"},
@@ -131,10 +131,10 @@ const bool kRigFramesRegistered = [] {
                                 {"hand_posedDistance", "hand_rig.json", "left.glb", 48, "posedDistance"},
                                 {"body", "body_rig.json", "body.glb", 24, "restSpace"},
                                 {"body_posedDistance", "body_rig.json", "body.glb", 24, "posedDistance"},
-                                {"hand_anisotropic", "hand_rig.json", "left.glb", 48, "restSpace", true},
-                                {"hand_posedDistance_anisotropic", "hand_rig.json", "left.glb", 48, "posedDistance", true}})
+                                {"hand_isotropic", "hand_rig.json", "left.glb", 48, "restSpace", true},
+                                {"hand_posedDistance_isotropic", "hand_rig.json", "left.glb", 48, "posedDistance", true}})
     benchmark::RegisterBenchmark((std::string("BM_RigFrameVersusBareLbs/") + c.name).c_str(), BM_RigFrameVersusBareLbs, c.rig,
-                                 c.asset, c.lastFrame, c.mode, c.anisotropic)
+                                 c.asset, c.lastFrame, c.mode, c.isotropic)
         ->Unit(benchmark::kMicrosecond)
         ->MinTime(2.0);
   return true;

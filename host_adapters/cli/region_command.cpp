@@ -35,6 +35,7 @@ using furrow::cli::UsageError;
 struct RegionArgs {
   std::string rig, lines, svg, json;
   std::optional<double> snap_tolerance, arc_tolerance, spacing, growth;
+  std::optional<std::string> mesh;  // "anisotropic" or "isotropic"
   std::vector<double> levels;
   bool no_mesh = false;
 };
@@ -79,6 +80,7 @@ void buildWithDefaults(const RegionArgs& a, RegionResult& r) {
   RemeshOptions mo;
   if (a.spacing) mo.spacing = *a.spacing;
   if (a.growth) mo.growth = *a.growth;
+  if (a.mesh) mo.anisotropic = *a.mesh == "anisotropic";
   for (int g = 0; g < static_cast<int>(r.set.groups.size()); ++g) {
     r.regions.push_back(buildRegion(r.set, g, ro));
     if (!a.no_mesh) r.meshes.push_back(remeshRegion(r.regions.back(), mo));
@@ -99,6 +101,7 @@ void regionsOfRig(const std::string& path, const RegionArgs& a, RegionResult& r)
   if (a.arc_tolerance) overridePlug(*graph, region, "arcTolerance", *a.arc_tolerance);
   if (a.spacing) overridePlug(*graph, remesh, "spacing", *a.spacing);
   if (a.growth) overridePlug(*graph, remesh, "growth", *a.growth);
+  if (a.mesh) overridePlug(*graph, remesh, "anisotropic", *a.mesh == "anisotropic");
   if (const auto base = graph->getObject<nodes::MeshObject>(lines + ".mesh"))
     r.layout = std::make_unique<UvLayout>(furrow::cli::uvLayoutOf(base->mesh));
 
@@ -212,7 +215,12 @@ void addRegionCommand(CLI::App& app) {
   cmd->add_option("--arc-tolerance", args->arc_tolerance,
                   "Chord error of arcs, fraction of a (default: the rig's, else " + std::to_string(ro.arc_tolerance) + ")")
       ->check(decimalNumber());
-  cmd->add_option("--spacing", args->spacing, "Edge length along lines, model units, 0 = a0/2 (default: the rig's, else 0)")
+  cmd->add_option("--mesh", args->mesh,
+                  "Region meshes: anisotropic (long along the lines) or isotropic (Delaunay refinement to the angle bound) "
+                  "(default: the rig's remesh.anisotropic, else isotropic)")
+      ->check(CLI::IsMember({"anisotropic", "isotropic"}));
+  cmd->add_option("--spacing", args->spacing,
+                  "Edge length along lines, model units, 0 = a0/2, a0 * 0.75 anisotropic (default: the rig's, else 0)")
       ->check(decimalNumber());
   cmd->add_option("--growth", args->growth,
                   "Growth of the edge length with x/a (default: the rig's, else " + std::to_string(mo.growth) + ")")

@@ -9,11 +9,16 @@ rm -rf "$out" && mkdir -p "$out"
 grep -q "OK (10 nodes, 17 connections" "$out/validate.txt"
 "$furrow" info "$source/samples/hand_rig.json" --evaluate > "$out/info.txt"
 grep -q "LineSet: 22 lines" "$out/info.txt"
-# furrow region on the rig uses the rig's own region and remesh nodes (spacing 0.0005 here): the
-# same vertex count as the rig's remesh node.
+# furrow region on the rig uses the rig's own region and remesh nodes (anisotropic here): the
+# same vertex count as the rig's remesh node; --mesh isotropic has about twice as many.
 "$furrow" region "$source/samples/hand_rig.json" --json "$out/region.json" | tee "$out/region.txt"
 rig_vertices=$(sed -nE 's/^ *out regionMeshes : RegionMeshes: [0-9]+ groups, ([0-9]+) vertices.*$/\1/p' "$out/info.txt")
 [ -n "$rig_vertices" ] && grep -q " groups, $rig_vertices vertices" "$out/region.txt"
+"$furrow" region "$source/samples/hand_rig.json" --mesh isotropic | tee "$out/region_isotropic.txt"
+iso_vertices=$(sed -nE 's/^.* groups, ([0-9]+) vertices.*$/\1/p' "$out/region_isotropic.txt")
+[ -n "$iso_vertices" ] && [ $((10 * rig_vertices)) -lt $((6 * iso_vertices)) ]
+if "$furrow" region "$source/samples/hand_rig.json" --mesh sideways 2> "$out/mesh_error.txt"; then exit 1; fi
+grep -q -- "--mesh" "$out/mesh_error.txt"
 "$furrow" demo --out "$out/demo" | tee "$out/demo.txt"
 for f in region.svg region.json depths.json hand_merged.glb hand_fist.glb; do
   [ -s "$out/demo/$f" ] || { echo "demo did not write $f"; exit 1; }
