@@ -38,8 +38,8 @@ static_assert(CGAL::internal::Has_timestamp<Tds::Vertex>::value && CGAL::interna
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_requiring_constructions_tag>;
 
 // Edge-length bound at a point: spacing of its nearest line, growing with distance. Anisotropic
-// meshes also grade it down towards the places where the crease changes along its line (line
-// ends, junctions, corners: `features`), to a0 / 2 there, growing by half the distance from them.
+// meshes also grade it down towards the places where the crease changes along its line
+// (junctions and corners: `features`), to a0 / 4 there, growing by a quarter of the distance.
 struct SizeField {
   static constexpr double kFeatureSize = 0.25, kFeatureGrading = 0.25;
   const Region* region;
