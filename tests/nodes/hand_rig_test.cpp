@@ -326,6 +326,30 @@ TEST_F(HandRig, TheSameRigAndPoseGiveBitIdenticalMeshes) {
   EXPECT_TRUE((a->normals.array() == b->normals.array()).all());
 }
 
+// The posedDistance samples (half the bind's cost) are bound once a graph asks for the mode, kept
+// for the other modes, and give what a graph that started in posedDistance gives, bit for bit.
+TEST_F(HandRig, ThePosedDistanceBindingIsMadeWhenTheModeIsFirstAskedFor) {
+  auto fresh = loadHandRig();
+  setFrame(*fresh, 36);
+  fresh->setValue("deformer.mode", std::string("restSpace"));
+  const auto restBinding = fresh->getObject<WrinkleBindingObject>("deformer.binding");
+  EXPECT_FALSE(restBinding->posedDistanceBound);
+  EXPECT_TRUE(restBinding->binding.posed_distance.empty());
+  fresh->setValue("deformer.mode", std::string("posedDistance"));
+  const auto posedBinding = fresh->getObject<WrinkleBindingObject>("deformer.binding");
+  EXPECT_TRUE(posedBinding->posedDistanceBound);
+  EXPECT_GT(posedBinding->binding.posed_distance.vertexCount(), 0);
+  const mesh::Positions late = fresh->getObject<PosedMeshObject>("skin.mesh")->positions;
+  fresh->setValue("deformer.mode", std::string("skinnedNormal"));
+  EXPECT_EQ(fresh->getObject<WrinkleBindingObject>("deformer.binding"), posedBinding) << "kept for the other modes";
+  auto fromTheStart = loadHandRig();
+  setFrame(*fromTheStart, 36);
+  fromTheStart->setValue("deformer.mode", std::string("posedDistance"));
+  const mesh::Positions early = fromTheStart->getObject<PosedMeshObject>("skin.mesh")->positions;
+  ASSERT_EQ(late.rows(), early.rows());
+  EXPECT_TRUE((late.array() == early.array()).all());
+}
+
 TEST_F(HandRig, BadPosesAndDriversGiveErrorsNamingTheCulpritAndTheGraphRecovers) {
   g().setValue("pose.joints", Json{{"index-finger-tip", {{"rotation", {0.0, 0.0, 0.5, 0.5}}}}});
   EXPECT_THROW_WITH(posed(), graph::ComputeError, "index-finger-tip", "unit");

@@ -67,7 +67,8 @@ std::vector<std::string> bindMeetingWidths(const merge::MergedMesh& m, const reg
   return widths.warnings();
 }
 
-std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const MergedMeshObject>& merged, double width_blend) {
+std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const MergedMeshObject>& merged, double width_blend,
+                                                     bool posed_distance) {
   const merge::MergedMesh& m = merged->merged;
   const region::LineSet& set = merged->regionMeshes->regions->lines->set;
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
@@ -103,7 +104,8 @@ std::shared_ptr<WrinkleBindingObject> bindMergedMesh(const std::shared_ptr<const
   }
   result->binding = animation::bindWrinkles(attributes, shapes, stations.line);
   animation::computeWrinkleNormalDeltas(result->binding, m.mesh.positions, m.mesh.triangles);
-  detail::bindPosedDistance(m, set, attributes, result->binding);
+  if (posed_distance) detail::bindPosedDistance(m, set, attributes, result->binding);
+  result->posedDistanceBound = posed_distance;
   result->merged = merged;
   result->widthBlend = width_blend;
   return result;
@@ -130,8 +132,8 @@ void WrinkleDeformer::declare(graph::NodeTypeBuilder& t) {
   t.objectOutput(Plugs::binding).doc("Per-vertex weights and directions (bind time).");
   t.objectOutput(Plugs::deformation).doc("This frame's displacement.");
   t.output(Plugs::maxDepth).doc("Deepest line this frame (model units).");
-  t.affects({Plugs::merged, Plugs::widthBlend}, {Plugs::binding, Plugs::deformation, Plugs::maxDepth});
-  t.affects({Plugs::depth, Plugs::mode}, {Plugs::deformation, Plugs::maxDepth});
+  t.affects({Plugs::merged, Plugs::widthBlend, Plugs::mode}, {Plugs::binding, Plugs::deformation, Plugs::maxDepth});
+  t.affects({Plugs::depth}, {Plugs::deformation, Plugs::maxDepth});
 }
 
 void WrinkleDeformer::compute(graph::ComputeContext& c) const {
@@ -139,16 +141,20 @@ void WrinkleDeformer::compute(graph::ComputeContext& c) const {
   const double widthBlend = c.get(Plugs::widthBlend);
   if (!(std::isfinite(widthBlend) && widthBlend >= 0 && widthBlend <= 1e3))
     throw std::invalid_argument("input 'widthBlend' must be in [0, 1000] (multiples of a0), not " + std::to_string(widthBlend));
+  const animation::WrinkleMode mode = animation::wrinkleModeNamed(c.get(Plugs::mode));  // the plug's choices checked it
+  const bool posedDistance = mode == animation::WrinkleMode::PosedDistance;
   std::shared_ptr<const WrinkleBindingObject> binding = c.previous(Plugs::binding);
-  if (binding && (binding->merged != merged || binding->widthBlend != widthBlend)) binding = nullptr;
-  if (!binding) binding = bindMergedMesh(merged, widthBlend);
+  if (binding &&
+      (binding->merged != merged || binding->widthBlend != widthBlend || (posedDistance && !binding->posedDistanceBound)))
+    binding = nullptr;
+  if (!binding) binding = bindMergedMesh(merged, widthBlend, posedDistance);
   for (const std::string& w : binding->warnings) c.warn(w);
 
   const auto& depth = c.get(Plugs::depth);
   const int lineCount = binding->binding.line_count;
   auto deformation = std::make_shared<WrinkleDeformationObject>();
   deformation->binding = binding;
-  deformation->mode = animation::wrinkleModeNamed(c.get(Plugs::mode));  // the plug's choices checked it
+  deformation->mode = mode;
   const region::LineStations& stations = merged->regionMeshes->regions->lines->stations;
   const std::vector<double> perStation = depth.empty() ? std::vector<double>(static_cast<size_t>(stations.count()), 0.0)
                                          : static_cast<int>(depth.size()) == lineCount && lineCount != stations.count()

@@ -118,6 +118,7 @@ struct WrinkleBindingObject final : graph::Object {
   std::vector<std::string> lineNames;              // per line
   std::shared_ptr<const MergedMeshObject> merged;  // what it was bound from
   double widthBlend = 0.0;                         // wrinkleDeformer.widthBlend it was bound with
+  bool posedDistanceBound = false;                 // binding.posed_distance filled (posedDistance mode)
   std::vector<std::string> warnings;               // the binding's (a shared width held at 0.4 A)
   static constexpr std::string_view kTypeName = "WrinkleBinding";
   std::string_view typeName() const override { return kTypeName; }

@@ -19,15 +19,17 @@
 //           the posed skin's own compression across it, animation/posed_distance.h), widthBlend
 //           (default 3: lines that meet share their crease width at the meeting point, fading
 //           back over 3 a0; 0: off).
-// Computes: binding (WrinkleBinding: w = phi taper and u = w n0 per vertex, normal deltas, the
-//           posedDistance mode's line samples and anchors located on the region; depends
-//           on `merged` and `widthBlend` only), deformation (WrinkleDeformation: binding + depths
-//           + mode, which the skin node applies in the same pass as skinning, in the order `mode`
-//           says), maxDepth.
-// Affects:  merged, widthBlend -> everything; depth and mode -> deformation, maxDepth.
+// Computes: binding (WrinkleBinding: w = phi taper and u = w n0 per vertex, normal deltas, and,
+//           once `mode` has been posedDistance, that mode's line samples and anchors located on
+//           the region: half the bind's cost, left out until a graph asks for the mode),
+//           deformation (WrinkleDeformation: binding + depths + mode, which the skin node
+//           applies in the same pass as skinning, in the order `mode` says), maxDepth.
+// Affects:  merged, widthBlend -> everything; mode -> binding, deformation, maxDepth; depth ->
+//           deformation, maxDepth.
 // Warnings: a line whose shared width would reach 0.4 of its reach keeps that much there.
-// Caching:  the binding is reused from the previous compute while `merged` is the same object and
-//           `widthBlend` the same value, so a pose change costs O(lines) here.
+// Caching:  the binding is reused from the previous compute while `merged` is the same object,
+//           `widthBlend` the same value and it holds what `mode` reads (a binding with the
+//           posedDistance samples serves every mode), so a pose change costs O(lines) here.
 // Errors:   widthBlend negative, NaN or above 1000; a depth array whose size is neither the
 //           station count nor the line count, negative or NaN depths (naming the line); binding
 //           errors (naming the vertex).
