@@ -34,8 +34,11 @@ std::string RegionMeshesObject::summary() const {
     triangles += m->triangles.rows();
     minAngle = std::min(minAngle, m->min_angle_deg);
   }
+  // An anisotropic mesh's smallest angle is its long triangles' along the lines, by design.
+  const std::string shape =
+      options.anisotropic ? "anisotropic (long along the lines)" : "min angle " + std::to_string(minAngle) + " deg";
   return "RegionMeshes: " + std::to_string(meshes.size()) + " groups, " + std::to_string(vertices) + " vertices, " +
-         std::to_string(triangles) + " triangles, min angle " + std::to_string(minAngle) + " deg";
+         std::to_string(triangles) + " triangles, " + shape;
 }
 
 std::string MergedMeshObject::summary() const {
