@@ -114,13 +114,8 @@ TEST_P(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBa
 TEST(RestCreaseMesh, AnisotropicRegionMeshesAddFewerVerticesPerA0OfLine) {
   FURROW_REQUIRE_SAMPLE_HAND(hand);
   const auto lines = restRig(true).getObject<LineSetObject>("lines.lineSet");
-  double length_over_a0 = 0;
-  for (size_t l = 0; l < lines->set.lines.size(); ++l) {
-    const region::WrinkleLine& line = lines->set.lines[l];
-    double uv = 0;
-    for (size_t k = 0; k + 1 < line.points.size(); ++k) uv += (line.points[k + 1] - line.points[k]).norm();
-    length_over_a0 += uv * region::alongScale(line) / line.a0;
-  }
+  double length_over_a0 = 0;  // each line's length as its depth stations measure it, in its a0
+  for (size_t l = 0; l < lines->set.lines.size(); ++l) length_over_a0 += lines->stations.arc[l].back() / lines->set.lines[l].a0;
   const auto added = [](graph::Graph& graph) { return static_cast<double>(graph.get<graph::Int>("remesh.vertexCount")); };
   const double iso = added(restRig(false)), aniso = added(restRig(true));
   std::printf("sample rig, %.0f a0 of lines: region vertices %.0f isotropic (%.1f per a0), %.0f anisotropic (%.1f per a0)\n",

@@ -235,8 +235,11 @@ const std::string& wrinkleModeName(WrinkleMode mode) { return wrinkleModeNames()
 WrinkleMode wrinkleModeNamed(const std::string& name) {
   const std::vector<std::string>& names = wrinkleModeNames();
   const auto at = std::find(names.begin(), names.end(), name);
-  if (at == names.end())
-    throw InvalidPoseInput("unknown wrinkle mode '" + name + "' (restSpace, skinnedNormal or posedDistance)");
+  if (at == names.end()) {
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InvalidPoseInput("unknown wrinkle mode '" + name + "' (known: " + known + ")");
+  }
   return static_cast<WrinkleMode>(at - names.begin());
 }
 

@@ -37,7 +37,9 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
       "Triangle mesh of each group's region: an edge loop on every line, vertices on every contour "
       "(paper section 3.3, Fig. 4).");
   t.objectInput(Plugs::regions).doc("Regions (voronoiRegion.regions).");
-  t.input(Plugs::spacing, 0.0).minimum(0.0).doc("Edge length along the lines (model units); 0 = a0 / 2 (a0 when anisotropic).");
+  t.input(Plugs::spacing, 0.0)
+      .minimum(0.0)
+      .doc("Edge length along the lines (model units); 0 = a0 / 2 (0.75 a0 when anisotropic).");
   t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
   t.input(Plugs::maxSize, 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
   t.input(Plugs::angleBound, 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");

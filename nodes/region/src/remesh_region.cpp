@@ -58,18 +58,22 @@ struct SizeField {
   }
 };
 
+// Unsigned angle between two vectors, in [0, pi] (radians).
+double angleBetween(const Vector2d& u, const Vector2d& v) {
+  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+}
+
 // Turning angle of a line above which its point is a feature of the anisotropic size field.
 constexpr double kFeatureTurnRadians = 3.0 * std::numbers::pi / 180.0;
 
-// Junction points and corners of the region's lines.
-std::vector<Vector2d> crossLineFeatures(const Region& region) {
+// Where the crease changes along its line: the junction points and corners of the region's lines.
+std::vector<Vector2d> creaseFeatures(const Region& region) {
   const LineSet& ls = *region.line_set;
   std::vector<Vector2d> out;
   for (int l : region.lines) {
     const auto& pts = ls.lines[static_cast<size_t>(l)].points;
     for (size_t i = 1; i + 1 < pts.size(); ++i) {
-      const Vector2d u = pts[i] - pts[i - 1], v = pts[i + 1] - pts[i];
-      if (std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)) > kFeatureTurnRadians) out.push_back(pts[i]);
+      if (angleBetween(pts[i] - pts[i - 1], pts[i + 1] - pts[i]) > kFeatureTurnRadians) out.push_back(pts[i]);
     }
   }
   for (const Junction& j : ls.junctions)
@@ -149,10 +153,7 @@ class PointSnapper {
 };
 
 double minAngleDeg(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
-  auto angle = [](const Vector2d& p, const Vector2d& q, const Vector2d& r) {
-    const Vector2d u = q - p, v = r - p;
-    return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
-  };
+  auto angle = [](const Vector2d& p, const Vector2d& q, const Vector2d& r) { return angleBetween(q - p, r - p); };
   return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / std::numbers::pi;
 }
 
@@ -183,7 +184,7 @@ SizeField makeSizeField(const Region& region, const RemeshOptions& o) {
     field.spacing[l] = (o.spacing > 0.0 ? o.spacing : default_spacing) / line.sigma;
     field.half_width[l] = halfWidthUv(line);
   }
-  if (o.anisotropic) field.features = crossLineFeatures(region);
+  if (o.anisotropic) field.features = creaseFeatures(region);
   return field;
 }
 

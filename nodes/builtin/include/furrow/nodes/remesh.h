@@ -5,7 +5,7 @@
 //           each line), growth (how fast triangles grow away from the line, per unit of x / a),
 //           maxSize (upper bound of edge length in UV; 0 = none), angleBound (CGAL's bound B on
 //           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees), anisotropic (off: isotropic
-//           Delaunay refinement; on: edges along the lines `spacing` long, default a0, across them
+//           Delaunay refinement; on: edges along the lines `spacing` long, default 0.75 a0, across them
 //           the level gaps, about half the vertices: docs/method.md#region-mesh).
 // Computes: regionMeshes (a RegionMeshes object: per group UV vertices, triangles, per-vertex
 //           nearest site and distance in UV and model units; furrow::region::remeshRegion), and

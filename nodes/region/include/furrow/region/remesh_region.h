@@ -12,7 +12,7 @@
 // drives refinement. Faces are kept when they lie inside the region boundary polygon (flood fill
 // that switches sides only across constrained edges on a boundary ring).
 // Anisotropic (options.anisotropic): no refinement; lines and rings are bisected to the size field
-// (spacing default a0, graded down to a0 / 4 at junctions and line corners), so triangles are long
+// (spacing default 0.75 a0, graded down to a0 / 4 at junctions and line corners), so triangles are long
 // along the lines and as wide as the level gaps across them (docs/method.md#region-mesh).
 // Before anything is allocated, the vertex count is estimated and a mesh over the budget is refused.
 // So an edge loop lies exactly on every line (the crease is a kink) and vertices lie on every
@@ -27,7 +27,7 @@
 namespace furrow::region {
 
 struct RemeshOptions {
-  // Edge length along the lines, MODEL units; 0 = a0 / 2 of each line (a0 when anisotropic).
+  // Edge length along the lines, MODEL units; 0 = a0 / 2 of each line (0.75 a0 when anisotropic).
   // Converted with sigma.
   double spacing = 0.0;
   // Growth of the size bound with the distance from the line (in units of a). Default 0.5.
