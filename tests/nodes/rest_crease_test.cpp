@@ -110,7 +110,9 @@ TEST_P(RestCrease, EveryRegionBoundaryEdgeOfTheEvaluatedHandBendsNoMoreThanTheBa
 }
 
 // Anisotropic region meshes (remesh.anisotropic): long edges along the lines, the level gaps
-// across them; the same sections and boundary at under 55 % of the isotropic mesh's added vertices.
+// across them, the foot's rings and the rings around line ends at the level gaps' scale; the same
+// sections and boundary at under 45 % of the isotropic mesh's added vertices (measured 40 %:
+// 20,313 vs 50,766; 51 % before the rings were simplified).
 TEST(RestCreaseMesh, AnisotropicRegionMeshesAddFewerVerticesPerA0OfLine) {
   FURROW_REQUIRE_SAMPLE_HAND(hand);
   const auto lines = restRig(true).getObject<LineSetObject>("lines.lineSet");
@@ -120,7 +122,7 @@ TEST(RestCreaseMesh, AnisotropicRegionMeshesAddFewerVerticesPerA0OfLine) {
   const double iso = added(restRig(false)), aniso = added(restRig(true));
   std::printf("sample rig, %.0f a0 of lines: region vertices %.0f isotropic (%.1f per a0), %.0f anisotropic (%.1f per a0)\n",
               length_over_a0, iso, iso / length_over_a0, aniso, aniso / length_over_a0);
-  EXPECT_LT(aniso, 0.55 * iso);
+  EXPECT_LT(aniso, 0.45 * iso);
 }
 
 INSTANTIATE_TEST_SUITE_P(RegionMeshes, RestCrease, ::testing::Bool(),

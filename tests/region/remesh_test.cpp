@@ -254,6 +254,54 @@ TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
   EXPECT_EQ(again.triangles, aniso.triangles);
 }
 
+// Anisotropic rings keep the points their shape needs at the scale of the gap between levels, not
+// at the region's arc tolerance: around a line's ends (where the rings are half circles) far
+// fewer vertices than the contours have there; every ring edge stays within a quarter of the gap
+// to the next level of its own level (its chord never comes near the neighbouring rings).
+TEST(Remesh, AnisotropicRingsAroundLineEndsFollowTheLevelGapsNotTheArcTolerance) {
+  const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
+  const Region r = buildRegion(set, 0);
+  const RegionMesh m = remeshRegion(r, anisotropicOptions());
+  auto beyondAnEnd = [&](const Vector2d& p) {
+    const NearestSite s = r.nearest(p);
+    return s.isEndpoint() && s.distance > 1e-12;
+  };
+  long contour_points = 0, mesh_vertices = 0;
+  for (const Contour& c : r.contours)
+    for (const Vector2d& p : c.points) contour_points += beyondAnEnd(p);
+  for (Eigen::Index v = 0; v < m.uv.rows(); ++v) mesh_vertices += beyondAnEnd(m.uv.row(v).transpose());
+  // The gap from each level to its nearest neighbour level (the line is level 0).
+  std::vector<double> radii{0.0};
+  for (const Level& l : r.levels) radii.push_back(l.distance);
+  auto gapAt = [&](double d) {
+    double gap = INFINITY;
+    for (size_t k = 1; k < radii.size(); ++k)
+      if (std::abs(radii[k] - d) <= 1e-9 * d) {
+        gap = radii[k] - radii[k - 1];
+        if (k + 1 < radii.size()) gap = std::min(gap, radii[k + 1] - radii[k]);
+      }
+    return gap;
+  };
+  double worst_sag_over_gap = 0.0;
+  int ring_edges = 0;
+  for (Eigen::Index f = 0; f < m.triangles.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int v = m.triangles(f, k), w = m.triangles(f, (k + 1) % 3);
+      const double dv = m.site[static_cast<size_t>(v)].distance, dw = m.site[static_cast<size_t>(w)].distance;
+      const double gap = gapAt(dv);
+      if (!(dv > 1e-12) || std::abs(dv - dw) > 1e-9 * dv || !std::isfinite(gap)) continue;
+      const Vector2d mid = 0.5 * (m.uv.row(v) + m.uv.row(w)).transpose();
+      worst_sag_over_gap = std::max(worst_sag_over_gap, (dv - r.nearest(mid).distance) / gap);
+      ++ring_edges;
+    }
+  std::printf(
+      "straight line: %ld contour points beyond its ends, %ld mesh vertices; %d ring edges, worst chord %.3f of the gap\n",
+      contour_points, mesh_vertices, ring_edges, worst_sag_over_gap);
+  EXPECT_GT(ring_edges, 100);
+  EXPECT_LE(worst_sag_over_gap, 0.25 + 1e-9);
+  EXPECT_LT(mesh_vertices, contour_points / 2);
+}
+
 TEST(Remesh, IsotropicSpacingAlongTheLineFollowsA0) {
   const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
   const Region r = buildRegion(set, 0);

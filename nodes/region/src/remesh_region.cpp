@@ -1,6 +1,7 @@
 // The only translation unit with CGAL's constrained triangulation and mesher (about 25 s).
 #include "furrow/region/remesh_region.h"
 
+#include "furrow/region/clean_strokes.h"
 #include "furrow/region/separate_constraints.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -234,6 +235,68 @@ std::vector<Vector2d> splitPolyline(const std::vector<Vector2d>& poly, bool clos
   return out;
 }
 
+// Largest chord error of an anisotropic mesh's contour ring, as a fraction of the distance to
+// the nearest other level. A level's ring is the boundary of the union of the lines' discs of
+// radius level x a_l (the reach for the boundary), so two levels' rings are at least the smallest
+// difference of their radii over the lines apart, everywhere; the line itself is radius 0. Rings
+// simplified to within a quarter of that never meet, and every band between two levels keeps at
+// least half its width. Vertices stay on their levels (Douglas-Peucker keeps a subset of the
+// ring's points).
+constexpr double kRingChordFraction = 0.25;
+
+// Levels up to kFootStart a keep every point of their ring (tolerance 0): they carry the crease's
+// width and the bend of phi on [0, 2]; rings of the shallow foot beyond are simplified.
+constexpr double kFootStart = 2.0;
+
+double ringTolerance(const Region& region, int level) {
+  const Level& at = region.levels[static_cast<size_t>(level)];
+  double gap = std::numeric_limits<double>::infinity();
+  for (int l : region.lines) {
+    const WrinkleLine& line = region.line_set->lines[static_cast<size_t>(l)];
+    const double a = halfWidthUv(line), reach = reachUv(line);
+    auto used = [&](const Level& k) { return k.is_reach || k.over_a * a < reach * (1.0 - 1e-12); };
+    auto radius = [&](const Level& k) { return k.is_reach ? reach : k.over_a * a; };
+    if (!used(at)) continue;
+    const double r = radius(at);
+    double below = 0.0, above = std::numeric_limits<double>::infinity();
+    for (const Level& k : region.levels) {
+      if (!used(k)) continue;
+      const double q = radius(k);
+      if (q < r) below = std::max(below, q);
+      if (q > r) above = std::min(above, q);
+    }
+    gap = std::min({gap, r - below, above - r});
+  }
+  return std::isfinite(gap) ? kRingChordFraction * gap : 0.0;
+}
+
+// An anisotropic mesh's contour ring: bisected to the size field, then every point dropped that
+// a longer step can skip while its chord stays within the size field at its midpoint and within
+// `tolerance` of the points it skips (greedy, from the first point). Every kept point is one of
+// the ring's own, so it lies on its level; rings around line ends and along curves keep the
+// points their shape needs at the level gap's scale, not at the region's arc tolerance.
+std::vector<Vector2d> resampleRing(const Contour& c, const SizeField& field, double tolerance) {
+  std::vector<Vector2d> dense = splitPolyline(c.points, c.closed, field);
+  if (dense.size() < 4 || !(tolerance > 0.0)) return dense;
+  if (c.closed) dense.push_back(dense.front());
+  const int last = static_cast<int>(dense.size()) - 1;
+  auto fits = [&](int i, int j) {
+    return (dense[static_cast<size_t>(j)] - dense[static_cast<size_t>(i)]).norm() <=
+               field(0.5 * (dense[static_cast<size_t>(i)] + dense[static_cast<size_t>(j)])) &&
+           rangeDeviation(dense, i + 1, j - 1, dense[static_cast<size_t>(i)], dense[static_cast<size_t>(j)]) <= tolerance;
+  };
+  std::vector<Vector2d> out{dense.front()};
+  for (int i = 0; i < last;) {
+    int j = i + 1;
+    while (j < last && fits(i, j + 1)) ++j;
+    if (j < last || !c.closed) out.push_back(dense[static_cast<size_t>(j)]);
+    i = j;
+  }
+  // A closed ring keeps at least a triangle (so it still encloses its lines).
+  if (c.closed && out.size() < 3) dense.pop_back();
+  return c.closed && out.size() < 3 ? dense : out;
+}
+
 // Lines first (their points kept exactly), then every contour ring (the boundary's among them),
 // cleaned into a planar straight-line graph (separate_constraints.h) before the triangulation
 // sees them. Anisotropic: rings split at the size field too, and the separation of contours from
@@ -252,16 +315,15 @@ int insertConstraints(CDT& cdt, const Region& region, const SizeField& field, do
     polylines.push_back(std::move(c));
   };
   auto isBoundary = [&](const Contour& c) { return region.levels[static_cast<size_t>(c.level)].is_reach; };
-  auto ring = [&](const Contour& c) { return anisotropic ? splitPolyline(c.points, c.closed, field) : c.points; };
   if (anisotropic)
     for (int l : region.lines)
       add(splitPolyline(region.line_set->lines[static_cast<size_t>(l)].points, false, field), false, true);
   else
     for (const auto& line : splitLines(region, field)) add(line, false, true);
   for (const Contour& c : region.contours)
-    if (isBoundary(c)) add(ring(c), c.closed, true);
+    if (isBoundary(c)) add(anisotropic ? splitPolyline(c.points, c.closed, field) : c.points, c.closed, true);
   for (const Contour& c : region.contours)
-    if (!isBoundary(c)) add(ring(c), c.closed, false);
+    if (!isBoundary(c)) add(anisotropic ? resampleRing(c, field, ringTolerance(region, c.level)) : c.points, c.closed, false);
   // Contours kept a twentieth of the finest spacing from every other constraint.
   const SeparatedConstraints clean = separateConstraints(polylines, 0.05 * min_spacing);
   int count = 0;

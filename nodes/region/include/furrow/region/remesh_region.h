@@ -12,8 +12,11 @@
 // drives refinement. Faces are kept when they lie inside the region boundary polygon (flood fill
 // that switches sides only across constrained edges on a boundary ring).
 // Anisotropic (options.anisotropic): no refinement; lines and rings are bisected to the size field
-// (spacing default 0.75 a0, graded down to a0 / 4 at junctions and line corners), so triangles are long
-// along the lines and as wide as the level gaps across them (docs/method.md#region-mesh).
+// (spacing default 0.75 a0, graded down to a0 / 4 at junctions and line corners), and each contour
+// ring inside the boundary keeps only the points whose chords would leave its size field or come
+// closer than a quarter of the level gap to another level (points kept are the ring's own, on its
+// level), so triangles are long along the lines and as wide as the level gaps across them, also
+// around line ends (docs/method.md#region-mesh).
 // Before anything is allocated, the vertex count is estimated and a mesh over the budget is refused.
 // So an edge loop lies exactly on every line (the crease is a kink) and vertices lie on every
 // contour level. Per vertex, the nearest site and distance are recomputed after refinement.
