@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace furrow::nodes {
 namespace {
 
@@ -62,8 +64,7 @@ TEST(MergeReuseNode, OneLineEditRebuildsItsGroupOnlyAndMatchesAFreshRig) {
   EXPECT_NE(afterMove, before);
   EXPECT_EQ(afterMove, freshDigest(lines));
 
-  // a0 of a palm crease (by 10 %: 20 % would join its group with a neighbour's, renumbering
-  // every group, which voronoiRegion then rebuilds).
+  // a0 of a palm crease (by 10 %: 20 % would join its group with a neighbour's, the next test).
   const int widened = lineIndex(lines, "palm-distal");
   lines[static_cast<size_t>(widened)]["a0"] = 1.1 * lines[static_cast<size_t>(widened)]["a0"].get<double>();
   g->setValue("lines.lines", lines);
@@ -77,6 +78,42 @@ TEST(MergeReuseNode, OneLineEditRebuildsItsGroupOnlyAndMatchesAFreshRig) {
   g->setValue("lines.lines", lines);
   EXPECT_EQ(mergedDigest(*g), afterA0);
   expectRebuilt(*g, {}, "deepening palm-distal");
+}
+
+// An edit that joins two groups renumbers every group after them; those keep their regions, meshes
+// and merged parts (their lines are unchanged), only the joined group is built, and splitting it
+// again builds only the two groups it splits into. Bit-identical to fresh rigs both times.
+TEST(MergeReuseNode, AnEditThatJoinsTwoGroupsRebuildsOnlyTheJoinedGroup) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  auto g = graph::loadRig(rigFile(), builtinRegistry());
+  Json lines = std::get<Json>(g->authoredValue("lines.lines"));
+  const auto before = g->getObject<LineSetObject>("lines.lineSet");
+  const graph::Int groups = g->get<graph::Int>("region.groupCount");
+  mergedDigest(*g);
+
+  // a0 of palm-distal by 20 %: its reach then meets palm-proximal's group.
+  const int widened = lineIndex(lines, "palm-distal");
+  const double a0 = lines[static_cast<size_t>(widened)]["a0"].get<double>();
+  lines[static_cast<size_t>(widened)]["a0"] = 1.2 * a0;
+  g->setValue("lines.lines", lines);
+  const auto joinedDigest = mergedDigest(*g);
+  const auto joined = g->getObject<LineSetObject>("lines.lineSet");
+  ASSERT_EQ(g->get<graph::Int>("region.groupCount"), groups - 1) << "the wider line no longer joins two groups";
+  const int group = joined->set.group_of_line[static_cast<size_t>(widened)];
+  expectRebuilt(*g, {group}, "joining palm-distal's group with its neighbour's");
+  EXPECT_EQ(joinedDigest, freshDigest(lines));
+
+  lines[static_cast<size_t>(widened)]["a0"] = a0;
+  g->setValue("lines.lines", lines);
+  const auto splitDigest = mergedDigest(*g);
+  ASSERT_EQ(g->get<graph::Int>("region.groupCount"), groups);
+  Groups split;
+  for (int l : joined->set.groups[static_cast<size_t>(group)]) split.push_back(before->set.group_of_line[static_cast<size_t>(l)]);
+  std::sort(split.begin(), split.end());
+  split.erase(std::unique(split.begin(), split.end()), split.end());
+  EXPECT_EQ(split.size(), 2u);
+  expectRebuilt(*g, split, "splitting them again");
+  EXPECT_EQ(splitDigest, freshDigest(lines));
 }
 
 }  // namespace

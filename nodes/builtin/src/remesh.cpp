@@ -8,6 +8,15 @@
 namespace furrow::nodes {
 namespace {
 
+// The mesh of group `g`. A region kept across a renumbering of the groups (voronoi_region.h)
+// still carries the index it was built for; its errors name the group's index now.
+region::RegionMesh remeshGroup(const region::Region& region, int g, const region::RemeshOptions& options) {
+  if (region.group == g) return region::remeshRegion(region, options);
+  region::Region renumbered = region;
+  renumbered.group = g;
+  return region::remeshRegion(renumbered, options);
+}
+
 bool sameOptions(const region::RemeshOptions& a, const region::RemeshOptions& b) {
   return a.spacing == b.spacing && a.growth == b.growth && a.max_size == b.max_size && a.angle_bound == b.angle_bound &&
          a.anisotropic == b.anisotropic;
@@ -82,7 +91,7 @@ void Remesh::compute(graph::ComputeContext& c) const {
       }
     }
     if (!mesh) {
-      mesh = std::make_shared<const region::RegionMesh>(region::remeshRegion(*region, options));
+      mesh = std::make_shared<const region::RegionMesh>(remeshGroup(*region, static_cast<int>(g), options));
       rebuilt.push_back(static_cast<graph::Int>(g));
     }
     vertices += mesh->uv.rows();

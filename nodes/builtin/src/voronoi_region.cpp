@@ -7,10 +7,11 @@ namespace furrow::nodes {
 namespace {
 
 // The group's lines are the same lines (in what a region reads of them), with the same ids, as in
-// the set a region was built from.
+// the set a region was built from; its index among the groups may differ (nothing in a region
+// depends on it but its messages).
 bool sameGroup(const region::LineSet& now, int group, const region::LineSet& before, const region::Region& built) {
   const auto& ids = now.groups[group];
-  if (built.group != group || built.lines != ids) return false;
+  if (built.lines != ids) return false;
   for (int id : ids) {
     if (id >= static_cast<int>(before.lines.size()) || !region::sameRegionInputs(now.lines[id], before.lines[id])) return false;
   }

@@ -10,7 +10,10 @@
 // Incremental: a group whose line ids, options and the line fields a region reads
 //           (region::sameRegionInputs: name, points, a0, reach, sigma) are unchanged since the
 //           previous evaluation reuses its previous region: moving one line rebuilds its group
-//           only, editing h0, taper, a joint, gain or depthLimit rebuilds none. The result is
+//           only, editing h0, taper, a joint, gain or depthLimit rebuilds none, and a group
+//           renumbered by an edit elsewhere (a line added that joins two groups, a group gone)
+//           keeps its region (Region::group then still names the index it was built for;
+//           downstream nodes take a group's index from its position in Regions). The result is
 //           identical either way (buildRegion is deterministic; downstream nodes read those
 //           other fields from the current line set, Regions::lines).
 // Affects:  every input affects every output.

@@ -84,7 +84,7 @@ struct BoundaryPolygon {
 };
 
 struct Region {
-  int group = -1;
+  int group = -1;  // the index in LineSet::groups it was built for (messages; a reused region may have moved since)
   std::vector<int> lines;
   std::vector<Level> levels;  // ascending distance
   std::vector<VoronoiEdge> voronoi_edges;
