@@ -40,6 +40,40 @@ class Lines(unittest.TestCase):
             self.assertLess(mapped["max_distance"], 1e-9)
             self.assertEqual(mapped["chart"], self.charts[index])
 
+    def test_strokes_mapped_near_equal_the_whole_surfaces_mapping(self):
+        # furrow.lines.map_strokes_near (the Blender add-on's redraw and add): a projector on the
+        # triangles near the strokes only, on the wrinkled merged mesh; the same UV, positions,
+        # distances and (whole-mesh) triangles as a projector on every triangle, for every line
+        # lifted onto it and for a stroke beside the surface; a stroke too far refused with the
+        # whole surface's message.
+        merged = self.g.mesh("skin.mesh")
+        whole = furrow.SurfaceProjector(merged.positions, merged.uvs, merged.triangles)
+        strokes = []
+        for index, record in enumerate(self.records):
+            points = whole.lift(np.array(record["points"]), -1)
+            strokes.append((record["name"], index, points + 1e-4 * np.sin(np.arange(len(points)))[:, None]))
+        near = furrow.lines.map_strokes_near(merged, strokes)
+        self.assertEqual(len(near), len(strokes))
+        for (name, index, points), ours in zip(strokes, near):
+            theirs = whole.map(points, name=name, index=index)
+            for key in ("uv", "position", "distance", "triangle", "barycentric"):
+                np.testing.assert_array_equal(ours[key], theirs[key], err_msg=f"{name}: {key}")
+        part = furrow.lines.SurfacePart(merged, [strokes[4][2]], 0.002)
+        self.assertLess(len(part.triangles), len(np.asarray(merged.triangles)) / 4)
+        # Too far: the whole stroke well outside the hand (no triangle near it), and a stroke whose
+        # last point leaves the surface by 1 cm (the part's projector refuses it first).
+        centre = np.asarray(merged.positions).mean(axis=0)
+        lifted = strokes[4][2].copy()
+        outward = (lifted[-1] - centre) / np.linalg.norm(lifted[-1] - centre)
+        leaving = lifted.copy()
+        leaving[-1] += 0.01 * outward
+        for name, far in (("outside", lifted + 0.5 * outward), ("leaving", leaving)):
+            with self.assertRaises(furrow.StrokeError) as ours:
+                furrow.lines.map_strokes_near(merged, [(name, 0, far)])
+            with self.assertRaises(furrow.StrokeError) as theirs:
+                whole.map(far, name=name, index=0)
+            self.assertEqual(str(ours.exception), str(theirs.exception))
+
     def test_a_uv_locator_places_points_as_the_projector_does(self):
         # The merged mesh (what the Blender overlay locates the lines on): every line's points and
         # points between them, located by both, give the same triangles and weights; a point

@@ -300,10 +300,9 @@ class Binding:
                                         node=self.lines_node, check=(self.mesh_plug,), **defaults)
 
     def redraw_line(self, name, armature_points, max_distance=0.0):
-        """Replaces the points of line `name` by a stroke mapped onto the shown mesh."""
-        m = self.mesh()
-        projector = furrow.SurfaceProjector(m.positions, m.uvs, m.triangles)
-        mapped = projector.map(self.gltf_points(armature_points), name=name, max_distance=max_distance)
+        """Replaces the points of line `name` by a stroke mapped onto the shown mesh (a projector on
+        the part of it near the stroke: furrow.lines.map_strokes_near)."""
+        mapped = furrow.lines.map_strokes_near(self.mesh(), [(name, 0, self.gltf_points(armature_points))], max_distance)[0]
         return furrow.lines.update_line(self.graph, name, {"points": mapped["uv"].tolist()},
                                         node=self.lines_node, check=(self.mesh_plug,))
 

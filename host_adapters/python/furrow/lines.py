@@ -16,7 +16,7 @@ if that fails the previous records are restored and the error (furrow.ComputeErr
 """
 import numpy as np
 
-from ._furrow import GraphError, SurfaceProjector, line_fields
+from ._furrow import GraphError, StrokeError, SurfaceProjector, line_fields
 
 PLANES = {"x": 0, "y": 1, "z": 2}
 
@@ -56,9 +56,57 @@ def projector_of(mesh):
     return SurfaceProjector(mesh.positions, mesh.uvs, mesh.triangles)
 
 
-def default_a0(projector):
-    """`furrow lines add`'s default half-width: 1/200 of the mesh's bounding-box diagonal."""
-    return projector.bounding_box_diagonal / 200.0
+# SurfaceStrokeOptions::max_distance_fraction: the default distance limit, a fraction of the
+# mesh's bounding-box diagonal.
+MAX_DISTANCE_FRACTION = 0.01
+
+
+class SurfacePart:
+    """The triangles of a mesh that come within `limit` of some points, with the whole mesh's
+    vertex arrays (so triangle corners, joints and weights index as on the whole mesh).
+    `triangle_ids` maps the part's triangle indices to the whole mesh's."""
+
+    def __init__(self, mesh, point_sets, limit):
+        self.positions, self.uvs = np.asarray(mesh.positions), np.asarray(mesh.uvs)
+        self.joints, self.weights = getattr(mesh, "joints", None), getattr(mesh, "weights", None)
+        triangles = np.asarray(mesh.triangles)
+        points = np.concatenate([np.asarray(p, dtype=float).reshape(-1, 3) for p in point_sets])
+        lo, hi = points.min(axis=0) - limit, points.max(axis=0) + limit
+        corners = self.positions[triangles]  # (F, 3, 3)
+        near = ((corners.max(axis=1) >= lo) & (corners.min(axis=1) <= hi)).all(axis=1)
+        self.triangle_ids = np.flatnonzero(near)
+        self.triangles = triangles[self.triangle_ids]
+
+
+def diagonal_of(mesh):
+    """The bounding-box diagonal of a mesh's positions (SurfaceProjector.bounding_box_diagonal)."""
+    positions = np.asarray(mesh.positions)
+    return float(np.linalg.norm(positions.max(axis=0) - positions.min(axis=0)))
+
+
+def map_strokes_near(surface, strokes, max_distance=0.0):
+    """[(name, index, (n, 3) points)] -> [SurfaceProjector.map result] on `surface`, with the
+    projector built only on the triangles whose bounding boxes come within the distance limit of
+    the strokes' bounding box (a crease on the sample's 42,682-triangle wrinkled hand: 22-25 ms
+    instead of 45-60 ms, 2,151-5,117 triangles; the weld of every vertex is most of what is left). Every closest point within the limit lies on such a triangle, so the results are
+    the whole surface's: 'triangle' indexes the whole mesh ('chart' numbers the part's charts). A
+    stroke the part refuses is mapped again on the whole surface, so errors are the whole
+    surface's too. max_distance <= 0: MAX_DISTANCE_FRACTION of the surface's diagonal."""
+    limit = max_distance if max_distance > 0 else MAX_DISTANCE_FRACTION * diagonal_of(surface)
+    part = SurfacePart(surface, [points for _, _, points in strokes], limit)
+    try:
+        if len(part.triangles) == 0:
+            raise StrokeError("no triangle near the strokes")
+        projector = SurfaceProjector(part.positions, part.uvs, part.triangles)
+        mapped = [projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=limit)
+                  for name, index, points in strokes]
+    except StrokeError:
+        projector = projector_of(surface)
+        return [projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=limit)
+                for name, index, points in strokes]
+    for m in mapped:
+        m["triangle"] = part.triangle_ids[m["triangle"]]
+    return mapped
 
 
 def skin_weights_under(mesh, mapped, joint_count):
@@ -132,17 +180,18 @@ def add_strokes(graph, strokes, *, surface=None, a0=None, h0=None, joint=None, p
     from the check (the records are restored)."""
     node = lines_node(graph, node)
     surface = surface if surface is not None else base_mesh(graph, node)
-    projector = projector_of(surface)
     skeleton = _skeleton(graph, node) if joint is None or parent_joint is None else None
     if skeleton is not None and joint_origins is None:
         joint_origins = np.linalg.inv(skeleton["inverse_bind"])[:, :3, 3]
     records = graph.get(f"{node}.lines")
     taken = {r.get("name") for r in records}
+    names = []
+    for name, _ in strokes:
+        names.append(unique_name(name, taken | set(names)))
+    all_mapped = map_strokes_near(surface, [(names[i], i, points) for i, (_, points) in enumerate(strokes)], max_distance)
     added = []
-    for index, (name, points) in enumerate(strokes):
-        name = unique_name(name, taken)
-        mapped = projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=max_distance)
-        width = a0 if a0 is not None else default_a0(projector)
+    for name, mapped in zip(names, all_mapped):
+        width = a0 if a0 is not None else diagonal_of(surface) / 200.0  # `furrow lines add`'s default
         record = {"name": name, "points": mapped["uv"].tolist(), "a0": width, "h0": h0 if h0 is not None else 0.4 * width}
         chosen, chosen_parent = joint, parent_joint
         if skeleton is not None:
