@@ -217,7 +217,7 @@ void addRegionCommand(CLI::App& app) {
       ->check(decimalNumber());
   cmd->add_option("--mesh", args->mesh,
                   "Region meshes: anisotropic (long along the lines) or isotropic (Delaunay refinement to the angle bound) "
-                  "(default: the rig's remesh.anisotropic, else isotropic)")
+                  "(default: the rig's remesh.anisotropic, else anisotropic)")
       ->check(CLI::IsMember({"anisotropic", "isotropic"}));
   cmd->add_option("--spacing", args->spacing,
                   "Edge length along lines, model units, 0 = a0/2, a0 * 0.75 anisotropic (default: the rig's, else 0)")

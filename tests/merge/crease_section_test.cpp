@@ -99,29 +99,40 @@ TEST(CreaseSection, TheOldLevelsMissTheProfileByMoreThanOnePercent) {
   EXPECT_GT(dev.worst, 0.015);
 }
 
+// Both region meshes. Across every region-boundary edge the dihedral is within 1 degree of the
+// base facets' under the two triangles (the measure). Against the same two triangles laid
+// on the facets (flat lift, a stricter measure) the isotropic mesh is within 1 degree too; the
+// anisotropic one within 2.5 (measured 2.30 / 1.50 displaced: on this coarse finger, facets 3.1 mm
+// wide under a reach of 10 mm, the outer band's triangles are longer than a facet and fan from a
+// vertex of the 5.12 a ring, lifted 0.29 mm off the flat facets, to the boundary vertices; the
+// footprint measure there is 0.000 degrees).
 TEST(CreaseSection, FingerRegionMeetsBandAndBaseWithoutACreaseOfItsOwn) {
   const mesh::TriangleMesh base = finger();
-  for (const auto& lines : {fingerCrease(), fingerSeamCrease()}) {
-    const auto p = buildPipeline(base, lines);
-    const DisplacedMerge d = displaceAtRest(base, *p);
-    expectMergeInvariants(base, d.merged, p->lines);
-    expectNoFlippedTriangles(d.merged.mesh, d.displaced);
-    MergeOptions flat;
-    flat.lift = LiftMode::Flat;
-    const mesh::Positions on_base = mergeRegions(base, p->groups(), flat).mesh.positions;
-    for (const mesh::Positions* x : {&d.merged.mesh.positions, &d.displaced}) {
-      const test_support::BoundaryDihedrals b = test_support::regionBoundaryDihedrals(base, d.merged, *x, on_base);
-      std::printf(
-          "finger %s%s: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
-          "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
-          lines[0].name.c_str(), x == &d.displaced ? " displaced" : "", b.edges, b.worst_excess_deg, b.worst_dihedral_deg,
-          b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges, b.cut_worst_excess_deg);
-      EXPECT_GT(b.edges, 20);
-      EXPECT_LE(b.worst_excess_deg, 1.0);
-      EXPECT_LE(b.cut_worst_excess_deg, 1.0);
-      EXPECT_LE(b.worst_footprint_excess_deg, 1.0);  // the finger's band has no slivers
+  for (const bool anisotropic : {false, true})
+    for (const auto& lines : {fingerCrease(), fingerSeamCrease()}) {
+      region::RemeshOptions remesh;
+      remesh.anisotropic = anisotropic;
+      const auto p = buildPipeline(base, lines, remesh);
+      const DisplacedMerge d = displaceAtRest(base, *p);
+      expectMergeInvariants(base, d.merged, p->lines);
+      expectNoFlippedTriangles(d.merged.mesh, d.displaced);
+      MergeOptions flat;
+      flat.lift = LiftMode::Flat;
+      const mesh::Positions on_base = mergeRegions(base, p->groups(), flat).mesh.positions;
+      for (const mesh::Positions* x : {&d.merged.mesh.positions, &d.displaced}) {
+        const test_support::BoundaryDihedrals b = test_support::regionBoundaryDihedrals(base, d.merged, *x, on_base);
+        std::printf(
+            "finger %s%s, %s: %d region-boundary edges, worst dihedral excess %.3f deg (%.3f vs %.3f on the base), "
+            "%.3f deg over the base facets; %d cut edges, worst excess %.3f deg\n",
+            lines[0].name.c_str(), x == &d.displaced ? " displaced" : "", anisotropic ? "anisotropic" : "isotropic", b.edges,
+            b.worst_excess_deg, b.worst_dihedral_deg, b.worst_reference_deg, b.worst_footprint_excess_deg, b.cut_edges,
+            b.cut_worst_excess_deg);
+        EXPECT_GT(b.edges, 20);
+        EXPECT_LE(b.worst_excess_deg, anisotropic ? 2.5 : 1.0);
+        EXPECT_LE(b.cut_worst_excess_deg, 1.0);
+        EXPECT_LE(b.worst_footprint_excess_deg, 1.0);  // the finger's band has no slivers
+      }
     }
-  }
 }
 
 TEST(CreaseSection, RegionVerticesNearTheBoundaryLieOnTheFlatFacetAndKeepTheInterpolatedNormal) {

@@ -33,11 +33,16 @@ struct RegionRig : ::testing::Test {
 
 TEST_F(RegionRig, BuildsOneMeshPerGroup) {
   EXPECT_EQ(g.get<graph::Int>("lines.groupCount"), 2);
+  EXPECT_TRUE(g.get<bool>("remesh.anisotropic"));  // the default: long along the lines
+  const graph::Int anisotropic = g.get<graph::Int>("remesh.vertexCount");
   EXPECT_GT(g.get<graph::Int>("remesh.triangleCount"), 0);
-  EXPECT_GT(g.get<double>("remesh.minAngle"), 20.0);
   EXPECT_EQ(g.get<std::vector<graph::Int>>("remesh.rebuiltGroups"), (std::vector<graph::Int>{0, 1}));
   auto meshes = g.getObject<RegionMeshesObject>("remesh.regionMeshes");
   ASSERT_EQ(meshes->meshes.size(), 2u);
+  // Isotropic: Delaunay refinement to the angle bound, more than twice the vertices.
+  g.setValue("remesh.anisotropic", false);
+  EXPECT_GT(g.get<double>("remesh.minAngle"), 20.0);
+  EXPECT_GT(g.get<graph::Int>("remesh.vertexCount"), 2 * anisotropic);
 }
 
 TEST_F(RegionRig, MovingOneLineRebuildsOnlyItsGroup) {

@@ -1,5 +1,6 @@
 // Issue 11: generated line sets of every kind a user draws go through the region stage and are
-// checked against brute force (region_set_checks.h). 1,000 sets here (FURROW_REGION_SETS
+// checked against brute force (region_set_checks.h), each meshed both ways (isotropic and the
+// default anisotropic mesh). 1,000 sets here (FURROW_REGION_SETS
 // overrides); the long run is the furrow_region_stress program.
 #include "line_set_generator.h"
 #include "region_set_checks.h"
@@ -27,12 +28,16 @@ TEST(RegionGenerator, EveryGeneratedSetGivesAValidRegionMesh) {
   for (int k = 0; k < count; ++k) {
     const test::GeneratedSet set = generator.next();
     ++per_kind[static_cast<int>(set.kind)];
-    const test::SetResult r = test::checkLineSet(set.lines, 200, static_cast<std::uint64_t>(k));
-    slowest = std::max(slowest, r.seconds);
-    if (r.failures.empty()) continue;
-    ++failed;
-    ++failed_kind[static_cast<int>(set.kind)];
-    if (failed <= 5) ADD_FAILURE() << "set " << k << " (" << test::kindName(set.kind) << "): " << r.failures.front();
+    for (const bool anisotropic : {false, true}) {
+      const test::SetResult r = test::checkLineSet(set.lines, 200, static_cast<std::uint64_t>(k), anisotropic);
+      slowest = std::max(slowest, r.seconds);
+      if (r.failures.empty()) continue;
+      ++failed;
+      ++failed_kind[static_cast<int>(set.kind)];
+      if (failed <= 5)
+        ADD_FAILURE() << "set " << k << " (" << test::kindName(set.kind) << ", " << (anisotropic ? "anisotropic" : "isotropic")
+                      << "): " << r.failures.front();
+    }
   }
   for (int k = 0; k < test::kSetKinds; ++k)
     std::printf("  %-22s %4d sets, %d failed\n", test::kindName(static_cast<test::SetKind>(k)), per_kind[k], failed_kind[k]);
@@ -51,8 +56,10 @@ TEST(RegionGenerator, NearlyStraightThreePointLine) {
   l.a0 = 0.0004018128459198581;
   l.h0 = 8.798829720452176e-05;
   l.sigma = 0.36;
-  const test::SetResult r = test::checkLineSet({l}, 2000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 // Found by furrow_fuzz_region_pipeline (tests/fuzz/regressions/region_pipeline/
@@ -73,8 +80,10 @@ TEST(RegionGenerator, StrokeThroughItsOwnPoint) {
   const auto& p = set.lines[0].points;
   ASSERT_EQ(p.size(), 6u);
   EXPECT_EQ(p[1], p[4]);  // the touch, noded: one point twice
-  const test::SetResult r = test::checkLineSet({l}, 2000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 // Found by the same fuzz run after that fix (regressions/region_pipeline/
@@ -103,8 +112,10 @@ TEST(RegionGenerator, StrokeThroughItsOwnPointOffByUlps) {
     for (size_t a = 0; a < p.size(); ++a)
       for (size_t b = a + 2; b < p.size(); ++b)
         EXPECT_TRUE(p[a] == p[b] || (p[a] - p[b]).norm() > 1e-12) << a << " and " << b << " are distinct points an ulp apart";
-    const test::SetResult r = test::checkLineSet({l}, 2000);
-    EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+    for (const bool anisotropic : {false, true}) {
+      const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
+      EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+    }
   }
 }
 
@@ -120,8 +131,10 @@ TEST(RegionGenerator, CollinearPointsAndSharedEndsOfDifferentReach) {
   b.points = {{0.45, 0.5}, {0.5, 0.55}, {0.55, 0.6}};
   b.a0 = 0.006;
   b.reach = 0.09;
-  const test::SetResult r = test::checkLineSet({a, b}, 4000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({a, b}, 4000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 // Found by the generator: two branches of different widths from one point, whose level ring
@@ -147,8 +160,10 @@ TEST(RegionGenerator, BranchesOfDifferentWidthsDoNotFoldAContour) {
   b.a0 = 0.010427154247202723;
   b.h0 = 0.003593597135259206;
   b.taper = 0.0;
-  const test::SetResult r = test::checkLineSet({a, b}, 2000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({a, b}, 2000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 // Found by the generator: two strokes continuing each other whose ends overlap by 1.9e-4 UV
@@ -170,8 +185,10 @@ TEST(RegionGenerator, StrokesWhoseEndsOverlapShareAnEnd) {
   const LineSet set = validateLines(lines);
   ASSERT_EQ(set.lines.size(), 2u);
   EXPECT_EQ(set.lines[0].points.front(), set.lines[1].points.front()) << "the two strokes share their end";
-  const test::SetResult r = test::checkLineSet(lines, 2000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet(lines, 2000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 // Found by the long run (seed 1, set 27951): two crossing lines of different widths, whose reach
@@ -190,8 +207,10 @@ TEST(RegionGenerator, AFoldBesideANotchKeepsTheNotch) {
   b.points = {{0.6917756654291849, 0.41110924788254094}, {0.5846248932758465, 0.42459258399363137}};
   b.a0 = 0.005932074468083636;
   b.h0 = 0.0017172222058825274;
-  const test::SetResult r = test::checkLineSet({a, b}, 4000);
-  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({a, b}, 4000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
 }
 
 }  // namespace

@@ -121,8 +121,11 @@ inline std::vector<V> smallInputAngles(const LineSet& set, const Region& region)
 
 }  // namespace detail_checks
 
-// samples: random points per group for the coverage check.
-inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned samples = 400, std::uint64_t seed = 1) {
+// samples: random points per group for the coverage check. anisotropic: the mesh the remesh
+// builds (RemeshOptions::anisotropic); the angle check applies to the isotropic mesh only (the
+// anisotropic one is long along the lines by design).
+inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned samples = 400, std::uint64_t seed = 1,
+                              bool anisotropic = false) {
   using namespace detail_checks;
   SetResult r;
   auto fail = [&](const std::string& what) { r.failures.push_back(what); };
@@ -140,7 +143,9 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
   try {
     for (int g = 0; g < static_cast<int>(set.groups.size()); ++g) {
       regions.push_back(buildRegion(set, g));
-      meshes.push_back(remeshRegion(regions.back()));
+      RemeshOptions options;
+      options.anisotropic = anisotropic;
+      meshes.push_back(remeshRegion(regions.back(), options));
     }
   } catch (const std::exception& e) {
     fail(std::string("region stage: ") + e.what());
@@ -209,7 +214,7 @@ inline SetResult checkLineSet(const std::vector<WrinkleLine>& input, unsigned sa
       }
       const double angle = std::min({angleAt(a, b, c), angleAt(b, c, a), angleAt(c, a, b)});
       r.min_angle_deg = std::min(r.min_angle_deg, angle);
-      if (angle >= 20.0) continue;
+      if (anisotropic || angle >= 20.0) continue;
       ++r.small_angle_triangles;
       const V centroid = (a + b + c) / 3.0;
       double nearest_sharp = std::numeric_limits<double>::infinity();

@@ -4,6 +4,7 @@
 //   --from K   skip the first K sets (they are still generated, so set numbers stay the same)
 //   --dump K   print set K as a lines file (for `furrow region --lines`) and stop
 //   --verbose  print each set's number and kind before checking it (find a set that hangs)
+//   --isotropic  mesh every set isotropically (default: anisotropic, the library's default)
 #include "line_set_generator.h"
 #include "region_set_checks.h"
 
@@ -31,16 +32,17 @@ int main(int argc, char** argv) {
   using namespace furrow::region;
   long count = 100000, from = 0, dump = -1;
   unsigned long long seed = 1;
-  bool verbose = false;
+  bool verbose = false, anisotropic = true;
   int positional = 0;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--from") && k + 1 < argc) from = std::atol(argv[++k]);
     else if (!std::strcmp(argv[k], "--dump") && k + 1 < argc) dump = std::atol(argv[++k]);
     else if (!std::strcmp(argv[k], "--verbose")) verbose = true;
+    else if (!std::strcmp(argv[k], "--isotropic")) anisotropic = false;
     else if (positional == 0 && ++positional) count = std::atol(argv[k]);
     else if (positional == 1 && ++positional) seed = std::strtoull(argv[k], nullptr, 10);
     else {
-      std::fprintf(stderr, "usage: furrow_region_stress [SETS] [SEED] [--from K] [--dump K] [--verbose]\n");
+      std::fprintf(stderr, "usage: furrow_region_stress [SETS] [SEED] [--from K] [--dump K] [--verbose] [--isotropic]\n");
       return 2;
     }
   }
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
     if (verbose) std::fprintf(stderr, "set %ld (%s)\n", k, test::kindName(set.kind));
     ++checked;
     ++per_kind[static_cast<int>(set.kind)];
-    const test::SetResult r = test::checkLineSet(set.lines, 200, static_cast<std::uint64_t>(k));
+    const test::SetResult r = test::checkLineSet(set.lines, 200, static_cast<std::uint64_t>(k), anisotropic);
     if (r.seconds > slowest) slowest = r.seconds, slowest_set = k;
     total += r.seconds;
     vertices += r.vertices;

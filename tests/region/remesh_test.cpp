@@ -231,9 +231,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, RemeshCase, ::testing::Combine(::testing::Values
 TEST(Remesh, AnisotropicMeshIsLongAlongTheLineAndHasFarFewerVertices) {
   const LineSet set = validateLines({test::line("s", {{0.3, 0.5}, {0.7, 0.5}}, 0.02, 2.0)});
   const Region r = buildRegion(set, 0);
-  const RegionMesh iso = remeshRegion(r), aniso = remeshRegion(r, anisotropicOptions());
+  const RegionMesh iso = remeshRegion(r, isotropicOptions()), aniso = remeshRegion(r, anisotropicOptions());
   const double a = halfWidthUv(set.lines[0]);
-  // Edges between two vertices on the line: one a0 long (the default spacing).
+  // Edges between two vertices on the line: at most 0.75 a0 (the default spacing), bisected.
   double longest_on_line = 0;
   int on_line_edges = 0;
   for (Eigen::Index f = 0; f < aniso.triangles.rows(); ++f)

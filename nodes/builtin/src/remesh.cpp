@@ -52,7 +52,7 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
   t.input(Plugs::maxSize, 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
   t.input(Plugs::angleBound, 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
-  t.input(Plugs::anisotropic, false)
+  t.input(Plugs::anisotropic, region::RemeshOptions{}.anisotropic)
       .doc(
           "Edges along the lines and contours as long as 'spacing' (growing away from the line), across them the "
           "gaps between contour levels; off: isotropic Delaunay refinement to 'angleBound'.");

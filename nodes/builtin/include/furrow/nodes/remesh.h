@@ -4,9 +4,10 @@
 // Reads:    regions (Regions), spacing (edge length along the lines, model units; 0 = a0 / 2 of
 //           each line), growth (how fast triangles grow away from the line, per unit of x / a),
 //           maxSize (upper bound of edge length in UV; 0 = none), angleBound (CGAL's bound B on
-//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees), anisotropic (off: isotropic
-//           Delaunay refinement; on: edges along the lines `spacing` long, default 0.75 a0, across them
-//           the level gaps, about half the vertices: docs/method.md#region-mesh).
+//           sin^2 of the smallest angle; 0.125 ~ 20.7 degrees, isotropic meshes only),
+//           anisotropic (default on: edges along the lines `spacing` long, default 0.75 a0, across
+//           them the level gaps, 40 % of the isotropic mesh's vertices on the sample hand; off:
+//           isotropic Delaunay refinement to angleBound: docs/method.md#region-mesh).
 // Computes: regionMeshes (a RegionMeshes object: per group UV vertices, triangles, per-vertex
 //           nearest site and distance in UV and model units; furrow::region::remeshRegion), and
 //           vertexCount, triangleCount, minAngle over all groups, rebuiltGroups.

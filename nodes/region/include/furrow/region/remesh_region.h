@@ -43,9 +43,10 @@ struct RemeshOptions {
   // Vertex budget of one group's mesh: a mesh whose estimate (estimateRemeshVertices) is larger is
   // refused at once; refinement that still passes it stops with std::runtime_error.
   long max_vertices = 2'000'000;
-  // Anisotropic: edges along the lines and contours as long as the size field, across them as
-  // long as the gaps between contour levels (no Delaunay refinement; angle_bound unused).
-  bool anisotropic = false;
+  // Anisotropic (the default): edges along the lines and contours as long as the size field,
+  // across them as long as the gaps between contour levels (no Delaunay refinement; angle_bound
+  // unused). false: isotropic Delaunay refinement to angle_bound (about 2.5x the vertices).
+  bool anisotropic = true;
 };
 
 struct RegionMesh {
