@@ -187,7 +187,8 @@ def add_strokes(graph, strokes, *, surface=None, a0=None, h0=None, joint=None, p
     taken = {r.get("name") for r in records}
     names = []
     for name, _ in strokes:
-        names.append(unique_name(name, taken | set(names)))
+        names.append(unique_name(name, taken))
+        taken.add(names[-1])
     all_mapped = map_strokes_near(surface, [(names[i], i, points) for i, (_, points) in enumerate(strokes)], max_distance)
     added = []
     for name, mapped in zip(names, all_mapped):
@@ -203,7 +204,6 @@ def add_strokes(graph, strokes, *, surface=None, a0=None, h0=None, joint=None, p
             record["joint"] = chosen
         if chosen_parent:
             record["parentJoint"] = chosen_parent
-        taken.add(name)
         added.append(record)
     _apply(graph, node, records + added, check)
     return added
