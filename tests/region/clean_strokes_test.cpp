@@ -158,6 +158,21 @@ TEST(CleanStroke, MergesTinySegments) {
   EXPECT_LE(c.max_deviation, 1e-3);
 }
 
+// Two fixed copies of one point with a tiny spike between them (a stroke that comes back through
+// its own point, noded: the point twice in the line): the spike's tip goes and so does the second
+// copy, so no cleaned segment has zero length (found by furrow_region_stress, set 66651 of seed 1).
+TEST(CleanStroke, MergesTwoFixedCopiesOfOnePointLeftSideBySide) {
+  const Vector2d p(0.7312875633156316, 0.5772349208569981);
+  const Polyline drawn{{0.70, 0.62}, p, {0.7312876293770069, 0.5772348249202672}, p, {0.74, 0.56}};
+  const std::vector<char> fixed{0, 1, 0, 1, 0};
+  const CleanedStroke c = cleanStroke(drawn, 1e-4, fixed);
+  EXPECT_EQ(c.kept, (std::vector<int>{0, 1, 4}));
+  for (size_t k = 1; k < c.points.size(); ++k) EXPECT_GT((c.points[k] - c.points[k - 1]).norm(), 1e-12);
+  // At the end of the line the line's last point stands for both.
+  const Polyline at_end{{0.70, 0.62}, p, {0.7312876293770069, 0.5772348249202672}, p};
+  EXPECT_EQ(cleanStroke(at_end, 1e-4, {0, 1, 0, 1}).kept, (std::vector<int>{0, 3}));
+}
+
 // Does any pair of non-adjacent segments cross (brute force)?
 bool selfCrosses(const Polyline& l) {
   auto orient = [](const Vector2d& a, const Vector2d& b, const Vector2d& c) {

@@ -62,6 +62,27 @@ TEST(RegionGenerator, NearlyStraightThreePointLine) {
   }
 }
 
+// Set 66651 of furrow_region_stress (seed 1): a tiny-segments stroke whose point 8 lies 1.2e-7
+// from point 7, within the snap tolerance of segment 6-7: noding puts it into that segment, and
+// cleaning then dropped point 7 between the two copies of point 8, a zero-length segment the
+// crossing step refused ("collapses to zero length after snapping").
+TEST(RegionGenerator, TwoCopiesOfAPointLeftSideBySideByCleaning) {
+  WrinkleLine l;
+  l.name = "l0";
+  l.points = {{0.6567134476340852, 0.681098553638956},  {0.6567096382278884, 0.6810998944362008},
+              {0.676390333492002, 0.6761660373450236},  {0.6763905688499405, 0.6761653642829175},
+              {0.6993351197716926, 0.6430617365317085}, {0.7038213670050033, 0.6171267225240195},
+              {0.7038187939949697, 0.6171266709717133}, {0.7312876293770069, 0.5772348249202672},
+              {0.7312875633156316, 0.5772349208569981}, {0.7417136723161067, 0.5620185497303066}};
+  l.a0 = 0.0036879549448325423;
+  l.h0 = 0.0005618335230044442;
+  l.sigma = 1.1043902999979265;
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
+}
+
 // Found by furrow_fuzz_region_pipeline (tests/fuzz/regressions/region_pipeline/
 // self_touching_stroke.json): a stroke that comes back through its own second point, its end
 // 4.9e-7 beside it. The touch is noded (the point twice in the line); stroke cleaning moved one

@@ -206,6 +206,21 @@ void cutSmallLoops(const std::vector<Vector2d>& p, std::vector<int>& kept, const
   }
 }
 
+// Step 5: consecutive kept points at one place (two fixed copies of one point with a dropped
+// spike between them) become one: the first, or the line's last point when it is one of them.
+// A line that would keep fewer than two points keeps them all.
+std::vector<int> mergeCoincident(const std::vector<Vector2d>& p, std::vector<int> kept) {
+  std::vector<int> out;
+  for (int k : kept) {
+    if (!out.empty() && (p[static_cast<size_t>(k)] - p[static_cast<size_t>(out.back())]).norm() <= kDuplicate) {
+      if (k == kept.back()) out.back() = k;
+      continue;
+    }
+    out.push_back(k);
+  }
+  return out.size() >= 2 ? out : kept;
+}
+
 }  // namespace
 
 double rangeDeviation(const std::vector<Vector2d>& drawn, int first, int last, const Vector2d& a, const Vector2d& b) {
@@ -249,7 +264,7 @@ CleanedStroke cleanStroke(const std::vector<Vector2d>& points, double tolerance,
     if (keep[static_cast<size_t>(k)]) kept.push_back(idx[static_cast<size_t>(k)]);
   cutSmallLoops(smooth, kept, is_fixed, half);
   kept = TinyMerger(smooth, smooth, std::move(kept), is_fixed, half).run();
-  out.kept = TinyMerger(points, smooth, std::move(kept), is_fixed, tolerance).run();
+  out.kept = mergeCoincident(smooth, TinyMerger(points, smooth, std::move(kept), is_fixed, tolerance).run());
   for (size_t k = 0; k < out.kept.size(); ++k) {
     out.points.push_back(smooth[static_cast<size_t>(out.kept[k])]);
     if (k > 0)

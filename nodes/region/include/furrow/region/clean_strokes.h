@@ -29,6 +29,10 @@
 //             4. tiny segments (shorter than the tolerance) are merged: a free end of the segment
 //                is dropped when the points it covered stay within t' of the new segment, then
 //                again checking the drawn points against the full tolerance.
+//             5. consecutive kept points at one place are merged (two fixed copies of one point
+//                with a spike between them whose tip the steps dropped: what noding a stroke
+//                that comes back through its own point leaves), so no cleaned segment has zero
+//                length; the line's last point stands for a run that ends the line.
 //           O(n log n) expected overall; steps 3 and 4 cost O(points kept * 16) plus the points
 //           they re-check.
 //           A segment shorter than the tolerance therefore remains only when both its ends are
