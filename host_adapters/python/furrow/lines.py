@@ -16,7 +16,7 @@ if that fails the previous records are restored and the error (furrow.ComputeErr
 """
 import numpy as np
 
-from ._furrow import GraphError, StrokeError, SurfaceProjector, line_fields
+from ._furrow import MAX_DISTANCE_FRACTION, GraphError, StrokeError, SurfaceProjector, line_fields
 
 PLANES = {"x": 0, "y": 1, "z": 2}
 
@@ -56,19 +56,13 @@ def projector_of(mesh):
     return SurfaceProjector(mesh.positions, mesh.uvs, mesh.triangles)
 
 
-# SurfaceStrokeOptions::max_distance_fraction: the default distance limit, a fraction of the
-# mesh's bounding-box diagonal.
-MAX_DISTANCE_FRACTION = 0.01
-
-
 class SurfacePart:
     """The triangles of a mesh that come within `limit` of some points, with the whole mesh's
-    vertex arrays (so triangle corners, joints and weights index as on the whole mesh).
-    `triangle_ids` maps the part's triangle indices to the whole mesh's."""
+    positions and UVs (so triangle corners index as on the whole mesh). `triangle_ids` maps the
+    part's triangle indices to the whole mesh's."""
 
     def __init__(self, mesh, point_sets, limit):
         self.positions, self.uvs = np.asarray(mesh.positions), np.asarray(mesh.uvs)
-        self.joints, self.weights = getattr(mesh, "joints", None), getattr(mesh, "weights", None)
         triangles = np.asarray(mesh.triangles)
         points = np.concatenate([np.asarray(p, dtype=float).reshape(-1, 3) for p in point_sets])
         lo, hi = points.min(axis=0) - limit, points.max(axis=0) + limit
@@ -88,11 +82,12 @@ def map_strokes_near(surface, strokes, max_distance=0.0):
     """[(name, index, (n, 3) points)] -> [SurfaceProjector.map result] on `surface`, with the
     projector built only on the triangles whose bounding boxes come within the distance limit of
     the strokes' bounding box (a crease on the sample's 42,682-triangle wrinkled hand: 22-25 ms
-    instead of 45-60 ms, 2,151-5,117 triangles; the weld of every vertex is most of what is left). Every closest point within the limit lies on such a triangle, so the results are
-    the whole surface's: 'triangle' indexes the whole mesh ('chart' numbers the part's charts). A
+    instead of 45-60 ms, 2,151-5,117 triangles; the weld of every vertex is most of what is left).
+    Every closest point within the limit lies on such a triangle, so the results are the whole
+    surface's: 'triangle' indexes the whole mesh ('chart' numbers the part's charts). A
     stroke the part refuses is mapped again on the whole surface, so errors are the whole
     surface's too. max_distance <= 0: MAX_DISTANCE_FRACTION of the surface's diagonal."""
-    limit = max_distance if max_distance > 0 else MAX_DISTANCE_FRACTION * diagonal_of(surface)
+    limit = max_distance if max_distance > 0 else MAX_DISTANCE_FRACTION * diagonal_of(surface)  # the kernel's default
     part = SurfacePart(surface, [points for _, _, points in strokes], limit)
     try:
         if len(part.triangles) == 0:

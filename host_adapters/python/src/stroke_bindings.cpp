@@ -189,6 +189,9 @@ void bindStrokes(py::module_& m) {
     }
   });
 
+  // SurfaceStrokeOptions' default distance limit, as a fraction of the mesh's bounding-box diagonal.
+  m.attr("MAX_DISTANCE_FRACTION") = mesh::SurfaceStrokeOptions{}.max_distance_fraction;
+
   py::class_<Projector>(m, "SurfaceProjector",
                         "Closest-point queries on one mesh (furrow/mesh/surface_strokes.h): 3-D strokes -> UV polylines.")
       .def(py::init<const Doubles&, const Doubles&, const py::array_t<int, py::array::c_style | py::array::forcecast>&>(),

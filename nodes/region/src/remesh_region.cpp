@@ -240,13 +240,9 @@ std::vector<Vector2d> splitPolyline(const std::vector<Vector2d>& poly, bool clos
 // radius level x a_l (the reach for the boundary), so two levels' rings are at least the smallest
 // difference of their radii over the lines apart, everywhere; the line itself is radius 0. Rings
 // simplified to within a quarter of that never meet, and every band between two levels keeps at
-// least half its width. Vertices stay on their levels (Douglas-Peucker keeps a subset of the
-// ring's points).
+// least half its width. Vertices stay on their levels (resampleRing keeps a subset of the ring's
+// points).
 constexpr double kRingChordFraction = 0.25;
-
-// Levels up to kFootStart a keep every point of their ring (tolerance 0): they carry the crease's
-// width and the bend of phi on [0, 2]; rings of the shallow foot beyond are simplified.
-constexpr double kFootStart = 2.0;
 
 double ringTolerance(const Region& region, int level) {
   const Level& at = region.levels[static_cast<size_t>(level)];
@@ -292,9 +288,11 @@ std::vector<Vector2d> resampleRing(const Contour& c, const SizeField& field, dou
     if (j < last || !c.closed) out.push_back(dense[static_cast<size_t>(j)]);
     i = j;
   }
-  // A closed ring keeps at least a triangle (so it still encloses its lines).
-  if (c.closed && out.size() < 3) dense.pop_back();
-  return c.closed && out.size() < 3 ? dense : out;
+  if (c.closed && out.size() < 3) {  // a closed ring keeps at least a triangle (it encloses its lines)
+    dense.pop_back();
+    return dense;
+  }
+  return out;
 }
 
 // Lines first (their points kept exactly), then every contour ring (the boundary's among them),
