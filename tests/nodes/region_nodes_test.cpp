@@ -45,6 +45,29 @@ TEST_F(RegionRig, BuildsOneMeshPerGroup) {
   EXPECT_GT(g.get<graph::Int>("remesh.vertexCount"), 2 * anisotropic);
 }
 
+// Version 2 of `remesh` made anisotropic meshes the default; a version-1 rig that did not set the
+// plug loads with the isotropic mesh it was made with, one that did keeps its value, and a
+// version-2 rig (or a node added in code) gets the new default. Saving writes version 2.
+TEST(RemeshVersions, AVersionOneRigKeepsTheIsotropicMeshItWasMadeWith) {
+  const auto rig = [](const std::string& remesh) {
+    return R"({"format": 1, "nodes": [{"type": "remesh", "name": "remesh", )" + remesh + "}], \"connections\": []}";
+  };
+  const auto anisotropic = [&](const std::string& remesh) {
+    return graph::loadRigText(rig(remesh), "rig.json", ".", builtinRegistry())->get<bool>("remesh.anisotropic");
+  };
+  EXPECT_FALSE(anisotropic(R"("typeVersion": 1)"));
+  EXPECT_TRUE(anisotropic(R"("typeVersion": 1, "values": {"anisotropic": true})"));
+  EXPECT_TRUE(anisotropic(R"("typeVersion": 2)"));
+  EXPECT_FALSE(anisotropic(R"("typeVersion": 2, "values": {"anisotropic": false})"));
+  const auto old = graph::loadRigText(rig(R"("typeVersion": 1)"), "rig.json", ".", builtinRegistry());
+  const graph::Json saved = graph::rigToJson(*old);
+  EXPECT_EQ(saved["nodes"][0]["typeVersion"], 2);
+  EXPECT_EQ(saved["nodes"][0]["values"]["anisotropic"], false);  // the old rig's mesh, said explicitly now
+  graph::Graph g(builtinRegistry());
+  g.addNode("remesh", "remesh");
+  EXPECT_TRUE(g.get<bool>("remesh.anisotropic"));
+}
+
 TEST_F(RegionRig, MovingOneLineRebuildsOnlyItsGroup) {
   g.get<graph::Int>("remesh.triangleCount");
   const auto before = g.getObject<RegionMeshesObject>("remesh.regionMeshes");

@@ -52,6 +52,11 @@ void Remesh::declare(graph::NodeTypeBuilder& t) {
   t.input(Plugs::growth, 0.5).minimum(0.0).doc("Growth of the triangle size away from the line, per x / a.");
   t.input(Plugs::maxSize, 0.0).minimum(0.0).doc("Largest edge length (UV); 0 = none.");
   t.input(Plugs::angleBound, 0.125).range(1e-6, 0.125).doc("Bound on sin^2 of the smallest angle (0.125 ~ 20.7 deg).");
+  // Version 2: anisotropic meshes became the default. A version-1 rig that did not set the plug
+  // meant the isotropic mesh: it loads as it was made.
+  t.migration([](int from, graph::Json& values) {
+    if (from < 2 && !values.contains("anisotropic")) values["anisotropic"] = false;
+  });
   t.input(Plugs::anisotropic, region::RemeshOptions{}.anisotropic)
       .doc(
           "Edges along the lines and contours as long as 'spacing' (growing away from the line), across them the "
@@ -106,6 +111,6 @@ void Remesh::compute(graph::ComputeContext& c) const {
   c.set(Plugs::regionMeshes, std::move(result));
 }
 
-FURROW_BUILTIN_NODE(Remesh, "remesh", 1)
+FURROW_BUILTIN_NODE(Remesh, "remesh", 2)
 
 }  // namespace furrow::nodes

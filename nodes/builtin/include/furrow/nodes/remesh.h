@@ -1,5 +1,7 @@
 #pragma once
-// Remesh ("remesh", version 1): a triangle mesh of every group's region (paper Fig. 4).
+// Remesh ("remesh", version 2): a triangle mesh of every group's region (paper Fig. 4).
+// Version 2 made `anisotropic` default on; a version-1 rig that does not set it loads with it off
+// (the isotropic mesh it was made with).
 //
 // Reads:    regions (Regions), spacing (edge length along the lines, model units; 0 = a0 / 2 of
 //           each line), growth (how fast triangles grow away from the line, per unit of x / a),
