@@ -14,6 +14,14 @@
 namespace furrow::region {
 namespace {
 
+// A regression set passes every check of checkLineSet meshed isotropically and anisotropically.
+void expectValidBothWays(const std::vector<WrinkleLine>& lines, unsigned samples) {
+  for (const bool anisotropic : {false, true}) {
+    const test::SetResult r = test::checkLineSet(lines, samples, 1, anisotropic);
+    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
+  }
+}
+
 int setCount() {
   const char* s = std::getenv("FURROW_REGION_SETS");
   return s ? std::max(1, std::atoi(s)) : 1000;
@@ -56,10 +64,7 @@ TEST(RegionGenerator, NearlyStraightThreePointLine) {
   l.a0 = 0.0004018128459198581;
   l.h0 = 8.798829720452176e-05;
   l.sigma = 0.36;
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({l}, 2000);
 }
 
 // Set 66651 of furrow_region_stress (seed 1): a tiny-segments stroke whose point 8 lies 1.2e-7
@@ -77,10 +82,7 @@ TEST(RegionGenerator, TwoCopiesOfAPointLeftSideBySideByCleaning) {
   l.a0 = 0.0036879549448325423;
   l.h0 = 0.0005618335230044442;
   l.sigma = 1.1043902999979265;
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({l}, 2000);
 }
 
 // Found by furrow_fuzz_region_pipeline (tests/fuzz/regressions/region_pipeline/
@@ -101,10 +103,7 @@ TEST(RegionGenerator, StrokeThroughItsOwnPoint) {
   const auto& p = set.lines[0].points;
   ASSERT_EQ(p.size(), 6u);
   EXPECT_EQ(p[1], p[4]);  // the touch, noded: one point twice
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({l}, 2000);
 }
 
 // Found by the same fuzz run after that fix (regressions/region_pipeline/
@@ -133,10 +132,7 @@ TEST(RegionGenerator, StrokeThroughItsOwnPointOffByUlps) {
     for (size_t a = 0; a < p.size(); ++a)
       for (size_t b = a + 2; b < p.size(); ++b)
         EXPECT_TRUE(p[a] == p[b] || (p[a] - p[b]).norm() > 1e-12) << a << " and " << b << " are distinct points an ulp apart";
-    for (const bool anisotropic : {false, true}) {
-      const test::SetResult r = test::checkLineSet({l}, 2000, 1, anisotropic);
-      EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-    }
+    expectValidBothWays({l}, 2000);
   }
 }
 
@@ -152,10 +148,7 @@ TEST(RegionGenerator, CollinearPointsAndSharedEndsOfDifferentReach) {
   b.points = {{0.45, 0.5}, {0.5, 0.55}, {0.55, 0.6}};
   b.a0 = 0.006;
   b.reach = 0.09;
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({a, b}, 4000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({a, b}, 4000);
 }
 
 // Found by the generator: two branches of different widths from one point, whose level ring
@@ -181,10 +174,7 @@ TEST(RegionGenerator, BranchesOfDifferentWidthsDoNotFoldAContour) {
   b.a0 = 0.010427154247202723;
   b.h0 = 0.003593597135259206;
   b.taper = 0.0;
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({a, b}, 2000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({a, b}, 2000);
 }
 
 // Found by the generator: two strokes continuing each other whose ends overlap by 1.9e-4 UV
@@ -206,10 +196,7 @@ TEST(RegionGenerator, StrokesWhoseEndsOverlapShareAnEnd) {
   const LineSet set = validateLines(lines);
   ASSERT_EQ(set.lines.size(), 2u);
   EXPECT_EQ(set.lines[0].points.front(), set.lines[1].points.front()) << "the two strokes share their end";
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet(lines, 2000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays(lines, 2000);
 }
 
 // Found by the long run (seed 1, set 27951): two crossing lines of different widths, whose reach
@@ -228,10 +215,7 @@ TEST(RegionGenerator, AFoldBesideANotchKeepsTheNotch) {
   b.points = {{0.6917756654291849, 0.41110924788254094}, {0.5846248932758465, 0.42459258399363137}};
   b.a0 = 0.005932074468083636;
   b.h0 = 0.0017172222058825274;
-  for (const bool anisotropic : {false, true}) {
-    const test::SetResult r = test::checkLineSet({a, b}, 4000, 1, anisotropic);
-    EXPECT_TRUE(r.failures.empty()) << (anisotropic ? "anisotropic: " : "isotropic: ") << r.failures.front();
-  }
+  expectValidBothWays({a, b}, 4000);
 }
 
 }  // namespace

@@ -88,17 +88,17 @@ def map_strokes_near(surface, strokes, max_distance=0.0):
     stroke the part refuses is mapped again on the whole surface, so errors are the whole
     surface's too. max_distance <= 0: MAX_DISTANCE_FRACTION of the surface's diagonal."""
     limit = max_distance if max_distance > 0 else MAX_DISTANCE_FRACTION * diagonal_of(surface)  # the kernel's default
+    def map_all(projector):
+        return [projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=limit)
+                for name, index, points in strokes]
+
     part = SurfacePart(surface, [points for _, _, points in strokes], limit)
     try:
         if len(part.triangles) == 0:
             raise StrokeError("no triangle near the strokes")
-        projector = SurfaceProjector(part.positions, part.uvs, part.triangles)
-        mapped = [projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=limit)
-                  for name, index, points in strokes]
+        mapped = map_all(SurfaceProjector(part.positions, part.uvs, part.triangles))
     except StrokeError:
-        projector = projector_of(surface)
-        return [projector.map(np.asarray(points, dtype=float), name=name, index=index, max_distance=limit)
-                for name, index, points in strokes]
+        return map_all(projector_of(surface))
     for m in mapped:
         m["triangle"] = part.triangle_ids[m["triangle"]]
     return mapped
