@@ -287,7 +287,21 @@ def drawing_lines(args, obj, ui, furrow, size):
     result = bpy.ops.furrow.delete_line()
     names = graph.get("lines.lineNames")
     check(result == {"FINISHED"} and "drawn" not in names and len(names) == count, f"Delete line removed it ({len(names)} lines)")
+    print(f"info delete the last line -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms; rebuilt {rebuilt(graph)}")
     expect_mesh_is_the_rigs(obj, graph, size, "after deleting")
+    # Deleting a line in the middle: the mesh is the rig's. The lines after it are renumbered, and
+    # a region holds line ids, so their groups are rebuilt too (reported, not yet avoided).
+    victim = len(names) // 3
+    graph.reset_statistics()
+    obj.furrow.active_line = victim
+    victim_name = names[victim]
+    result = bpy.ops.furrow.delete_line()
+    names = graph.get("lines.lineNames")
+    check(result == {"FINISHED"} and victim_name not in names and len(names) == count - 1,
+          f"Delete line removed the line in the middle, {victim_name} ({len(names)} lines)")
+    print(f"info delete a line in the middle ({victim_name}) -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms; "
+          f"rebuilt {rebuilt(graph)} ({timing(graph)})")
+    expect_mesh_is_the_rigs(obj, graph, size, "after deleting a line in the middle")
 
     # D5. Mirror lines onto the right hand equals `furrow lines mirror` on the same lines.
     right = os.path.join(args.source_dir, "samples", "assets", "right.glb")

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace furrow::merge::test {
@@ -96,7 +97,12 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
   }
 
   // The band is never displaced: each vertex of a band triangle is a base vertex, on the
-  // region boundary (x0 at the reach, up to the arc tolerance) or on a clip (fade 0).
+  // region boundary (x0 at the reach, up to the arc tolerance) or on a clip (fade 0). The arc
+  // tolerance is 0.01 a of the line whose offset the boundary follows there; where two lines'
+  // offsets meet, their corner lies inside the narrower line's disc by up to the wider line's
+  // chord error, so the bound takes the widest line's a0.
+  double widest = 0;
+  for (const region::WrinkleLine& line : lines.lines) widest = std::max(widest, line.a0);
   for (int f = 0; f < out.triangleCount(); ++f) {
     if (m.triangle_origin[static_cast<size_t>(f)].kind != TriangleOrigin::Kind::Band) continue;
     for (int k = 0; k < 3; ++k) {
@@ -104,7 +110,7 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
       const int l = m.wrinkle.line[static_cast<size_t>(v)];
       if (l < 0) continue;
       const region::WrinkleLine& line = lines.lines[static_cast<size_t>(l)];
-      const bool at_reach = m.wrinkle.distance(v) >= region::reachModel(line) - 0.011 * line.a0;
+      const bool at_reach = m.wrinkle.distance(v) >= region::reachModel(line) - 0.011 * widest;
       EXPECT_TRUE(at_reach || m.wrinkle.clip_fade(v) == 0.0)
           << "band vertex " << v << " x0 = " << m.wrinkle.distance(v) << " reach " << region::reachModel(line) << " fade "
           << m.wrinkle.clip_fade(v);

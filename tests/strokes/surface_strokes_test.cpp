@@ -170,6 +170,47 @@ TEST(SurfaceStrokes, BadStrokesAreRefused) {
                     std::invalid_argument, "seam_jump_ratio");
 }
 
+// An L-shaped flat sheet (3 unit squares of the 2 x 2 square, the top-right one missing), UV =
+// position / 2: one chart with a concave corner at (1, 1).
+TriangleMesh lShapedSheet() {
+  TriangleMesh m;
+  m.positions.resize(8, 3);
+  m.positions << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0, 0, 2, 0, 1, 2, 0;
+  m.uvs = m.positions.leftCols(2) / 2;
+  m.normals = Normals::Zero(8, 3);
+  m.normals.col(2).setOnes();
+  m.triangles.resize(6, 3);
+  m.triangles << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4, 3, 4, 7, 3, 7, 6;
+  return m;
+}
+
+TEST(SurfaceStrokes, AStrokeAroundAConcaveChartCornerKeepsItsUvInsideTheChart) {
+  // Two points on the two arms: the straight UV segment between them passes the missing square.
+  // The stroke on the surface goes round the corner, so the UV polyline does too: 3-D midpoints
+  // snapped to the sheet go in until every UV segment stays in the chart.
+  const Surface s(lShapedSheet());
+  const SurfaceProjector projector(s.mesh);
+  const StrokeOnSurface mapped = projector.map({"round-the-corner", {{0.5, 1.8, 0}, {1.8, 0.5, 0}}}, 0);
+  ASSERT_GE(mapped.points.size(), 3u);
+  EXPECT_LT((mapped.points.front().uv - Eigen::Vector2d(0.25, 0.9)).norm(), 1e-15);
+  EXPECT_LT((mapped.points.back().uv - Eigen::Vector2d(0.9, 0.25)).norm(), 1e-15);
+  double closest_to_corner = 1;
+  for (const SurfacePoint& p : mapped.points)
+    closest_to_corner = std::min(closest_to_corner, (p.uv - Eigen::Vector2d(0.5, 0.5)).norm());
+  EXPECT_LT(closest_to_corner, 0.05);  // round the corner, not across the notch
+  for (size_t k = 0; k + 1 < mapped.points.size(); ++k)
+    for (int j = 1; j < 16; ++j) {
+      const Eigen::Vector2d p = mapped.points[k].uv + (mapped.points[k + 1].uv - mapped.points[k].uv) * (j / 16.0);
+      EXPECT_TRUE(s.locator.locate(p).has_value()) << "segment " << k << " at " << p.transpose();
+    }
+  // Longer than the straight chord, and within 10 % of the shortest path on the sheet (through
+  // the corner): the snapped midpoints walk along the border to the corner.
+  EXPECT_GT(mapped.length_3d, std::hypot(1.3, 1.3));
+  EXPECT_LT(mapped.length_3d, 1.1 * 2 * std::hypot(0.5, 0.8));
+  // A stroke inside one arm is mapped point for point, nothing inserted.
+  EXPECT_EQ(projector.map({"straight", {{0.2, 0.5, 0}, {1.8, 0.5, 0}, {1.8, 0.9, 0}}}, 0).points.size(), 3u);
+}
+
 TEST(SurfaceStrokes, LiftIsTheInverseOnOneChart) {
   const auto s = finger();
   const SurfaceProjector projector(s->mesh);

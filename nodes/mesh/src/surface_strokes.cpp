@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -92,6 +93,7 @@ struct SurfaceProjector::Impl {
   std::vector<int> solid_index;  // their mesh triangle index
   std::vector<double> uv_scale;  // per mesh triangle: sqrt(area_3d / area_uv), 0 if degenerate in UV
   Tree tree;
+  std::unique_ptr<UvLocator> locator;  // chart-labelled: is a UV point inside a given chart
   double diagonal = 0;
 
   Eigen::Vector3d corner(int f, int k) const { return positions.row(triangles(f, k)).transpose(); }
@@ -136,6 +138,7 @@ SurfaceProjector::SurfaceProjector(const TriangleMesh& mesh, const UvChartOption
   m.tree.insert(m.solid.cbegin(), m.solid.cend());
   m.tree.build();
   m.tree.accelerate_distance_queries();
+  m.locator = std::make_unique<UvLocator>(m.uvs, m.triangles, m.charts.triangle_chart);
   const Eigen::Vector3d lo = m.positions.colwise().minCoeff().transpose(), hi = m.positions.colwise().maxCoeff().transpose();
   m.diagonal = (hi - lo).norm();
 }
@@ -205,6 +208,90 @@ void checkStrokeInput(const SurfaceStroke& stroke, int index, const SurfaceStrok
 
 }  // namespace
 
+namespace {
+
+double orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+// True if the UV segment pq leaves `chart`: it properly crosses a boundary edge of the chart
+// (both cross at a point inside both), or its midpoint lies outside the chart (a chord between two
+// points on the border, across a notch). Touching the border, or running along it, is not
+// leaving: the border belongs to the chart. O(boundary edges of the chart).
+bool leavesChart(const UvCharts& charts, const Uvs& uvs, const UvLocator& locator, int chart, const Eigen::Vector2d& p,
+                 const Eigen::Vector2d& q) {
+  if (!locator.locate(0.5 * (p + q), chart)) return true;
+  for (const ChartBoundaryLoop& loop : charts.charts[static_cast<size_t>(chart)].boundary_loops) {
+    const size_t n = loop.vertices.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d a = uvs.row(loop.vertices[i]).transpose(), b = uvs.row(loop.vertices[(i + 1) % n]).transpose();
+      const double o1 = orient(p, q, a), o2 = orient(p, q, b);
+      if (!((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0))) continue;
+      const double o3 = orient(a, b, p), o4 = orient(a, b, q);
+      if ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0)) return true;
+    }
+  }
+  return false;
+}
+
+// The chart-border vertex of `chart` nearest to `p` in 3-D (brute force over its loops), -1 if none.
+constexpr int kPlainSplits = 4;
+
+int nearestBorderVertex(const UvCharts& charts, const Positions& positions, int chart, const Eigen::Vector3d& p) {
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const ChartBoundaryLoop& loop : charts.charts[static_cast<size_t>(chart)].boundary_loops)
+    for (int v : loop.vertices) {
+      const double d = (positions.row(v).transpose() - p).squaredNorm();
+      if (d < best_distance) best_distance = d, best = v;
+    }
+  return best;
+}
+
+}  // namespace
+
+// Where the straight UV segment from `from` to `to` (one chart) would leave the chart (its border
+// bends in between), a point of the stroke's path on the surface goes in between, recursively, so
+// the UV polyline follows the stroke on the surface: the 3-D midpoint snapped to the surface, or,
+// where the path rounds a corner of the border (the snapped midpoint still leaves the chart on
+// one side), the border vertex nearest to it. Appends the points after `from`, `to` last. A
+// midpoint in another chart is a seam the stroke crosses. The corner is a fallback, taken only
+// once kPlainSplits halvings have not settled the segment: where a stroke hugs the border, a
+// corner taken at once can put three of its points on one border edge, folding the line back on
+// itself (found by tests/nodes/drawn_strokes_rig_test.cpp on the body).
+void SurfaceProjector::followChart(const SurfaceStroke& stroke, int index, size_t k, const SurfacePoint& from,
+                                   const SurfacePoint& to, int depth, std::vector<SurfacePoint>& out) const {
+  const Impl& m = *impl_;
+  const auto leaves = [&](const SurfacePoint& a, const SurfacePoint& b) {
+    return leavesChart(m.charts, m.uvs, *m.locator, from.chart, a.uv, b.uv);
+  };
+  if (!leaves(from, to)) {
+    out.push_back(to);
+    return;
+  }
+  if (depth == 0)
+    throw StrokeError(pointLabel(stroke, index, k) + ": the UV segment from the point before leaves chart " +
+                      std::to_string(from.chart) + " wherever it is split; draw the stroke inside the chart");
+  SurfacePoint middle = closest(0.5 * (from.position + to.position), &from);
+  if (middle.chart != from.chart)
+    throw StrokeError(pointLabel(stroke, index, k) + ": the stroke between it and the point before passes through UV chart " +
+                      std::to_string(middle.chart) + " (a UV seam; not supported yet, issue 14 item 2); split it there");
+  if (depth <= kMaxChartSplits - kPlainSplits && (leaves(from, middle) || leaves(middle, to))) {
+    const int v = nearestBorderVertex(m.charts, m.positions, from.chart, middle.position);
+    if (v >= 0) {
+      const SurfacePoint corner = closest(m.positions.row(v).transpose(), &from);
+      // Only a corner between the two (in UV, along the segment): one beyond either end would
+      // make the polyline fold back on itself.
+      const Eigen::Vector2d along = to.uv - from.uv;
+      const bool between = (corner.uv - from.uv).dot(along) > 0 && (to.uv - corner.uv).dot(along) > 0 && corner.uv != from.uv &&
+                           corner.uv != to.uv;
+      if (corner.chart == from.chart && between && !leaves(from, corner) && !leaves(corner, to)) middle = corner;
+    }
+  }
+  followChart(stroke, index, k, from, middle, depth - 1, out);
+  followChart(stroke, index, k, middle, to, depth - 1, out);
+}
+
 StrokeOnSurface SurfaceProjector::map(const SurfaceStroke& stroke, int index, const SurfaceStrokeOptions& o) const {
   checkStrokeInput(stroke, index, o);
   const double limit = distanceLimit(o);
@@ -232,12 +319,18 @@ StrokeOnSurface SurfaceProjector::map(const SurfaceStroke& stroke, int index, co
                           " model units from the point before it on the surface but " + formatNumber(stepUv) +
                           " apart in UV chart " + std::to_string(s.chart) +
                           ": the stroke crosses a UV seam (not supported yet, issue 14 item 2); split it there");
-      out.length_3d += step3;
-      out.length_uv += stepUv;
     }
-    out.chart = s.chart;
     out.max_distance = std::max(out.max_distance, s.distance);
-    out.points.push_back(s);
+    if (k == 0) {
+      out.points.push_back(s);
+      continue;
+    }
+    const SurfacePoint prev = out.points.back();
+    followChart(stroke, index, k, prev, s, kMaxChartSplits, out.points);
+  }
+  for (size_t k = 1; k < out.points.size(); ++k) {
+    out.length_3d += (out.points[k].position - out.points[k - 1].position).norm();
+    out.length_uv += (out.points[k].uv - out.points[k - 1].uv).norm();
   }
   if (out.length_uv == 0)
     throw StrokeError(strokeLabel(stroke, index) + ": every point maps to the same surface point; a line needs length");

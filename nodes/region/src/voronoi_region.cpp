@@ -230,6 +230,21 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   }
 }
 
+// Removes every ring vertex within `merge_distance` of the vertex kept before it (the ring's first
+// vertex stays), keeping at least a triangle. The union's rings come without such pairs
+// (unionOfOffsets), but snapping onto the level and cutting small loops can put two vertices of
+// a sharp concave corner that close again; the mesher would make a needle of them (a 5e-7 edge
+// beside 5e-3 ones on the body, found by tests/nodes/drawn_strokes_rig_test.cpp). Removing one
+// moves the ring by less than merge_distance.
+void mergeCloseNeighbours(std::vector<Vector2d>& ring, double merge_distance) {
+  if (ring.size() <= 3) return;
+  std::vector<Vector2d> kept{ring.front()};
+  for (size_t k = 1; k < ring.size(); ++k)
+    if ((ring[k] - kept.back()).norm() > merge_distance) kept.push_back(ring[k]);
+  while (kept.size() > 3 && (kept.back() - kept.front()).norm() <= merge_distance) kept.pop_back();
+  if (kept.size() >= 3) ring = std::move(kept);
+}
+
 std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites,
                                       double merge_distance) {
   std::vector<detail::OffsetPath> paths;
@@ -251,6 +266,7 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
       restoreEdgesOutside(ring, unsnapped, p, g, sites, slack);
       cutSmallLoops(ring);
       removeFolds(ring, slack);
+      mergeCloseNeighbours(ring, merge_distance);
     };
     settle(poly.outer);
     for (auto& h : poly.holes) settle(h);

@@ -70,11 +70,15 @@ struct SurfacePoint {
 /// A stroke mapped onto the surface.
 struct StrokeOnSurface {
   std::string name;
-  std::vector<SurfacePoint> points;  ///< one per stroke point, same order
-  int chart = -1;                    ///< the UV chart every point lies in
-  double max_distance = 0;           ///< largest point distance to the surface, model units
-  double length_3d = 0;              ///< length of the closest-point polyline, model units
-  double length_uv = 0;              ///< length of the UV polyline
+  /// One per stroke point, same order, plus, where the straight UV segment between two would leave
+  /// their chart (its border bends between them), the 3-D segment's midpoints snapped to the
+  /// surface (recursively, at most SurfaceProjector::kMaxChartSplits deep), so the UV polyline
+  /// stays in its chart and follows the stroke on the surface.
+  std::vector<SurfacePoint> points;
+  int chart = -1;           ///< the UV chart every point lies in
+  double max_distance = 0;  ///< largest point distance to the surface, model units
+  double length_3d = 0;     ///< length of the closest-point polyline, model units
+  double length_uv = 0;     ///< length of the UV polyline
   double scale() const { return length_uv > 0 ? length_3d / length_uv : 0; }  ///< model units per UV unit
   std::vector<Eigen::Vector2d> uvPoints() const;
 };
@@ -107,7 +111,8 @@ class SurfaceProjector {
   /// Maps one stroke (`index` names it in errors). Errors (StrokeError): fewer than 2 points, a
   /// non-finite coordinate, a point farther than the distance limit from the surface (its
   /// distance and the limit given), consecutive points in different charts or across a seam of
-  /// one chart (see SurfaceStrokeOptions::seam_jump_ratio), all points on one surface point;
+  /// one chart (see SurfaceStrokeOptions::seam_jump_ratio), a segment whose UV chord leaves the
+  /// chart through another chart or after kMaxChartSplits halvings, all points on one surface point;
   /// invalid options (std::invalid_argument).
   StrokeOnSurface map(const SurfaceStroke& stroke, int index, const SurfaceStrokeOptions& options = {}) const;
 
@@ -116,7 +121,12 @@ class SurfaceProjector {
   double boundingBoxDiagonal() const;
   const UvCharts& charts() const;
 
+  /// Halvings of one stroke segment whose UV chord leaves its chart before the stroke is refused.
+  static constexpr int kMaxChartSplits = 12;
+
  private:
+  void followChart(const SurfaceStroke& stroke, int index, size_t k, const SurfacePoint& from, const SurfacePoint& to, int depth,
+                   std::vector<SurfacePoint>& out) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
