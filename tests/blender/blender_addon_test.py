@@ -289,9 +289,11 @@ def drawing_lines(args, obj, ui, furrow, size):
     check(result == {"FINISHED"} and "drawn" not in names and len(names) == count, f"Delete line removed it ({len(names)} lines)")
     print(f"info delete the last line -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms; rebuilt {rebuilt(graph)}")
     expect_mesh_is_the_rigs(obj, graph, size, "after deleting")
-    # Deleting a line in the middle: the mesh is the rig's. The lines after it are renumbered, and
-    # a region holds line ids, so their groups are rebuilt too (reported, not yet avoided).
+    # Deleting a line in the middle renumbers every line after it: only the groups of its group's
+    # other lines are built; the renumbered ones keep their regions, meshes and merged parts.
     victim = len(names) // 3
+    group_of = list(graph.get("lines.lineSet").line_groups)
+    members = [m for m, g in enumerate(group_of) if g == group_of[victim]]
     graph.reset_statistics()
     obj.furrow.active_line = victim
     victim_name = names[victim]
@@ -299,8 +301,13 @@ def drawing_lines(args, obj, ui, furrow, size):
     names = graph.get("lines.lineNames")
     check(result == {"FINISHED"} and victim_name not in names and len(names) == count - 1,
           f"Delete line removed the line in the middle, {victim_name} ({len(names)} lines)")
+    renumbered = {m - (m > victim) for m in members if m != victim}
+    expected = sorted({g for m, g in enumerate(graph.get("lines.lineSet").line_groups) if m in renumbered})
+    groups = rebuilt(graph)
+    check(all(g == expected for g in groups.values()),
+          f"deleting {victim_name} (line {victim}) built only the groups of its group's other lines, {expected} ({groups})")
     print(f"info delete a line in the middle ({victim_name}) -> Blender mesh updated: {obj.furrow.last_update_ms:.1f} ms; "
-          f"rebuilt {rebuilt(graph)} ({timing(graph)})")
+          f"rebuilt {groups} ({timing(graph)})")
     expect_mesh_is_the_rigs(obj, graph, size, "after deleting a line in the middle")
 
     # D5. Mirror lines onto the right hand equals `furrow lines mirror` on the same lines.

@@ -87,14 +87,15 @@ class SurfaceStrokeGenerator {
 
   mesh::SurfacePoint randomSurfacePoint() {
     const double r = uniform(0.0, cumulative_area_.back());
-    const int f = static_cast<int>(std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), r) - cumulative_area_.begin());
+    const int f =
+        static_cast<int>(std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), r) - cumulative_area_.begin());
     double u = uniform(0.0, 1.0), v = uniform(0.0, 1.0);
     if (u + v > 1) u = 1 - u, v = 1 - v;
     const auto& p = mesh_.positions;
     const auto& t = mesh_.triangles;
     const int face = std::min(f, mesh_.triangleCount() - 1);
-    const Eigen::Vector3d q = (1 - u - v) * p.row(t(face, 0)).transpose() + u * p.row(t(face, 1)).transpose() +
-                              v * p.row(t(face, 2)).transpose();
+    const Eigen::Vector3d q =
+        (1 - u - v) * p.row(t(face, 0)).transpose() + u * p.row(t(face, 1)).transpose() + v * p.row(t(face, 2)).transpose();
     return projector_.closest(q);
   }
 

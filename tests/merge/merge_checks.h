@@ -31,13 +31,22 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
   EXPECT_EQ(after.inconsistently_oriented_edges, before.inconsistently_oriented_edges);
   EXPECT_EQ(after.degenerate_triangles, 0);
 
-  // UV: same charts, none flipped or degenerate.
+  // UV: same charts, none flipped or degenerate, each oriented as the base chart it holds
+  // triangles of (charts are numbered by their first triangle, so a chart whose first triangles
+  // were cut can change places with another: they are matched by a kept base triangle).
   const mesh::UvCharts cb = mesh::computeUvCharts(base), co = mesh::computeUvCharts(out);
   ASSERT_EQ(co.charts.size(), cb.charts.size());
   for (size_t c = 0; c < co.charts.size(); ++c) {
     EXPECT_EQ(co.charts[c].flipped_triangles, 0) << "chart " << c;
     EXPECT_EQ(co.charts[c].degenerate_triangles, 0) << "chart " << c;
-    EXPECT_EQ(co.charts[c].orientation, cb.charts[c].orientation) << "chart " << c;
+    for (int f : co.charts[c].triangles) {
+      const TriangleOrigin& o = m.triangle_origin[static_cast<size_t>(f)];
+      if (o.kind != TriangleOrigin::Kind::Base) continue;
+      const int base_chart = cb.triangle_chart[static_cast<size_t>(o.index)];
+      EXPECT_EQ(co.charts[c].orientation, cb.charts[static_cast<size_t>(base_chart)].orientation)
+          << "chart " << c << " (base chart " << base_chart << ")";
+      break;
+    }
   }
   for (int f = 0; f < out.triangleCount(); ++f)
     EXPECT_GT(std::abs(uvArea(out.uvs, out.triangles(f, 0), out.triangles(f, 1), out.triangles(f, 2))), 0.0) << "triangle " << f;
@@ -46,20 +55,24 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
   const CutAreas a = cutAreas(base, m);
   EXPECT_NEAR(a.uv_added, a.uv_removed, 1e-9 * a.uv_removed);
 
-  // Base vertices: bit-identical, same index (the merge adds more than it removes here).
-  EXPECT_TRUE(m.stats.base_indices_preserved);
+  // Base vertices: bit-identical, and at their own index whenever the merge adds at least as many
+  // vertices as it removes (MergeStats::base_indices_preserved; a small region on a coarse mesh,
+  // as on the body, can remove more).
+  if (m.stats.added_vertices >= m.stats.removed_base_vertices) EXPECT_TRUE(m.stats.base_indices_preserved);
   std::vector<char> kept_base(static_cast<size_t>(base.vertexCount()), 0);
   for (int v = 0; v < n; ++v) {
     const VertexOrigin& o = m.origin[static_cast<size_t>(v)];
     if (o.kind != VertexOrigin::Kind::Base) continue;
-    ASSERT_EQ(o.base_vertex, v);
-    kept_base[static_cast<size_t>(v)] = 1;
-    EXPECT_TRUE(sameBits(&out.positions(v, 0), &base.positions(v, 0), 3)) << "position of base vertex " << v;
-    EXPECT_TRUE(sameBits(&out.normals(v, 0), &base.normals(v, 0), 3)) << "normal of base vertex " << v;
-    EXPECT_TRUE(sameBits(&out.uvs(v, 0), &base.uvs(v, 0), 2)) << "uv of base vertex " << v;
+    const int b = o.base_vertex;
+    if (m.stats.base_indices_preserved) ASSERT_EQ(b, v);
+    ASSERT_TRUE(b >= 0 && b < base.vertexCount());
+    kept_base[static_cast<size_t>(b)] = 1;
+    EXPECT_TRUE(sameBits(&out.positions(v, 0), &base.positions(b, 0), 3)) << "position of base vertex " << b;
+    EXPECT_TRUE(sameBits(&out.normals(v, 0), &base.normals(b, 0), 3)) << "normal of base vertex " << b;
+    EXPECT_TRUE(sameBits(&out.uvs(v, 0), &base.uvs(b, 0), 2)) << "uv of base vertex " << b;
     if (base.hasSkin()) {
-      EXPECT_TRUE(sameBits(&out.weights(v, 0), &base.weights(v, 0), 4)) << "weights of base vertex " << v;
-      EXPECT_EQ(out.joints.row(v), base.joints.row(v)) << "joints of base vertex " << v;
+      EXPECT_TRUE(sameBits(&out.weights(v, 0), &base.weights(b, 0), 4)) << "weights of base vertex " << b;
+      EXPECT_EQ(out.joints.row(v), base.joints.row(b)) << "joints of base vertex " << b;
     }
     EXPECT_EQ(m.wrinkle.line[static_cast<size_t>(v)], -1);
   }

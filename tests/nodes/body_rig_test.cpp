@@ -49,5 +49,30 @@ TEST(BodyRig, MergedMeshAndAPosedFrameReadBackWithinFloatPrecision) {
   EXPECT_GT((posed->positions - bare->positions).rowwise().norm().maxCoeff(), 1e-3);  // mm-deep creases, metres
 }
 
+// A line drawn where the body's UV map folds over itself (two triangles of one chart cover the same
+// UV points; found by tests/nodes/drawn_strokes_rig_test.cpp) cannot be merged in UV: the merge
+// says so, naming the triangles, chart and a UV point they both cover, and the graph stays usable.
+TEST(BodyRig, ALineOnAFoldOfTheUvMapIsRefusedNamingTheFold) {
+  if (test_support::sampleHand("body.glb").empty())
+    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  auto g = test_support::loadSampleRig("body_rig.json");
+  const graph::Json own = std::get<graph::Json>(g->authoredValue("lines.lines"));
+  g->setValue(
+      "lines.lines",
+      graph::Json::parse(
+          R"([{"a0": 0.009199066798894888, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0014605634772228214, "joint": "B_ForeArm_Left", "name": "s0", "points": [[2.036057840697504, 0.5290731967806664], [2.03774357023533, 0.55300378459502], [2.0402239337815837, 0.5667904529248935], [2.043814105938132, 0.5871061958216727], [2.0455480203933636, 0.5963201210925606], [2.0469114007777884, 0.60584815753758], [2.0474110653180726, 0.6160063472815542]]}])"));
+  try {
+    g->getObject<nodes::MergedMeshObject>("merge.merged");
+    ADD_FAILURE() << "the line on the fold was merged";
+  } catch (const std::exception& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("node 'merge'"), std::string::npos) << message;
+    EXPECT_NE(message.find("UV map folds over itself"), std::string::npos) << message;
+    EXPECT_NE(message.find("triangles 2378 and 2670 of UV chart 4"), std::string::npos) << message;
+  }
+  g->setValue("lines.lines", own);
+  EXPECT_GT(g->getObject<nodes::MergedMeshObject>("merge.merged")->merged.mesh.vertexCount(), 0);
+}
+
 }  // namespace
 }  // namespace furrow

@@ -116,5 +116,40 @@ TEST(MergeReuseNode, AnEditThatJoinsTwoGroupsRebuildsOnlyTheJoinedGroup) {
   EXPECT_EQ(splitDigest, freshDigest(lines));
 }
 
+// Deleting a line renumbers every line after it. Their groups keep their regions, meshes and
+// merged parts under the new ids (region/renumber_lines.h); only the groups the deleted line's
+// group splits into are built. Bit-identical to a fresh rig. Then inserting it back where it was
+// renumbers them again and builds only its group.
+TEST(MergeReuseNode, DeletingALineRebuildsOnlyItsGroupNotTheRenumberedOnesAfterIt) {
+  FURROW_REQUIRE_SAMPLE_HAND(hand);
+  auto g = graph::loadRig(rigFile(), builtinRegistry());
+  Json lines = std::get<Json>(g->authoredValue("lines.lines"));
+  const Json all = lines;
+  const auto before = g->getObject<LineSetObject>("lines.lineSet");
+  mergedDigest(*g);
+  const int deleted = lineIndex(lines, "middle-mcp");
+  ASSERT_LT(deleted + 3, static_cast<int>(lines.size())) << "the line should have lines after it";
+  lines.erase(lines.begin() + deleted);
+  g->setValue("lines.lines", lines);
+  const auto deletedDigest = mergedDigest(*g);
+  const auto now = g->getObject<LineSetObject>("lines.lineSet");
+  Groups expected;  // the groups of the deleted line's group's other lines, now
+  for (size_t l = 0; l < now->set.lines.size(); ++l) {
+    const size_t old = l + (static_cast<int>(l) >= deleted ? 1 : 0);
+    if (before->set.group_of_line[old] == before->set.group_of_line[static_cast<size_t>(deleted)])
+      expected.push_back(now->set.group_of_line[l]);
+  }
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  ASSERT_LT(expected.size() + 5, static_cast<size_t>(g->get<graph::Int>("region.groupCount")));
+  expectRebuilt(*g, expected, "deleting middle-mcp");
+  EXPECT_EQ(deletedDigest, freshDigest(lines));
+
+  g->setValue("lines.lines", all);
+  const auto restoredDigest = mergedDigest(*g);
+  expectRebuilt(*g, {before->set.group_of_line[static_cast<size_t>(deleted)]}, "inserting it back");
+  EXPECT_EQ(restoredDigest, freshDigest(all));
+}
+
 }  // namespace
 }  // namespace furrow::nodes

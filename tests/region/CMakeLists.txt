@@ -1,6 +1,7 @@
 furrow_add_test(NAME furrow_region_tests
   SOURCES lines_test.cpp clean_strokes_test.cpp region_test.cpp remesh_test.cpp region_generator_test.cpp
           separate_constraints_test.cpp segment_grid_test.cpp line_stations_test.cpp line_fields_test.cpp meeting_widths_test.cpp
+          renumber_lines_test.cpp
   DEPS Furrow::region)
 
 # The generator's long run (100,000 sets; tens of minutes): built, not a ctest.

@@ -39,7 +39,10 @@ void Merge::compute(graph::ComputeContext& c) const {
   auto meshes = c.get(Plugs::regionMeshes);
   std::vector<merge::MergeGroup> groups;
   for (size_t g = 0; g < meshes->meshes.size(); ++g) {
-    groups.push_back({meshes->regions->groups[g].region.get(), meshes->meshes[g].get()});
+    const auto& group = meshes->regions->groups[g];
+    const auto& renumberedFrom = g < meshes->renumberedFrom.size() ? meshes->renumberedFrom[g] : nullptr;
+    groups.push_back({group.region.get(), meshes->meshes[g].get(), renumberedFrom ? group.renumberedFrom.get() : nullptr,
+                      renumberedFrom.get()});
   }
   merge::MergeOptions options;
   options.lift = c.get(Plugs::lift) == "flat" ? merge::LiftMode::Flat : merge::LiftMode::PnTriangles;

@@ -1,6 +1,7 @@
 #include "furrow/nodes/remesh.h"
 
 #include "furrow/nodes/objects.h"
+#include "furrow/region/renumber_lines.h"
 #include "registration.h"
 
 #include <algorithm>
@@ -89,12 +90,18 @@ void Remesh::compute(graph::ComputeContext& c) const {
   double minAngle = 180.0;
   for (size_t g = 0; g < regions->groups.size(); ++g) {
     const auto& region = regions->groups[g].region;
-    std::shared_ptr<const region::RegionMesh> mesh;
+    std::shared_ptr<const region::RegionMesh> mesh, renumberedFrom;
+    const auto& from = regions->groups[g].renumberedFrom;
     if (previous) {
       for (size_t k = 0; k < previous->meshes.size(); ++k) {
-        if (previous->regions->groups[k].region == region) mesh = previous->meshes[k];
+        const auto& before = previous->regions->groups[k].region;
+        if (before == region) mesh = previous->meshes[k];
+        else if (from && before == from && !mesh) renumberedFrom = previous->meshes[k];
       }
     }
+    if (!mesh && renumberedFrom)
+      mesh = std::make_shared<const region::RegionMesh>(region::renumberRegionMesh(*renumberedFrom, *from, *region));
+    else renumberedFrom = nullptr;
     if (!mesh) {
       mesh = std::make_shared<const region::RegionMesh>(remeshGroup(*region, static_cast<int>(g), options));
       rebuilt.push_back(static_cast<graph::Int>(g));
@@ -103,6 +110,7 @@ void Remesh::compute(graph::ComputeContext& c) const {
     triangles += mesh->triangles.rows();
     minAngle = std::min(minAngle, mesh->min_angle_deg);
     result->meshes.push_back(std::move(mesh));
+    result->renumberedFrom.push_back(std::move(renumberedFrom));
   }
   c.set(Plugs::vertexCount, vertices);
   c.set(Plugs::triangleCount, triangles);

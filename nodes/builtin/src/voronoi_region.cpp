@@ -1,6 +1,7 @@
 #include "furrow/nodes/voronoi_region.h"
 
 #include "furrow/nodes/objects.h"
+#include "furrow/region/renumber_lines.h"
 #include "registration.h"
 
 namespace furrow::nodes {
@@ -49,9 +50,15 @@ void VoronoiRegion::compute(graph::ComputeContext& c) const {
     if (previous) {
       for (const auto& old : previous->groups) {
         if (sameGroup(lines->set, static_cast<int>(g), old.builtFrom->set, *old.region)) {
-          group = old;
+          group = {old.region, old.builtFrom, nullptr, nullptr};
           break;
         }
+      }
+      // The same lines under new ids (a line before them deleted or inserted): a renumbered copy.
+      for (size_t k = 0; !group.region && k < previous->groups.size(); ++k) {
+        const auto& old = previous->groups[k];
+        if (auto renumbered = region::renumberRegion(*old.region, lines->set, static_cast<int>(g)))
+          group = {std::make_shared<const region::Region>(std::move(*renumbered)), lines, old.region, old.builtFrom};
       }
     }
     if (!group.region) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 namespace furrow::merge {
@@ -61,6 +62,22 @@ bool sameOptions(const MergeOptions& a, const MergeOptions& b) {
          a.clip_margin == b.clip_margin && a.clip_fade_length == b.clip_fade_length && sameChartOptions(a.charts, b.charts);
 }
 
+// A part computed for the region and mesh `group` was renumbered from, under the new line ids
+// (a line at the same position of both regions' lines is the same line).
+MergeGroupPart renumberedPart(const MergeGroupPart& old, const MergeGroup& group) {
+  MergeGroupPart part = old;
+  part.region = group.region, part.mesh = group.mesh;
+  const std::vector<int>&from = old.region->lines, &to = group.region->lines;
+  for (int& line : part.wrinkle.line) {
+    if (line < 0) continue;
+    const auto at = std::find(from.begin(), from.end(), line);
+    if (at == from.end() || from.size() != to.size())
+      throw MergeError("merge: a renumbered region's lines do not match the ones it was renumbered from");
+    line = to[static_cast<size_t>(at - from.begin())];
+  }
+  return part;
+}
+
 // Every group's part: the previous merge's where it applies (merge_regions.h), else computed.
 void collectParts(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups, const region::LineSet& lines,
                   const MergeOptions& options, const MergeReuse* previous, IncrementalMerge& result) {
@@ -71,10 +88,15 @@ void collectParts(const mesh::TriangleMesh& base, const std::vector<MergeGroup>&
   reuse.base_index = same_base ? previous->base_index : std::make_shared<const MergeBaseIndex>(base, options.charts);
   const bool same_parts = same_base && sameOptions(previous->options, options);
   for (size_t g = 0; g < groups.size(); ++g) {
+    const MergeGroup& group = groups[g];
     std::shared_ptr<const MergeGroupPart> part;
     if (same_parts)
-      for (const auto& old : previous->parts)
-        if (old->region == groups[g].region && old->mesh == groups[g].mesh) part = old;
+      for (const auto& old : previous->parts) {
+        if (old->region == group.region && old->mesh == group.mesh) part = old;
+        else if (group.renumbered_from_region && old->region == group.renumbered_from_region &&
+                 old->mesh == group.renumbered_from_mesh)
+          part = std::make_shared<const MergeGroupPart>(renumberedPart(*old, group));
+      }
     if (!part) {
       part = std::make_shared<const MergeGroupPart>(
           mergeGroupPart(base, *reuse.base_index, groups[g], static_cast<int>(g), lines, options));
@@ -224,6 +246,60 @@ BandInput bandInput(const mesh::TriangleMesh& base, int chart, const std::vector
   return band;
 }
 
+// Two base triangles of `chart` near the cut whose UV interiors overlap (the chart's UV map folds
+// over itself there), as a message naming them and a UV point inside both; "" if none. Near the
+// cut: their UV boxes meet the removed triangles' box. O(k^2) for k such triangles, run only
+// after a band failed.
+std::string uvFoldUnderTheCut(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, const Cut& cut, int chart) {
+  const auto corner = [&](int f, int k) -> Eigen::Vector2d { return base.uvs.row(base.triangles(f, k)).transpose(); };
+  Box cutBox;
+  for (size_t f = 0; f < cut.removed.size(); ++f)
+    if (cut.removed[f] && charts.triangle_chart[f] == chart)
+      for (int k = 0; k < 3; ++k) cutBox.add(corner(static_cast<int>(f), k));
+  std::vector<int> faces;
+  for (int f = 0; f < base.triangleCount(); ++f) {
+    if (charts.triangle_chart[static_cast<size_t>(f)] != chart) continue;
+    Box box;
+    for (int k = 0; k < 3; ++k) box.add(corner(f, k));
+    if (box.overlaps(cutBox)) faces.push_back(f);
+  }
+  const auto inside = [&](int f, const Eigen::Vector2d& p) {  // strictly inside
+    const double o0 = orient(corner(f, 0), corner(f, 1), p), o1 = orient(corner(f, 1), corner(f, 2), p),
+                 o2 = orient(corner(f, 2), corner(f, 0), p);
+    return (o0 > 0 && o1 > 0 && o2 > 0) || (o0 < 0 && o1 < 0 && o2 < 0);
+  };
+  const auto report = [&](int f, int h, const Eigen::Vector2d& p) {
+    std::ostringstream s;
+    s.precision(9);
+    s << "the base mesh's UV map folds over itself under the region: triangles " << f << " and " << h << " of UV chart " << chart
+      << " both cover (" << p.x() << ", " << p.y() << "); the merge needs a one-to-one UV map there "
+      << "(unfold the UVs there, or keep the lines' regions off that place)";
+    return s.str();
+  };
+  for (size_t i = 0; i < faces.size(); ++i)
+    for (size_t j = i + 1; j < faces.size(); ++j) {
+      const int f = faces[i], h = faces[j];
+      int shared = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) shared += corner(f, a) == corner(h, b);
+      if (shared >= 2) continue;  // across an edge: a fold there is a flipped triangle, counted by the charts
+      for (int k = 0; k < 3; ++k) {
+        if (inside(h, corner(f, k))) return report(f, h, corner(f, k));
+        if (inside(f, corner(h, k))) return report(f, h, corner(h, k));
+      }
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const Eigen::Vector2d p = corner(f, a), q = corner(f, (a + 1) % 3), u = corner(h, b), v = corner(h, (b + 1) % 3);
+          const double o1 = orient(p, q, u), o2 = orient(p, q, v), o3 = orient(u, v, p), o4 = orient(u, v, q);
+          if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) {
+            const Eigen::Vector2d x = p + (q - p) * (o3 / (o3 - o4));
+            return report(f, h, x);
+          }
+        }
+    }
+  return "";
+}
+
 // 4. Band per chart: constrained Delaunay triangulation between the cut and region boundaries.
 void addBands(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, const Cut& cut, const Numbering& num,
               const MergeReuse& reuse, const std::vector<std::vector<int>>& region_out, TriangleList& tris, MergedMesh& out) {
@@ -241,7 +317,15 @@ void addBands(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, cons
       return true;
     };
     const bool ccw = charts.charts[static_cast<size_t>(chart)].orientation > 0;
-    for (const auto& t : triangulateBand(band, inBand)) {
+    std::vector<std::array<int, 3>> triangles;
+    try {
+      triangles = triangulateBand(band, inBand);
+    } catch (const std::runtime_error& e) {
+      const std::string fold = uvFoldUnderTheCut(base, charts, cut, chart);
+      if (!fold.empty()) throw MergeError("merge: " + fold + " (" + e.what() + ")");
+      throw;
+    }
+    for (const auto& t : triangles) {
       std::array<int, 3> o{point_out[static_cast<size_t>(t[0])], point_out[static_cast<size_t>(t[1])],
                            point_out[static_cast<size_t>(t[2])]};
       const auto& uv = out.mesh.uvs;

@@ -98,7 +98,7 @@ void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_bou
   std::set_difference(work.boundary.begin(), work.boundary.end(), full_boundary.begin(), full_boundary.end(),
                       std::back_inserter(work.exposed));
   mesh::Uvs uvs = rm.uv;
-  work.inside = std::make_unique<mesh::UvLocator>(uvs, kept);
+  work.inside = std::make_shared<const mesh::UvLocator>(uvs, kept);
 }
 
 std::vector<int> cutTrianglesOfGroup(const mesh::TriangleMesh& base, const std::vector<int>& triangle_chart,

@@ -32,8 +32,8 @@ struct GroupWork {
   std::vector<Edge> boundary;                             // kept mesh's boundary edges (region vertex ids)
   std::vector<Edge> exposed;                              // the part of `boundary` the clip made
   int clipped_triangles = 0;
-  Box box;                                  // UV box of the kept triangles
-  std::unique_ptr<mesh::UvLocator> inside;  // point location in the kept triangles
+  Box box;                                        // UV box of the kept triangles
+  std::shared_ptr<const mesh::UvLocator> inside;  // point location in the kept triangles (shared by a renumbered copy)
 };
 
 // Clip: drops region triangles that leave chart `work.chart` or come closer than `margin` (UV)

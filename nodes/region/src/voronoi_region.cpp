@@ -230,23 +230,24 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   }
 }
 
-// Removes every ring vertex within `merge_distance` of the vertex kept before it (the ring's first
-// vertex stays), keeping at least a triangle. The union's rings come without such pairs
-// (unionOfOffsets), but snapping onto the level and cutting small loops can put two vertices of
-// a sharp concave corner that close again; the mesher would make a needle of them (a 5e-7 edge
-// beside 5e-3 ones on the body, found by tests/nodes/drawn_strokes_rig_test.cpp). Removing one
-// moves the ring by less than merge_distance.
-void mergeCloseNeighbours(std::vector<Vector2d>& ring, double merge_distance) {
+// Removes every ring vertex within `min_edge` of the vertex kept before it (the ring's first
+// vertex stays), keeping at least a triangle. Snapping onto the level and cutting small loops can
+// leave two vertices of a sharp concave corner a hundredth of the chord tolerance apart or less;
+// the mesher would make a needle of them (edges of 0.006-0.03 chord tolerances beside ones of
+// 100, found by tests/nodes/drawn_strokes_rig_test.cpp on the hand and the body). Removing one
+// moves the ring by less than min_edge; a ring's own chords are far longer (sqrt(8 r tolerance),
+// above 12 tolerances for the smallest level r = 0.18 a).
+void mergeCloseNeighbours(std::vector<Vector2d>& ring, double min_edge) {
   if (ring.size() <= 3) return;
   std::vector<Vector2d> kept{ring.front()};
   for (size_t k = 1; k < ring.size(); ++k)
-    if ((ring[k] - kept.back()).norm() > merge_distance) kept.push_back(ring[k]);
-  while (kept.size() > 3 && (kept.back() - kept.front()).norm() <= merge_distance) kept.pop_back();
+    if ((ring[k] - kept.back()).norm() > min_edge) kept.push_back(ring[k]);
+  while (kept.size() > 3 && (kept.back() - kept.front()).norm() <= min_edge) kept.pop_back();
   if (kept.size() >= 3) ring = std::move(kept);
 }
 
 std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites,
-                                      double merge_distance) {
+                                      double merge_distance, double min_edge) {
   std::vector<detail::OffsetPath> paths;
   for (int l : p.lines) {
     const auto& pts = lines.lines[static_cast<size_t>(l)].points;
@@ -266,7 +267,7 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
       restoreEdgesOutside(ring, unsnapped, p, g, sites, slack);
       cutSmallLoops(ring);
       removeFolds(ring, slack);
-      mergeCloseNeighbours(ring, merge_distance);
+      mergeCloseNeighbours(ring, min_edge);
     };
     settle(poly.outer);
     for (auto& h : poly.holes) settle(h);
@@ -450,14 +451,15 @@ Region buildRegion(const LineSet& lines, int group, const RegionOptions& options
   // 2. Levels x / a and the reach, each with the lines whose region it lies in.
   const std::vector<LevelPlan> plan = planLevels(region.lines, geometry, options);
   // 3. Every level set as a union of offsets; the reach's is the region boundary. Ring vertices
-  //    closer than a hundredth of the smallest chord tolerance are merged (grid-rounding debris).
+  //    closer than a hundredth of the smallest chord tolerance are merged (grid-rounding debris),
+  //    and, once the rings are settled on their levels, closer than a tenth (no needle edges).
   double min_tolerance = std::numeric_limits<double>::infinity();
   for (int l : region.lines) min_tolerance = std::min(min_tolerance, geometry.chord_tolerance[l]);
   const PerLineSites line_sites(lines, region.lines);
   for (const LevelPlan& p : plan) {
     const int id = static_cast<int>(region.levels.size());
     region.levels.push_back(p.level);
-    std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, line_sites, 0.01 * min_tolerance);
+    std::vector<BoundaryPolygon> rings = levelSet(lines, p, geometry, line_sites, 0.01 * min_tolerance, 0.1 * min_tolerance);
     std::vector<int> dropped;
     double dropped_reach = 0.0, min_half_width = std::numeric_limits<double>::infinity();
     for (int l : region.lines) {

@@ -344,14 +344,20 @@ Splits splitCrossings(const std::vector<WrinkleLine>& lines, std::vector<Junctio
       if (!(((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))) return;
       const double ts = o3 / (o3 - o4), tu = o1 / (o1 - o2);
       const Vector2d x = s.a + ts * (s.b - s.a);
-      // A crossing at a vertex of one segment only splits the other one at that vertex.
+      // A crossing at a vertex of one segment, or within a thousandth of the narrower line's
+      // half-width of it, only splits the other one at that vertex (a crossing drawn 6e-7 UV from
+      // a kept stroke point made a needle triangle on the hand, found by
+      // tests/nodes/drawn_strokes_rig_test.cpp; the other line moves by that much at most). Near
+      // a vertex of each, two different ones, the crossing splits both where it is.
+      const double near = std::max(1e-12, 1e-3 * std::min(halfWidthUv(lines[s.line]), halfWidthUv(lines[u.line])));
       auto nearVertex = [&](const detail::GridSegment& g, double t) -> const Vector2d* {
-        if ((x - g.a).norm() <= 1e-12 || t <= 0.0) return &g.a;
-        if ((x - g.b).norm() <= 1e-12 || t >= 1.0) return &g.b;
+        if ((x - g.a).norm() <= near || t <= 0.0) return &g.a;
+        if ((x - g.b).norm() <= near || t >= 1.0) return &g.b;
         return nullptr;
       };
       const Vector2d* vs = nearVertex(s, ts);
       const Vector2d* vu = nearVertex(u, tu);
+      if (vs && vu && *vs != *vu) vs = vu = nullptr;
       const Vector2d p = vs ? *vs : (vu ? *vu : x);
       if (!vs) splits[s.line][s.segment].push_back({ts, p});
       if (!vu) splits[u.line][u.segment].push_back({tu, p});

@@ -62,6 +62,10 @@ struct RegionsObject final : graph::Object {
   struct Group {
     std::shared_ptr<const region::Region> region;
     std::shared_ptr<const LineSetObject> builtFrom;
+    // Set only by the evaluation that renumbered a previous region (region/renumber_lines.h):
+    // that region and its line set, so that Remesh and Merge find what they made of it.
+    std::shared_ptr<const region::Region> renumberedFrom;
+    std::shared_ptr<const LineSetObject> renumberedFromLines;
   };
   std::vector<Group> groups;
   region::RegionOptions options;
@@ -75,6 +79,8 @@ struct RegionsObject final : graph::Object {
 // distance; meshes[g] belongs to regions->groups[g].
 struct RegionMeshesObject final : graph::Object {
   std::vector<std::shared_ptr<const region::RegionMesh>> meshes;
+  // Per group: the previous mesh that meshes[g] renumbers (with regions->groups[g].renumberedFrom), else null.
+  std::vector<std::shared_ptr<const region::RegionMesh>> renumberedFrom;
   std::shared_ptr<const RegionsObject> regions;
   region::RemeshOptions options;
   static constexpr std::string_view kTypeName = "RegionMeshes";

@@ -83,6 +83,11 @@ struct MergeOptions {
 struct MergeGroup {
   const region::Region* region = nullptr;    // the group's lines (via line_set) and boundary
   const region::RegionMesh* mesh = nullptr;  // its mesh, in the base mesh's UV space
+  // When region and mesh are renumbered copies (region/renumber_lines.h) of a region and mesh a
+  // previous merge was given, those two: mergeRegionsReusing then reuses that merge's part under
+  // the new line ids. Null otherwise; mergeRegions ignores them.
+  const region::Region* renumbered_from_region = nullptr;
+  const region::RegionMesh* renumbered_from_mesh = nullptr;
 };
 
 // Inputs: base mesh (positions, unit normals and UVs N rows; triangles F x 3; skin optional),
@@ -123,7 +128,8 @@ struct IncrementalMerge {
 
 // mergeRegions, reusing `previous` (may be null) where it applies: the base index if `base` is
 // the same object with the same chart options; a group's part if, besides, its region and region
-// mesh are the objects a part of `previous` was computed from (matched by address, so the caller
+// mesh (or the ones they were renumbered from, MergeGroup::renumbered_from_*, the part then
+// copied with the new line ids) are the objects a part of `previous` was computed from (matched by address, so the caller
 // must keep everything `previous` was computed from alive and unchanged: the Merge node keeps it
 // in its previous MergedMesh object) and the lift, margins and clip fade are the same. Errors
 // and complexity as mergeRegions, the per-group terms only for the groups computed anew.
