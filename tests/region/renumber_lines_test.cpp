@@ -90,7 +90,8 @@ TEST(RenumberLines, DeletingALineRenumbersTheGroupsAfterItAsBuildingThemAnewWoul
     for (const auto& group : now.groups)
       if (group.front() >= static_cast<int>(deleted)) {
         bool untouched = true;
-        for (int l : group) untouched = untouched && before.group_of_line[static_cast<size_t>(l) + 1] != before.group_of_line[deleted];
+        for (int l : group)
+          untouched = untouched && before.group_of_line[static_cast<size_t>(l) + 1] != before.group_of_line[deleted];
         expected += untouched;
       }
     EXPECT_EQ(renumbered, expected) << "deleted " << palm[deleted].name;
@@ -108,8 +109,7 @@ TEST(RenumberLines, OtherLinesOrTheSameIdsAreNotRenumbered) {
   moved.erase(moved.begin());
   for (auto& p : moved.back().points) p.x() += 1e-9;  // the last group's line, moved a little
   const LineSet now = validateLines(moved);
-  for (size_t g = 0; g < now.groups.size(); ++g)
-    EXPECT_FALSE(renumberRegion(built, now, static_cast<int>(g))) << "group " << g;
+  for (size_t g = 0; g < now.groups.size(); ++g) EXPECT_FALSE(renumberRegion(built, now, static_cast<int>(g))) << "group " << g;
   EXPECT_FALSE(renumberRegion(built, now, -1));
   EXPECT_FALSE(renumberRegion(built, now, static_cast<int>(now.groups.size())));
 }
