@@ -4,7 +4,9 @@
 #include "furrow_test_support.h"
 #include "sample_rigs.h"
 
+#include <furrow/mesh/edge_topology.h>
 #include <furrow/mesh/read_mesh.h>
+#include <furrow/mesh/weld.h>
 #include <furrow/mesh/write_mesh.h>
 #include <furrow/nodes/objects.h>
 
@@ -72,6 +74,31 @@ TEST(BodyRig, ALineOnAFoldOfTheUvMapIsRefusedNamingTheFold) {
   }
   g->setValue("lines.lines", own);
   EXPECT_GT(g->getObject<nodes::MergedMeshObject>("merge.merged")->merged.mesh.vertexCount(), 0);
+}
+
+// Two lines whose region reaches the end of a seam inside one chart (the body's UV map opens one
+// chart along a seam that ends inside it; found by tests/nodes/drawn_strokes_rig_test.cpp): the
+// merge keeps the base triangles round the seam's end whole, so the welded mesh has no doubled
+// triangle there (one non-manifold edge before) and stays as open as the body.
+TEST(BodyRig, ARegionAtTheEndOfASeamInsideOneChartLeavesTheMeshManifold) {
+  if (test_support::sampleHand("body.glb").empty())
+    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  auto g = test_support::loadSampleRig("body_rig.json");
+  g->setValue(
+      "lines.lines",
+      graph::Json::parse(
+          R"([{"a0": 0.007719588353753298, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0025500263001095804, "joint": "B_ForeArm_Left", "name": "s0", "points": [[1.0972304554286716, 0.8869929218293908], [1.1182879352344448, 0.8860448386549458], [1.136020129781672, 0.8818355560143171], [1.146282422475575, 0.8786438396197445], [1.1647468239861578, 0.8652008664304628], [1.1796221439324, 0.8487300529344427], [1.1806230741325492, 0.8448402847283737], [1.175961274358932, 0.8400856987197701], [1.166059285392771, 0.828673194479073]]}, {"a0": 0.008985029311984949, "depthLimit": 0.005, "gain": 0.25, "h0": 0.003902611775954226, "joint": "B_ForeArm_Left", "name": "s1", "points": [[1.164746823986158, 0.8652008664304628], [1.161805192412359, 0.8750141683286885]]}])"));
+  const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
+  const auto base = g->getObject<nodes::MeshObject>("body.mesh");
+  const double weld = mesh::defaultWeldTolerance(base->mesh.positions);
+  const auto topology = [&](const mesh::TriangleMesh& m) {
+    return mesh::countEdges(m.triangles, mesh::weldByPosition(m.positions, weld).class_id);
+  };
+  const mesh::EdgeTopology before = topology(base->mesh), after = topology(merged->merged.mesh);
+  EXPECT_GT(merged->merged.stats.added_vertices, 100);
+  EXPECT_EQ(after.non_manifold_edges, before.non_manifold_edges);
+  EXPECT_EQ(after.boundary_edges, before.boundary_edges);
+  EXPECT_EQ(after.degenerate_triangles, 0);
 }
 
 }  // namespace

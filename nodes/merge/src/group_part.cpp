@@ -98,6 +98,7 @@ void liftGroup(const mesh::TriangleMesh& base, const MergeBaseIndex& index, cons
 MergeBaseIndex::MergeBaseIndex(const mesh::TriangleMesh& base, const mesh::UvChartOptions& options)
     : charts(mesh::computeUvCharts(base, options)), locator(base.uvs, base.triangles, charts.triangle_chart) {
   for (const mesh::UvChart& chart : charts.charts) chart_boundary.push_back(segmentGrid(chartBoundarySegments(base.uvs, chart)));
+  for (int c = 0; c < static_cast<int>(charts.charts.size()); ++c) slit_fans.push_back(slitFans(base, charts, c));
 }
 
 MergeGroupPart mergeGroupPart(const mesh::TriangleMesh& base, const MergeBaseIndex& index, const MergeGroup& group, int g,
@@ -111,7 +112,9 @@ MergeGroupPart mergeGroupPart(const mesh::TriangleMesh& base, const MergeBaseInd
   const std::vector<Edge> full = boundaryEdges(rm.triangles, std::vector<char>(static_cast<size_t>(rm.triangles.rows()), 1));
   if (full.empty()) throw MergeError("merge: group " + std::to_string(g) + ": the region mesh has no boundary");
   w.h = medianLength(rm.uv, full);
-  clipToChart(rm, full, index.locator, index.chart_boundary[static_cast<size_t>(w.chart)], options.clip_margin * w.h, w);
+  // A slit fan stays whole: the region keeps clear of it by more than the cut's margin.
+  clipToChart(rm, full, index.locator, index.chart_boundary[static_cast<size_t>(w.chart)], options.clip_margin * w.h,
+              index.slit_fans[static_cast<size_t>(w.chart)], (options.clip_margin + options.cut_margin) * w.h, w);
   if (w.clipped_triangles == rm.triangles.rows())
     throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " +
                      std::to_string(w.chart) + " away from its boundary (the whole region was clipped)");

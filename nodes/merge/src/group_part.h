@@ -11,11 +11,13 @@
 namespace furrow::merge {
 
 // What every group reads of the base mesh: its charts, the chart locator, per chart the grid of
-// its boundary segments (built for every chart up front; the base is small beside the regions).
+// its boundary segments and its slit fans (built for every chart up front; the base is small
+// beside the regions).
 struct MergeBaseIndex {
   mesh::UvCharts charts;
   mesh::UvLocator locator;
   std::vector<detail::SegmentGrid> chart_boundary;
+  std::vector<detail::SlitFans> slit_fans;  // per chart
   MergeBaseIndex(const mesh::TriangleMesh& base, const mesh::UvChartOptions& options);
 };
 

@@ -53,8 +53,46 @@ std::vector<int> pinchedVertices(const std::vector<Edge>& boundary, int vertex_c
 
 }  // namespace
 
+SlitFans slitFans(const mesh::TriangleMesh& base, const mesh::UvCharts& charts, int chart) {
+  const std::vector<int>& weld = charts.weld.class_id;
+  std::vector<char> slit_end(static_cast<size_t>(base.vertexCount()), 0);  // by UV-vertex id
+  bool any = false;
+  for (const mesh::ChartBoundaryLoop& loop : charts.charts[static_cast<size_t>(chart)].boundary_loops) {
+    const size_t n = loop.vertices.size();
+    if (!loop.closed || n < 3) continue;
+    for (size_t i = 0; i < n; ++i) {
+      const size_t before = (i + n - 1) % n, after = (i + 1) % n;
+      if (loop.on_seam[before] && loop.on_seam[i] &&
+          weld[static_cast<size_t>(loop.vertices[before])] == weld[static_cast<size_t>(loop.vertices[after])])
+        slit_end[static_cast<size_t>(loop.vertices[i])] = 1, any = true;
+    }
+  }
+  SlitFans fans;
+  std::vector<Segment2> edges;
+  if (any)
+    for (int f : charts.charts[static_cast<size_t>(chart)].triangles) {
+      bool at_end = false;
+      for (int k = 0; k < 3; ++k)
+        at_end = at_end || slit_end[static_cast<size_t>(charts.uv_vertex[static_cast<size_t>(base.triangles(f, k))])];
+      if (!at_end) continue;
+      std::array<Vec2, 3> t;
+      for (int k = 0; k < 3; ++k) t[static_cast<size_t>(k)] = base.uvs.row(base.triangles(f, k)).transpose();
+      fans.triangles.push_back(t);
+      for (int k = 0; k < 3; ++k) edges.push_back({t[static_cast<size_t>(k)], t[static_cast<size_t>((k + 1) % 3)]});
+    }
+  fans.edges = segmentGrid(edges);
+  return fans;
+}
+
 void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_boundary, const mesh::UvLocator& base_locator,
-                 const SegmentGrid& chart_boundary, double margin, GroupWork& work) {
+                 const SegmentGrid& chart_boundary, double margin, const SlitFans& fans, double fan_clearance, GroupWork& work) {
+  const auto nearAFan = [&](const std::array<Vec2, 3>& t) {
+    if (fans.triangles.empty()) return false;
+    if (triangleDistance(fans.edges, t, fan_clearance) < fan_clearance) return true;
+    for (const auto& fan : fans.triangles)
+      if (pointInTriangle(t[0], fan[0], fan[1], fan[2])) return true;
+    return false;
+  };
   const int nv = static_cast<int>(rm.uv.rows()), nf = static_cast<int>(rm.triangles.rows());
   const mesh::Triangles tris = rm.triangles;
   work.location.assign(static_cast<size_t>(nv), std::nullopt);
@@ -66,6 +104,7 @@ void clipToChart(const region::RegionMesh& rm, const std::vector<Edge>& full_bou
     const std::array<Vec2, 3> t = corners(rm, tris, f);
     if (keep) keep = base_locator.locate((t[0] + t[1] + t[2]) / 3.0, work.chart).has_value();
     if (keep) keep = !(triangleDistance(chart_boundary, t, margin) < margin);
+    if (keep) keep = !nearAFan(t);
     work.keep_triangle[static_cast<size_t>(f)] = keep ? 1 : 0;
   }
   // The kept part must be edge-connected around each vertex, or the band would pinch there.
