@@ -4,7 +4,9 @@
 // seams and chart borders, beside the mesh's open boundary), then a walk over the surface in
 // steps of about a0, each step turning a little (a drawn stroke's wobble and bend), snapped to the
 // surface by the projector. Kinds: one stroke; a branch leaving a point of the first; a second
-// stroke crossing the first; a second stroke beside the first, 2-6 a0 away (close parallels).
+// stroke crossing the first; a second stroke beside the first, 2-6 a0 away (close parallels); one
+// stroke sampled every 0.1 a0 with its points up to 0.03 a0 off the path and off the surface
+// (jittered, as a tablet draws).
 // Widths are drawn relative to the mesh: a0 in [1/600, 1/150] of its bounding-box diagonal
 // (0.4-1.5 mm on the sample hand, 3-12 mm on the body), h0 in [0.1, 0.5] a0.
 // Every draw comes from the generator's raw 32-bit outputs: the same seed gives the same strokes
@@ -41,9 +43,9 @@ class SurfaceStrokeGenerator {
   }
 
   DrawnStrokeSet next() {
-    static const char* const kinds[] = {"single", "branch", "crossing", "parallel"};
+    static const char* const kinds[] = {"single", "branch", "crossing", "parallel", "jittered"};
     DrawnStrokeSet set;
-    set.kind = kinds[rng_() % 4];
+    set.kind = kinds[rng_() % 5];
     const double a0 = diagonal_ * uniform(1.0 / 600.0, 1.0 / 150.0);
     const auto add = [&](mesh::SurfaceStroke stroke) {
       stroke.name = "s" + std::to_string(set.strokes.size());
@@ -54,6 +56,10 @@ class SurfaceStrokeGenerator {
     const mesh::SurfacePoint start = randomSurfacePoint();
     const Eigen::Vector3d direction = randomTangent(start);
     const double length = a0 * uniform(4.0, 30.0);
+    if (set.kind == std::string("jittered")) {
+      add(walk(start, direction, length, a0, 0.1, 0.03));
+      return set;
+    }
     add(walk(start, direction, length, a0));
     const std::vector<Eigen::Vector3d>& first = set.strokes[0].points;
     if (set.kind == std::string("branch") && first.size() >= 3) {
@@ -107,15 +113,18 @@ class SurfaceStrokeGenerator {
     return std::cos(angle) * e1 + std::sin(angle) * e2;
   }
 
-  // Steps of 0.5-1.5 a0 over the surface, each turned by up to 0.3 rad about the surface normal;
-  // stops early where the surface ends (a step that barely moves).
-  mesh::SurfaceStroke walk(mesh::SurfacePoint at, Eigen::Vector3d direction, double length, double a0) {
+  // Steps of 0.5-1.5 `step` a0 over the surface, each turned by up to 0.3 rad about the surface
+  // normal; stops early where the surface ends (a step that barely moves). With `jitter` > 0 each
+  // drawn point lies up to jitter a0 off the path, across it and off the surface (a tablet's
+  // stroke, sampled densely: step 0.1).
+  mesh::SurfaceStroke walk(mesh::SurfacePoint at, Eigen::Vector3d direction, double length, double a0, double step_a0 = 1.0,
+                           double jitter = 0.0) {
     mesh::SurfaceStroke stroke;
     stroke.points.push_back(at.position);
     double drawn = 0;
     const double turn = uniform(0.0, 0.3);
     while (drawn < length) {
-      const double step = a0 * uniform(0.5, 1.5);
+      const double step = a0 * step_a0 * uniform(0.5, 1.5);
       const mesh::SurfacePoint next = projector_.closest(at.position + step * direction, &at);
       const Eigen::Vector3d moved = next.position - at.position;
       if (moved.norm() < 0.25 * step) break;
@@ -124,7 +133,8 @@ class SurfaceStrokeGenerator {
       direction = Eigen::AngleAxisd(uniform(-turn, turn), n) * direction;
       drawn += moved.norm();
       at = next;
-      stroke.points.push_back(at.position);
+      const Eigen::Vector3d across = n.cross(direction);
+      stroke.points.push_back(at.position + jitter * a0 * (uniform(-1, 1) * across + uniform(-1, 1) * n));
     }
     return stroke;
   }

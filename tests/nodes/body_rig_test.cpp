@@ -101,5 +101,29 @@ TEST(BodyRig, ARegionAtTheEndOfASeamInsideOneChartLeavesTheMeshManifold) {
   EXPECT_EQ(after.degenerate_triangles, 0);
 }
 
+// A short line drawn right beside a seam (found by tests/nodes/drawn_strokes_rig_test.cpp): its
+// whole region lies within the clip margin of the chart's border. The merge keeps the rest of the
+// mesh as it is, says so in a warning naming the line, and the rig poses.
+TEST(BodyRig, ALineWhoseWholeRegionIsClippedAtASeamMakesNoWrinkleAndSaysSo) {
+  if (test_support::sampleHand("body.glb").empty())
+    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  auto g = test_support::loadSampleRig("body_rig.json");
+  g->setValue(
+      "lines.lines",
+      graph::Json::parse(
+          R"([{"a0": 0.008350070988459465, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0031461910684035628, "joint": "B_ForeArm_Left", "name": "s0", "points": [[4.058806028152233, 0.2318119553908478], [4.058282259285185, 0.23201418967014276], [4.0576696432265305, 0.23195402130650272], [4.057119811004191, 0.23220083389950705], [4.056825361957138, 0.23211612762554634], [4.056184274937281, 0.23142954850801814], [4.055774902513241, 0.23108653797483464]]}])"));
+  const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
+  const auto base = g->getObject<nodes::MeshObject>("body.mesh");
+  EXPECT_EQ(merged->merged.stats.added_vertices, 0);
+  EXPECT_EQ(merged->merged.mesh.vertexCount(), base->mesh.vertexCount());
+  ASSERT_EQ(merged->merged.stats.group_clipped_away, std::vector<char>{1});
+  const std::vector<std::string> warnings = g->nodeWarnings("merge");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'s0'"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("clipped away"), std::string::npos) << warnings[0];
+  g->setContext(graph::EvaluationContext::atFrame(24));
+  EXPECT_TRUE(g->getObject<nodes::PosedMeshObject>("skin.mesh")->positions.allFinite());
+}
+
 }  // namespace
 }  // namespace furrow

@@ -124,7 +124,8 @@ void drawAnywhere(const std::string& rig, unsigned seed) {
         ADD_FAILURE() << label << ": " << e.what();
       }
     }
-    if (parts() != partsBefore) {  // the lines of a failing set, to replay it in `furrow region` or a rig
+    const char* dump = std::getenv("FURROW_DRAWN_STROKE_DUMP");      // a set's lines on request, to replay
+    if (parts() != partsBefore || (dump && std::atoi(dump) == k)) {  // and the lines of a failing set
       std::ofstream(file) << mapped.lines.dump(1);
       std::printf("%s: lines in %s\n", label.c_str(), file.c_str());
     }

@@ -62,6 +62,13 @@ void Merge::compute(graph::ComputeContext& c) const {
   std::vector<graph::Int> clipped;
   for (size_t g = 0; g < stats.group_clipped.size(); ++g) {
     if (stats.group_clipped[g]) clipped.push_back(static_cast<graph::Int>(g));
+    if (g < stats.group_clipped_away.size() && stats.group_clipped_away[g]) {
+      std::string names;
+      for (int l : meshes->regions->groups[g].region->lines)
+        names += (names.empty() ? "'" : ", '") + meshes->regions->lines->set.lines[static_cast<size_t>(l)].name + "'";
+      c.warn("group " + std::to_string(g) + " (line " + names + ") lies within the clip margin of its UV chart's border " +
+             "everywhere (a seam): its whole region was clipped away, so it makes no wrinkle");
+    }
   }
   c.set(Plugs::vertexCount, graph::Int(result->merged.mesh.vertexCount()));
   c.set(Plugs::addedVertices, graph::Int(stats.added_vertices));

@@ -115,9 +115,9 @@ MergeGroupPart mergeGroupPart(const mesh::TriangleMesh& base, const MergeBaseInd
   // A slit fan stays whole: the region keeps clear of it by more than the cut's margin.
   clipToChart(rm, full, index.locator, index.chart_boundary[static_cast<size_t>(w.chart)], options.clip_margin * w.h,
               index.slit_fans[static_cast<size_t>(w.chart)], (options.clip_margin + options.cut_margin) * w.h, w);
-  if (w.clipped_triangles == rm.triangles.rows())
-    throw MergeError("merge: group " + std::to_string(g) + ": no region triangle lies inside UV chart " +
-                     std::to_string(w.chart) + " away from its boundary (the whole region was clipped)");
+  // A region that lies all within the clip margin of its chart's border (a short line drawn beside
+  // a seam) adds nothing: no cut, no vertex (MergeStats::group_clipped_away; the Merge node warns).
+  if (w.clipped_triangles == rm.triangles.rows()) return part;
   // 3. The base triangles it cuts; 6. its lifted vertices; its triangles, oriented like the chart.
   part.cut = cutTrianglesOfGroup(base, index.charts.triangle_chart, rm, w, options.cut_margin);
   liftGroup(base, index, rm, lines, options, part);

@@ -378,6 +378,7 @@ IncrementalMerge mergeRegionsReusing(const mesh::TriangleMesh& base, const std::
   for (const auto& part : reuse.parts) {
     out.group_chart.push_back(part->work.chart);
     out.stats.group_clipped.push_back(part->work.clipped_triangles > 0 ? 1 : 0);
+    out.stats.group_clipped_away.push_back(part->triangles.empty() ? 1 : 0);
     out.stats.clipped_region_triangles += part->work.clipped_triangles;
   }
   out.stats.removed_base_triangles = static_cast<int>(out.removed_triangles.size());

@@ -94,9 +94,11 @@ struct MergeGroup {
 // groups (their regions must not overlap: region::validateLines groups lines whose regions could).
 // Output: see merged_mesh.h.
 // Errors (MergeError): base mesh without UVs or normals, mis-shaped or non-finite arrays, a null
-// or inconsistent group, a line point outside every chart, a group spanning two charts, a region
-// clipped away entirely, bad options. std::runtime_error if the band triangulation fails (a
-// constraint split by another: please report the input).
+// or inconsistent group, a line point outside every chart, a group spanning two charts, bad
+// options (a region clipped away entirely is not an error: MergeStats::group_clipped_away), a
+// band under which the base's UV map folds over itself (naming the triangles).
+// std::runtime_error if the band triangulation fails otherwise (a constraint split by another:
+// please report the input).
 // Complexity: O((N + F) log F) for charts and locator, plus O(m log m) for m region vertices
 // (location, CDT) and O(b * c) for b region-boundary edges near c chart-boundary / cut edges.
 MergedMesh mergeRegions(const mesh::TriangleMesh& base, const std::vector<MergeGroup>& groups, const MergeOptions& options = {});

@@ -50,6 +50,9 @@ struct MergeStats {
   int region_triangles = 0;  // kept after clipping
   int clipped_region_triangles = 0;
   std::vector<char> group_clipped;  // per group: 1 if the region was clipped at its chart boundary
+  // per group: 1 if the whole region was clipped away (it lies within the clip margin of its
+  // chart's border everywhere): the group adds no vertex and cuts nothing, its lines no wrinkle
+  std::vector<char> group_clipped_away;
   // True when every kept base vertex has its input index. New vertices first fill the indices of
   // removed base vertices (ascending), then follow at the end; only if a merge removes more
   // vertices than it adds are the remaining slots closed up (then false).
