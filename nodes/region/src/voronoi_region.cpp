@@ -230,20 +230,37 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   }
 }
 
-// Removes every ring vertex within `min_edge` of the vertex kept before it (the ring's first
-// vertex stays), keeping at least a triangle. Snapping onto the level and cutting small loops can
-// leave two vertices of a sharp concave corner a hundredth of the chord tolerance apart or less;
-// the mesher would make a needle of them (edges of 0.006-0.03 chord tolerances beside ones of
-// 100, found by tests/nodes/drawn_strokes_rig_test.cpp on the hand and the body). Removing one
-// moves the ring by less than min_edge; a ring's own chords are far longer (sqrt(8 r tolerance),
-// above 12 tolerances for the smallest level r = 0.18 a).
-void mergeCloseNeighbours(std::vector<Vector2d>& ring, double min_edge) {
-  if (ring.size() <= 3) return;
-  std::vector<Vector2d> kept{ring.front()};
-  for (size_t k = 1; k < ring.size(); ++k)
-    if ((ring[k] - kept.back()).norm() > min_edge) kept.push_back(ring[k]);
-  while (kept.size() > 3 && (kept.back() - kept.front()).norm() <= min_edge) kept.pop_back();
-  if (kept.size() >= 3) ring = std::move(kept);
+// Removes one vertex of every pair of ring neighbours closer than `min_edge`, keeping at least a
+// triangle. Snapping onto the level and cutting small loops can leave two vertices of a sharp
+// concave corner a hundredth of the chord tolerance apart or less; the mesher would make a needle
+// of them (edges of 0.006-0.03 chord tolerances beside ones of 100, found by
+// tests/nodes/drawn_strokes_rig_test.cpp on the hand and the body). The ring keeps its region on
+// its left, so removing a vertex where it turns left moves it inward, into the region; removing
+// one where it turns right moves it outward by the vertex's distance to its neighbours' chord,
+// allowed only up to `max_outward` (the region stays within its reach by what the union's merge
+// allows). Of a pair, a vertex that turns left goes first. O(n) per removal.
+void mergeCloseNeighbours(std::vector<Vector2d>& ring, double min_edge, double max_outward) {
+  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+  auto removable = [&](size_t k) {
+    const size_t n = ring.size();
+    const Vector2d &p = ring[(k + n - 1) % n], &v = ring[k], &q = ring[(k + 1) % n];
+    const double turn = cross(v - p, q - v);
+    if (turn >= 0) return true;
+    const double chord = (q - p).norm();
+    return chord > 0 && std::abs(cross(q - p, v - p)) / chord <= max_outward;
+  };
+  bool removed = true;
+  while (removed && ring.size() > 3) {
+    removed = false;
+    for (size_t k = 0; k < ring.size() && ring.size() > 3; ++k) {
+      const size_t next = (k + 1) % ring.size();
+      if ((ring[next] - ring[k]).norm() > min_edge) continue;
+      const size_t victim = removable(next) ? next : (removable(k) ? k : ring.size());
+      if (victim == ring.size()) continue;
+      ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(victim));
+      removed = true;
+    }
+  }
 }
 
 std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, const GroupGeometry& g, const PerLineSites& sites,
@@ -267,7 +284,7 @@ std::vector<BoundaryPolygon> levelSet(const LineSet& lines, const LevelPlan& p, 
       restoreEdgesOutside(ring, unsnapped, p, g, sites, slack);
       cutSmallLoops(ring);
       removeFolds(ring, slack);
-      mergeCloseNeighbours(ring, min_edge);
+      mergeCloseNeighbours(ring, min_edge, merge_distance);
     };
     settle(poly.outer);
     for (auto& h : poly.holes) settle(h);
