@@ -113,7 +113,8 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
   // region boundary (x0 at the reach, up to the arc tolerance) or on a clip (fade 0). The arc
   // tolerance is 0.01 a of the line whose offset the boundary follows there; where two lines'
   // offsets meet, their corner lies inside the narrower line's disc by up to the wider line's
-  // chord error, so the bound takes the widest line's a0.
+  // chord error, so the bound takes the widest line's a0; and a ring vertex dropped beside a close
+  // neighbour moves the ring inward by up to a tenth of the chord tolerance (0.001 a).
   double widest = 0;
   for (const region::WrinkleLine& line : lines.lines) widest = std::max(widest, line.a0);
   for (int f = 0; f < out.triangleCount(); ++f) {
@@ -123,7 +124,7 @@ inline void expectMergeInvariants(const mesh::TriangleMesh& base, const MergedMe
       const int l = m.wrinkle.line[static_cast<size_t>(v)];
       if (l < 0) continue;
       const region::WrinkleLine& line = lines.lines[static_cast<size_t>(l)];
-      const bool at_reach = m.wrinkle.distance(v) >= region::reachModel(line) - 0.011 * widest;
+      const bool at_reach = m.wrinkle.distance(v) >= region::reachModel(line) - 0.012 * widest;
       EXPECT_TRUE(at_reach || m.wrinkle.clip_fade(v) == 0.0)
           << "band vertex " << v << " x0 = " << m.wrinkle.distance(v) << " reach " << region::reachModel(line) << " fade "
           << m.wrinkle.clip_fade(v);
