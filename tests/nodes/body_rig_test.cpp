@@ -1,6 +1,7 @@
 // The body rig (samples/body_rig.json on the sample body, whose overlapping UV charts the reader
 // moved into UV tiles) written and read back: its merged mesh and a posed frame come back within
 // float precision, and reading the written file moves no chart again (its tiles no longer overlap).
+#include "../body/body_support.h"
 #include "furrow_test_support.h"
 #include "sample_rigs.h"
 
@@ -17,6 +18,13 @@ namespace {
 
 using test_support::loadWithBareSkin;
 
+// The sample body rig with these line records (JSON) in place of its own lines.
+std::unique_ptr<graph::Graph> bodyRigWithLines(const char* records) {
+  auto g = test_support::loadSampleRig("body_rig.json");
+  g->setValue("lines.lines", graph::Json::parse(records));
+  return g;
+}
+
 // Largest |difference| over all coordinates, relative to the mesh's bounding-box diagonal.
 double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& extent) {
   const double size = (extent.colwise().maxCoeff() - extent.colwise().minCoeff()).norm();
@@ -24,8 +32,7 @@ double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, co
 }
 
 TEST(BodyRig, MergedMeshAndAPosedFrameReadBackWithinFloatPrecision) {
-  if (test_support::sampleHand("body.glb").empty())
-    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  FURROW_REQUIRE_SAMPLE_BODY(body);
   test_support::TempDir dir;
   auto g = loadWithBareSkin("body_rig.json");
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
@@ -55,8 +62,7 @@ TEST(BodyRig, MergedMeshAndAPosedFrameReadBackWithinFloatPrecision) {
 // UV points; found by tests/nodes/drawn_strokes_rig_test.cpp) cannot be merged in UV: the merge
 // says so, naming the triangles, chart and a UV point they both cover, and the graph stays usable.
 TEST(BodyRig, ALineOnAFoldOfTheUvMapIsRefusedNamingTheFold) {
-  if (test_support::sampleHand("body.glb").empty())
-    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
+  FURROW_REQUIRE_SAMPLE_BODY(body);
   auto g = test_support::loadSampleRig("body_rig.json");
   const graph::Json own = std::get<graph::Json>(g->authoredValue("lines.lines"));
   g->setValue(
@@ -81,13 +87,9 @@ TEST(BodyRig, ALineOnAFoldOfTheUvMapIsRefusedNamingTheFold) {
 // merge keeps the base triangles round the seam's end whole, so the welded mesh has no doubled
 // triangle there (one non-manifold edge before) and stays as open as the body.
 TEST(BodyRig, ARegionAtTheEndOfASeamInsideOneChartLeavesTheMeshManifold) {
-  if (test_support::sampleHand("body.glb").empty())
-    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
-  auto g = test_support::loadSampleRig("body_rig.json");
-  g->setValue(
-      "lines.lines",
-      graph::Json::parse(
-          R"([{"a0": 0.007719588353753298, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0025500263001095804, "joint": "B_ForeArm_Left", "name": "s0", "points": [[1.0972304554286716, 0.8869929218293908], [1.1182879352344448, 0.8860448386549458], [1.136020129781672, 0.8818355560143171], [1.146282422475575, 0.8786438396197445], [1.1647468239861578, 0.8652008664304628], [1.1796221439324, 0.8487300529344427], [1.1806230741325492, 0.8448402847283737], [1.175961274358932, 0.8400856987197701], [1.166059285392771, 0.828673194479073]]}, {"a0": 0.008985029311984949, "depthLimit": 0.005, "gain": 0.25, "h0": 0.003902611775954226, "joint": "B_ForeArm_Left", "name": "s1", "points": [[1.164746823986158, 0.8652008664304628], [1.161805192412359, 0.8750141683286885]]}])"));
+  FURROW_REQUIRE_SAMPLE_BODY(body);
+  auto g = bodyRigWithLines(
+      R"([{"a0": 0.007719588353753298, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0025500263001095804, "joint": "B_ForeArm_Left", "name": "s0", "points": [[1.0972304554286716, 0.8869929218293908], [1.1182879352344448, 0.8860448386549458], [1.136020129781672, 0.8818355560143171], [1.146282422475575, 0.8786438396197445], [1.1647468239861578, 0.8652008664304628], [1.1796221439324, 0.8487300529344427], [1.1806230741325492, 0.8448402847283737], [1.175961274358932, 0.8400856987197701], [1.166059285392771, 0.828673194479073]]}, {"a0": 0.008985029311984949, "depthLimit": 0.005, "gain": 0.25, "h0": 0.003902611775954226, "joint": "B_ForeArm_Left", "name": "s1", "points": [[1.164746823986158, 0.8652008664304628], [1.161805192412359, 0.8750141683286885]]}])");
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto base = g->getObject<nodes::MeshObject>("body.mesh");
   const double weld = mesh::defaultWeldTolerance(base->mesh.positions);
@@ -105,13 +107,9 @@ TEST(BodyRig, ARegionAtTheEndOfASeamInsideOneChartLeavesTheMeshManifold) {
 // whole region lies within the clip margin of the chart's border. The merge keeps the rest of the
 // mesh as it is, says so in a warning naming the line, and the rig poses.
 TEST(BodyRig, ALineWhoseWholeRegionIsClippedAtASeamMakesNoWrinkleAndSaysSo) {
-  if (test_support::sampleHand("body.glb").empty())
-    GTEST_SKIP() << "samples/assets/body.glb missing: run samples/fetch_sample.sh";
-  auto g = test_support::loadSampleRig("body_rig.json");
-  g->setValue(
-      "lines.lines",
-      graph::Json::parse(
-          R"([{"a0": 0.008350070988459465, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0031461910684035628, "joint": "B_ForeArm_Left", "name": "s0", "points": [[4.058806028152233, 0.2318119553908478], [4.058282259285185, 0.23201418967014276], [4.0576696432265305, 0.23195402130650272], [4.057119811004191, 0.23220083389950705], [4.056825361957138, 0.23211612762554634], [4.056184274937281, 0.23142954850801814], [4.055774902513241, 0.23108653797483464]]}])"));
+  FURROW_REQUIRE_SAMPLE_BODY(body);
+  auto g = bodyRigWithLines(
+      R"([{"a0": 0.008350070988459465, "depthLimit": 0.005, "gain": 0.25, "h0": 0.0031461910684035628, "joint": "B_ForeArm_Left", "name": "s0", "points": [[4.058806028152233, 0.2318119553908478], [4.058282259285185, 0.23201418967014276], [4.0576696432265305, 0.23195402130650272], [4.057119811004191, 0.23220083389950705], [4.056825361957138, 0.23211612762554634], [4.056184274937281, 0.23142954850801814], [4.055774902513241, 0.23108653797483464]]}])");
   const auto merged = g->getObject<nodes::MergedMeshObject>("merge.merged");
   const auto base = g->getObject<nodes::MeshObject>("body.mesh");
   EXPECT_EQ(merged->merged.stats.added_vertices, 0);

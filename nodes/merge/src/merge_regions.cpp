@@ -6,6 +6,7 @@
 #include "merge_validate.h"
 
 #include "furrow/mesh/uv_locator.h"
+#include "furrow/region/renumber_lines.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,13 +68,10 @@ bool sameOptions(const MergeOptions& a, const MergeOptions& b) {
 MergeGroupPart renumberedPart(const MergeGroupPart& old, const MergeGroup& group) {
   MergeGroupPart part = old;
   part.region = group.region, part.mesh = group.mesh;
-  const std::vector<int>&from = old.region->lines, &to = group.region->lines;
   for (int& line : part.wrinkle.line) {
     if (line < 0) continue;
-    const auto at = std::find(from.begin(), from.end(), line);
-    if (at == from.end() || from.size() != to.size())
-      throw MergeError("merge: a renumbered region's lines do not match the ones it was renumbered from");
-    line = to[static_cast<size_t>(at - from.begin())];
+    line = region::renumberedLine(old.region->lines, group.region->lines, line);
+    if (line < 0) throw MergeError("merge: a renumbered region's lines do not match the ones it was renumbered from");
   }
   return part;
 }

@@ -206,10 +206,6 @@ void checkStrokeInput(const SurfaceStroke& stroke, int index, const SurfaceStrok
     if (!stroke.points[k].allFinite()) throw StrokeError(pointLabel(stroke, index, k) + ": a coordinate is not finite");
 }
 
-}  // namespace
-
-namespace {
-
 double orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
@@ -234,9 +230,10 @@ bool leavesChart(const UvCharts& charts, const Uvs& uvs, const UvLocator& locato
   return false;
 }
 
-// The chart-border vertex of `chart` nearest to `p` in 3-D (brute force over its loops), -1 if none.
+// Plain halvings of a segment before followChart tries a border corner.
 constexpr int kPlainSplits = 4;
 
+// The chart-border vertex of `chart` nearest to `p` in 3-D (brute force over its loops), -1 if none.
 int nearestBorderVertex(const UvCharts& charts, const Positions& positions, int chart, const Eigen::Vector3d& p) {
   int best = -1;
   double best_distance = std::numeric_limits<double>::infinity();

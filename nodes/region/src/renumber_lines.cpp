@@ -1,5 +1,6 @@
 #include "furrow/region/renumber_lines.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -16,18 +17,13 @@ std::optional<Region> renumberRegion(const Region& built, const LineSet& now, in
         !sameRegionInputs(now.lines[static_cast<size_t>(ids[i])], before.lines[static_cast<size_t>(old_id)]))
       return std::nullopt;
   }
-  const auto renamed = [&](int old_id) {
-    for (size_t i = 0; i < built.lines.size(); ++i)
-      if (built.lines[i] == old_id) return ids[i];
-    return -1;  // not a line of the group: cannot happen for a region buildRegion made
-  };
   Region out = built;
   out.group = group;
   out.lines = ids;
   out.line_set = &now;
   out.sites = std::make_shared<SiteIndex>(now, ids);
   for (VoronoiEdge& edge : out.voronoi_edges)
-    for (SiteRef& site : edge.sites) site.line = renamed(site.line);
+    for (SiteRef& site : edge.sites) site.line = renumberedLine(built.lines, ids, site.line);
   return out;
 }
 
@@ -37,14 +33,19 @@ RegionMesh renumberRegionMesh(const RegionMesh& mesh, const Region& from, const 
                                 std::to_string(to.lines.size()) + " lines");
   RegionMesh out = mesh;
   for (NearestSite& site : out.site) {
-    size_t i = 0;
-    while (i < from.lines.size() && from.lines[i] != site.line) ++i;
-    if (i == from.lines.size())
+    const int renamed = renumberedLine(from.lines, to.lines, site.line);
+    if (renamed < 0)
       throw std::invalid_argument("renumberRegionMesh: a vertex's site names line " + std::to_string(site.line) +
                                   ", not a line of the region");
-    site.line = to.lines[i];
+    site.line = renamed;
   }
   return out;
+}
+
+int renumberedLine(const std::vector<int>& from, const std::vector<int>& to, int line) {
+  if (from.size() != to.size()) return -1;
+  const auto at = std::find(from.begin(), from.end(), line);
+  return at == from.end() ? -1 : to[static_cast<size_t>(at - from.begin())];
 }
 
 }  // namespace furrow::region

@@ -19,6 +19,8 @@ namespace {
 using detail::RawEdge;
 using Eigen::Vector2d;
 
+double cross(const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+
 // Per line of the group, in UV: the quantities every step reads.
 struct GroupGeometry {
   std::vector<double> reach, half_width, chord_tolerance;  // indexed by line id (0 outside the group)
@@ -170,7 +172,6 @@ void restoreEdgesOutside(std::vector<Vector2d>& ring, const std::vector<Vector2d
 // fold one back along its edge; the triangulation must never see a self-crossing boundary.
 void cutSmallLoops(std::vector<Vector2d>& ring) {
   constexpr size_t kLoopWindow = 16;
-  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   auto orient = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c) { return cross(b - a, c - a); };
   auto meet = [&](const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
     const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -212,7 +213,6 @@ void cutSmallLoops(std::vector<Vector2d>& ring) {
 // A narrow notch where two offsets meet at a sharp angle is a real corner and stays.
 void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
   const double cos_limit = std::cos(179.0 * std::numbers::pi / 180.0);
-  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   bool removed = true;
   while (removed && ring.size() > 3) {
     removed = false;
@@ -240,7 +240,6 @@ void removeFolds(std::vector<Vector2d>& ring, double fold_offset) {
 // allowed only up to `max_outward` (the region stays within its reach by what the union's merge
 // allows). Of a pair, a vertex that turns left goes first. O(n) per removal.
 void mergeCloseNeighbours(std::vector<Vector2d>& ring, double min_edge, double max_outward) {
-  auto cross = [](const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
   auto removable = [&](size_t k) {
     const size_t n = ring.size();
     const Vector2d &p = ring[(k + n - 1) % n], &v = ring[k], &q = ring[(k + 1) % n];

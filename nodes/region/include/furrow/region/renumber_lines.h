@@ -18,6 +18,12 @@
 //            nullopt otherwise (other lines, another count, the same ids: nothing to renumber).
 //   Complexity: O(n) for n segments of the group, plus the copy.
 //
+// renumberedLine
+//   Inputs:  from and to, a group's line ids before and after the renumbering (as many, ascending);
+//            line, an id of `from`.
+//   Output:  the id `to` holds at line's position in `from`; -1 if line is not one of from's or
+//            the two differ in size. O(size).
+//
 // renumberRegionMesh
 //   Inputs:  mesh, the mesh of region `from` (remeshRegion); to = renumberRegion(from, ...).
 //   Output:  mesh with every site's line id replaced by the id `to` gives the line at the same
@@ -28,10 +34,13 @@
 #include "furrow/region/voronoi_region.h"
 
 #include <optional>
+#include <vector>
 
 namespace furrow::region {
 
 std::optional<Region> renumberRegion(const Region& built, const LineSet& now, int group);
+
+int renumberedLine(const std::vector<int>& from, const std::vector<int>& to, int line);
 
 RegionMesh renumberRegionMesh(const RegionMesh& mesh, const Region& from, const Region& to);
 
